@@ -1,0 +1,70 @@
+'use strict';
+// A small, strict option parser shared by every `evobot` command.
+// Each command declares its options; anything unknown or malformed is a UsageError (exit 2).
+
+class UsageError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'UsageError';
+  }
+}
+
+/**
+ * @param {string[]} argv
+ * @param {Object<string, {type:'string'|'number'|'integer'|'boolean', default?:*, min?:number, max?:number, choices?:string[]}>} spec
+ *   keys are option names without the leading dashes, e.g. 'max-wraps'
+ * @returns {{options: Object, positional: string[]}}
+ */
+function parseArgs(argv, spec) {
+  const options = {};
+  const positional = [];
+  for (const [name, def] of Object.entries(spec)) {
+    if (def.default !== undefined) options[name] = def.default;
+  }
+  for (let i = 0; i < argv.length; i++) {
+    const token = argv[i];
+    if (!token.startsWith('--') || token === '--') {
+      positional.push(token);
+      continue;
+    }
+    let name = token.slice(2);
+    let value;
+    const eq = name.indexOf('=');
+    if (eq >= 0) {
+      value = name.slice(eq + 1);
+      name = name.slice(0, eq);
+    }
+    const def = spec[name];
+    if (!def) throw new UsageError(`unknown option --${name}`);
+    if (def.type === 'boolean') {
+      if (value !== undefined && value !== 'true' && value !== 'false') {
+        throw new UsageError(`--${name} takes no value (or =true/=false), got '${value}'`);
+      }
+      options[name] = value !== 'false';
+      continue;
+    }
+    if (value === undefined) {
+      if (i + 1 >= argv.length) throw new UsageError(`--${name} needs a value`);
+      value = argv[++i];
+    }
+    options[name] = convert(name, def, value);
+  }
+  return { options, positional };
+}
+
+function convert(name, def, raw) {
+  if (def.type === 'string') {
+    if (def.choices && !def.choices.includes(raw)) {
+      throw new UsageError(`--${name} must be one of ${def.choices.join(', ')}; got '${raw}'`);
+    }
+    return raw;
+  }
+  const n = Number(raw);
+  if (raw.trim() === '' || !Number.isFinite(n)) throw new UsageError(`--${name} expects a number, got '${raw}'`);
+  if (def.type === 'integer' && !Number.isInteger(n)) throw new UsageError(`--${name} expects a whole number, got '${raw}'`);
+  if (def.min !== undefined && n < def.min) throw new UsageError(`--${name} must be at least ${def.min}, got ${raw}`);
+  if (def.max !== undefined && n > def.max) throw new UsageError(`--${name} must be at most ${def.max}, got ${raw}`);
+  return n;
+}
+
+module.exports = { parseArgs, UsageError };

@@ -1,0 +1,66 @@
+'use strict';
+// Dispatches `evobot <command> ...` to one module per command (cli/commands/<name>.js).
+// A command module exports { summary, run(argv, io) -> Promise<exit code> }.
+const fs = require('fs');
+const path = require('path');
+const { UsageError } = require('./args');
+
+const COMMANDS_DIR = path.join(__dirname, 'commands');
+
+function listCommands() {
+  if (!fs.existsSync(COMMANDS_DIR)) return [];
+  return fs.readdirSync(COMMANDS_DIR)
+    .filter((f) => f.endsWith('.js'))
+    .map((f) => f.slice(0, -3))
+    .sort();
+}
+
+function usage() {
+  const lines = ['usage: evobot <command> [options]', '', 'commands:'];
+  for (const name of listCommands()) {
+    const cmd = require(path.join(COMMANDS_DIR, name));
+    lines.push(`  ${name.padEnd(10)} ${cmd.summary}`);
+  }
+  return lines.join('\n') + '\n';
+}
+
+const defaultIo = {
+  stdout: (s) => process.stdout.write(s),
+  stderr: (s) => process.stderr.write(s),
+  readStdin: () => new Promise((resolve, reject) => {
+    let data = '';
+    process.stdin.setEncoding('utf8');
+    process.stdin.on('data', (d) => { data += d; });
+    process.stdin.on('end', () => resolve(data));
+    process.stdin.on('error', reject);
+  }),
+};
+
+async function main(argv, io = defaultIo) {
+  const [name, ...rest] = argv;
+  if (!name || name === '--help' || name === 'help') {
+    io.stdout(usage());
+    return name ? 0 : 2;
+  }
+  if (!listCommands().includes(name)) {
+    io.stderr(`evobot: unknown command '${name}' (try 'evobot help')\n`);
+    return 2;
+  }
+  const command = require(path.join(COMMANDS_DIR, name));
+  try {
+    return await command.run(rest, io);
+  } catch (err) {
+    if (err instanceof UsageError) {
+      io.stderr(`evobot ${name}: ${err.message}\n`);
+      return 2;
+    }
+    if (err && err.userFacing) {
+      // Errors about the user's input (a program, an arena, a grammar) carry their own clear message.
+      io.stderr(`evobot ${name}: ${err.message}\n`);
+      return 1;
+    }
+    throw err;
+  }
+}
+
+module.exports = { main, usage };
