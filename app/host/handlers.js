@@ -1,0 +1,55 @@
+'use strict';
+// The host API: one handler table that both shells expose to the renderer (Electron through
+// preload/IPC, the browser through the web host's WebSocket). Every call is checked here.
+const { HostError, checkParams } = require('./validate');
+const { listExamples } = require('./examples');
+
+/**
+ * @param {{store: ReturnType<import('./project-store').createProjectStore>, examplesDir: string,
+ *          shell: 'electron'|'web', version: string}} deps
+ */
+function createHandlers({ store, examplesDir, shell, version }) {
+  return {
+    'app.info': {
+      params: {},
+      run: async () => ({ shell, version, projectsFolder: store.root }),
+    },
+    'projects.list': { params: {}, run: () => store.list() },
+    'projects.recent': { params: {}, run: () => store.recent() },
+    'projects.read': { params: { name: 'projectName' }, run: (p) => store.read(p.name) },
+    'projects.write': {
+      params: { name: 'projectName', text: 'text', baseHash: 'hash', overwrite: 'boolean?' },
+      run: (p) => store.write(p.name, p.text, p.baseHash, p.overwrite === true),
+    },
+    'autosave.save': { params: { text: 'text' }, run: (p) => store.saveAutosave(p.text) },
+    'autosave.load': { params: {}, run: () => store.loadAutosave() },
+    'autosave.clear': { params: {}, run: () => store.clearAutosave() },
+    'examples.list': { params: {}, run: () => listExamples(examplesDir) },
+  };
+}
+
+/**
+ * Runs one call. Resolves with the result or rejects with a HostError whose message is fit
+ * to show to the user; unexpected failures (a disk error) are reported, never thrown raw.
+ */
+async function dispatch(handlers, method, params) {
+  if (typeof method !== 'string' || !Object.prototype.hasOwnProperty.call(handlers, method)) {
+    throw new HostError(`unknown host method '${String(method).slice(0, 80)}'`, 'unknown-method');
+  }
+  const handler = handlers[method];
+  const clean = checkParams(method, handler.params, params);
+  try {
+    return await handler.run(clean);
+  } catch (err) {
+    if (err instanceof HostError) throw err;
+    const reason = err && err.code ? `${err.code}: ${err.message}` : String(err && err.message);
+    throw new HostError(`${method} failed (${reason})`, 'host-failure');
+  }
+}
+
+/** The wire form of an error, the same on both transports. */
+function errorPayload(err) {
+  return { message: err.message, code: err.code || 'host-failure', userFacing: true };
+}
+
+module.exports = { createHandlers, dispatch, errorPayload };

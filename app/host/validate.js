@@ -1,0 +1,67 @@
+'use strict';
+// Parameter checks for the host API: every method declares the shape of its params here,
+// so both transports (Electron IPC and the WebSocket) refuse bad calls in one place.
+
+class HostError extends Error {
+  constructor(message, code = 'bad-request') {
+    super(message);
+    this.name = 'HostError';
+    this.code = code;
+    this.userFacing = true;
+  }
+}
+
+const MAX_TEXT_BYTES = 8 * 1024 * 1024;
+
+/** A project file name relative to the projects folder: no folders, no dot files. */
+function isProjectName(value) {
+  return typeof value === 'string' && value.length <= 120 &&
+    /^[^/\\:*?"<>|\0.][^/\\:*?"<>|\0]*\.evobot$/.test(value);
+}
+
+const CHECKS = {
+  string: (v) => typeof v === 'string' && v.length <= 1000,
+  text: (v) => typeof v === 'string' && v.length <= MAX_TEXT_BYTES,
+  boolean: (v) => typeof v === 'boolean',
+  projectName: isProjectName,
+  hash: (v) => v === null || (typeof v === 'string' && /^[0-9a-f]{40}$/.test(v)),
+};
+
+const EXPECTED = {
+  string: 'a string of at most 1000 characters',
+  text: 'a string of at most 8 MiB',
+  boolean: 'true or false',
+  projectName: 'a file name ending in .evobot, without folders',
+  hash: 'a content hash from an earlier read, or null',
+};
+
+/**
+ * @param {string} method  for the message
+ * @param {Object<string,string>} schema  field -> check name; a trailing '?' makes it optional
+ * @param {*} params
+ * @returns {Object} params with only the declared fields
+ */
+function checkParams(method, schema, params) {
+  if (params === undefined || params === null) params = {};
+  if (typeof params !== 'object' || Array.isArray(params)) {
+    throw new HostError(`${method}: params must be an object`);
+  }
+  const clean = {};
+  for (const [field, spec] of Object.entries(schema)) {
+    const optional = spec.endsWith('?');
+    const kind = optional ? spec.slice(0, -1) : spec;
+    const value = params[field];
+    if (value === undefined) {
+      if (!optional) throw new HostError(`${method}: '${field}' is missing; expected ${EXPECTED[kind]}`);
+      continue;
+    }
+    if (!CHECKS[kind](value)) throw new HostError(`${method}: '${field}' must be ${EXPECTED[kind]}`);
+    clean[field] = value;
+  }
+  for (const field of Object.keys(params)) {
+    if (!(field in schema)) throw new HostError(`${method}: unknown parameter '${field}'`);
+  }
+  return clean;
+}
+
+module.exports = { HostError, checkParams, isProjectName };

@@ -1,0 +1,124 @@
+'use strict';
+// The .evobot project file: workspace + arena + robot profile + run and evolution settings,
+// one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
+
+const PROJECT_FORMAT = 'evobot-project';
+const PROJECT_VERSION = 1;
+
+class ProjectError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'ProjectError';
+    this.userFacing = true;
+  }
+}
+
+// The thesis's Table 4.2 first example, a quick run for a classroom.
+const DEFAULT_EVOLUTION = Object.freeze({
+  grammar: 'maze', fitness: 'maze', runs: 3, generations: 5, population: 100,
+  generationGap: 0.87, crossover: 0.94, mutation: 0.92, maxWraps: 3,
+});
+
+function newProject({ title = 'Untitled', arena = 'maze1', text = '' } = {}) {
+  return {
+    format: PROJECT_FORMAT,
+    version: PROJECT_VERSION,
+    title,
+    program: { text, workspace: null },
+    arena: { name: arena, custom: null },
+    profile: {},
+    run: { steps: 300, seed: 0 },
+    evolution: { ...DEFAULT_EVOLUTION },
+    view: { trail: true, heatmap: true, sensors: true, legend: true },
+  };
+}
+
+function serializeProject(project) {
+  return JSON.stringify(project, null, 2) + '\n';
+}
+
+/** 1-based line and column of a character offset. */
+function lineColOf(text, offset) {
+  const before = text.slice(0, offset);
+  const line = before.split('\n').length;
+  return { line, col: offset - before.lastIndexOf('\n') };
+}
+
+function jsonProblem(text, err) {
+  const match = /position (\d+)/.exec(err.message);
+  if (!match) return 'it is not valid JSON';
+  const { line, col } = lineColOf(text, Number(match[1]));
+  return `it is not valid JSON (line ${line}, col ${col})`;
+}
+
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
+function expect(ok, fileName, field, what, value) {
+  if (!ok) {
+    const got = value === undefined ? 'nothing' : JSON.stringify(value).slice(0, 40);
+    throw new ProjectError(`${fileName}: ${field}: expected ${what}, got ${got}`);
+  }
+}
+
+/**
+ * Reads a project file. Throws a ProjectError naming the file and the field when it is
+ * damaged, not a project, or from a newer version of the app.
+ */
+function parseProjectText(text, fileName = 'project') {
+  let data;
+  try {
+    data = JSON.parse(text);
+  } catch (err) {
+    throw new ProjectError(`${fileName} is damaged: ${jsonProblem(text, err)}. It was not changed.`);
+  }
+  if (!isObject(data) || data.format !== PROJECT_FORMAT) {
+    throw new ProjectError(`${fileName} is not an Evobot Studio project (no "format": "${PROJECT_FORMAT}").`);
+  }
+  if (typeof data.version === 'number' && data.version > PROJECT_VERSION) {
+    throw new ProjectError(`${fileName} was saved by a newer Evobot Studio (project version ${data.version}; this one reads up to ${PROJECT_VERSION}). It was not changed; update the app to open it.`);
+  }
+  expect(data.version === PROJECT_VERSION, fileName, 'version', `${PROJECT_VERSION}`, data.version);
+  const base = newProject();
+  expect(typeof data.title === 'string', fileName, 'title', 'a string', data.title);
+  expect(isObject(data.program), fileName, 'program', 'an object', data.program);
+  expect(typeof data.program.text === 'string', fileName, 'program.text', 'the program as text', data.program.text);
+  const workspace = data.program.workspace === undefined ? null : data.program.workspace;
+  expect(workspace === null || isObject(workspace), fileName, 'program.workspace', 'a Blockly workspace object or null', workspace);
+  expect(isObject(data.arena), fileName, 'arena', 'an object', data.arena);
+  expect(typeof data.arena.name === 'string' && data.arena.name !== '', fileName, 'arena.name', 'an arena name', data.arena.name);
+  const custom = data.arena.custom === undefined ? null : data.arena.custom;
+  expect(custom === null || isObject(custom), fileName, 'arena.custom', 'an arena object or null', custom);
+  const run = { ...base.run, ...(isObject(data.run) ? data.run : {}) };
+  expect(Number.isInteger(run.steps) && run.steps >= 1 && run.steps <= 100000, fileName, 'run.steps', 'a whole number from 1 to 100000', run.steps);
+  expect(Number.isInteger(run.seed) && run.seed >= 0, fileName, 'run.seed', 'a whole number ≥ 0', run.seed);
+  const profile = data.profile === undefined ? {} : data.profile;
+  expect(isObject(profile), fileName, 'profile', 'an object of robot profile settings', profile);
+  const evolution = data.evolution === undefined ? {} : data.evolution;
+  expect(isObject(evolution), fileName, 'evolution', 'an object of evolution settings', evolution);
+  const view = { ...base.view, ...(isObject(data.view) ? data.view : {}) };
+  for (const key of Object.keys(base.view)) {
+    expect(typeof view[key] === 'boolean', fileName, `view.${key}`, 'true or false', view[key]);
+  }
+  return {
+    format: PROJECT_FORMAT,
+    version: PROJECT_VERSION,
+    title: data.title,
+    program: { text: data.program.text, workspace },
+    arena: { name: data.arena.name, custom },
+    profile,
+    run,
+    evolution: { ...DEFAULT_EVOLUTION, ...evolution },
+    view,
+  };
+}
+
+/** A file name for a title: letters, digits, spaces and dashes, ending in .evobot. */
+function fileNameFor(title) {
+  const stem = String(title).trim().replace(/[^\p{L}\p{N} _-]+/gu, '').replace(/\s+/g, ' ').trim().slice(0, 80);
+  return `${stem || 'Untitled'}.evobot`;
+}
+
+module.exports = {
+  PROJECT_FORMAT, PROJECT_VERSION, DEFAULT_EVOLUTION, ProjectError,
+  newProject, serializeProject, parseProjectText, fileNameFor,
+};

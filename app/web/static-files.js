@@ -1,0 +1,48 @@
+'use strict';
+// Serves the renderer folder (and nothing outside it) over HTTP.
+const fs = require('fs');
+const path = require('path');
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json; charset=utf-8',
+  '.map': 'application/json; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.gif': 'image/gif',
+  '.cur': 'image/x-icon',
+  '.mp3': 'audio/mpeg',
+  '.wav': 'audio/wav',
+  '.ogg': 'audio/ogg',
+};
+
+/** The file a URL path names inside root, or null when it would leave root or is hidden. */
+function resolveStatic(root, urlPath) {
+  let decoded;
+  try {
+    decoded = decodeURIComponent(urlPath.split('?')[0]);
+  } catch {
+    return null;
+  }
+  if (decoded.includes('\0')) return null;
+  const relative = decoded === '/' ? 'index.html' : decoded.replace(/^\/+/, '');
+  if (relative.split('/').some((part) => part.startsWith('.'))) return null;
+  const file = path.resolve(root, relative);
+  return file.startsWith(path.resolve(root) + path.sep) ? file : null;
+}
+
+function serveStatic(root, req, res, headers) {
+  const file = resolveStatic(root, req.url);
+  if (!file || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+    res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8', ...headers });
+    res.end('Not found\n');
+    return;
+  }
+  const type = TYPES[path.extname(file)] || 'application/octet-stream';
+  res.writeHead(200, { 'Content-Type': type, 'Cache-Control': 'no-cache', ...headers });
+  fs.createReadStream(file).pipe(res);
+}
+
+module.exports = { serveStatic, resolveStatic };
