@@ -1,0 +1,74 @@
+'use strict';
+// drawScene: the whole arena picture onto any Canvas2D context (a browser canvas or
+// @napi-rs/canvas). It only calls methods of the context it is given: no DOM, no Node.
+// Layers, bottom to top: floor and colour regions, heatmap, walls and grid cells, trail, robot,
+// sensors, legend — so the heatmap tints the floor but never hides a wall, and the trail stays on top.
+const { DEFAULT_PROFILE } = require('../profile');
+const { drawFloor, drawStructure } = require('./arena-layer');
+const { drawHeatmap } = require('./heatmap-layer');
+const { drawTrail } = require('./trail-layer');
+const { drawRobot } = require('./robot-layer');
+const { drawSensors } = require('./sensors-layer');
+const { drawLegend } = require('./legend');
+const { traceRoundedRect } = require('./shapes');
+const { arenaExtent, createTransform, fitTransform } = require('./transform');
+const { pathUpTo, currentPose, visitedCells } = require('./poses');
+
+const DEFAULT_SHOW = Object.freeze({ trail: true, heatmap: true, legend: false, robot: true, sensors: true, grid: false });
+
+function sceneTransform(ctx, { arena, scale, offset }) {
+  if (scale !== undefined) return createTransform({ scale, offsetX: offset?.x ?? 0, offsetY: offset?.y ?? 0 });
+  if (!ctx.canvas) throw new Error('drawScene: give a scale (px per unit) when the context has no canvas to fit');
+  return fitTransform(arena, ctx.canvas.width, ctx.canvas.height);
+}
+
+function clipToArena(ctx, arena, transform) {
+  const extent = arenaExtent(arena);
+  const corner = transform.worldToCanvas(0, 0);
+  ctx.beginPath();
+  ctx.rect(corner.x, corner.y, transform.toCanvasLength(extent.width), transform.toCanvasLength(extent.height));
+  ctx.clip();
+}
+
+/** A legend on a white card along the bottom of the arena, for views without a margin of their own. */
+function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
+  const extent = arenaExtent(arena);
+  const width = Math.min(transform.toCanvasLength(extent.width) - 16, 420);
+  const height = 58;
+  const corner = transform.worldToCanvas(extent.width, extent.height);
+  const box = { x: corner.x - width - 8, y: corner.y - height - 8, width, height };
+  ctx.save();
+  traceRoundedRect(ctx, box.x - 6, box.y - 4, box.width + 12, box.height + 8, 6);
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.88)';
+  ctx.fill();
+  ctx.restore();
+  drawLegend(ctx, box, { maxCount, scale: heatmapScale });
+}
+
+/**
+ * Draws the arena with an episode's result (trail `result.path`, heatmap `result.visits`) and,
+ * while replaying, one `frame` of `result.frames` (robot pose and sensor readings).
+ * `scale` is px per world unit (cm, or cells in a grid world); without it the scene fits ctx.canvas.
+ * Returns the transform, so the caller can map clicks back into the arena, and the heatmap's top count.
+ */
+function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show = {}, scale, offset, heatmapScale = 'log' }) {
+  const layers = { ...DEFAULT_SHOW, ...show };
+  const transform = sceneTransform(ctx, { arena, scale, offset });
+  const path = pathUpTo(result?.path, frame);
+  const trail = frame ? [...path, [frame.x, frame.y, frame.heading]] : path;
+  let maxCount = 0;
+  ctx.save();
+  clipToArena(ctx, arena, transform);
+  drawFloor(ctx, arena, transform);
+  if (layers.heatmap && result?.visits) maxCount = drawHeatmap(ctx, arena, result.visits, transform, { scale: heatmapScale });
+  drawStructure(ctx, arena, transform, { grid: layers.grid, eatenCells: visitedCells(arena, trail) });
+  if (layers.trail) drawTrail(ctx, arena, trail, transform);
+  const pose = currentPose(arena, path, frame);
+  if (layers.robot && pose) drawRobot(ctx, arena, profile, pose, transform);
+  if (layers.sensors && frame && pose) drawSensors(ctx, arena, profile, pose, frame, transform);
+  ctx.restore();
+  if (layers.legend && layers.heatmap && result?.visits) drawLegendCard(ctx, arena, transform, maxCount, heatmapScale);
+  return { transform, maxCount };
+}
+
+module.exports = { DEFAULT_SHOW, drawScene };

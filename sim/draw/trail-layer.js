@@ -1,0 +1,74 @@
+'use strict';
+// The trail: the robot's path as a bright line with a white halo, so it stays visible over the
+// floor, the heatmap's dark and bright ends, and the walls alike.
+const { poseToWorld } = require('./poses');
+const { arenaExtent } = require('./transform');
+
+const TRAIL_COLOUR = '#e8175d';
+
+/**
+ * Runs of world points without wrap-around jumps: in a toroidal world the robot leaves one edge
+ * and enters the opposite one, and a line across the whole arena would be a lie.
+ */
+function trailRuns(arena, path) {
+  const extent = arenaExtent(arena);
+  const runs = [];
+  let run = [];
+  let previous = null;
+  for (const entry of path) {
+    const point = poseToWorld(arena, entry);
+    if (previous && (Math.abs(point.x - previous.x) > extent.width / 2 || Math.abs(point.y - previous.y) > extent.height / 2)) {
+      runs.push(run);
+      run = [];
+    }
+    run.push(point);
+    previous = point;
+  }
+  if (run.length > 0) runs.push(run);
+  return runs;
+}
+
+function strokeRuns(ctx, runs, transform) {
+  ctx.beginPath();
+  for (const run of runs) {
+    run.forEach((point, i) => {
+      const at = transform.worldToCanvas(point.x, point.y);
+      if (i === 0) ctx.moveTo(at.x, at.y);
+      else ctx.lineTo(at.x, at.y);
+    });
+  }
+  ctx.stroke();
+}
+
+/** The trail's width in px: thick enough to see at any size, thin enough to keep the maze legible. */
+function trailWidth(arena, transform) {
+  const unit = arena.kind === 'grid' ? 0.15 : 0.8;
+  return Math.max(2.5, Math.min(6, transform.toCanvasLength(unit)));
+}
+
+/** Draws the trail and a ring at its start; `path` entries are [x, y, heading]. */
+function drawTrail(ctx, arena, path, transform) {
+  if (path.length === 0) return;
+  const runs = trailRuns(arena, path);
+  const width = trailWidth(arena, transform);
+  ctx.save();
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.95)';
+  ctx.lineWidth = width + 3;
+  strokeRuns(ctx, runs, transform);
+  ctx.strokeStyle = TRAIL_COLOUR;
+  ctx.lineWidth = width;
+  strokeRuns(ctx, runs, transform);
+  const start = transform.worldToCanvas(runs[0][0].x, runs[0][0].y);
+  ctx.beginPath();
+  ctx.arc(start.x, start.y, width * 1.6, 0, 2 * Math.PI);
+  ctx.fillStyle = '#ffffff';
+  ctx.fill();
+  ctx.lineWidth = Math.max(1.5, width * 0.6);
+  ctx.strokeStyle = TRAIL_COLOUR;
+  ctx.stroke();
+  ctx.restore();
+}
+
+module.exports = { TRAIL_COLOUR, drawTrail, trailRuns, trailWidth };

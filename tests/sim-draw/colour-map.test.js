@@ -1,0 +1,64 @@
+'use strict';
+const { heatmapColour, countToUnit, unitToCount, VIRIDIS } = require('../../sim/draw/colour-map');
+const { luminance } = require('../../sim/draw/palette');
+
+// CIE L* from relative luminance: the lightness people perceive.
+const lightness = (rgb) => {
+  const y = luminance(rgb);
+  return y > 216 / 24389 ? 116 * Math.cbrt(y) - 16 : (24389 / 27) * y;
+};
+
+describe('heatmapColour', () => {
+  test('ends on the published viridis end points', () => {
+    expect(heatmapColour(0)).toEqual([68, 1, 84]);
+    expect(heatmapColour(1)).toEqual([253, 231, 37]);
+    expect(heatmapColour(0.5)).toEqual([33, 145, 140]);
+  });
+
+  test('interpolates between control points', () => {
+    const [r, g, b] = heatmapColour(0.05);
+    expect(r).toBe(Math.round((68 + 72) / 2));
+    expect(g).toBe(Math.round((1 + 36) / 2));
+    expect(b).toBe(Math.round((84 + 117) / 2));
+  });
+
+  test('lightness rises strictly along the scale (perceptually ordered)', () => {
+    const samples = Array.from({ length: 101 }, (_, i) => lightness(heatmapColour(i / 100)));
+    for (let i = 1; i < samples.length; i += 1) expect(samples[i]).toBeGreaterThan(samples[i - 1]);
+    expect(samples[100] - samples[0]).toBeGreaterThan(60);
+  });
+
+  test('clamps out-of-range and non-numbers', () => {
+    expect(heatmapColour(-3)).toEqual(VIRIDIS[0]);
+    expect(heatmapColour(7)).toEqual(VIRIDIS[VIRIDIS.length - 1]);
+    expect(heatmapColour(Number.NaN)).toEqual(VIRIDIS[0]);
+  });
+});
+
+describe('countToUnit', () => {
+  test('zero visits and an empty grid map to the bottom', () => {
+    expect(countToUnit(0, 10)).toBe(0);
+    expect(countToUnit(5, 0)).toBe(0);
+  });
+
+  test('the busiest cell is at the top in both scales', () => {
+    expect(countToUnit(250, 250, 'log')).toBe(1);
+    expect(countToUnit(250, 250, 'linear')).toBe(1);
+  });
+
+  test('log keeps a single visit visible where linear would flatten it', () => {
+    expect(countToUnit(1, 500, 'linear')).toBeCloseTo(0.002, 5);
+    expect(countToUnit(1, 500, 'log')).toBeCloseTo(Math.log(2) / Math.log(501), 10);
+    expect(countToUnit(1, 500, 'log')).toBeGreaterThan(0.1);
+  });
+
+  test('unitToCount inverts it', () => {
+    for (const scale of ['log', 'linear']) {
+      expect(unitToCount(countToUnit(37, 400, scale), 400, scale)).toBeCloseTo(37, 8);
+    }
+  });
+
+  test('an unknown scale is refused by name', () => {
+    expect(() => countToUnit(1, 2, 'cubic')).toThrow('heatmap scale: expected one of log, linear, got "cubic"');
+  });
+});
