@@ -1,0 +1,45 @@
+'use strict';
+// Genotype → phenotype: leftmost derivation driven by codons (docs/evolver.md, "Mapping").
+// Standard GE (jGE/libGE) by default: a rule with one alternative reads no codon.
+// `consumeUnit` (PonyGE2): every expansion reads a codon.
+
+/**
+ * @param {import('./grammar').Grammar} grammar
+ * @param {ArrayLike<number>} genome non-negative integer codons
+ * @param {{maxWraps?: number, consumeUnit?: boolean}} options
+ * @returns {{valid: boolean, phenotype: string|null, used: number}} used = codons read (may
+ *   exceed the genome's length when wrapping); an invalid mapping has phenotype null.
+ */
+function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false } = {}) {
+  const { rules, terminals } = grammar;
+  const length = genome.length;
+  const limit = length * (maxWraps + 1);
+  const stack = [0];
+  let out = '';
+  let used = 0;
+  while (stack.length) {
+    const sym = stack.pop();
+    if (sym < 0) { out += terminals[~sym]; continue; }
+    const alts = rules[sym].alts;
+    let alt;
+    if (alts.length === 1 && !consumeUnit) {
+      alt = alts[0];
+    } else {
+      if (used >= limit) return { valid: false, phenotype: null, used };
+      alt = alts[genome[used % length] % alts.length];
+      used++;
+    }
+    for (let k = alt.length - 1; k >= 0; k--) stack.push(alt[k]);
+  }
+  return { valid: true, phenotype: out, used };
+}
+
+/** Cuts a bit string into codons of `codonBits` bits (the last one may be shorter): jGE's genome form. */
+function bitsToCodons(bits, codonBits) {
+  if (!/^[01]*$/.test(bits)) throw new TypeError(`expected a string of 0s and 1s, got '${bits}'`);
+  const codons = [];
+  for (let i = 0; i < bits.length; i += codonBits) codons.push(parseInt(bits.slice(i, i + codonBits), 2));
+  return codons;
+}
+
+module.exports = { mapGenome, bitsToCodons };
