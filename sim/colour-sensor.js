@@ -1,0 +1,71 @@
+'use strict';
+// What the colour sensor makes of a patch of floor: the RGB it reads (the profile's calibration
+// table gives the reading for each named arena colour; "#rrggbb" colours read as themselves) and
+// how that reading is classified: a target colour matches when every channel is within the
+// profile's tolerance of the table's entry; the reported name is the nearest entry within tolerance.
+const { NETLOGO_COLOURS } = require('./profile');
+
+const HEX = /^#([0-9a-f]{6})$/i;
+const SPELLINGS = Object.freeze({ gray: 'grey' });
+// NetLogo numbers below 10 are the grey ramp (0 black … 9.9 white); above, each decade is one hue.
+const GREY_RAMP = [['black', 0], ['grey', 5], ['white', 9.9]];
+const NAME_OF_NUMBER = new Map(Object.entries(NETLOGO_COLOURS).map(([name, n]) => [n, name]));
+
+/** The RGB the sensor reads on an arena colour (a palette name or "#rrggbb"). */
+function readingOf(colour, profile) {
+  const hex = HEX.exec(colour);
+  if (hex) {
+    const value = parseInt(hex[1], 16);
+    return [(value >> 16) & 255, (value >> 8) & 255, value & 255];
+  }
+  const rgb = profile.colourTable[SPELLINGS[colour] || colour];
+  if (!rgb) throw new Error(`the robot profile's colour table has no entry for ${JSON.stringify(colour)}`);
+  return [rgb[0], rgb[1], rgb[2]];
+}
+
+/** A colour name for `colour-ahead?`'s argument: a name, or a NetLogo number (55 = green; 52 = a green shade). */
+function targetName(arg) {
+  if (typeof arg === 'string') {
+    const name = arg.toLowerCase();
+    return SPELLINGS[name] || name;
+  }
+  if (typeof arg !== 'number' || !Number.isFinite(arg)) return null;
+  if (NAME_OF_NUMBER.has(arg)) return NAME_OF_NUMBER.get(arg);
+  if (arg >= 0 && arg < 10) {
+    return GREY_RAMP.reduce((best, entry) => (Math.abs(entry[1] - arg) < Math.abs(best[1] - arg) ? entry : best))[0];
+  }
+  return NAME_OF_NUMBER.get(Math.floor(arg / 10) * 10 + 5) || null;
+}
+
+function createColourClassifier(profile) {
+  const names = Object.keys(profile.colourTable);
+  const table = names.map((name) => profile.colourTable[name]);
+  const tolerance = profile.colourToleranceRgb;
+
+  function withinTolerance(rgb, entry) {
+    return Math.abs(rgb[0] - entry[0]) <= tolerance && Math.abs(rgb[1] - entry[1]) <= tolerance
+      && Math.abs(rgb[2] - entry[2]) <= tolerance;
+  }
+
+  /** The nearest table colour within tolerance, or 'unknown'. */
+  function classify(rgb) {
+    let best = 'unknown';
+    let bestDistance = Infinity;
+    table.forEach((entry, i) => {
+      if (!withinTolerance(rgb, entry)) return;
+      const d = (rgb[0] - entry[0]) ** 2 + (rgb[1] - entry[1]) ** 2 + (rgb[2] - entry[2]) ** 2;
+      if (d < bestDistance) { best = names[i]; bestDistance = d; }
+    });
+    return best;
+  }
+
+  /** Whether a reading matches the target colour (a name or NetLogo number). */
+  function matches(rgb, target) {
+    const entry = profile.colourTable[targetName(target)];
+    return entry !== undefined && withinTolerance(rgb, entry);
+  }
+
+  return { classify, matches, names };
+}
+
+module.exports = { readingOf, targetName, createColourClassifier };

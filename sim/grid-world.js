@@ -1,0 +1,188 @@
+'use strict';
+// A grid arena (Santa Fe, Los Altos Hills, Hampton Court, Chevening): the agent stands on a cell
+// (pose x = column, y = row) and faces east, north, west or south. `forward` moves one cell (a
+// wall or an open edge blocks it: a bump), turns are multiples of 90° (`left` is a true left on
+// the printed map: from east to north, row − 1), moving onto food eats it, `food-ahead?` looks
+// one cell ahead. Pure integer state: the evolver's fast path.
+const { readingOf, createColourClassifier } = require('./colour-sensor');
+const { createRng } = require('./rng');
+
+const WALL = 1;
+const FOOD = 2;
+const GOAL = 4;
+// Colours the sensor reads on each kind of cell (food eaten leaves bare floor).
+const CELL_COLOURS = Object.freeze({ wall: 'green', floor: 'white', food: 'brown', goal: 'yellow' });
+const DIRS = [[1, 0], [0, -1], [-1, 0], [0, 1]]; // east, north, west, south (heading / 90)
+
+function roundSymmetric(v) {
+  return v < 0 ? -Math.round(-v) : Math.round(v);
+}
+
+function createGridWorld(arena, profile, { seed = 0 } = {}) {
+  const { width, height, wrap } = arena;
+  const cells = new Uint8Array(width * height);
+  arena.grid.forEach((row, y) => {
+    for (let x = 0; x < width; x += 1) {
+      const ch = row[x];
+      cells[y * width + x] = ch === '#' ? WALL : ch === 'F' ? FOOD : ch === 'G' ? GOAL : 0;
+    }
+  });
+  const foodTotal = cells.reduce((n, c) => n + (c === FOOD ? 1 : 0), 0);
+  const food = new Uint8Array(width * height);
+  const classifier = createColourClassifier(profile);
+  const readingFor = Object.fromEntries(Object.entries(CELL_COLOURS).map(([k, c]) => [k, readingOf(c, profile)]));
+  const visits = { width, height, counts: new Uint32Array(width * height) };
+  const noise = profile.noise;
+  const noisy = noise.distanceCm > 0 || noise.colourRgb > 0;
+  const maxRange = profile.ultrasonicMaxCm;
+
+  let rng;
+  let x;
+  let y;
+  let dir;
+  let eaten;
+
+  /** The cell index one step from (cx, cy) in direction d, or −1 past an open edge. */
+  function neighbour(cx, cy, d) {
+    let nx = cx + DIRS[d][0];
+    let ny = cy + DIRS[d][1];
+    if (wrap) {
+      nx = (nx + width) % width;
+      ny = (ny + height) % height;
+    } else if (nx < 0 || ny < 0 || nx >= width || ny >= height) {
+      return -1;
+    }
+    return ny * width + nx;
+  }
+
+  function setPose(pose) {
+    x = pose.x;
+    y = pose.y;
+    dir = ((roundSymmetric(pose.heading / 90) % 4) + 4) % 4;
+  }
+
+  function reset({ seed: newSeed = seed } = {}) {
+    rng = createRng(newSeed);
+    visits.counts.fill(0);
+    for (let i = 0; i < cells.length; i += 1) food[i] = cells[i] === FOOD ? 1 : 0;
+    eaten = 0;
+    setPose(arena.start[Math.abs(Math.trunc(newSeed)) % arena.start.length]);
+  }
+
+  /** One cell per call whatever the distance asked (the grid's unit of motion); negative = backwards. */
+  function advance(cm) {
+    if (cm === 0) return { moved: 0, bumped: false };
+    const d = cm < 0 ? (dir + 2) % 4 : dir;
+    const next = neighbour(x, y, d);
+    if (next < 0 || cells[next] === WALL) return { moved: 0, bumped: true };
+    x = next % width;
+    y = (next - x) / width;
+    if (food[next] === 1) {
+      food[next] = 0;
+      eaten += 1;
+    }
+    return { moved: cm < 0 ? -1 : 1, bumped: false };
+  }
+
+  /** `forward-until-bump`: cell by cell until blocked, at most maxCm worth of cells. */
+  function advanceUntilBump(maxCm) {
+    let moved = 0;
+    for (let n = Math.floor(maxCm / arena.cellSize); n > 0; n -= 1) {
+      const step = advance(1);
+      if (step.bumped) return { moved, bumped: true };
+      moved += 1;
+    }
+    return { moved, bumped: false };
+  }
+
+  function rotate(deg) {
+    dir = (((dir + roundSymmetric(deg / 90)) % 4) + 4) % 4;
+  }
+
+  function cellKind(index) {
+    if (index < 0 || cells[index] === WALL) return 'wall';
+    if (food[index] === 1) return 'food';
+    return cells[index] === GOAL ? 'goal' : 'floor';
+  }
+
+  function reading(index) {
+    const rgb = readingFor[cellKind(index)];
+    if (noise.colourRgb <= 0) return rgb;
+    return rgb.map((c) => Math.max(0, Math.min(255, Math.round(c + (2 * rng.next() - 1) * noise.colourRgb))));
+  }
+
+  /** Free cells ahead before a wall or an open edge, in cm (cellSize each), capped at the sensor's range. */
+  function distanceCm() {
+    let free = 0;
+    let cx = x;
+    let cy = y;
+    for (;;) {
+      const next = neighbour(cx, cy, dir);
+      if (next < 0 || cells[next] === WALL) break;
+      free += 1;
+      if (free * arena.cellSize >= maxRange || free >= width * height) return maxRange;
+      cx = next % width;
+      cy = (next - cx) / width;
+    }
+    const d = Math.min(maxRange, free * arena.cellSize);
+    if (noise.distanceCm <= 0) return d;
+    return Math.max(0, Math.min(maxRange, Math.round(d + (2 * rng.next() - 1) * noise.distanceCm)));
+  }
+
+  function bumped() {
+    const next = neighbour(x, y, dir);
+    return next < 0 || cells[next] === WALL;
+  }
+
+  function markVisit() {
+    const cell = y * width + x;
+    visits.counts[cell] += 1;
+    return cell;
+  }
+
+  reset({ seed });
+
+  const ahead = () => neighbour(x, y, dir);
+  return {
+    arena,
+    profile,
+    kind: 'grid',
+    noisy,
+    visits,
+    get pose() { return { x, y, heading: dir * 90 }; },
+    set pose(pose) { setPose(pose); },
+    poseKey: () => [x, y, dir],
+    advance,
+    advanceUntilBump,
+    rotate,
+    reset,
+    distanceCm,
+    bumped,
+    colourAheadMatches: (target) => classifier.matches(reading(ahead()), target),
+    colourName: () => classifier.classify(reading(y * width + x)),
+    goalReached: () => cells[y * width + x] === GOAL,
+    foodAhead() {
+      const next = ahead();
+      return next >= 0 && food[next] === 1;
+    },
+    foodEaten: () => eaten,
+    foodLeft: () => foodTotal - eaten,
+    foodTotal,
+    markVisit,
+    randomDraws: () => rng.draws(),
+    sense() {
+      const here = reading(y * width + x);
+      const front = reading(ahead());
+      return {
+        distanceCm: distanceCm(),
+        colour: { r: here[0], g: here[1], b: here[2], name: classifier.classify(here) },
+        colourAhead: { r: front[0], g: front[1], b: front[2], name: classifier.classify(front) },
+        bump: bumped(),
+        goalReached: cells[y * width + x] === GOAL,
+        foodAhead: this.foodAhead(),
+      };
+    },
+  };
+}
+
+module.exports = { createGridWorld, CELL_COLOURS };

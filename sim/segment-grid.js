@@ -1,0 +1,151 @@
+'use strict';
+// The static geometry as line segments in a uniform grid of buckets, for the two queries the
+// robot makes every step: an ultrasonic ray and a swept circle (the body driving forward).
+// Built once per arena from the matter-js bodies' vertices; queries touch only nearby buckets.
+
+const BUCKET_CM = 20;
+const NO_HIT = Infinity;
+
+/**
+ * @param {{ax, ay, bx, by, visible}[]} segments  visible = seen by the ultrasonic sensor
+ * @param {{minX, minY, maxX, maxY}} bounds        the area the robot can be in (cm)
+ */
+function createSegmentGrid(segments, bounds) {
+  const minX = bounds.minX - BUCKET_CM;
+  const minY = bounds.minY - BUCKET_CM;
+  const cols = Math.max(1, Math.ceil((bounds.maxX - minX + BUCKET_CM) / BUCKET_CM));
+  const rows = Math.max(1, Math.ceil((bounds.maxY - minY + BUCKET_CM) / BUCKET_CM));
+  const count = segments.length;
+  const ax = new Float64Array(count);
+  const ay = new Float64Array(count);
+  const bx = new Float64Array(count);
+  const by = new Float64Array(count);
+  const visible = new Uint8Array(count);
+  const buckets = Array.from({ length: cols * rows }, () => []);
+  const colOf = (x) => Math.min(cols - 1, Math.max(0, Math.floor((x - minX) / BUCKET_CM)));
+  const rowOf = (y) => Math.min(rows - 1, Math.max(0, Math.floor((y - minY) / BUCKET_CM)));
+
+  segments.forEach((s, i) => {
+    ax[i] = s.ax; ay[i] = s.ay; bx[i] = s.bx; by[i] = s.by; visible[i] = s.visible ? 1 : 0;
+    // A segment goes into every bucket its bounding box touches (conservative, never misses).
+    for (let r = rowOf(Math.min(s.ay, s.by)); r <= rowOf(Math.max(s.ay, s.by)); r += 1) {
+      for (let c = colOf(Math.min(s.ax, s.bx)); c <= colOf(Math.max(s.ax, s.bx)); c += 1) buckets[r * cols + c].push(i);
+    }
+  });
+  const bucketLists = buckets.map((list) => Int32Array.from(list));
+  // Stamps dedupe segments met in several buckets within one query.
+  const stamp = new Uint32Array(count);
+  let query = 0;
+
+  /** Distance along the unit ray (dx, dy) from (px, py) to the nearest visible segment, or Infinity. */
+  function rayHit(px, py, i, dx, dy) {
+    const ex = bx[i] - ax[i];
+    const ey = by[i] - ay[i];
+    const denom = dx * ey - dy * ex;
+    if (denom === 0) return NO_HIT;
+    const wx = ax[i] - px;
+    const wy = ay[i] - py;
+    const t = (wx * ey - wy * ex) / denom;
+    const u = (wx * dy - wy * dx) / denom;
+    return t >= 0 && u >= 0 && u <= 1 ? t : NO_HIT;
+  }
+
+  /**
+   * Casts a ray and returns the distance to the first visible segment within maxDist (or Infinity).
+   * Walks the buckets along the ray (Amanatides–Woo), so the cost grows with the distance travelled.
+   */
+  function castRay(px, py, dx, dy, maxDist) {
+    query += 1;
+    let c = colOf(px);
+    let r = rowOf(py);
+    const stepC = dx > 0 ? 1 : -1;
+    const stepR = dy > 0 ? 1 : -1;
+    const nextX = minX + (dx > 0 ? c + 1 : c) * BUCKET_CM;
+    const nextY = minY + (dy > 0 ? r + 1 : r) * BUCKET_CM;
+    let tMaxX = dx !== 0 ? (nextX - px) / dx : NO_HIT;
+    let tMaxY = dy !== 0 ? (nextY - py) / dy : NO_HIT;
+    const tDeltaX = dx !== 0 ? BUCKET_CM / Math.abs(dx) : NO_HIT;
+    const tDeltaY = dy !== 0 ? BUCKET_CM / Math.abs(dy) : NO_HIT;
+    let best = NO_HIT;
+    for (;;) {
+      const list = bucketLists[r * cols + c];
+      for (let k = 0; k < list.length; k += 1) {
+        const i = list[k];
+        if (stamp[i] === query || !visible[i]) continue;
+        stamp[i] = query;
+        const t = rayHit(px, py, i, dx, dy);
+        if (t < best) best = t;
+      }
+      const exit = Math.min(tMaxX, tMaxY);
+      // A hit inside the bucket just searched is final; so is leaving the range or the grid.
+      if (best <= exit || exit > maxDist) break;
+      if (tMaxX < tMaxY) { c += stepC; tMaxX += tDeltaX; } else { r += stepR; tMaxY += tDeltaY; }
+      if (c < 0 || c >= cols || r < 0 || r >= rows) break;
+    }
+    return best <= maxDist ? best : NO_HIT;
+  }
+
+  /** Smallest t >= 0 at which a circle of radius rad centred at p + t·d touches the point (qx, qy). */
+  function sweepPoint(px, py, dx, dy, rad, qx, qy) {
+    const wx = px - qx;
+    const wy = py - qy;
+    const b = wx * dx + wy * dy;
+    const c = wx * wx + wy * wy - rad * rad;
+    if (c <= 0) return b < 0 ? 0 : NO_HIT; // already touching: blocked only when moving closer
+    const disc = b * b - c;
+    if (disc < 0 || b > 0) return NO_HIT;
+    return -b - Math.sqrt(disc);
+  }
+
+  /** Smallest t >= 0 at which the swept circle touches segment i (its side or either end). */
+  function sweepSegment(px, py, dx, dy, rad, i) {
+    const sx = bx[i] - ax[i];
+    const sy = by[i] - ay[i];
+    const len = Math.sqrt(sx * sx + sy * sy);
+    let best = Math.min(sweepPoint(px, py, dx, dy, rad, ax[i], ay[i]), sweepPoint(px, py, dx, dy, rad, bx[i], by[i]));
+    if (len === 0) return best;
+    // Unit normal, oriented towards the circle's centre.
+    let nx = -sy / len;
+    let ny = sx / len;
+    let dist = (px - ax[i]) * nx + (py - ay[i]) * ny;
+    if (dist < 0) { nx = -nx; ny = -ny; dist = -dist; }
+    const approach = dx * nx + dy * ny; // < 0 when moving towards the line
+    if (approach < 0) {
+      const t = dist <= rad ? 0 : (dist - rad) / -approach;
+      const cx = px + t * dx;
+      const cy = py + t * dy;
+      const along = ((cx - ax[i]) * sx + (cy - ay[i]) * sy) / (len * len);
+      if (along >= 0 && along <= 1 && t < best) best = t;
+    }
+    return best;
+  }
+
+  /** How far a circle of radius rad at p can travel along the unit direction d (up to dist) before touching. */
+  function sweepCircle(px, py, dx, dy, rad, dist) {
+    query += 1;
+    const ex = px + dx * dist;
+    const ey = py + dy * dist;
+    const c0 = colOf(Math.min(px, ex) - rad);
+    const c1 = colOf(Math.max(px, ex) + rad);
+    const r0 = rowOf(Math.min(py, ey) - rad);
+    const r1 = rowOf(Math.max(py, ey) + rad);
+    let best = dist;
+    for (let r = r0; r <= r1; r += 1) {
+      for (let c = c0; c <= c1; c += 1) {
+        const list = bucketLists[r * cols + c];
+        for (let k = 0; k < list.length; k += 1) {
+          const i = list[k];
+          if (stamp[i] === query) continue;
+          stamp[i] = query;
+          const t = sweepSegment(px, py, dx, dy, rad, i);
+          if (t < best) best = t;
+        }
+      }
+    }
+    return best;
+  }
+
+  return { castRay, sweepCircle, segmentCount: count };
+}
+
+module.exports = { createSegmentGrid };
