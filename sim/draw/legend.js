@@ -6,19 +6,32 @@ const { fontOf } = require('./shapes');
 
 const TEXT = '#1b1b1b';
 
-/** Tick values for the bar: 1, 2, 5, 10, 20, 50 … below the maximum, thinned to fit, plus the maximum. */
+/** The smallest of 1, 2, 5, 10, 20, 50 … that cuts `span` into at most `parts` parts. */
+function niceStep(span, parts) {
+  for (let decade = 1; ; decade *= 10) {
+    for (const step of [1, 2, 5]) if (span / (step * decade) <= parts) return step * decade;
+  }
+}
+
+/**
+ * Tick values for the bar, ending on the maximum. Log scale: 1, 2, 5, 10, 20, 50 … thinned so
+ * neighbours stay apart on the bar; linear scale: even multiples of a round step.
+ */
 function legendTicks(maxCount, scale, maxTicks) {
   if (!(maxCount > 0)) return [];
-  const candidates = [];
-  for (let decade = 1; decade < maxCount; decade *= 10) {
-    for (const step of [1, 2, 5]) if (step * decade < maxCount) candidates.push(step * decade);
-  }
-  const spacing = 1 / maxTicks; // keep ticks at least this far apart on the bar (0..1)
+  const spacing = 1 / maxTicks; // the least distance between ticks, as a fraction of the bar
   const ticks = [];
-  for (const value of candidates) {
-    const unit = countToUnit(value, maxCount, scale);
-    const last = ticks.length > 0 ? countToUnit(ticks[ticks.length - 1], maxCount, scale) : -Infinity;
-    if (unit - last >= spacing && 1 - unit >= spacing * 0.8) ticks.push(value);
+  if (scale === 'linear') {
+    const step = niceStep(maxCount, maxTicks);
+    for (let value = step; 1 - value / maxCount >= spacing * 0.8; value += step) ticks.push(value);
+  } else {
+    for (let decade = 1; decade < maxCount; decade *= 10) {
+      for (const value of [decade, 2 * decade, 5 * decade]) {
+        const unit = countToUnit(value, maxCount, scale);
+        const last = ticks.length > 0 ? countToUnit(ticks[ticks.length - 1], maxCount, scale) : -Infinity;
+        if (unit - last >= spacing && 1 - unit >= spacing * 0.8) ticks.push(value);
+      }
+    }
   }
   ticks.push(maxCount);
   return ticks;
