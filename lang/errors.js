@@ -1,0 +1,33 @@
+'use strict';
+// The one error type for problems in a behaviour program: parse errors and runtime errors
+// (e.g. runaway recursion). `userFacing` tells the CLI and the app to show the message,
+// never a stack trace.
+
+class LangError extends Error {
+  /**
+   * @param {string} detail what went wrong, without the position
+   * @param {{line?:number, col?:number, expected?:string, source?:string, nodeId?:string}} where
+   */
+  constructor(detail, { line, col, expected, source, nodeId } = {}) {
+    const position = line ? `line ${line}, col ${col}: ` : '';
+    const file = source ? `${source}: ` : '';
+    super(`${file}${position}${detail}`);
+    this.name = 'LangError';
+    this.userFacing = true;
+    this.detail = detail;
+    this.line = line;
+    this.col = col;
+    this.loc = line ? { line, col } : undefined;
+    this.expected = expected;
+    this.source = source;
+    this.nodeId = nodeId;
+  }
+}
+
+/** A LangError placed at an AST node (parser nodes carry loc, block nodes carry id). */
+function errorAt(node, detail, extra = {}) {
+  const loc = (node && node.loc) || {};
+  return new LangError(detail, { line: loc.line, col: loc.col, nodeId: node && node.id, ...extra });
+}
+
+module.exports = { LangError, errorAt };

@@ -1,0 +1,10 @@
+'use strict';
+// The behaviour language: parse text to the AST, print it back, compile it, run it.
+// See docs/language.md for the AST and the machine contract.
+const { parse } = require('./parser');
+const { print, printExpr } = require('./printer');
+const { compile } = require('./compiler');
+const { createMachine, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP } = require('./machine');
+const { LangError } = require('./errors');
+
+module.exports = { parse, print, printExpr, compile, createMachine, LangError, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP };

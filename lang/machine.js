@@ -1,0 +1,247 @@
+'use strict';
+// Runs a compiled program one action at a time. `next()` executes instructions until the
+// program performs an action and returns it; sensing (the synchronous `sense` callback) costs
+// no step. The loop allocates nothing: actions with a fixed argument are prebuilt, the others
+// reuse one object per instruction (read it before calling next() again).
+const { OP } = require('./opcodes');
+const { errorAt } = require('./errors');
+const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
+
+const MAX_CALL_DEPTH = 64;
+// A procedure-call tree can do a great deal of work without an action (recursion two ways,
+// 60 deep); after this many calls within one step the machine yields an `idle` step instead.
+const MAX_CALLS_PER_STEP = 1000;
+
+function colourValue(reported) {
+  if (typeof reported === 'number') return reported;
+  const n = NETLOGO_NUMBERS[reported];
+  return n === undefined ? NaN : n;
+}
+
+/**
+ * @param compiled result of compile()
+ * @param {{sense:(name:string, arg?:string)=>any, random?:()=>number}} io
+ *   sense('colour-ahead?', colourName) gets a canonical colour name; sense('colour') answers
+ *   with a colour name; other reporters answer booleans or numbers. random() in [0, 1).
+ */
+function createMachine(compiled, { sense, random } = {}) {
+  if (typeof sense !== 'function') throw new TypeError('createMachine: sense(name, arg) must be a function');
+  const rng = random || (() => { throw errorAt(compiled.program, "this program uses 'random' but the machine was given no random()"); });
+  const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
+  const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, arg: 0, node: a.node }));
+  const budgetIdle = idles[0]; // the whole program's idle
+  const mem = new Float64Array(compiled.globalSlots + MAX_CALL_DEPTH * compiled.frameSlots);
+  const marks = new Float64Array(compiled.globalMarks + MAX_CALL_DEPTH * compiled.frameMarks);
+  const stack = new Float64Array(compiled.stackSize);
+  const calls = new Int32Array(MAX_CALL_DEPTH * 3); // return pc, frame base, mark base
+
+  let pc = 0;
+  let fp = 0; // frame base in mem (meaningful inside a procedure)
+  let mfp = 0; // frame base in marks
+  let memTop = compiled.globalSlots;
+  let markTop = compiled.globalMarks;
+  let csp = 0;
+  let count = 0; // actions (idle included) performed so far
+
+  function reset() {
+    pc = 0;
+    fp = 0;
+    mfp = 0;
+    memTop = compiled.globalSlots;
+    markTop = compiled.globalMarks;
+    csp = 0;
+    count = 0;
+    mem.fill(0);
+    marks.fill(0);
+  }
+
+  // Pushes a frame for `proc` with its arguments from stack[argBase ..] and jumps to its entry.
+  function enter(proc, nodeIndex, argBase) {
+    if (csp >= calls.length) {
+      throw errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`);
+    }
+    calls[csp++] = pc + 1;
+    calls[csp++] = fp;
+    calls[csp++] = mfp;
+    fp = memTop;
+    mfp = markTop;
+    memTop += proc.frameSlots;
+    markTop += proc.frameMarks;
+    for (let k = 0; k < proc.params; k++) mem[fp + k] = stack[argBase + k];
+    mem.fill(0, fp + proc.params, memTop); // fresh repeat counters keep stateKey() exact
+    pc = proc.entry;
+  }
+
+  function next() {
+    let sp = 0;
+    let callsLeft = MAX_CALLS_PER_STEP;
+    for (;;) {
+      const i = pc << 2;
+      switch (code[i]) {
+        case OP.ACT:
+          pc++;
+          count++;
+          return actions[code[i + 1]];
+        case OP.ACT_ARG: {
+          const action = dynamic[code[i + 1]];
+          action.arg = stack[--sp];
+          pc++;
+          count++;
+          return action;
+        }
+        case OP.IDLE_IF_NONE: {
+          const a = code[i + 1];
+          const markAt = a >= 0 ? a : mfp - 1 - a;
+          pc = code[i + 2];
+          if (marks[markAt] === count) {
+            count++;
+            return idles[code[i + 3]];
+          }
+          break;
+        }
+        case OP.MARK: {
+          const a = code[i + 1];
+          marks[a >= 0 ? a : mfp - 1 - a] = count;
+          pc++;
+          break;
+        }
+        case OP.JUMP:
+          pc = code[i + 1];
+          break;
+        case OP.JUMP_FALSE:
+          pc = stack[--sp] ? pc + 1 : code[i + 1];
+          break;
+        case OP.JUMP_FALSE_KEEP:
+          if (stack[sp - 1]) {
+            sp--;
+            pc++;
+          } else {
+            pc = code[i + 1];
+          }
+          break;
+        case OP.JUMP_TRUE_KEEP:
+          if (stack[sp - 1]) {
+            pc = code[i + 1];
+          } else {
+            sp--;
+            pc++;
+          }
+          break;
+        case OP.SENSE_JUMP_FALSE:
+          pc = sense(strings[code[i + 1]]) ? pc + 1 : code[i + 2];
+          break;
+        case OP.SENSE_ARG_JUMP_FALSE:
+          pc = sense(strings[code[i + 1]], strings[code[i + 2]]) ? pc + 1 : code[i + 3];
+          break;
+        case OP.SENSE:
+          stack[sp++] = sense(strings[code[i + 1]]);
+          pc++;
+          break;
+        case OP.SENSE_ARG:
+          stack[sp++] = sense(strings[code[i + 1]], strings[code[i + 2]]);
+          pc++;
+          break;
+        case OP.SENSE_COLOUR_ARG: {
+          const n = stack[sp - 1];
+          stack[sp - 1] = sense(strings[code[i + 1]], Number.isFinite(n) ? colourNameOfNumber(n) : null);
+          pc++;
+          break;
+        }
+        case OP.SENSE_COLOUR:
+          stack[sp++] = colourValue(sense(strings[code[i + 1]]));
+          pc++;
+          break;
+        case OP.PUSH:
+          stack[sp++] = numbers[code[i + 1]];
+          pc++;
+          break;
+        case OP.LOAD: {
+          const a = code[i + 1];
+          stack[sp++] = mem[a >= 0 ? a : fp - 1 - a];
+          pc++;
+          break;
+        }
+        case OP.STORE: {
+          const a = code[i + 1];
+          mem[a >= 0 ? a : fp - 1 - a] = stack[--sp];
+          pc++;
+          break;
+        }
+        case OP.ADD: sp--; stack[sp - 1] += stack[sp]; pc++; break;
+        case OP.SUB: sp--; stack[sp - 1] -= stack[sp]; pc++; break;
+        case OP.MUL: sp--; stack[sp - 1] *= stack[sp]; pc++; break;
+        case OP.DIV: {
+          // Division by zero gives 0 rather than stopping the robot.
+          sp--;
+          const d = stack[sp];
+          stack[sp - 1] = d === 0 ? 0 : stack[sp - 1] / d;
+          pc++;
+          break;
+        }
+        case OP.LT: sp--; stack[sp - 1] = stack[sp - 1] < stack[sp]; pc++; break;
+        case OP.GT: sp--; stack[sp - 1] = stack[sp - 1] > stack[sp]; pc++; break;
+        case OP.EQ: sp--; stack[sp - 1] = stack[sp - 1] === stack[sp]; pc++; break;
+        case OP.LE: sp--; stack[sp - 1] = stack[sp - 1] <= stack[sp]; pc++; break;
+        case OP.GE: sp--; stack[sp - 1] = stack[sp - 1] >= stack[sp]; pc++; break;
+        case OP.NE: sp--; stack[sp - 1] = stack[sp - 1] !== stack[sp]; pc++; break;
+        case OP.NOT: stack[sp - 1] = !stack[sp - 1]; pc++; break;
+        case OP.TRUTH: stack[sp - 1] = stack[sp - 1] ? 1 : 0; pc++; break;
+        case OP.RANDOM: {
+          const n = Math.floor(stack[sp - 1]);
+          stack[sp - 1] = n > 0 ? Math.floor(rng() * n) : 0;
+          pc++;
+          break;
+        }
+        case OP.REPEAT_INIT: {
+          const a = code[i + 1];
+          const n = Math.floor(stack[--sp]);
+          mem[a >= 0 ? a : fp - 1 - a] = n > 0 ? n : 0;
+          pc++;
+          break;
+        }
+        case OP.REPEAT_NEXT: {
+          const a = code[i + 1];
+          const at = a >= 0 ? a : fp - 1 - a;
+          if (mem[at] > 0) {
+            mem[at]--;
+            pc++;
+          } else {
+            pc = code[i + 2];
+          }
+          break;
+        }
+        case OP.CALL: {
+          const proc = procedures[code[i + 1]];
+          sp -= proc.params;
+          enter(proc, code[i + 2], sp);
+          if (--callsLeft < 0) {
+            count++;
+            return budgetIdle; // resumes at the procedure's first instruction, frame in place
+          }
+          break;
+        }
+        case OP.RET:
+          memTop = fp;
+          markTop = mfp;
+          mfp = calls[--csp];
+          fp = calls[--csp];
+          pc = calls[--csp];
+          break;
+        default:
+          throw new Error(`machine: bad opcode ${code[i]} at ${pc}`);
+      }
+    }
+  }
+
+  function stateKey() {
+    if (!compiled.hasState) return pc;
+    let key = String(pc);
+    for (let k = 0; k < memTop; k++) key += ',' + mem[k];
+    for (let k = 0; k < csp; k += 3) key += '/' + calls[k];
+    return key;
+  }
+
+  return { next, stateKey, reset };
+}
+
+module.exports = { createMachine, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP };

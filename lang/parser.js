@@ -1,0 +1,403 @@
+'use strict';
+// Text → Program AST (docs/language.md). A recursive-descent parser in the Logo style:
+// a procedure call takes as many inputs as its definition has parameters, so definitions
+// are collected first and may appear anywhere at top level.
+const { LangError } = require('./errors');
+const { tokenize } = require('./tokenizer');
+const { builtIn, builtInWords } = require('./vocabulary');
+const { closestWord } = require('./words');
+
+const COMPARISONS = new Set(['<', '>', '=', '<=', '>=', '!=']);
+const ARG_WORDS = { degrees: 'a number of degrees', ms: 'a number of milliseconds', colour: 'a colour (a name like green or a NetLogo number like 55)' };
+
+function describe(token) {
+  if (token.type === 'eof') return 'end of program';
+  if (token.type === 'number') return `the number ${token.text}`;
+  if (token.type === 'var') return `the variable ${token.text}`;
+  return `'${token.text}'`;
+}
+
+function plural(n, word) {
+  return `${n} ${word}${n === 1 ? '' : 's'}`;
+}
+
+class Parser {
+  constructor(text, source) {
+    this.source = source;
+    this.tokens = tokenize(text, source);
+    this.pos = 0;
+    this.procedures = this.collectProcedures();
+    this.lastStatement = null;
+  }
+
+  peek() { return this.tokens[this.pos]; }
+  advance() { return this.tokens[this.pos++]; }
+  isWord(token, word) { return token.type === 'word' && token.word === word; }
+  loc(token) { return { line: token.line, col: token.col }; }
+
+  fail(token, detail, expected) {
+    return new LangError(detail, { line: token.line, col: token.col, expected, source: this.source });
+  }
+
+  expected(token, what) {
+    return this.fail(token, `expected ${what}, found ${describe(token)}`, what);
+  }
+
+  // ---- procedures (pre-scan: names and parameter counts) ----
+
+  collectProcedures() {
+    const procedures = new Map();
+    for (let i = 0; i < this.tokens.length; i++) {
+      if (!this.isWord(this.tokens[i], 'to')) continue;
+      const nameToken = this.tokens[i + 1];
+      if (nameToken.type !== 'word') throw this.expected(nameToken, "a procedure name after 'to'");
+      const name = nameToken.word;
+      const clash = builtIn(name);
+      if (clash) {
+        throw this.fail(nameToken, `'${nameToken.text}' is a built-in ${clash.kind === 'keyword' ? 'word' : clash.kind}; pick another name for the procedure`, 'a procedure name');
+      }
+      if (procedures.has(name)) {
+        const first = procedures.get(name).loc;
+        throw this.fail(nameToken, `procedure '${name}' is already defined at line ${first.line}, col ${first.col}`, 'a new procedure name');
+      }
+      const params = [];
+      for (let j = i + 2; this.tokens[j].type === 'var'; j++) {
+        const param = this.tokens[j].word;
+        if (params.includes(param)) throw this.fail(this.tokens[j], `procedure '${name}' has two parameters named :${param}`, 'a new parameter name');
+        params.push(param);
+      }
+      procedures.set(name, { name, params, loc: this.loc(this.tokens[i]) });
+    }
+    return procedures;
+  }
+
+  // ---- program structure ----
+
+  parseProgram() {
+    const body = [];
+    const procedures = [];
+    for (;;) {
+      const token = this.peek();
+      if (token.type === 'eof') break;
+      if (this.isWord(token, 'to')) procedures.push(this.parseProcedure());
+      else if (this.isWord(token, 'end')) throw this.fail(token, "'end' without a matching 'to'", 'a command or a procedure definition');
+      else if (token.type === ']') throw this.fail(token, "']' without a matching '['", 'a command');
+      else body.push(this.parseStatement());
+    }
+    return { type: 'Program', body, procedures };
+  }
+
+  parseProcedure() {
+    const start = this.advance();
+    const name = this.advance().word;
+    const params = [];
+    while (this.peek().type === 'var') params.push(this.advance().word);
+    const body = [];
+    this.lastStatement = null;
+    for (;;) {
+      const token = this.peek();
+      if (this.isWord(token, 'end')) break;
+      if (token.type === 'eof' || this.isWord(token, 'to')) {
+        const what = `'end' to finish procedure '${name}' started at line ${start.line}, col ${start.col}`;
+        throw this.expected(token, what);
+      }
+      if (token.type === ']') throw this.fail(token, "']' without a matching '['", 'a command');
+      body.push(this.parseStatement());
+    }
+    this.advance();
+    this.lastStatement = null;
+    return { type: 'Procedure', name, params, body, loc: this.loc(start) };
+  }
+
+  parseBlock(owner) {
+    const open = this.peek();
+    if (open.type !== '[') throw this.expected(open, `'[' to start the commands of '${owner}'`);
+    this.advance();
+    const body = [];
+    this.lastStatement = null;
+    for (;;) {
+      const token = this.peek();
+      if (token.type === ']') break;
+      if (token.type === 'eof' || this.isWord(token, 'end') || this.isWord(token, 'to')) {
+        throw this.expected(token, `']' to close the '[' at line ${open.line}, col ${open.col}`);
+      }
+      body.push(this.parseStatement());
+    }
+    this.advance();
+    this.lastStatement = null;
+    return body;
+  }
+
+  // ---- statements ----
+
+  parseStatement() {
+    const token = this.peek();
+    const statement = this.statementAt(token);
+    this.lastStatement = statement;
+    return statement;
+  }
+
+  statementAt(token) {
+    if (token.type === 'number') {
+      throw this.fail(token, `a number can't start a command${this.tooManyInputsHint()}`, 'a command');
+    }
+    if (token.type === 'var') {
+      throw this.fail(token, `expected a command, found ${describe(token)}; to change a variable write 'set ${token.word} …'`, 'a command');
+    }
+    if (token.type !== 'word') throw this.expected(token, 'a command');
+    const meaning = builtIn(token.word);
+    if (meaning && meaning.kind === 'keyword') return this.keywordStatement(token);
+    if (meaning && meaning.kind === 'action') return this.parseAction(meaning.entry);
+    if (this.procedures.has(token.word)) return this.parseCall(this.procedures.get(token.word));
+    if (meaning && (meaning.kind === 'reporter' || meaning.kind === 'colour-sensor')) {
+      throw this.fail(token, `'${token.text}' is a sensor question: it gives a value but does nothing by itself; use it in a condition, e.g. ifelse ${token.word} [ … ] [ … ]`, 'a command');
+    }
+    if (meaning) throw this.fail(token, `'${token.text}' is a colour, not a command`, 'a command');
+    throw this.unknownWord(token, 'a command');
+  }
+
+  tooManyInputsHint() {
+    const last = this.lastStatement;
+    if (!last) return '';
+    if (last.type === 'Call') {
+      const proc = this.procedures.get(last.name);
+      return ` (procedure '${last.name}' takes ${plural(proc.params.length, 'input')}${proc.params.length ? ': ' + proc.params.map((p) => ':' + p).join(' ') : ''})`;
+    }
+    if (last.type === 'Action') return ` ('${last.name}' takes ${last.arg ? 'one number' : 'no number'})`;
+    return '';
+  }
+
+  unknownWord(token, expected) {
+    const known = [...builtInWords(), ...this.procedures.keys()];
+    const guess = closestWord(token.word, known);
+    const hint = guess ? `; did you mean '${guess}'?` : '';
+    return this.fail(token, `unknown word '${token.text}'${hint}`, expected);
+  }
+
+  keywordStatement(token) {
+    switch (token.word) {
+      case 'if': return this.parseIf(false);
+      case 'ifelse': return this.parseIf(true);
+      case 'repeat': return this.parseRepeat();
+      case 'forever': return this.parseForever();
+      case 'while': return this.parseWhile();
+      case 'set': return this.parseSet();
+      case 'to': throw this.fail(token, "procedures are defined at the top level, not inside '[ ]'", 'a command');
+      case 'end': throw this.fail(token, "'end' without a matching 'to'", 'a command');
+      default: throw this.fail(token, `'${token.text}' can't start a command`, 'a command');
+    }
+  }
+
+  parseAction(entry) {
+    const token = this.advance();
+    const node = { type: 'Action', name: entry.name, loc: this.loc(token) };
+    if (entry.arg) {
+      if (this.startsExpression(this.peek())) node.arg = this.parseExpression();
+      else if (!entry.arg.optional) throw this.expected(this.peek(), `${ARG_WORDS[entry.arg.kind]} after '${token.text}'`);
+    }
+    return node;
+  }
+
+  parseCall(proc) {
+    const token = this.advance();
+    const args = [];
+    for (const param of proc.params) {
+      if (!this.startsExpression(this.peek())) {
+        const detail = `procedure '${proc.name}' takes ${plural(proc.params.length, 'input')} (${proc.params.map((p) => ':' + p).join(' ')}) but got ${args.length}; expected a value for :${param}, found ${describe(this.peek())}`;
+        throw this.fail(this.peek(), detail, `a value for :${param}`);
+      }
+      args.push(this.parseExpression());
+    }
+    return { type: 'Call', name: proc.name, args, loc: this.loc(token) };
+  }
+
+  parseCondition(keyword) {
+    if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `a condition after '${keyword}'`);
+    return this.parseExpression();
+  }
+
+  parseIf(withElse) {
+    const token = this.advance();
+    const keyword = withElse ? 'ifelse' : 'if';
+    const cond = this.parseCondition(keyword);
+    const then = this.parseBlock(keyword);
+    if (!withElse) return { type: 'If', cond, then, loc: this.loc(token) };
+    const otherwise = this.parseBlock('ifelse … [ … ]');
+    return { type: 'IfElse', cond, then, else: otherwise, loc: this.loc(token) };
+  }
+
+  parseRepeat() {
+    const token = this.advance();
+    if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), "how many times, after 'repeat'");
+    const count = this.parseExpression();
+    return { type: 'Repeat', count, body: this.parseBlock('repeat'), loc: this.loc(token) };
+  }
+
+  parseForever() {
+    const token = this.advance();
+    return { type: 'Forever', body: this.parseBlock('forever'), loc: this.loc(token) };
+  }
+
+  // `while cond [ … ]`, or NetLogo's `while [ cond ] [ … ]`.
+  parseWhile() {
+    const token = this.advance();
+    let cond;
+    if (this.peek().type === '[') {
+      const open = this.advance();
+      cond = this.parseCondition('while');
+      if (this.peek().type !== ']') throw this.expected(this.peek(), `']' to close the condition opened at line ${open.line}, col ${open.col}`);
+      this.advance();
+    } else {
+      cond = this.parseCondition('while');
+    }
+    return { type: 'While', cond, body: this.parseBlock('while'), loc: this.loc(token) };
+  }
+
+  parseSet() {
+    const token = this.advance();
+    const nameToken = this.peek();
+    if (nameToken.type === 'var') {
+      throw this.fail(nameToken, `write the variable without ':' after 'set' (set ${nameToken.word} …)`, 'a variable name');
+    }
+    if (nameToken.type !== 'word') throw this.expected(nameToken, "a variable name after 'set'");
+    if (builtIn(nameToken.word)) {
+      throw this.fail(nameToken, `'${nameToken.text}' is a built-in word and can't be a variable name`, 'a variable name');
+    }
+    this.advance();
+    if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `a value for ${nameToken.word}`);
+    return { type: 'Set', name: nameToken.word, value: this.parseExpression(), loc: this.loc(token) };
+  }
+
+  // ---- expressions (lowest precedence first) ----
+
+  startsExpression(token) {
+    if (token.type === 'number' || token.type === 'var' || token.type === '(') return true;
+    if (token.type === 'op') return token.text === '-';
+    if (token.type !== 'word') return false;
+    const meaning = builtIn(token.word);
+    if (!meaning) return false;
+    if (meaning.kind === 'keyword') return ['not', 'random', 'true', 'false'].includes(token.word);
+    return meaning.kind !== 'action';
+  }
+
+  parseExpression() {
+    return this.parseOr();
+  }
+
+  binaryLevel(parseOperand, matches) {
+    let left = parseOperand();
+    while (matches(this.peek())) {
+      const op = this.advance();
+      const right = parseOperand();
+      left = { type: 'Binary', op: op.type === 'word' ? op.word : op.text, left, right, loc: left.loc };
+    }
+    return left;
+  }
+
+  parseOr() {
+    return this.binaryLevel(() => this.parseAnd(), (t) => this.isWord(t, 'or'));
+  }
+
+  parseAnd() {
+    return this.binaryLevel(() => this.parseNot(), (t) => this.isWord(t, 'and'));
+  }
+
+  parseNot() {
+    const token = this.peek();
+    if (!this.isWord(token, 'not')) return this.parseComparison();
+    this.advance();
+    return { type: 'Not', arg: this.parseOperand(() => this.parseNot(), "'not'"), loc: this.loc(token) };
+  }
+
+  parseComparison() {
+    return this.binaryLevel(() => this.parseSum(), (t) => t.type === 'op' && COMPARISONS.has(t.text));
+  }
+
+  parseSum() {
+    return this.binaryLevel(() => this.parseProduct(), (t) => t.type === 'op' && (t.text === '+' || t.text === '-'));
+  }
+
+  parseProduct() {
+    return this.binaryLevel(() => this.parseUnary(), (t) => t.type === 'op' && (t.text === '*' || t.text === '/'));
+  }
+
+  // An operand that must be there: a clear error instead of a confusing one further on.
+  parseOperand(parse, after) {
+    if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `a value after ${after}`);
+    return parse();
+  }
+
+  parseUnary() {
+    const token = this.peek();
+    if (token.type === 'op' && token.text === '-') {
+      this.advance();
+      const operand = this.parseOperand(() => this.parseUnary(), "'-'");
+      if (operand.type === 'Number') return { type: 'Number', value: -operand.value, loc: this.loc(token) };
+      return { type: 'Binary', op: '-', left: { type: 'Number', value: 0, loc: this.loc(token) }, right: operand, loc: this.loc(token) };
+    }
+    return this.parsePrimary();
+  }
+
+  parsePrimary() {
+    const token = this.peek();
+    const loc = this.loc(token);
+    if (token.type === 'number') {
+      this.advance();
+      if (!Number.isFinite(token.value)) throw this.fail(token, `the number ${token.text} is too large`, 'a number');
+      return { type: 'Number', value: token.value, loc };
+    }
+    if (token.type === 'var') {
+      this.advance();
+      return { type: 'Var', name: token.word, loc };
+    }
+    if (token.type === '(') {
+      this.advance();
+      const inner = this.parseOperand(() => this.parseExpression(), "'('");
+      if (this.peek().type !== ')') throw this.expected(this.peek(), `')' to close the '(' at line ${token.line}, col ${token.col}`);
+      this.advance();
+      return inner;
+    }
+    if (token.type !== 'word') throw this.expected(token, 'a value (a number, a sensor question, a :variable or ( … ))');
+    return this.wordValue(token, loc);
+  }
+
+  wordValue(token, loc) {
+    const meaning = builtIn(token.word);
+    if (!meaning) {
+      if (this.procedures.has(token.word)) throw this.fail(token, `procedure '${token.word}' is a command and gives no value`, 'a value');
+      throw this.unknownWord(token, 'a value');
+    }
+    if (meaning.kind === 'keyword') {
+      if (token.word === 'true' || token.word === 'false') {
+        this.advance();
+        return { type: 'Bool', value: token.word === 'true', loc };
+      }
+      if (token.word === 'not') return this.parseNot();
+      if (token.word === 'random') {
+        this.advance();
+        return { type: 'Random', max: this.parseOperand(() => this.parseUnary(), "'random'"), loc };
+      }
+      throw this.expected(token, 'a value');
+    }
+    if (meaning.kind === 'action') throw this.fail(token, `'${token.text}' is a command and gives no value`, 'a value');
+    this.advance();
+    if (meaning.kind === 'colour') return { type: 'Colour', name: meaning.colour, loc };
+    if (meaning.kind === 'colour-sensor') {
+      return { type: 'Sensor', name: 'colour-ahead?', arg: { type: 'Colour', name: meaning.colour, loc }, loc };
+    }
+    const node = { type: 'Sensor', name: meaning.entry.name, loc };
+    if (meaning.entry.arg) {
+      if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `${ARG_WORDS[meaning.entry.arg.kind]} after '${token.text}'`);
+      node.arg = this.parseUnary();
+    }
+    return node;
+  }
+}
+
+/** Parses behaviour-language text; throws LangError (userFacing) with line, col and expected. */
+function parse(text, { source } = {}) {
+  if (typeof text !== 'string') throw new TypeError('parse(text): text must be a string');
+  return new Parser(text, source).parseProgram();
+}
+
+module.exports = { parse };

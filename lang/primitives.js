@@ -1,0 +1,71 @@
+'use strict';
+// The one table of the language's built-in words. Blocks, the parser, the interpreter and the
+// NXT dispatch are all derived from it, so a word added here shows up everywhere.
+//
+// Entry fields:
+//   name      canonical word (lower case, '-')
+//   aliases   other spellings accepted by the parser (American colour/gray spellings are
+//             accepted for every word without listing them here)
+//   action    true for actions (one step each), false for reporters (sensing, free)
+//   category  'motion' | 'sound' | 'control' | 'sensing' — the toolbox groups blocks by it
+//   arg       null, or {kind: 'degrees'|'ms'|'colour', optional, example, profileDefault?}:
+//             an optional argument left out reaches the robot as `undefined` and the robot
+//             uses profile[profileDefault]; `example` is the value a new block starts with
+//   returns   reporters only: 'boolean' | 'number' | 'colour'
+//   nxtlogo   the NXTLogo command of thesis table 3.1 it stands for (documentation, NXT dispatch)
+
+const degrees = Object.freeze({ kind: 'degrees', optional: true, example: 90, profileDefault: 'turnAngleDeg' });
+
+const PRIMITIVES = Object.freeze([
+  { name: 'forward', aliases: ['move', 'fd'], action: true, category: 'motion', arg: null, nxtlogo: 'forward' },
+  { name: 'backward', aliases: ['back', 'bk'], action: true, category: 'motion', arg: null, nxtlogo: 'backward' },
+  { name: 'left', aliases: ['turn-left', 'lt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-left' },
+  { name: 'right', aliases: ['turn-right', 'rt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-right' },
+  { name: 'turn-around', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'turn-right 180' },
+  { name: 'stop', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'stop' },
+  { name: 'forward-until-bump', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'forward-until-bump' },
+  { name: 'wait', aliases: [], action: true, category: 'control', arg: { kind: 'ms', optional: false, example: 500 }, nxtlogo: null },
+  { name: 'beep', aliases: [], action: true, category: 'sound', arg: null, nxtlogo: null },
+  { name: 'obstacle-ahead?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'ultrasonic-data' },
+  { name: 'bumped?', aliases: ['bump?'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'bump-data' },
+  { name: 'distance', aliases: [], action: false, category: 'sensing', arg: null, returns: 'number', nxtlogo: 'ultrasonic-data' },
+  { name: 'colour-ahead?', aliases: [], action: false, category: 'sensing', arg: { kind: 'colour', optional: false, example: 'green' }, returns: 'boolean', nxtlogo: 'colour-data' },
+  { name: 'colour', aliases: [], action: false, category: 'sensing', arg: null, returns: 'colour', nxtlogo: 'colour-data' },
+  { name: 'moving?', aliases: ['moving'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'moving' },
+  { name: 'food-ahead?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: null },
+  { name: 'goal-reached?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: null },
+].map((entry) => Object.freeze({ ...entry, aliases: Object.freeze(entry.aliases) })));
+
+const ACTION_NAMES = Object.freeze(PRIMITIVES.filter((p) => p.action).map((p) => p.name));
+const REPORTER_NAMES = Object.freeze(PRIMITIVES.filter((p) => !p.action).map((p) => p.name));
+
+// Control words of the language (not primitives: they shape the program rather than act or sense).
+const KEYWORDS = Object.freeze([
+  'if', 'ifelse', 'repeat', 'forever', 'while', 'set', 'to', 'end',
+  'not', 'and', 'or', 'random', 'true', 'false',
+]);
+
+const byWord = new Map();
+for (const entry of PRIMITIVES) {
+  byWord.set(entry.name, entry);
+  for (const alias of entry.aliases) byWord.set(alias, entry);
+}
+
+/** The primitive a canonical word names (canonical name or alias), or undefined. */
+function primitive(word) {
+  return byWord.get(word);
+}
+
+/** The primitive with this canonical name; throws for a name not in the table (a programming error). */
+function primitiveNamed(name) {
+  const entry = byWord.get(name);
+  if (!entry || entry.name !== name) throw new Error(`no primitive named '${name}'`);
+  return entry;
+}
+
+/** Every word the parser knows for primitives: names and aliases. */
+function primitiveWords() {
+  return [...byWord.keys()];
+}
+
+module.exports = { PRIMITIVES, ACTION_NAMES, REPORTER_NAMES, KEYWORDS, primitive, primitiveNamed, primitiveWords };

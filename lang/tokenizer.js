@@ -1,0 +1,95 @@
+'use strict';
+// Splits program text into tokens, each with its line and column (1-based).
+// Words may contain '-', '_', '?', ':' and dashes (obstacle-ahead?, ROBOT::LEFT), so an
+// infix minus needs spaces around it, as in NetLogo; '-5' written after a space is a number.
+const { LangError } = require('./errors');
+const { canonicalWord } = require('./words');
+
+const WORD_CHAR = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]/u;
+const NUMBER = /^(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?$/i;
+const TWO_CHAR_OPS = new Set(['<=', '>=', '!=', '<>']);
+const ONE_CHAR_OPS = new Set(['+', '-', '*', '/', '<', '>', '=']);
+const BRACKETS = new Set(['[', ']', '(', ')']);
+
+/**
+ * @returns {Array<{type:'word'|'number'|'var'|'op'|'['|']'|'('|')'|'eof', text, word?, value?, line, col}>}
+ */
+function tokenize(text, source) {
+  const tokens = [];
+  let i = 0;
+  let line = 1;
+  let lineStart = 0;
+  const fail = (detail, col, expected) => new LangError(detail, { line, col, expected, source });
+
+  while (i < text.length) {
+    const ch = text[i];
+    const col = i - lineStart + 1;
+    if (ch === '\n') {
+      i++;
+      line++;
+      lineStart = i;
+      continue;
+    }
+    if (/\s/.test(ch)) {
+      i++;
+      continue;
+    }
+    if (ch === ';') {
+      while (i < text.length && text[i] !== '\n') i++;
+      continue;
+    }
+    if (BRACKETS.has(ch)) {
+      tokens.push({ type: ch, text: ch, line, col });
+      i++;
+      continue;
+    }
+    const pair = text.slice(i, i + 2);
+    if (TWO_CHAR_OPS.has(pair)) {
+      tokens.push({ type: 'op', text: pair === '<>' ? '!=' : pair, line, col });
+      i += 2;
+      continue;
+    }
+    if (ONE_CHAR_OPS.has(ch) && !startsNegativeNumber(text, i)) {
+      tokens.push({ type: 'op', text: ch, line, col });
+      i++;
+      continue;
+    }
+    if (!WORD_CHAR.test(ch) && ch !== '-') {
+      throw fail(`unexpected character '${ch}'`, col, 'a word, a number, an operator or a bracket');
+    }
+    const start = i;
+    i++;
+    while (i < text.length && WORD_CHAR.test(text[i])) i++;
+    tokens.push(wordToken(text.slice(start, i), line, col, fail));
+  }
+  tokens.push({ type: 'eof', text: 'end of program', line, col: i - lineStart + 1 });
+  return tokens;
+}
+
+// '-' starts a negative number when a digit follows and it does not directly follow a value
+// ('3-5' and 'x-1' stay an operator or a word; ' -5' and '(-5' are numbers).
+function startsNegativeNumber(text, i) {
+  if (text[i] !== '-' || !/[\d.]/.test(text[i + 1] || '')) return false;
+  const before = i > 0 ? text[i - 1] : ' ';
+  return /[\s([=<>+*/]/.test(before);
+}
+
+function wordToken(raw, line, col, fail) {
+  const unsigned = raw[0] === '-' ? raw.slice(1) : raw;
+  if (/^[\d.]/.test(unsigned) && unsigned !== '.') {
+    if (!NUMBER.test(unsigned)) {
+      throw fail(`'${raw}' is not a number`, col, 'a number such as 90, 9.9 or -5');
+    }
+    return { type: 'number', text: raw, value: Number(raw), line, col };
+  }
+  if (raw[0] === ':') {
+    const name = canonicalWord(raw.slice(1));
+    if (!/^[\p{L}_-]/u.test(name)) {
+      throw fail(`expected a variable name after ':', found '${raw}'`, col, 'a variable name');
+    }
+    return { type: 'var', text: raw, word: name, line, col };
+  }
+  return { type: 'word', text: raw, word: canonicalWord(raw), line, col };
+}
+
+module.exports = { tokenize };
