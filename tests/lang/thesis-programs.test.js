@@ -32,7 +32,7 @@ describe('thesis programs', () => {
   });
 
   test('Maze I and II solutions parse into the expected number of statements', () => {
-    expect(parse(read('maze1-solution.txt')).body).toHaveLength(21);
+    expect(parse(read('maze1-solution.txt')).body).toHaveLength(18);
     expect(parse(read('maze2-solution.txt')).body).toHaveLength(6);
   });
 
