@@ -16,7 +16,8 @@ const SPEEDS = Object.freeze([
 
 /**
  * State: 'empty' (nothing loaded), 'ready' (at the start pose), 'playing', 'paused',
- * 'finished'. index is the last frame shown, -1 for the start pose.
+ * 'stopped' (halted where it was; the next play starts over) and 'finished'.
+ * index is the last frame shown, -1 for the start pose.
  * @param {{onChange?: (player) => void}} options
  */
 function createPlayer({ onChange = () => {} } = {}) {
@@ -59,7 +60,7 @@ function createPlayer({ onChange = () => {} } = {}) {
     },
     play() {
       if (!episode) return;
-      if (state === 'finished') index = -1;
+      if (state === 'finished' || state === 'stopped') index = -1;
       state = 'playing';
       credit = 0;
       changed();
@@ -69,9 +70,15 @@ function createPlayer({ onChange = () => {} } = {}) {
       state = 'paused';
       changed();
     },
+    stop() {
+      if (state !== 'playing' && state !== 'paused') return;
+      state = 'stopped';
+      changed();
+    },
     /** One action forward, then paused there. */
     step() {
       if (!episode || state === 'finished') return;
+      if (state === 'stopped') index = -1;
       state = 'paused';
       moveTo(index + 1);
     },

@@ -1,0 +1,74 @@
+'use strict';
+// Choosing the arena (picker with thumbnails), importing and exporting arena files, and
+// saving the arena view as a PNG picture.
+const { getArena, parseArenaText } = require('../../sim/arenas');
+const { downloadBlob, readPickedFile } = require('./download');
+
+function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, elements, renderThumbnail, onArenaChanged, arenaView, titleOf }) {
+  function drawThumb(canvas, arena) {
+    const ctx = canvas.getContext('2d');
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    renderThumbnail(ctx, arena, { size: canvas.width });
+  }
+
+  function showCurrent() {
+    const arena = currentArena();
+    elements.title.textContent = arena.title || arena.name;
+    drawThumb(elements.thumb, arena);
+  }
+
+  function choose(name, custom = null) {
+    doc.project = { ...doc.project, arena: { name, custom } };
+    showCurrent();
+    onArenaChanged();
+  }
+
+  async function pick() {
+    const custom = doc.project.arena.custom;
+    const tiles = builtIn.map((entry) => ({
+      label: entry.title || entry.name,
+      value: { name: entry.name, custom: null },
+      pressed: !custom && doc.project.arena.name === entry.name,
+      draw: (canvas) => drawThumb(canvas, getArena(entry.name)),
+    }));
+    if (custom) {
+      tiles.push({ label: custom.title || custom.name, value: { name: custom.name, custom }, pressed: true, draw: (canvas) => drawThumb(canvas, custom) });
+    }
+    const chosen = await dialogs.pickTile(t('arenaTitle'), tiles);
+    if (chosen) choose(chosen.name, chosen.custom);
+  }
+
+  function importFile() {
+    elements.file.value = '';
+    elements.file.onchange = async () => {
+      const file = elements.file.files[0];
+      if (!file) return;
+      try {
+        const arena = parseArenaText(await readPickedFile(file), file.name);
+        choose(arena.name, arena);
+        toast(`${t('arenaImported')}: ${arena.title || arena.name}`);
+      } catch (err) {
+        if (!err.userFacing) throw err;
+        dialogs.tell(t('importArena'), err.message);
+      }
+    };
+    elements.file.click();
+  }
+
+  function exportFile() {
+    const arena = currentArena();
+    const blob = new Blob([JSON.stringify(arena, null, 2) + '\n'], { type: 'application/json' });
+    downloadBlob(document, blob, `${arena.name}.json`);
+  }
+
+  async function exportPng() {
+    const blob = await arenaView.toBlob();
+    const stem = `${titleOf()}-${currentArena().name}`.replace(/[^\p{L}\p{N}_-]+/gu, '-');
+    downloadBlob(document, blob, `${stem}.png`);
+    toast(t('exported'));
+  }
+
+  return { pick, showCurrent, importFile, exportFile, exportPng };
+}
+
+module.exports = { createArenaActions };

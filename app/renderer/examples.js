@@ -1,0 +1,25 @@
+'use strict';
+// Turns an entry of the examples menu into a project: a shipped .evobot project as it is,
+// a behaviour program (.txt) into a new project in the arena it was written for.
+const { newProject, parseProjectText } = require('./project-format');
+
+/**
+ * The arena a program example belongs to: a `; arena: NAME` comment wins; else the longest
+ * arena name in its file name (maze3-solution.txt → maze3); else the colour arena.
+ */
+function arenaForExample(example, arenaNames) {
+  const declared = /^\s*;+\s*arena:\s*([a-z0-9-]+)/im.exec(example.text);
+  if (declared && arenaNames.includes(declared[1])) return declared[1];
+  const stem = example.file.toLowerCase();
+  const named = arenaNames.filter((name) => stem.includes(name)).sort((a, b) => b.length - a.length);
+  if (named.length > 0) return named[0];
+  if (/line/.test(stem) && arenaNames.includes('line')) return 'line';
+  return arenaNames.includes('colour') ? 'colour' : arenaNames[0];
+}
+
+function projectFromExample(example, arenaNames) {
+  if (example.kind === 'project') return parseProjectText(example.text, example.file);
+  return newProject({ title: example.title, text: example.text, arena: arenaForExample(example, arenaNames) });
+}
+
+module.exports = { arenaForExample, projectFromExample };

@@ -1,0 +1,119 @@
+'use strict';
+// New, Open, Save, Save as, Examples and crash recovery, as the user sees them: dialogs,
+// confirmations before losing edits, and clear messages for files that cannot be opened.
+const { fileNameFor } = require('./project-format');
+const { projectFromExample } = require('./examples');
+
+function createFileActions({ host, session, dialogs, t, toast, snapshot, loadProject, setTitle, arenaNames, blankProject }) {
+  /** True when there is nothing unsaved, or the user agreed to leave it. */
+  async function mayDiscard() {
+    if (!session.state.dirty) return true;
+    return dialogs.confirm(t('discardTitle'), t('discardText'), t('discardOk'));
+  }
+
+  function report(err, title = t('cannotOpen')) {
+    if (!err || !err.userFacing) throw err;
+    dialogs.tell(title, err.message);
+  }
+
+  async function newProject() {
+    if (!(await mayDiscard())) return;
+    loadProject(blankProject());
+    session.replace(snapshot());
+  }
+
+  async function openNamed(name) {
+    try {
+      const project = await session.open(name);
+      loadProject(project);
+      toast(`${t('open').replace('…', '')}: ${name}`);
+    } catch (err) {
+      report(err);
+    }
+  }
+
+  async function open() {
+    if (!(await mayDiscard())) return;
+    const [recent, all] = await Promise.all([host.call('projects.recent'), host.call('projects.list')]);
+    const name = await dialogs.choose(t('openTitle'), [
+      { heading: t('recent'), items: recent.map((n) => ({ label: n.replace(/\.evobot$/, ''), value: n })) },
+      { heading: t('allProjects'), items: all.map((f) => ({ label: f.name.replace(/\.evobot$/, ''), detail: new Date(f.modified).toLocaleString(), value: f.name })) },
+    ], t('noProjects'));
+    if (name) await openNamed(name);
+  }
+
+  async function writeAs(name) {
+    try {
+      await session.saveAs(snapshot(), name);
+    } catch (err) {
+      if (err.code !== 'conflict') throw err;
+      if (!(await dialogs.confirm(t('replaceTitle'), err.message, t('replaceText')))) return false;
+      await session.saveAs(snapshot(), name, { overwrite: true });
+    }
+    toast(`${t('saved')}: ${name}`);
+    return true;
+  }
+
+  async function saveAs() {
+    const title = await dialogs.ask(t('saveAsTitle'), t('projectName'), snapshot().title);
+    if (!title) return;
+    setTitle(title);
+    try {
+      await writeAs(fileNameFor(title));
+    } catch (err) {
+      report(err, t('saveAsTitle'));
+    }
+  }
+
+  async function save() {
+    if (!session.state.fileName) return saveAs();
+    try {
+      await session.save(snapshot());
+      toast(`${t('saved')}: ${session.state.fileName}`);
+    } catch (err) {
+      if (err.code === 'conflict') {
+        // The file changed on disk since it was opened: never overwrite it silently.
+        if (await dialogs.confirm(t('replaceTitle'), err.message, t('replaceText'))) {
+          await session.saveAs(snapshot(), session.state.fileName, { overwrite: true });
+          toast(`${t('saved')}: ${session.state.fileName}`);
+        }
+        return;
+      }
+      report(err, t('save'));
+    }
+  }
+
+  async function examples() {
+    if (!(await mayDiscard())) return;
+    const list = await host.call('examples.list');
+    const chosen = await dialogs.choose(t('examplesTitle'), [
+      { items: list.map((e) => ({ label: e.title, detail: e.file, value: e })) },
+    ], '–');
+    if (!chosen) return;
+    try {
+      loadProject(projectFromExample(chosen, arenaNames));
+      session.replace(snapshot());
+    } catch (err) {
+      report(err);
+    }
+  }
+
+  /** At start: bring back the autosaved work, or begin a fresh document. */
+  async function recover() {
+    try {
+      const recovered = await session.recover();
+      if (recovered) {
+        loadProject(recovered.project);
+        if (recovered.wasDirty) toast(t('recovered'));
+        return;
+      }
+    } catch (err) {
+      report(err);
+    }
+    session.replace(snapshot());
+  }
+
+  return { newProject, open, save, saveAs, examples, recover, openNamed };
+}
+
+module.exports = { createFileActions };

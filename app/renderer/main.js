@@ -1,0 +1,273 @@
+'use strict';
+// The renderer's entry: builds the IDE from its parts and wires them together.
+// Blocks ⇄ AST ⇄ text; AST + arena → simulator messages → replay → canvas and counters;
+// the project document ⇄ host (files, autosave).
+const Blockly = require('blockly');
+const { listArenas, getArena } = require('../../sim/arenas');
+const { renderThumbnail } = require('../../sim/draw');
+const { makeProfile } = require('../../sim/profile');
+const { parse, print } = require('../../lang');
+const { createHostClient } = require('./host-client');
+const { createI18n, LANGUAGES } = require('./i18n');
+const { createEditor } = require('./editor');
+const { createCodeView } = require('./code-view');
+const { createNxcView } = require('./nxc-view');
+const { createArenaView } = require('./arena-view');
+const { createRunControls } = require('./run-controls');
+const { createSimChannel } = require('./sim-channel');
+const { counterRows, renderCounters } = require('./counters');
+const { createDialogs } = require('./dialogs');
+const { createProjectSession } = require('./project-session');
+const { newProject } = require('./project-format');
+const { createFileActions } = require('./file-actions');
+const { createArenaActions } = require('./arena-actions');
+
+const $ = (id) => document.getElementById(id);
+const PREFERENCES_KEY = 'evobot.preferences';
+
+function loadPreferences() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(PREFERENCES_KEY) || '{}');
+    return {
+      language: LANGUAGES.includes(saved.language) ? saved.language : 'en',
+      level: saved.level === 'expert' ? 'expert' : 'beginner',
+    };
+  } catch {
+    return { language: 'en', level: 'beginner' };
+  }
+}
+
+function startApp() {
+  const preferences = loadPreferences();
+  const i18n = createI18n(preferences.language);
+  const t = i18n.t;
+  const host = createHostClient(window);
+  const dialogs = createDialogs($('dialog'), t);
+  const builtIn = listArenas();
+
+  // The document being edited, apart from the blocks (which live in the editor).
+  const doc = { project: newProject({ title: t('untitled'), arena: 'colour' }) };
+  const currentArena = () => doc.project.arena.custom || getArena(doc.project.arena.name);
+
+  function toast(message, isError = false) {
+    const box = $('toast');
+    box.textContent = message;
+    box.classList.toggle('error', isError);
+    box.hidden = false;
+    clearTimeout(toast.timer);
+    toast.timer = setTimeout(() => { box.hidden = true; }, isError ? 7000 : 3500);
+  }
+
+  const session = createProjectSession({ host, onState: showDocumentState });
+  function showDocumentState(state) {
+    $('project-name').textContent = doc.project.title;
+    $('dirty-mark').hidden = !state.dirty;
+    $('save-state').textContent = state.dirty ? (state.autosaved ? t('autosaved') : '') : (state.fileName ? t('saved') : t('unsaved'));
+    document.title = `${state.dirty ? '● ' : ''}${doc.project.title} – Evobot Studio`;
+  }
+
+  const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: document.querySelector('.arena-stage'), devicePixelRatio: window.devicePixelRatio || 1 });
+  const showFlags = () => ({
+    trail: $('show-trail').checked, heatmap: $('show-heatmap').checked,
+    sensors: $('show-sensors').checked, legend: $('show-legend').checked,
+  });
+
+  function renderArena(player) {
+    const arena = currentArena();
+    arenaView.show({ arena, profile: makeProfile(doc.project.profile), show: showFlags(), replay: player });
+    renderCounters($('counters'), counterRows(arena, player, t));
+    const frame = player.frame;
+    editor.highlight(frame && player.state !== 'finished' ? frame.nodeId : null);
+    const message = $('arena-message');
+    const goal = player.finished && player.episode.result.goalReached;
+    message.className = `arena-message${goal ? ' goal' : ''}`;
+    message.textContent = goal ? t('goalReachedMsg') : (player.finished ? t('finishedMsg', { steps: player.episode.result.steps }) : '');
+  }
+
+  function showRunError(text) {
+    const message = $('arena-message');
+    message.className = 'arena-message error';
+    message.textContent = text;
+  }
+
+  const runControls = createRunControls({
+    sim: createSimChannel({ createWorker: () => (typeof Worker === 'function' && location.protocol !== 'file:' ? new Worker('dist/sim-worker.js') : null) }),
+    buttons: { run: $('btn-run'), step: $('btn-step'), stop: $('btn-stop'), reset: $('btn-reset') },
+    speedInput: $('speed-input'),
+    speedLabel: $('speed-label'),
+    t,
+    request: () => {
+      codeView.flush();
+      const program = editor.getAst();
+      if (program.body.length === 0 && program.procedures.length === 0) {
+        showRunError(t('emptyProgram'));
+        return null;
+      }
+      return { program, arena: currentArena(), profile: doc.project.profile, seed: doc.project.run.seed, steps: doc.project.run.steps };
+    },
+    onReplay: renderArena,
+    onError: showRunError,
+  });
+
+  // Everything that changes the program or the setting makes the shown run stale.
+  function programChanged() {
+    runControls.invalidate();
+    session.edited(snapshot());
+  }
+
+  const editor = createEditor({
+    Blockly,
+    container: $('blocks'),
+    onChange: () => {
+      const ast = editor.getAst();
+      codeView.showAst(ast);
+      nxcView.show(ast);
+      programChanged();
+    },
+  });
+  const codeView = createCodeView({
+    textarea: $('code-text'),
+    status: $('code-status'),
+    t,
+    onProgram: (ast) => {
+      editor.loadAst(ast);
+      nxcView.show(editor.getAst());
+      programChanged();
+    },
+  });
+  const nxcView = createNxcView({ pre: $('code-nxc'), profile: () => makeProfile(doc.project.profile) });
+
+  /** The project as it would be saved now. */
+  function snapshot() {
+    const ast = editor.getAst();
+    return {
+      ...doc.project,
+      program: { text: print(ast), workspace: editor.saveJson() },
+      view: showFlags(),
+    };
+  }
+
+  /** Shows a project: its blocks, arena and settings. */
+  function loadProject(project) {
+    doc.project = project;
+    if (project.program.workspace) editor.loadJson(project.program.workspace);
+    else editor.loadAst(parse(project.program.text, { source: project.title }));
+    const ast = editor.getAst();
+    codeView.showAst(ast);
+    nxcView.show(ast);
+    $('steps-input').value = String(project.run.steps);
+    $('seed-input').value = String(project.run.seed);
+    for (const [key, value] of Object.entries(project.view)) $(`show-${key}`).checked = value;
+    arenaActions.showCurrent();
+    runControls.invalidate();
+  }
+
+  const arenaActions = createArenaActions({
+    doc, dialogs, t, toast, builtIn, currentArena,
+    elements: { title: $('arena-title'), thumb: $('arena-pick-thumb'), file: $('arena-file') },
+    renderThumbnail,
+    onArenaChanged: programChanged,
+    arenaView,
+    titleOf: () => doc.project.title,
+  });
+
+  const fileActions = createFileActions({
+    host, session, dialogs, t, toast,
+    snapshot, loadProject,
+    setTitle: (title) => { doc.project = { ...doc.project, title }; },
+    arenaNames: builtIn.map((a) => a.name),
+    blankProject: () => newProject({ title: t('untitled'), arena: doc.project.arena.name }),
+  });
+
+  function readSetting(input, field, min, max) {
+    const value = Number(input.value);
+    const ok = Number.isInteger(value) && value >= min && value <= max;
+    input.setAttribute('aria-invalid', String(!ok));
+    if (!ok) return;
+    doc.project = { ...doc.project, run: { ...doc.project.run, [field]: value } };
+    programChanged();
+  }
+  $('steps-input').addEventListener('change', () => readSetting($('steps-input'), 'steps', 1, 100000));
+  $('seed-input').addEventListener('change', () => readSetting($('seed-input'), 'seed', 0, 2147483647));
+  for (const key of ['trail', 'heatmap', 'sensors', 'legend']) {
+    $(`show-${key}`).addEventListener('change', () => {
+      renderArena(runControls.player);
+      session.edited(snapshot());
+    });
+  }
+
+  // Text and NXC tabs.
+  for (const [tab, panel, other, otherPanel] of [['tab-text', 'code-text', 'tab-nxc', 'code-nxc'], ['tab-nxc', 'code-nxc', 'tab-text', 'code-text']]) {
+    $(tab).addEventListener('click', () => {
+      $(tab).setAttribute('aria-selected', 'true');
+      $(other).setAttribute('aria-selected', 'false');
+      $(panel).hidden = false;
+      $(otherPanel).hidden = true;
+    });
+  }
+
+  function savePreferences() {
+    localStorage.setItem(PREFERENCES_KEY, JSON.stringify({ language: i18n.language, level: editor.settings.level }));
+  }
+  $('language-select').value = preferences.language;
+  $('level-select').value = preferences.level;
+  $('language-select').addEventListener('change', () => {
+    i18n.setLanguage($('language-select').value);
+    i18n.apply(document);
+    editor.reconfigure({ language: i18n.language });
+    runControls.relabel();
+    renderArena(runControls.player);
+    showDocumentState(session.state);
+    savePreferences();
+  });
+  $('level-select').addEventListener('change', () => {
+    editor.reconfigure({ level: $('level-select').value });
+    savePreferences();
+  });
+
+  const commands = {
+    new: fileActions.newProject,
+    open: fileActions.open,
+    save: fileActions.save,
+    'save-as': fileActions.saveAs,
+    examples: fileActions.examples,
+    'export-png': arenaActions.exportPng,
+    run: runControls.run,
+    step: runControls.step,
+    stop: runControls.stop,
+    reset: runControls.reset,
+  };
+  $('btn-new').addEventListener('click', commands.new);
+  $('btn-open').addEventListener('click', commands.open);
+  $('btn-save').addEventListener('click', commands.save);
+  $('btn-save-as').addEventListener('click', commands['save-as']);
+  $('btn-examples').addEventListener('click', commands.examples);
+  $('btn-export-png').addEventListener('click', commands['export-png']);
+  $('btn-arena-pick').addEventListener('click', arenaActions.pick);
+  $('btn-arena-import').addEventListener('click', arenaActions.importFile);
+  $('btn-arena-export').addEventListener('click', arenaActions.exportFile);
+  host.on('menu', (command) => commands[command] && commands[command]());
+  host.on('disconnected', () => toast('The connection to the Evobot Studio host was lost; your work is autosaved up to the last change it received.', true));
+  window.addEventListener('keydown', (event) => {
+    if (!(event.ctrlKey || event.metaKey) || window.evobotHost) return; // Electron's menu has these
+    const key = event.key.toLowerCase();
+    const command = key === 's' ? (event.shiftKey ? 'save-as' : 'save') : key === 'o' ? 'open' : null;
+    if (!command) return;
+    event.preventDefault();
+    commands[command]();
+  });
+  window.addEventListener('resize', () => {
+    editor.resize();
+    arenaView.refit();
+  });
+
+  i18n.apply(document);
+  editor.start({ language: preferences.language, level: preferences.level });
+  loadProject(doc.project);
+  fileActions.recover();
+
+  // A handle for tests and for curious teachers in the developer console.
+  window.evobotStudio = { editor, runControls, session, snapshot, loadProject, doc };
+}
+
+startApp();

@@ -1,0 +1,102 @@
+'use strict';
+// Run, Pause, Step, Stop, Reset and speed: asks the simulator for the whole episode once, then
+// replays it through the player, one display frame at a time, highlighting the running block.
+const { createPlayer, SPEEDS } = require('./player');
+
+/**
+ * @param {{sim, buttons: {run, step, stop, reset}, speedInput, speedLabel, t,
+ *          request: () => ({program, arena, profile, seed, steps}|null),
+ *          onReplay: (player) => void, onError: (message) => void, raf?: Function}} deps
+ *   request() returns what to simulate, or null when the program cannot run yet.
+ */
+function createRunControls({ sim, buttons, speedInput, speedLabel, t, request, onReplay, onError, raf = requestAnimationFrame }) {
+  let dirty = true; // the shown episode no longer matches the program, arena or settings
+  let computing = null;
+  let frameRequested = false;
+  const player = createPlayer({ onChange: () => scheduleRender() });
+
+  function scheduleRender() {
+    if (frameRequested) return;
+    frameRequested = true;
+    raf(loop);
+  }
+
+  function loop() {
+    frameRequested = false;
+    player.tick();
+    onReplay(player);
+    updateButtons();
+    if (player.state === 'playing') scheduleRender();
+  }
+
+  function updateButtons() {
+    const playing = player.state === 'playing';
+    buttons.run.setAttribute('aria-label', playing ? t('pause') : t('run'));
+    buttons.run.querySelector('[data-i18n]').textContent = playing ? t('pause') : t('run');
+    buttons.run.querySelector('[aria-hidden]').textContent = playing ? '❚❚' : '▶';
+    buttons.run.setAttribute('aria-pressed', String(playing));
+    buttons.stop.disabled = !(playing || player.state === 'paused');
+    buttons.reset.disabled = player.state === 'empty' || player.state === 'ready';
+    buttons.step.disabled = player.state === 'finished';
+    const speed = SPEEDS[player.speed];
+    speedLabel.textContent = t('speedNames')[player.speed];
+    speedInput.setAttribute('aria-valuetext', speed.id);
+  }
+
+  /** The episode for the current program, computed once per change. */
+  async function ensureEpisode() {
+    if (!dirty && player.episode) return true;
+    if (computing) return computing;
+    const what = request();
+    if (!what) return false;
+    computing = sim.run(what).then(
+      (episode) => {
+        dirty = false;
+        player.load(episode);
+        return true;
+      },
+      (err) => {
+        onError(err.message);
+        return false;
+      },
+    ).finally(() => { computing = null; });
+    return computing;
+  }
+
+  async function run() {
+    if (player.state === 'playing') {
+      player.pause();
+      return;
+    }
+    if (await ensureEpisode()) player.play();
+  }
+
+  async function step() {
+    if (await ensureEpisode()) player.step();
+  }
+
+  buttons.run.addEventListener('click', run);
+  buttons.step.addEventListener('click', step);
+  buttons.stop.addEventListener('click', () => player.stop());
+  buttons.reset.addEventListener('click', () => player.reset());
+  speedInput.addEventListener('input', () => player.setSpeed(Number(speedInput.value)));
+  player.setSpeed(Number(speedInput.value));
+
+  return {
+    player,
+    run,
+    step,
+    stop: () => player.stop(),
+    reset: () => player.reset(),
+    /** The program, arena or settings changed: the next Run simulates again. */
+    invalidate() {
+      dirty = true;
+      player.clear();
+    },
+    relabel: updateButtons,
+    /** Resolves when any simulation in progress has finished (tests). */
+    settled: () => computing || Promise.resolve(true),
+  };
+}
+
+module.exports = { createRunControls };

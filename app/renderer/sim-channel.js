@@ -1,0 +1,61 @@
+'use strict';
+// The editor's end of the simulator messages. It prefers a Web Worker (the page stays
+// responsive); where a worker cannot start (a file:// page, a strict host) the same service
+// answers on the main thread. Either way run() resolves with {frames, result}.
+const { handleSimMessage } = require('./sim-service');
+
+class SimError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'SimError';
+    this.userFacing = true;
+  }
+}
+
+/** @param {{createWorker?: () => Worker|null}} options */
+function createSimChannel({ createWorker = () => null } = {}) {
+  const pending = new Map();
+  let nextId = 1;
+  let worker = null;
+  try {
+    worker = createWorker();
+  } catch {
+    worker = null;
+  }
+
+  function receive(reply) {
+    const call = pending.get(reply.id);
+    if (!call) return;
+    pending.delete(reply.id);
+    if (reply.type === 'done') call.resolve({ frames: reply.frames, result: reply.result });
+    else call.reject(new SimError(reply.message));
+  }
+
+  const runHere = (message) => Promise.resolve().then(() => receive(handleSimMessage(message)));
+
+  if (worker) {
+    worker.onmessage = (event) => receive(event.data);
+    worker.onerror = (event) => {
+      // The worker could not load: answer everything waiting, and all later runs, here.
+      if (event && event.preventDefault) event.preventDefault();
+      worker.terminate();
+      worker = null;
+      for (const call of pending.values()) runHere(call.message);
+    };
+  }
+
+  return {
+    get usesWorker() { return worker !== null; },
+    /** @param {{program, arena, profile, seed, steps}} request */
+    run(request) {
+      const message = { type: 'run', id: nextId++, ...request };
+      return new Promise((resolve, reject) => {
+        pending.set(message.id, { resolve, reject, message });
+        if (worker) worker.postMessage(message);
+        else runHere(message);
+      });
+    },
+  };
+}
+
+module.exports = { createSimChannel, SimError };
