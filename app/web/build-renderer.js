@@ -7,7 +7,7 @@ const esbuild = require('esbuild');
 
 const RENDERER_DIR = path.join(__dirname, '..', 'renderer');
 const DIST_DIR = path.join(RENDERER_DIR, 'dist');
-const BLOCKLY_MEDIA = path.join(path.dirname(require.resolve('blockly/package.json')), 'media');
+const BLOCKLY_MEDIA = path.join(path.dirname(require.resolve('blockly')), 'media');
 
 async function buildRenderer({ minify = false } = {}) {
   await esbuild.build({
