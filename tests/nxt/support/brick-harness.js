@@ -1,0 +1,27 @@
+'use strict';
+// Drives an emulated firmware on its simulated clock: send a request, tick, collect the reply.
+const { createFirmware } = require('../../../nxt-bridge/emulator/firmware');
+const { encodeRequest, decodeReply } = require('../../../nxt-bridge/codec');
+
+function createHarness(options = {}) {
+  const replies = [];
+  const fw = createFirmware({ ...options, onReply: (r) => replies.push(r) });
+  return {
+    fw,
+    replies,
+    /** Sends raw telegram bytes, runs one tick, returns the reply telegram or null. */
+    raw(telegram) {
+      replies.length = 0;
+      fw.receive(telegram);
+      fw.tick();
+      return replies.length ? replies[0] : null;
+    },
+    /** Sends a command and returns the decoded reply (or null for reply-less sends). */
+    call(name, values = {}, { reply = true } = {}) {
+      const r = this.raw(encodeRequest(name, values, { reply }));
+      return r && decodeReply(r);
+    },
+  };
+}
+
+module.exports = { createHarness };
