@@ -25,7 +25,7 @@ async function evaluatePopulation(individuals, ctx, generation) {
   const waiting = new Map();
   individuals.forEach((ind, index) => {
     if (ind.phenotype === null) return;
-    const known = ctx.cache && ctx.cache.get(ind.phenotype);
+    const known = ctx.cache ? ctx.cache.get(ind.phenotype) : undefined;
     if (known !== undefined) { ind.fitness = known; return; }
     if (waiting.has(ind.phenotype)) { waiting.get(ind.phenotype).push(ind); return; }
     waiting.set(ind.phenotype, [ind]);
@@ -35,6 +35,10 @@ async function evaluatePopulation(individuals, ctx, generation) {
   const results = await ctx.evaluate(jobs, { run: ctx.run, generation });
   jobs.forEach((job, k) => {
     const r = results[k];
+    if (r && r.invalid) { // e.g. a phenotype the behaviour language refuses: treated like a failed mapping
+      if (ctx.cache) ctx.cache.set(job.phenotype, null);
+      return;
+    }
     if (!r || typeof r.fitness !== 'number' || !Number.isFinite(r.fitness)) {
       const err = new Error(`the fitness function returned ${r && r.fitness} (not a finite number) for the program: ${job.phenotype}`);
       err.userFacing = true;
@@ -42,7 +46,8 @@ async function evaluatePopulation(individuals, ctx, generation) {
     }
     for (const ind of waiting.get(job.phenotype)) ind.fitness = r.fitness;
     if (ctx.cache) ctx.cache.set(job.phenotype, r.fitness);
-    ctx.top.offer({ phenotype: job.phenotype, fitness: r.fitness, key: r.key, visits: r.visits });
+    ctx.top.offer({ phenotype: job.phenotype, fitness: r.fitness, key: r.key });
+    ctx.bottom.offer({ phenotype: job.phenotype, fitness: -r.fitness, key: r.key });
   });
   ctx.evaluations += jobs.length;
 }
@@ -90,11 +95,13 @@ function breed(population, count, s, grammar, random) {
  * @param {import('./grammar').Grammar} grammar
  * @param {Object} s resolved settings (settings.js)
  * @param {{evaluate: function(jobs, {run, generation}): Promise<{fitness, key?, visits?}[]>,
- *   onProgress?: function(event), signal?: {aborted: boolean}, clock?: function(): number}} hooks
+ *   onProgress?: function(event), signal?: {aborted: boolean}, clock?: function(): number,
+ *   seedGenomes?: number[][]}} hooks
  */
-async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, clock = Date.now }) {
+async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, clock = Date.now, seedGenomes = [] }) {
   const started = clock();
   const top = createTopCollector(s.top);
+  const bottom = createTopCollector(s.top); // the least interesting, for galleries that contrast both ends
   const history = [];
   const runs = [];
   let evaluations = 0;
@@ -102,9 +109,12 @@ async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, 
   let best = null;
   for (let run = 0; run < s.runs && !cancelled; run++) {
     const random = createRandom(deriveSeed(s.seed, run));
-    const ctx = { evaluate, run, seed: s.seed, top, cache: s.cache ? new Map() : null, evaluations: 0 };
+    const ctx = { evaluate, run, seed: s.seed, top, bottom, cache: s.cache ? new Map() : null, evaluations: 0 };
     const mapOnly = (genome) => mapGenome(grammar, genome, s).phenotype;
-    let population = initialGenomes(grammar, random, s, s.population, mapOnly).map((g) => makeIndividual(grammar, g, s));
+    // Programs given to start from (reverse-mapped) take the first places of every run's population.
+    const genomes = initialGenomes(grammar, random, s, s.population, mapOnly);
+    seedGenomes.slice(0, s.population).forEach((g, i) => { genomes[i] = g.slice(); });
+    let population = genomes.map((g) => makeIndividual(grammar, g, s));
     let runBest = null;
     for (let generation = 0; generation <= s.generations; generation++) {
       if (generation > 0) {
@@ -136,7 +146,8 @@ async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, 
   return {
     best, runs, history, evaluations, cancelled,
     seconds: (clock() - started) / 1000,
-    top: top.list().map(({ phenotype, fitness, visits }) => ({ phenotype, fitness, visits })),
+    top: top.list().map(({ phenotype, fitness }) => ({ phenotype, fitness })),
+    bottom: bottom.list().map(({ phenotype, fitness }) => ({ phenotype, fitness: -fitness })),
   };
 }
 

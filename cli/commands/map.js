@@ -1,0 +1,43 @@
+'use strict';
+// `evobot map --grammar <file|name> [--max-wraps N] [--consume-unit]`: genomes (a JSON array of
+// integer arrays on stdin) → a JSON array of phenotypes, null where the mapping is invalid.
+const { parseArgs, UsageError } = require('../args');
+const { loadGrammar } = require('../../evolver/files-node');
+const { mapGenome } = require('../../evolver/mapper');
+
+const summary = 'map genomes (JSON on stdin) to phenotypes with a grammar';
+
+function parseGenomes(text) {
+  let genomes;
+  try {
+    genomes = JSON.parse(text);
+  } catch (err) {
+    throw new UsageError(`stdin: expected a JSON array of genomes (arrays of whole numbers): ${err.message}`);
+  }
+  if (!Array.isArray(genomes)) throw new UsageError('stdin: expected a JSON array of genomes, e.g. [[3, 14, 15], [9, 2]]');
+  genomes.forEach((g, i) => {
+    if (!Array.isArray(g)) throw new UsageError(`stdin: genome [${i}] must be an array of whole numbers, got ${JSON.stringify(g)}`);
+    g.forEach((c, k) => {
+      if (!Number.isInteger(c) || c < 0) throw new UsageError(`stdin: genome [${i}] codon [${k}] must be a whole number >= 0, got ${JSON.stringify(c)}`);
+    });
+  });
+  return genomes;
+}
+
+async function run(argv, io) {
+  const { options, positional } = parseArgs(argv, {
+    grammar: { type: 'string' },
+    'max-wraps': { type: 'integer', default: 0, min: 0, max: 1000 },
+    'consume-unit': { type: 'boolean', default: false },
+    json: { type: 'boolean', default: true },
+  });
+  if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  if (!options.grammar) throw new UsageError('--grammar <file|name> is required');
+  const grammar = loadGrammar(options.grammar);
+  const genomes = parseGenomes(await io.readStdin());
+  const mapping = { maxWraps: options['max-wraps'], consumeUnit: options['consume-unit'] };
+  io.stdout(JSON.stringify(genomes.map((g) => mapGenome(grammar, g, mapping).phenotype)) + '\n');
+  return 0;
+}
+
+module.exports = { summary, run };

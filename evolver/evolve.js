@@ -1,0 +1,67 @@
+'use strict';
+// `evolve(settings, {onProgress, signal})`: the evolver as the CLI and the app use it —
+// grammar + fitness spec + GA settings in, the CLI contract's result out. No Node built-ins:
+// the caller hands in `makePool` (worker_threads in Node, Web Workers in the browser).
+const { parseGrammar } = require('./grammar');
+const { resolveSettings } = require('./settings');
+const { resolveFitnessSpec, createFitness } = require('./fitness');
+const { runSearch } = require('./ga');
+const { reverseMap } = require('./reverse');
+const { createPool } = require('./pool');
+const { createRandom, deriveSeed } = require('./random');
+const { SettingsError } = require('./errors');
+
+const OWN_KEYS = ['grammar', 'fitness', 'workers', 'startPrograms'];
+
+function resolveGrammar(grammar) {
+  if (typeof grammar === 'string') return parseGrammar(grammar, { source: 'grammar' });
+  if (grammar && Array.isArray(grammar.rules) && Array.isArray(grammar.terminals)) return grammar;
+  throw new SettingsError('grammar', 'must be BNF text or a grammar from parseGrammar/grammarFromObject');
+}
+
+function resolveWorkers(workers) {
+  const n = workers === undefined ? 0 : workers;
+  if (!Number.isInteger(n) || n < 0 || n > 256) throw new SettingsError('workers', `must be a whole number in [0, 256], got ${JSON.stringify(workers)}`);
+  return n;
+}
+
+/** The visit grids of the gallery entries, replayed on this thread (visits depend only on the program). */
+function withVisits(entries, spec) {
+  if (entries.length === 0) return entries;
+  const replay = createFitness({ ...spec, kind: 'maze', module: null, score: undefined, seeds: 1 });
+  return entries.map((e) => ({ ...e, visits: replay(e.phenotype).visits }));
+}
+
+/** Genomes for the programs to start from (e.g. the child's own), so they join the first population. */
+function startGenomes(grammar, programs, s) {
+  const random = createRandom(deriveSeed(s.seed, 0x5eed));
+  return (programs || []).map((text, i) => {
+    try {
+      return reverseMap(grammar, text, { ...s, random, ignoreParens: true });
+    } catch (err) {
+      throw new SettingsError(`startPrograms[${i}]`, err.reason || err.message);
+    }
+  });
+}
+
+/**
+ * @param {Object} settings {grammar, fitness: spec or kind, workers, startPrograms, ...GA settings}
+ * @param {{onProgress?, signal?, makePool?: function({workers, fitness}): Promise<pool>}} hooks
+ */
+async function evolve(settings, { onProgress, signal, makePool = createPool } = {}) {
+  const grammar = resolveGrammar(settings.grammar);
+  const s = resolveSettings(settings, OWN_KEYS);
+  const spec = resolveFitnessSpec(typeof settings.fitness === 'string' ? { kind: settings.fitness } : settings.fitness || {});
+  const workers = resolveWorkers(settings.workers);
+  const seedGenomes = startGenomes(grammar, settings.startPrograms, s);
+  const pool = await makePool({ workers, fitness: spec });
+  let result;
+  try {
+    result = await runSearch(grammar, s, { evaluate: (jobs) => pool.evaluate(jobs), onProgress, signal, seedGenomes });
+  } finally {
+    await pool.close();
+  }
+  return { ...result, top: withVisits(result.top, spec), bottom: withVisits(result.bottom, spec) };
+}
+
+module.exports = { evolve, resolveGrammar, resolveWorkers, withVisits };

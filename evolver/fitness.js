@@ -1,0 +1,92 @@
+'use strict';
+// Fitness functions over the simulator: a phenotype (behaviour-language text) is parsed,
+// compiled once and run on every (arena, episode seed) pair; the score is the mean. Built from
+// a plain, cloneable spec so a worker thread or a Web Worker can build the same function.
+const lang = require('../lang');
+const { createEvaluator } = require('../sim/episode');
+const { codelength } = require('../sim/metrics');
+const { makeProfile } = require('../sim/profile');
+const { visitsKey } = require('./top');
+const { SettingsError } = require('./errors');
+
+const KINDS = ['maze', 'codelength', 'food', 'custom'];
+
+// Each built-in score reads one episode result of sim/episode.js.
+const SCORES = {
+  maze: (r) => r.fitness.maze, // eq. 4.2
+  food: (r) => r.foodEaten, // Santa Fe: food eaten within the step budget
+  codelength: (r, spec) => (spec.codelengthForm === 'listing' && spec.codelengthBonus === 0
+    ? r.fitness.codelength
+    : codelength(r.visits.counts, { omega: spec.omega, form: spec.codelengthForm, bonus: spec.codelengthBonus })),
+};
+
+/**
+ * Fills defaults and checks a fitness spec:
+ * {kind, arenas: [name | arena object], steps, omega, codelengthForm: 'listing'|'eq5.1',
+ *  codelengthBonus, seeds (episodes per arena, for noisy profiles), episodeSeed, profile
+ *  (overrides of sim/profile.js), module (custom: a path the worker glue can load), options}
+ */
+function resolveFitnessSpec(input) {
+  const spec = {
+    kind: 'maze', arenas: ['maze1'], steps: 300, omega: 1, codelengthForm: 'listing', codelengthBonus: 0,
+    seeds: 1, episodeSeed: 0, profile: {}, module: null, options: {}, ...input,
+  };
+  if (!KINDS.includes(spec.kind)) throw new SettingsError('fitness', `must be one of ${KINDS.join(', ')}, got ${JSON.stringify(spec.kind)}`);
+  if (!Array.isArray(spec.arenas) || spec.arenas.length === 0) throw new SettingsError('arenas', 'must list at least one arena');
+  if (!Number.isInteger(spec.steps) || spec.steps < 1 || spec.steps > 1e6) throw new SettingsError('steps', `must be a whole number in [1, 1000000], got ${JSON.stringify(spec.steps)}`);
+  if (!(typeof spec.omega === 'number' && spec.omega > 0 && Number.isFinite(spec.omega))) throw new SettingsError('omega', `must be a positive number, got ${JSON.stringify(spec.omega)}`);
+  if (!Number.isInteger(spec.seeds) || spec.seeds < 1 || spec.seeds > 1000) throw new SettingsError('seeds', `must be a whole number in [1, 1000], got ${JSON.stringify(spec.seeds)}`);
+  if (!['listing', 'eq5.1'].includes(spec.codelengthForm)) throw new SettingsError('codelengthForm', `must be 'listing' or 'eq5.1', got ${JSON.stringify(spec.codelengthForm)}`);
+  if (spec.kind === 'custom' && !spec.module && typeof spec.score !== 'function') {
+    throw new SettingsError('fitness', "'custom' needs a module (a file exporting score(result, context)) or a score function");
+  }
+  return spec;
+}
+
+/**
+ * @param {Object} spec resolved or partial fitness spec
+ * @param {{loadModule?: function(string): Object}} glue loads a custom fitness module (Node: require)
+ * @returns {function(string, {seed?}): {fitness, key, visits} | {invalid: string}}
+ */
+function createFitness(input, { loadModule } = {}) {
+  const spec = resolveFitnessSpec(input);
+  const profile = makeProfile(spec.profile);
+  const score = spec.kind === 'custom' ? customScore(spec, loadModule) : SCORES[spec.kind];
+  const episodes = [];
+  for (const arena of spec.arenas) {
+    for (let k = 0; k < spec.seeds; k++) {
+      const seed = spec.episodeSeed + k;
+      episodes.push({ arena, seed, run: createEvaluator({ arena, profile, steps: spec.steps, seed, omega: spec.omega }) });
+    }
+  }
+  return function evaluate(phenotype, job = {}) {
+    let compiled;
+    let program;
+    try {
+      program = lang.parse(phenotype, { source: 'phenotype' });
+      compiled = lang.compile(program);
+    } catch (err) {
+      if (err && err.userFacing) return { invalid: err.message };
+      throw err;
+    }
+    let sum = 0;
+    let first = null;
+    for (const episode of episodes) {
+      const result = episode.run(compiled);
+      if (!first) first = result;
+      sum += score(result, spec, { arena: episode.arena, seed: episode.seed, phenotype, program, job });
+    }
+    return { fitness: sum / episodes.length, key: visitsKey(first.visits), visits: first.visits };
+  };
+}
+
+function customScore(spec, loadModule) {
+  if (typeof spec.score === 'function') return (r, s, ctx) => spec.score(r, { ...ctx, options: s.options });
+  if (!loadModule) throw new SettingsError('fitness', 'a custom fitness module cannot be loaded here');
+  const mod = loadModule(spec.module);
+  const fn = typeof mod === 'function' ? mod : mod && mod.score;
+  if (typeof fn !== 'function') throw new SettingsError('fitness', `${spec.module} must export score(result, context) or be that function`);
+  return (r, s, ctx) => fn(r, { ...ctx, options: s.options });
+}
+
+module.exports = { createFitness, resolveFitnessSpec, KINDS };

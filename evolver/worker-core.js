@@ -1,0 +1,33 @@
+'use strict';
+// The message protocol of an evaluation worker, shared by the worker_threads glue
+// (worker-node.js) and the Web Worker glue (worker-web.js):
+//   {type:'init', fitness: spec}             → {type:'ready'}
+//   {type:'evaluate', id, jobs:[{phenotype}]} → {type:'results', id, results:[{fitness, key} | {invalid}]}
+//   any failure                              → {type:'error', id, message, userFacing}
+const { createFitness } = require('./fitness');
+
+/** Keeps what the GA needs from an evaluation: the score and the behaviour's key, not its grid. */
+function slim(result) {
+  return result.invalid ? { invalid: result.invalid } : { fitness: result.fitness, key: result.key };
+}
+
+function createWorkerCore({ loadModule } = {}) {
+  let evaluate = null;
+  return function handle(msg) {
+    try {
+      if (msg.type === 'init') {
+        evaluate = createFitness(msg.fitness, { loadModule });
+        return { type: 'ready' };
+      }
+      if (msg.type === 'evaluate') {
+        if (!evaluate) throw new Error('evaluate before init');
+        return { type: 'results', id: msg.id, results: msg.jobs.map((job) => slim(evaluate(job.phenotype, job))) };
+      }
+      throw new Error(`unknown message type ${JSON.stringify(msg.type)}`);
+    } catch (err) {
+      return { type: 'error', id: msg.id, message: err && err.message ? err.message : String(err), userFacing: Boolean(err && err.userFacing) };
+    }
+  };
+}
+
+module.exports = { createWorkerCore, slim };
