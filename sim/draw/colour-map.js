@@ -1,22 +1,24 @@
 'use strict';
-// The heatmap's colour scale: viridis (van der Walt and Smith, matplotlib 2.0). Its lightness
-// rises steadily from dark violet to bright yellow, so "more visits" always reads as "brighter",
-// also for people with red-green colour blindness and on a greyscale print.
-// Eleven control points at t = 0, 0.1, ... 1 of the published map; linear interpolation between
-// neighbours stays within a few units of the full 256-entry table.
-const VIRIDIS = Object.freeze([
-  [68, 1, 84], [72, 36, 117], [65, 68, 135], [53, 95, 141], [42, 120, 142], [33, 145, 140],
-  [34, 168, 132], [68, 191, 112], [122, 209, 81], [189, 223, 38], [253, 231, 37],
+// The heatmap's colour scale: cividis (Nuñez, Anderton and Renslow, PLoS ONE 2018), the map
+// matplotlib ships for colour-vision deficiency. It runs from dark blue through grey to yellow
+// with steadily rising lightness, so "more visits" always reads as "brighter", with the common
+// deficiencies and on a greyscale print too. Unlike viridis it has no green, which would blend
+// with the thesis's green maze walls and hedges.
+// Eleven control points at t = 0, 0.1, ... 1, sampled from the published 256-entry table;
+// linear interpolation between neighbours stays within a unit or two of the full table.
+const CIVIDIS = Object.freeze([
+  [0, 34, 78], [10, 52, 112], [53, 69, 108], [79, 87, 108], [102, 105, 112], [124, 123, 120],
+  [148, 142, 119], [174, 162, 113], [200, 184, 102], [228, 206, 82], [254, 232, 56],
 ]);
 
 /** The scale's colour at t ∈ [0, 1] (clamped) as [r, g, b] integers. */
 function heatmapColour(t) {
   const clamped = Number.isFinite(t) ? Math.min(1, Math.max(0, t)) : 0;
-  const position = clamped * (VIRIDIS.length - 1);
-  const index = Math.min(VIRIDIS.length - 2, Math.floor(position));
+  const position = clamped * (CIVIDIS.length - 1);
+  const index = Math.min(CIVIDIS.length - 2, Math.floor(position));
   const fraction = position - index;
-  const low = VIRIDIS[index];
-  const high = VIRIDIS[index + 1];
+  const low = CIVIDIS[index];
+  const high = CIVIDIS[index + 1];
   return low.map((channel, i) => Math.round(channel + (high[i] - channel) * fraction));
 }
 
@@ -42,4 +44,4 @@ function unitToCount(unit, maxCount, scale = 'log') {
   return scale === 'log' ? Math.expm1(unit * Math.log1p(maxCount)) : unit * maxCount;
 }
 
-module.exports = { VIRIDIS, SCALES, heatmapColour, countToUnit, unitToCount };
+module.exports = { CIVIDIS, SCALES, heatmapColour, countToUnit, unitToCount };

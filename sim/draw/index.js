@@ -3,7 +3,7 @@
 // built-ins here (the PNG export lives in png-node.js).
 const { drawScene, DEFAULT_SHOW } = require('./scene');
 const { renderThumbnail } = require('./thumbnail');
-const { heatmapColour, countToUnit, VIRIDIS } = require('./colour-map');
+const { heatmapColour, countToUnit, CIVIDIS } = require('./colour-map');
 const { drawLegend, resultCounters } = require('./legend');
 const { arenaExtent, createTransform, fitTransform, headingVector } = require('./transform');
 const { colourToRgb, cssColour } = require('./palette');
@@ -14,7 +14,7 @@ module.exports = {
   renderThumbnail,
   heatmapColour,
   countToUnit,
-  VIRIDIS,
+  CIVIDIS,
   drawLegend,
   resultCounters,
   arenaExtent,

@@ -1,5 +1,5 @@
 'use strict';
-const { heatmapColour, countToUnit, unitToCount, VIRIDIS } = require('../../sim/draw/colour-map');
+const { heatmapColour, countToUnit, unitToCount, CIVIDIS } = require('../../sim/draw/colour-map');
 const { luminance } = require('../../sim/draw/palette');
 
 // CIE L* from relative luminance: the lightness people perceive.
@@ -9,17 +9,24 @@ const lightness = (rgb) => {
 };
 
 describe('heatmapColour', () => {
-  test('ends on the published viridis end points', () => {
-    expect(heatmapColour(0)).toEqual([68, 1, 84]);
-    expect(heatmapColour(1)).toEqual([253, 231, 37]);
-    expect(heatmapColour(0.5)).toEqual([33, 145, 140]);
+  test('ends on the published cividis end points, grey in the middle', () => {
+    expect(heatmapColour(0)).toEqual([0, 34, 78]);
+    expect(heatmapColour(1)).toEqual([254, 232, 56]);
+    expect(heatmapColour(0.5)).toEqual([124, 123, 120]);
   });
 
   test('interpolates between control points', () => {
     const [r, g, b] = heatmapColour(0.05);
-    expect(r).toBe(Math.round((68 + 72) / 2));
-    expect(g).toBe(Math.round((1 + 36) / 2));
-    expect(b).toBe(Math.round((84 + 117) / 2));
+    expect(r).toBe(Math.round((0 + 10) / 2));
+    expect(g).toBe(Math.round((34 + 52) / 2));
+    expect(b).toBe(Math.round((78 + 112) / 2));
+  });
+
+  test('has no green: green never dominates both red and blue by much', () => {
+    for (let i = 0; i <= 100; i += 1) {
+      const [r, g, b] = heatmapColour(i / 100);
+      expect(g - Math.max(r, b)).toBeLessThan(25);
+    }
   });
 
   test('lightness rises strictly along the scale (perceptually ordered)', () => {
@@ -29,9 +36,9 @@ describe('heatmapColour', () => {
   });
 
   test('clamps out-of-range and non-numbers', () => {
-    expect(heatmapColour(-3)).toEqual(VIRIDIS[0]);
-    expect(heatmapColour(7)).toEqual(VIRIDIS[VIRIDIS.length - 1]);
-    expect(heatmapColour(Number.NaN)).toEqual(VIRIDIS[0]);
+    expect(heatmapColour(-3)).toEqual(CIVIDIS[0]);
+    expect(heatmapColour(7)).toEqual(CIVIDIS[CIVIDIS.length - 1]);
+    expect(heatmapColour(Number.NaN)).toEqual(CIVIDIS[0]);
   });
 });
 
