@@ -1,0 +1,83 @@
+'use strict';
+// The blocks' entry point for the app: registers our block definitions with a Blockly
+// instance, builds the toolbox and inject options, and wires the dynamic categories.
+// Only the functions that take `Blockly` touch it; everything else is plain JSON.
+const { blockDefinitions } = require('./definitions');
+const { toolbox, toolboxBlockTypes, LEVELS } = require('./toolbox');
+const { themeDefinition } = require('./theme');
+const { LOCALES, setLocale, ourMessages } = require('./messages');
+const { wordForBlockType } = require('./words');
+const { astToWorkspace, workspaceToAst, BlocksError } = require('./convert');
+const { searchBlockTypes, findBlocksInWorkspace } = require('./search');
+
+/** Registers every block of ours with Blockly (idempotent: later calls redefine them). */
+function defineBlocks(Blockly) {
+  Blockly.common.defineBlocksWithJsonArray(blockDefinitions());
+}
+
+/**
+ * The options for Blockly.inject: offline (no sounds, `media` served locally), zelos
+ * renderer, our theme, the toolbox for `level`.
+ */
+function injectOptions({ locale = 'en', level = 'beginner', highContrast = false, media = 'media/' } = {}) {
+  if (!LOCALES.includes(locale)) throw new Error(`unsupported language '${locale}' (expected one of ${LOCALES.join(', ')})`);
+  return {
+    toolbox: toolbox({ level, locale }),
+    theme: themeDefinition({ highContrast }),
+    renderer: 'zelos',
+    media,
+    sounds: false,
+    trashcan: true,
+    zoom: { controls: true, wheel: true, startScale: 0.9, maxScale: 2.5, minScale: 0.4 },
+    move: { scrollbars: true, drag: true, wheel: false },
+  };
+}
+
+/** The flyout of the variables category: a "create variable" button, then set/get per variable. */
+function variablesFlyout(Blockly, workspace) {
+  const items = [{ kind: 'button', text: '%{BKY_NEW_VARIABLE}', callbackkey: 'EVOBOT_CREATE_VARIABLE' }];
+  const variables = workspace.getVariableMap().getAllVariables()
+    .slice().sort((a, b) => a.getName().localeCompare(b.getName()));
+  if (variables.length) {
+    items.push({ kind: 'block', type: 'variables_set', fields: { VAR: { id: variables[0].getId() } }, inputs: { VALUE: { shadow: { type: 'math_number', fields: { NUM: 0 } } } } });
+    for (const variable of variables) items.push({ kind: 'block', type: 'variables_get', fields: { VAR: { id: variable.getId() } } });
+  }
+  return items;
+}
+
+/** The flyout of the procedures category: a new definition, then a call block per definition. */
+function proceduresFlyout(Blockly, workspace) {
+  const items = [{ kind: 'block', type: 'procedures_defnoreturn', fields: { NAME: Blockly.Msg.PROCEDURES_DEFNORETURN_PROCEDURE } }];
+  const [withoutResult] = Blockly.Procedures.allProcedures(workspace);
+  for (const [name, params] of withoutResult) {
+    items.push({ kind: 'block', type: 'procedures_callnoreturn', extraState: { name, params } });
+  }
+  return items;
+}
+
+/** Call once after Blockly.inject: fills the toolbox's variables and procedures categories. */
+function setupWorkspace(Blockly, workspace) {
+  workspace.registerToolboxCategoryCallback('EVOBOT_VARIABLES', (ws) => variablesFlyout(Blockly, ws));
+  workspace.registerToolboxCategoryCallback('EVOBOT_PROCEDURES', (ws) => proceduresFlyout(Blockly, ws));
+  workspace.registerButtonCallback('EVOBOT_CREATE_VARIABLE', (button) => {
+    Blockly.Variables.createVariableButtonHandler(button.getTargetWorkspace());
+  });
+}
+
+/**
+ * Switches a live workspace to another language: Blockly's and our messages, then the
+ * blocks reloaded (labels are fixed when a block is made) and the toolbox rebuilt.
+ */
+function switchLanguage(Blockly, workspace, locale, { level = 'beginner' } = {}) {
+  setLocale(Blockly, locale);
+  defineBlocks(Blockly);
+  const saved = Blockly.serialization.workspaces.save(workspace);
+  Blockly.serialization.workspaces.load(saved, workspace);
+  workspace.updateToolbox(toolbox({ level, locale }));
+}
+
+module.exports = {
+  defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, ourMessages, LOCALES, LEVELS,
+  toolbox, toolboxBlockTypes, wordForBlockType, blockDefinitions, themeDefinition,
+  astToWorkspace, workspaceToAst, BlocksError, searchBlockTypes, findBlocksInWorkspace,
+};

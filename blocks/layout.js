@@ -1,0 +1,46 @@
+'use strict';
+// Auto-arrangement of converted programs: top-level stacks in one column, spaced by an
+// estimate of each stack's rendered height (zelos rows with 32 px icons), so an evolved
+// phenotype opens tidy without a rendered workspace. The app may still call
+// workspace.cleanUp() once the blocks are rendered and their real sizes are known.
+
+const ROW = 56; // one statement row
+const C_BLOCK_ARM = 32; // the bottom arm of a C-shaped block, and an 'else' label row
+const HAT = 72;
+const GAP = 48;
+const MARGIN = 24;
+
+const CONTAINERS = {
+  evobot_program: ['DO'], evobot_if: ['DO'], evobot_ifelse: ['DO', 'ELSE'], evobot_repeat: ['DO'],
+  evobot_forever: ['DO'], evobot_while: ['DO'], procedures_defnoreturn: ['STACK'],
+};
+
+function stackHeight(block) {
+  let height = 0;
+  for (let b = block; b; b = b.next && b.next.block) height += blockHeight(b);
+  return height;
+}
+
+function blockHeight(block) {
+  const statementInputs = CONTAINERS[block.type] || [];
+  if (statementInputs.length === 0) return ROW;
+  let height = block.type === 'evobot_program' || block.type === 'procedures_defnoreturn' ? HAT : ROW;
+  for (const name of statementInputs) {
+    const input = block.inputs && block.inputs[name];
+    height += Math.max(input && input.block ? stackHeight(input.block) : 0, ROW / 2) + C_BLOCK_ARM;
+  }
+  return height;
+}
+
+/** Places each top-level block (in place) one under the other. */
+function arrangeColumn(topBlocks) {
+  let y = MARGIN;
+  for (const block of topBlocks) {
+    block.x = MARGIN;
+    block.y = y;
+    y += stackHeight(block) + GAP;
+  }
+  return topBlocks;
+}
+
+module.exports = { arrangeColumn };

@@ -1,0 +1,45 @@
+'use strict';
+// Our block strings per language, and the switch that loads them together with Blockly's
+// own translations of its built-in blocks and menus.
+const OURS = {
+  en: require('./msg/en.json'),
+  de: require('./msg/de.json'),
+  fr: require('./msg/fr.json'),
+};
+// Static requires (not a computed path) so the renderer's bundler can see every file.
+const BLOCKLY = {
+  en: () => require('blockly/msg/en'),
+  de: () => require('blockly/msg/de'),
+  fr: () => require('blockly/msg/fr'),
+};
+
+const LOCALES = Object.keys(OURS);
+
+function checkLocale(locale) {
+  if (!OURS[locale]) throw new Error(`unsupported language '${locale}' (expected one of ${LOCALES.join(', ')})`);
+}
+
+/** Our messages for a locale (keys without the BKY_ prefix), English filling any gap. */
+function ourMessages(locale = 'en') {
+  checkLocale(locale);
+  return { ...OURS.en, ...OURS[locale] };
+}
+
+/**
+ * Switches Blockly to a language: its own messages, then ours. Blocks already on a
+ * workspace keep their old labels until reloaded (see switchLanguage in blocks/index.js).
+ */
+function setLocale(Blockly, locale) {
+  checkLocale(locale);
+  Blockly.setLocale({ ...BLOCKLY.en(), ...BLOCKLY[locale]() });
+  Object.assign(Blockly.Msg, ourMessages(locale));
+}
+
+/** A message with its %{BKY_…} references and %1-style placeholders resolved in a locale. */
+function translate(text, locale) {
+  const messages = ourMessages(locale);
+  const core = { ...BLOCKLY.en(), ...BLOCKLY[locale]() };
+  return text.replace(/%\{BKY_([A-Z0-9_]+)\}/g, (whole, key) => messages[key] ?? core[key] ?? whole);
+}
+
+module.exports = { LOCALES, ourMessages, setLocale, translate };
