@@ -10,9 +10,13 @@ const { wordForBlockType } = require('./words');
 const { astToWorkspace, workspaceToAst, BlocksError } = require('./convert');
 const { searchBlockTypes, findBlocksInWorkspace } = require('./search');
 
-/** Registers every block of ours with Blockly (idempotent: later calls redefine them). */
+/**
+ * Registers every block of ours with Blockly; later calls do nothing. Labels need no
+ * redefinition per language: Blockly resolves %{BKY_…} each time it makes a block.
+ */
 function defineBlocks(Blockly) {
-  Blockly.common.defineBlocksWithJsonArray(blockDefinitions());
+  const missing = blockDefinitions().filter((def) => !Blockly.Blocks[def.type]);
+  if (missing.length) Blockly.common.defineBlocksWithJsonArray(missing);
 }
 
 /**
@@ -70,7 +74,6 @@ function setupWorkspace(Blockly, workspace) {
  */
 function switchLanguage(Blockly, workspace, locale, { level = 'beginner' } = {}) {
   setLocale(Blockly, locale);
-  defineBlocks(Blockly);
   const saved = Blockly.serialization.workspaces.save(workspace);
   Blockly.serialization.workspaces.load(saved, workspace);
   workspace.updateToolbox(toolbox({ level, locale }));

@@ -24,7 +24,7 @@ const INPUT_SHADOWS = {
 /** The default shadow for one input of a block type, or undefined when it has none. */
 function shadowFor(blockType, inputName) {
   const shadows = INPUT_SHADOWS[blockType];
-  return shadows && shadows[inputName] ? structuredClone(shadows[inputName]) : undefined;
+  return shadows && shadows[inputName] ? JSON.parse(JSON.stringify(shadows[inputName])) : undefined;
 }
 
 /** All of a block type's inputs filled with their shadows (a toolbox entry's `inputs`). */
