@@ -55,25 +55,25 @@ function drawGoalShape(ctx, goal, transform) {
   const colour = goal.colour || DEFAULTS.goal;
   fillShape(ctx, goal, transform, colour, {
     outline: shade(colour, 0.45),
-    outlineWidth: Math.max(1.5, transform.scale * 0.6),
-    dash: [6, 4],
+    outlineWidth: Math.max(transform.px(1.5), transform.scale * 0.6),
+    dash: [transform.px(6), transform.px(4)],
   });
   const centre = shapeCentre(goal);
   const at = transform.worldToCanvas(centre.x, centre.y);
-  drawFinishFlag(ctx, at.x, at.y, Math.min(transform.toCanvasLength(centre.size) * 0.6, 40));
+  drawFinishFlag(ctx, at.x, at.y, Math.min(transform.toCanvasLength(centre.size) * 0.6, transform.px(40)));
 }
 
 function drawSolids(ctx, shapes, transform, defaultColour) {
   for (const shape of shapes || []) {
     const colour = shape.colour || defaultColour;
-    fillShape(ctx, shape, transform, colour, { outline: shade(colour, 0.4), outlineWidth: Math.max(1, transform.scale * 0.4) });
+    fillShape(ctx, shape, transform, colour, { outline: shade(colour, 0.4), outlineWidth: Math.max(transform.px(1), transform.scale * 0.4) });
   }
 }
 
 function drawBoundary(ctx, arena, transform) {
   if (!arena.boundary) return;
   const extent = arenaExtent(arena);
-  const width = Math.max(3, transform.toCanvasLength(arena.kind === 'grid' ? 0.2 : 2));
+  const width = Math.max(transform.px(3), transform.toCanvasLength(arena.kind === 'grid' ? 0.2 : 2));
   const corner = transform.worldToCanvas(0, 0);
   ctx.save();
   ctx.strokeStyle = cssColour(arena.boundary.colour || DEFAULTS.boundary);
@@ -125,12 +125,12 @@ function drawGridWorld(ctx, arena, transform, symbols, eatenCells = new Set()) {
 /** Faint lines every `step` world units, the cells of the visit-count grid. */
 function drawGridLines(ctx, arena, transform, step) {
   const extent = arenaExtent(arena);
-  if (transform.toCanvasLength(step) < 4) return; // denser lines would turn the floor grey
+  if (transform.toCanvasLength(step) < transform.px(4)) return; // denser lines would turn the floor grey
   const origin = transform.worldToCanvas(0, 0);
   const far = transform.worldToCanvas(extent.width, extent.height);
   ctx.save();
   ctx.strokeStyle = 'rgba(0, 0, 0, 0.12)';
-  ctx.lineWidth = 1;
+  ctx.lineWidth = transform.px(1);
   ctx.beginPath();
   for (let x = step; x < extent.width; x += step) {
     const px = Math.round(transform.worldToCanvas(x, 0).x) + 0.5;

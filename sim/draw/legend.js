@@ -13,27 +13,33 @@ function niceStep(span, parts) {
   }
 }
 
+/** Candidate tick values below `maxCount`: 2, 5, 10, 20, 50 … (log) or multiples of a round step (linear). */
+function tickCandidates(maxCount, scale, maxTicks) {
+  const values = [];
+  if (scale === 'linear') {
+    const step = niceStep(maxCount, maxTicks);
+    for (let value = step; value < maxCount; value += step) values.push(value);
+  } else {
+    for (let decade = 1; decade < maxCount; decade *= 10) {
+      for (const value of [decade, 2 * decade, 5 * decade]) if (value > 1 && value < maxCount) values.push(value);
+    }
+  }
+  return values;
+}
+
 /**
- * Tick values for the bar, ending on the maximum. Log scale: 1, 2, 5, 10, 20, 50 … thinned so
- * neighbours stay apart on the bar; linear scale: even multiples of a round step.
+ * Tick values for the bar: 1 (the fewest visits a painted cell has), round values between, and
+ * the maximum, thinned so that neighbours stay at least 1/maxTicks of the bar apart.
  */
 function legendTicks(maxCount, scale, maxTicks) {
   if (!(maxCount > 0)) return [];
-  const spacing = 1 / maxTicks; // the least distance between ticks, as a fraction of the bar
-  const ticks = [];
-  if (scale === 'linear') {
-    const step = niceStep(maxCount, maxTicks);
-    for (let value = step; 1 - value / maxCount >= spacing * 0.8; value += step) ticks.push(value);
-  } else {
-    for (let decade = 1; decade < maxCount; decade *= 10) {
-      for (const value of [decade, 2 * decade, 5 * decade]) {
-        const unit = countToUnit(value, maxCount, scale);
-        const last = ticks.length > 0 ? countToUnit(ticks[ticks.length - 1], maxCount, scale) : -Infinity;
-        if (unit - last >= spacing && 1 - unit >= spacing * 0.8) ticks.push(value);
-      }
-    }
+  const spacing = 1 / maxTicks;
+  const at = (value) => countToUnit(value, maxCount, scale);
+  const ticks = [1];
+  for (const value of tickCandidates(maxCount, scale, maxTicks)) {
+    if (at(value) - at(ticks[ticks.length - 1]) >= spacing * 0.9 && 1 - at(value) >= spacing * 0.8) ticks.push(value);
   }
-  ticks.push(maxCount);
+  if (maxCount > 1) ticks.push(maxCount);
   return ticks;
 }
 

@@ -85,8 +85,8 @@ function drawRobot(ctx, arena, profile, pose, transform) {
   ctx.translate(at.x, at.y);
   ctx.rotate((-pose.heading * Math.PI) / 180); // heading is anticlockwise, canvas angles clockwise
   ctx.lineJoin = 'round';
-  if (r >= DETAIL_MIN_RADIUS_PX) drawNxtRobot(ctx, r);
-  else drawSimpleRobot(ctx, Math.max(3, r));
+  if (r >= transform.px(DETAIL_MIN_RADIUS_PX)) drawNxtRobot(ctx, r);
+  else drawSimpleRobot(ctx, Math.max(transform.px(3), r));
   ctx.restore();
 }
 

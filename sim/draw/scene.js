@@ -16,10 +16,10 @@ const { pathUpTo, currentPose, visitedCells } = require('./poses');
 
 const DEFAULT_SHOW = Object.freeze({ trail: true, heatmap: true, legend: false, robot: true, sensors: true, grid: false });
 
-function sceneTransform(ctx, { arena, scale, offset }) {
-  if (scale !== undefined) return createTransform({ scale, offsetX: offset?.x ?? 0, offsetY: offset?.y ?? 0 });
+function sceneTransform(ctx, { arena, scale, offset, pixelRatio }) {
+  if (scale !== undefined) return createTransform({ scale, offsetX: offset?.x ?? 0, offsetY: offset?.y ?? 0, pixelRatio });
   if (!ctx.canvas) throw new Error('drawScene: give a scale (px per unit) when the context has no canvas to fit');
-  return fitTransform(arena, ctx.canvas.width, ctx.canvas.height);
+  return fitTransform(arena, ctx.canvas.width, ctx.canvas.height, { pixelRatio });
 }
 
 function clipToArena(ctx, arena, transform) {
@@ -33,12 +33,13 @@ function clipToArena(ctx, arena, transform) {
 /** A legend on a white card along the bottom of the arena, for views without a margin of their own. */
 function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
   const extent = arenaExtent(arena);
-  const width = Math.min(transform.toCanvasLength(extent.width) - 16, 420);
-  const height = 58;
+  const px = transform.px;
+  const width = Math.min(transform.toCanvasLength(extent.width) - px(16), px(420));
+  const height = px(58);
   const corner = transform.worldToCanvas(extent.width, extent.height);
-  const box = { x: corner.x - width - 8, y: corner.y - height - 8, width, height };
+  const box = { x: corner.x - width - px(8), y: corner.y - height - px(8), width, height };
   ctx.save();
-  traceRoundedRect(ctx, box.x - 6, box.y - 4, box.width + 12, box.height + 8, 6);
+  traceRoundedRect(ctx, box.x - px(6), box.y - px(4), box.width + px(12), box.height + px(8), px(6));
   ctx.fillStyle = 'rgba(255, 255, 255, 0.88)';
   ctx.fill();
   ctx.restore();
@@ -49,11 +50,12 @@ function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
  * Draws the arena with an episode's result (trail `result.path`, heatmap `result.visits`) and,
  * while replaying, one `frame` of `result.frames` (robot pose and sensor readings).
  * `scale` is px per world unit (cm, or cells in a grid world); without it the scene fits ctx.canvas.
+ * `pixelRatio` is the screen's devicePixelRatio when the canvas is sized in device pixels.
  * Returns the transform, so the caller can map clicks back into the arena, and the heatmap's top count.
  */
-function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show = {}, scale, offset, heatmapScale = 'log' }) {
+function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show = {}, scale, offset, pixelRatio = 1, heatmapScale = 'log' }) {
   const layers = { ...DEFAULT_SHOW, ...show };
-  const transform = sceneTransform(ctx, { arena, scale, offset });
+  const transform = sceneTransform(ctx, { arena, scale, offset, pixelRatio });
   const path = pathUpTo(result?.path, frame);
   const trail = frame ? [...path, [frame.x, frame.y, frame.heading]] : path;
   let maxCount = 0;

@@ -24,42 +24,43 @@ function drawUltrasonic(ctx, profile, origin, distanceCm, transform) {
   ctx.save();
   ctx.lineCap = 'round';
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
-  ctx.lineWidth = 4;
-  if (!hit) ctx.setLineDash([6, 6]);
+  ctx.lineWidth = transform.px(4);
+  if (!hit) ctx.setLineDash([transform.px(6), transform.px(6)]);
   ctx.beginPath();
   ctx.moveTo(from.x, from.y);
   ctx.lineTo(to.x, to.y);
   ctx.stroke();
   ctx.strokeStyle = colour;
-  ctx.lineWidth = 2;
+  ctx.lineWidth = transform.px(2);
   ctx.stroke();
   ctx.setLineDash([]);
   if (hit) {
     ctx.beginPath();
-    ctx.arc(to.x, to.y, 4, 0, 2 * Math.PI);
+    ctx.arc(to.x, to.y, transform.px(4), 0, 2 * Math.PI);
     ctx.fillStyle = colour;
     ctx.fill();
   }
   const label = hit ? `${Math.round(distanceCm)} cm` : 'nothing';
   // The label sits beside the ray's middle, off to the robot's left so it does not cover the line.
-  const middle = { x: (from.x + to.x) / 2 + origin.dy * 12, y: (from.y + to.y) / 2 - origin.dx * 12 };
-  haloText(ctx, label, middle.x, middle.y, { sizePx: 13, weight: 'bold', colour, align: 'center', baseline: 'middle' });
+  const aside = transform.px(12);
+  const middle = { x: (from.x + to.x) / 2 + origin.dy * aside, y: (from.y + to.y) / 2 - origin.dx * aside };
+  haloText(ctx, label, middle.x, middle.y, { sizePx: transform.px(13), weight: 'bold', colour, align: 'center', baseline: 'middle' });
   ctx.restore();
 }
 
 function drawColourSpot(ctx, origin, colour, transform) {
   const at = transform.worldToCanvas(origin.x, origin.y);
-  const radius = Math.max(4, transform.toCanvasLength(1.5));
+  const radius = Math.max(transform.px(4), transform.toCanvasLength(1.5));
   ctx.save();
   ctx.beginPath();
-  ctx.arc(at.x, at.y, radius + 1.5, 0, 2 * Math.PI);
+  ctx.arc(at.x, at.y, radius + transform.px(1.5), 0, 2 * Math.PI);
   ctx.fillStyle = '#ffffff';
   ctx.fill();
   ctx.beginPath();
   ctx.arc(at.x, at.y, radius, 0, 2 * Math.PI);
   ctx.fillStyle = cssColour(colour);
   ctx.fill();
-  ctx.lineWidth = 1.5;
+  ctx.lineWidth = transform.px(1.5);
   ctx.strokeStyle = '#1b1b1b';
   ctx.stroke();
   ctx.restore();
@@ -71,7 +72,7 @@ function drawBumpFlash(ctx, arena, profile, pose, transform) {
   const facing = (-pose.heading * Math.PI) / 180;
   ctx.save();
   ctx.strokeStyle = '#d50000';
-  ctx.lineWidth = 3;
+  ctx.lineWidth = transform.px(3);
   ctx.lineCap = 'round';
   ctx.beginPath();
   ctx.arc(at.x, at.y, r, facing - 0.7, facing + 0.7);

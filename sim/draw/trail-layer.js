@@ -43,7 +43,7 @@ function strokeRuns(ctx, runs, transform) {
 /** The trail's width in px: thick enough to see at any size, thin enough to keep the maze legible. */
 function trailWidth(arena, transform) {
   const unit = arena.kind === 'grid' ? 0.15 : 0.8;
-  return Math.max(2.5, Math.min(6, transform.toCanvasLength(unit)));
+  return Math.max(transform.px(2.5), Math.min(transform.px(6), transform.toCanvasLength(unit)));
 }
 
 /** Draws the trail and a ring at its start; `path` entries are [x, y, heading]. */
@@ -55,7 +55,7 @@ function drawTrail(ctx, arena, path, transform) {
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.95)';
-  ctx.lineWidth = width + 3;
+  ctx.lineWidth = width + transform.px(3);
   strokeRuns(ctx, runs, transform);
   ctx.strokeStyle = TRAIL_COLOUR;
   ctx.lineWidth = width;
@@ -65,7 +65,7 @@ function drawTrail(ctx, arena, path, transform) {
   ctx.arc(start.x, start.y, width * 1.6, 0, 2 * Math.PI);
   ctx.fillStyle = '#ffffff';
   ctx.fill();
-  ctx.lineWidth = Math.max(1.5, width * 0.6);
+  ctx.lineWidth = width * 0.6;
   ctx.strokeStyle = TRAIL_COLOUR;
   ctx.stroke();
   ctx.restore();

@@ -8,8 +8,12 @@ function arenaExtent(arena) {
   return { width: arena.width, height: arena.height };
 }
 
-/** A transform drawing world point (0, 0) at canvas (offsetX, offsetY), `scale` px per unit. */
-function createTransform({ scale, offsetX = 0, offsetY = 0 }) {
+/**
+ * A transform drawing world point (0, 0) at canvas (offsetX, offsetY), `scale` px per unit.
+ * `pixelRatio` (the screen's devicePixelRatio) scales the fixed-size parts (line widths, labels),
+ * so they keep their on-screen size on a high-density canvas.
+ */
+function createTransform({ scale, offsetX = 0, offsetY = 0, pixelRatio = 1 }) {
   if (!(scale > 0) || !Number.isFinite(scale)) {
     throw new Error(`drawing scale: expected a positive number of pixels per unit, got ${scale}`);
   }
@@ -17,6 +21,8 @@ function createTransform({ scale, offsetX = 0, offsetY = 0 }) {
     scale,
     offsetX,
     offsetY,
+    pixelRatio,
+    px: (size) => size * pixelRatio,
     worldToCanvas: (x, y) => ({ x: offsetX + x * scale, y: offsetY + y * scale }),
     canvasToWorld: (x, y) => ({ x: (x - offsetX) / scale, y: (y - offsetY) / scale }),
     toCanvasLength: (length) => length * scale,
@@ -24,7 +30,7 @@ function createTransform({ scale, offsetX = 0, offsetY = 0 }) {
 }
 
 /** The largest transform that shows the whole arena inside a box, centred, `margin` px around. */
-function fitTransform(arena, boxWidth, boxHeight, { margin = 0, x = 0, y = 0 } = {}) {
+function fitTransform(arena, boxWidth, boxHeight, { margin = 0, x = 0, y = 0, pixelRatio = 1 } = {}) {
   const extent = arenaExtent(arena);
   const scale = Math.min((boxWidth - 2 * margin) / extent.width, (boxHeight - 2 * margin) / extent.height);
   if (!(scale > 0)) {
@@ -34,6 +40,7 @@ function fitTransform(arena, boxWidth, boxHeight, { margin = 0, x = 0, y = 0 } =
     scale,
     offsetX: x + (boxWidth - extent.width * scale) / 2,
     offsetY: y + (boxHeight - extent.height * scale) / 2,
+    pixelRatio,
   });
 }
 

@@ -18,8 +18,8 @@ describe('legendTicks', () => {
   });
 
   test('linear ticks are spread evenly enough to read', () => {
-    expect(legendTicks(100, 'linear', 5)).toEqual([20, 40, 60, 80, 100]);
-    expect(legendTicks(7, 'linear', 5)).toEqual([2, 4, 7]);
+    expect(legendTicks(100, 'linear', 5)).toEqual([1, 20, 40, 60, 80, 100]);
+    expect(legendTicks(7, 'linear', 5)).toEqual([1, 4, 7]);
   });
 });
 

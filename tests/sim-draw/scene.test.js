@@ -117,6 +117,18 @@ describe('drawScene: trail', () => {
     expect(near(probe(35, 25), WHITE)).toBe(true);
   });
 
+  test('pixelRatio keeps the on-screen width on a high-density canvas', () => {
+    const trailRows = (pixelRatio) => {
+      const { ctx } = makeCanvas(400, 200);
+      drawScene(ctx, { arena: testArena(), result: { path }, scale: SCALE, pixelRatio, show: NO_ROBOT });
+      let rows = 0;
+      for (let y = 80; y < 120; y += 1) if (near(pixelAt(ctx, 100, y), TRAIL, 40)) rows += 1;
+      return rows;
+    };
+    expect(trailRows(1)).toBeGreaterThanOrEqual(2);
+    expect(trailRows(2)).toBeGreaterThan(trailRows(1));
+  });
+
   test('in a wrapping world, leaving one edge does not draw a line across the arena', () => {
     const { ctx } = makeCanvas(400, 200);
     const wrapPath = [[90, 25, 0], [97, 25, 0], [3, 25, 0], [10, 25, 0]];

@@ -9,6 +9,12 @@ describe('transform', () => {
     expect(t.toCanvasLength(3)).toBe(12);
   });
 
+  test('px scales fixed sizes by the pixel ratio (1 by default)', () => {
+    expect(createTransform({ scale: 1 }).px(3)).toBe(3);
+    expect(createTransform({ scale: 1, pixelRatio: 2 }).px(3)).toBe(6);
+    expect(fitTransform({ width: 10, height: 10 }, 100, 100, { pixelRatio: 1.5 }).px(2)).toBe(3);
+  });
+
   test('a non-positive scale is refused', () => {
     expect(() => createTransform({ scale: 0 })).toThrow('drawing scale: expected a positive number');
   });
