@@ -27,15 +27,19 @@ function visitsUpTo(arena, result, step) {
   return { width, height, counts };
 }
 
-function createArenaView({ canvas, stage, devicePixelRatio = 1 }) {
+/**
+ * @param {{canvas, stage, devicePixelRatio?: number, maxHeight?: () => number}} options
+ *   maxHeight: the tallest the picture may be (css px), so tall arenas leave the controls visible
+ */
+function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () => Infinity }) {
   const ctx = canvas.getContext('2d');
   let scene = null;
 
   function fit() {
     if (!scene) return;
     const { width, height } = extentOf(scene.arena);
-    const available = Math.min(MAX_CSS_WIDTH, stage.clientWidth - 8 || MAX_CSS_WIDTH);
-    const cssWidth = Math.max(200, available);
+    const available = Math.min(MAX_CSS_WIDTH, stage.clientWidth - 8 || MAX_CSS_WIDTH, maxHeight() * (width / height));
+    const cssWidth = Math.max(160, Math.floor(available));
     const cssHeight = Math.round(cssWidth * (height / width));
     canvas.style.width = `${cssWidth}px`;
     canvas.style.height = `${cssHeight}px`;

@@ -1,9 +1,10 @@
 'use strict';
-// The Blockly workspace: injected offline (no sounds, local media), rebuilt when the
-// language or toolbox level changes, and read and written only as AST (blocks/convert.js).
-const { defineBlocks, toolbox } = require('../../blocks');
-const { astToWorkspace, workspaceToAst } = require('../../blocks/convert');
-const { blocklyMessages } = require('./blockly-locale');
+// The Blockly workspace: injected offline (no sounds, local media, options from blocks/),
+// switched between languages and toolbox levels in place, and read and written only as AST
+// (blocks/convert.js) or as Blockly JSON (what a project stores).
+const {
+  defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, toolbox, astToWorkspace, workspaceToAst,
+} = require('../../blocks');
 
 const MEDIA_PATH = 'dist/media/';
 
@@ -13,36 +14,16 @@ const MEDIA_PATH = 'dist/media/';
  */
 function createEditor({ Blockly, container, onChange }) {
   let workspace = null;
-  let loading = 0;
   let settings = { level: 'beginner', language: 'en' };
+  // The workspace as last reported or loaded: Blockly also fires change events for its own
+  // loads and re-renders, so an edit is a change of this serialized form.
+  let lastJson = '';
 
-  function inject() {
-    Blockly.setLocale(blocklyMessages(settings.language));
-    defineBlocks(Blockly);
-    workspace = Blockly.inject(container, {
-      toolbox: toolbox({ level: settings.level }),
-      media: MEDIA_PATH,
-      sounds: false,
-      renderer: 'zelos',
-      trashcan: true,
-      zoom: { controls: true, wheel: true, startScale: 0.8, maxScale: 2, minScale: 0.4 },
-      move: { scrollbars: true, drag: true, wheel: false },
-      grid: { spacing: 24, length: 2, colour: '#e3e7f5', snap: true },
-    });
-    workspace.addChangeListener((event) => {
-      if (loading > 0 || event.isUiEvent) return;
-      onChange();
-    });
-  }
+  const serialized = () => JSON.stringify(Blockly.serialization.workspaces.save(workspace));
 
-  function withoutEvents(fn) {
-    loading += 1;
-    try {
-      fn();
-    } finally {
-      // Blockly fires change events asynchronously; let them drain before listening again.
-      setTimeout(() => { loading -= 1; }, 0);
-    }
+  function quietly(fn) {
+    fn();
+    lastJson = serialized();
   }
 
   const api = {
@@ -50,16 +31,26 @@ function createEditor({ Blockly, container, onChange }) {
     get settings() { return { ...settings }; },
     start(initial = {}) {
       settings = { ...settings, ...initial };
-      inject();
+      setLocale(Blockly, settings.language);
+      defineBlocks(Blockly);
+      workspace = Blockly.inject(container, {
+        ...injectOptions({ locale: settings.language, level: settings.level, media: MEDIA_PATH }),
+        grid: { spacing: 24, length: 2, colour: '#e3e7f5', snap: true },
+      });
+      setupWorkspace(Blockly, workspace);
+      workspace.addChangeListener((event) => {
+        if (event.isUiEvent) return;
+        const json = serialized();
+        if (json === lastJson) return;
+        lastJson = json;
+        onChange();
+      });
     },
-    /** The workspace as Blockly JSON (what a project stores). */
     saveJson() {
       return Blockly.serialization.workspaces.save(workspace);
     },
     loadJson(json) {
-      withoutEvents(() => {
-        Blockly.serialization.workspaces.load(json, workspace);
-      });
+      quietly(() => Blockly.serialization.workspaces.load(json, workspace));
     },
     /** The program the blocks show; its nodes carry block ids for highlighting. */
     getAst() {
@@ -71,13 +62,13 @@ function createEditor({ Blockly, container, onChange }) {
     highlight(blockId) {
       if (workspace) workspace.highlightBlock(blockId || null);
     },
-    /** Rebuilds the workspace in another language or toolbox level, keeping its blocks. */
-    reconfigure(next) {
-      const json = api.saveJson();
-      workspace.dispose();
-      settings = { ...settings, ...next };
-      inject();
-      api.loadJson(json);
+    setLanguage(language) {
+      settings = { ...settings, language };
+      quietly(() => switchLanguage(Blockly, workspace, language, { level: settings.level }));
+    },
+    setLevel(level) {
+      settings = { ...settings, level };
+      workspace.updateToolbox(toolbox({ level, locale: settings.language }));
     },
     resize() {
       if (workspace) Blockly.svgResize(workspace);

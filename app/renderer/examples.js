@@ -17,9 +17,15 @@ function arenaForExample(example, arenaNames) {
   return arenaNames.includes('colour') ? 'colour' : arenaNames[0];
 }
 
-function projectFromExample(example, arenaNames) {
-  if (example.kind === 'project') return parseProjectText(example.text, example.file);
-  return newProject({ title: example.title, text: example.text, arena: arenaForExample(example, arenaNames) });
+/** A short project title from a file name: maze3-solution.txt → Maze3 solution. */
+function titleFromFile(file) {
+  const words = file.replace(/\.[a-z]+$/, '').replace(/[-_]+/g, ' ').trim();
+  return words.charAt(0).toUpperCase() + words.slice(1);
 }
 
-module.exports = { arenaForExample, projectFromExample };
+function projectFromExample(example, arenaNames) {
+  if (example.kind === 'project') return parseProjectText(example.text, example.file);
+  return newProject({ title: titleFromFile(example.file), text: example.text, arena: arenaForExample(example, arenaNames) });
+}
+
+module.exports = { arenaForExample, projectFromExample, titleFromFile };

@@ -66,7 +66,9 @@ function startApp() {
     document.title = `${state.dirty ? '● ' : ''}${doc.project.title} – Evobot Studio`;
   }
 
-  const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: document.querySelector('.arena-stage'), devicePixelRatio: window.devicePixelRatio || 1 });
+  const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: document.querySelector('.arena-stage'), devicePixelRatio: window.devicePixelRatio || 1,
+    maxHeight: () => Math.max(240, window.innerHeight * 0.5),
+  });
   const showFlags = () => ({
     trail: $('show-trail').checked, heatmap: $('show-heatmap').checked,
     sensors: $('show-sensors').checked, legend: $('show-legend').checked,
@@ -214,14 +216,14 @@ function startApp() {
   $('language-select').addEventListener('change', () => {
     i18n.setLanguage($('language-select').value);
     i18n.apply(document);
-    editor.reconfigure({ language: i18n.language });
+    editor.setLanguage(i18n.language);
     runControls.relabel();
     renderArena(runControls.player);
     showDocumentState(session.state);
     savePreferences();
   });
   $('level-select').addEventListener('change', () => {
-    editor.reconfigure({ level: $('level-select').value });
+    editor.setLevel($('level-select').value);
     savePreferences();
   });
 

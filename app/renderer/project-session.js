@@ -10,7 +10,9 @@ const AUTOSAVE_DELAY_MS = 800;
 /**
  * @param {{host: {call: Function}, onState?: (state) => void, timers?: {set: Function, clear: Function}}} deps
  */
-function createProjectSession({ host, onState = () => {}, timers = { set: setTimeout, clear: clearTimeout } }) {
+const BROWSER_TIMERS = { set: (fn, ms) => setTimeout(fn, ms), clear: (id) => clearTimeout(id) };
+
+function createProjectSession({ host, onState = () => {}, timers = BROWSER_TIMERS }) {
   let fileName = null;
   let hash = null;
   let dirty = false;

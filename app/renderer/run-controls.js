@@ -33,7 +33,7 @@ function createRunControls({ sim, buttons, speedInput, speedLabel, t, request, o
     const playing = player.state === 'playing';
     buttons.run.setAttribute('aria-label', playing ? t('pause') : t('run'));
     buttons.run.querySelector('[data-i18n]').textContent = playing ? t('pause') : t('run');
-    buttons.run.querySelector('[aria-hidden]').textContent = playing ? '❚❚' : '▶';
+    buttons.run.classList.toggle('playing', playing);
     buttons.run.setAttribute('aria-pressed', String(playing));
     buttons.stop.disabled = !(playing || player.state === 'paused');
     buttons.reset.disabled = player.state === 'empty' || player.state === 'ready';

@@ -13,7 +13,7 @@ describe('examples menu', () => {
 
   test('a program example becomes a new project with its text', () => {
     const project = projectFromExample({ file: 'maze1-solution.txt', kind: 'program', title: 'Maze I solution', text: 'forward\n' }, names);
-    expect(project.title).toBe('Maze I solution');
+    expect(project.title).toBe('Maze1 solution');
     expect(project.arena.name).toBe('maze1');
     expect(project.program).toEqual({ text: 'forward\n', workspace: null });
   });
