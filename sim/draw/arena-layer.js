@@ -83,43 +83,56 @@ function drawBoundary(ctx, arena, transform) {
   ctx.restore();
 }
 
-/** One cell of a grid world; `eaten` food is drawn as an empty ring, so progress shows. */
-function drawGridCell(ctx, symbol, col, row, transform, eaten) {
-  const cell = snappedRect(transform, col, row, 1, 1);
-  const size = transform.toCanvasLength(1);
-  const centreX = cell.x + cell.width / 2;
-  const centreY = cell.y + cell.height / 2;
-  if (symbol === '#') {
-    ctx.fillStyle = cssColour(DEFAULTS.wall);
-    ctx.fillRect(cell.x, cell.y, cell.width, cell.height);
-  } else if (symbol === 'G') {
-    ctx.fillStyle = cssColour(DEFAULTS.goal);
-    ctx.fillRect(cell.x, cell.y, cell.width, cell.height);
-    drawFinishFlag(ctx, centreX, centreY, size * 0.9);
-  } else if (symbol === 'E') {
-    ctx.fillStyle = cssColour(DEFAULTS.entrance);
-    ctx.fillRect(cell.x, cell.y, cell.width, cell.height);
-  } else if (symbol === 'F') {
+/** [col, row] of every cell of a grid world holding `symbol`. */
+function cellsOf(arena, symbol) {
+  const cells = [];
+  arena.grid.forEach((line, row) => {
+    for (let col = 0; col < line.length; col += 1) if (line[col] === symbol) cells.push([col, row]);
+  });
+  return cells;
+}
+
+/** Fills the cells' squares as one path: a maze has thousands of wall cells, and one fill has no seams. */
+function fillCells(ctx, cells, transform, colour) {
+  if (cells.length === 0) return;
+  ctx.beginPath();
+  for (const [col, row] of cells) {
+    const cell = snappedRect(transform, col, row, 1, 1);
+    ctx.rect(cell.x, cell.y, cell.width, cell.height);
+  }
+  ctx.fillStyle = cssColour(colour);
+  ctx.fill();
+}
+
+/** Food as dots; food the path has walked over (`eatenCells`) as empty rings, so progress shows. */
+function drawFood(ctx, cells, transform, eatenCells) {
+  const radius = Math.max(transform.px(1), transform.toCanvasLength(0.3));
+  const dots = cells.filter(([col, row]) => !eatenCells.has(`${col},${row}`));
+  const rings = cells.filter(([col, row]) => eatenCells.has(`${col},${row}`));
+  for (const [group, paint] of [[dots, () => ctx.fill()], [rings, () => ctx.stroke()]]) {
+    if (group.length === 0) continue;
     ctx.beginPath();
-    ctx.arc(centreX, centreY, Math.max(1, size * 0.3), 0, 2 * Math.PI);
-    if (eaten) {
-      ctx.strokeStyle = cssColour(DEFAULTS.food, 0.5);
-      ctx.lineWidth = Math.max(1, size * 0.08);
-      ctx.stroke();
-    } else {
-      ctx.fillStyle = cssColour(DEFAULTS.food);
-      ctx.fill();
+    for (const [col, row] of group) {
+      const centre = transform.worldToCanvas(col + 0.5, row + 0.5);
+      ctx.moveTo(centre.x + radius, centre.y);
+      ctx.arc(centre.x, centre.y, radius, 0, 2 * Math.PI);
     }
+    ctx.fillStyle = cssColour(DEFAULTS.food);
+    ctx.strokeStyle = cssColour(DEFAULTS.food, 0.5);
+    ctx.lineWidth = Math.max(transform.px(1), transform.toCanvasLength(0.08));
+    paint();
   }
 }
 
-/** The grid cells whose symbol is one of `symbols` (floor-like cells go under the heatmap). */
-function drawGridWorld(ctx, arena, transform, symbols, eatenCells = new Set()) {
-  arena.grid.forEach((line, row) => {
-    for (let col = 0; col < line.length; col += 1) {
-      if (symbols.includes(line[col])) drawGridCell(ctx, line[col], col, row, transform, eatenCells.has(`${col},${row}`));
-    }
-  });
+/** Grid cells that belong under the heatmap: the entrance and the goal (with its flag). */
+function drawGridFloor(ctx, arena, transform) {
+  fillCells(ctx, cellsOf(arena, 'E'), transform, DEFAULTS.entrance);
+  const goals = cellsOf(arena, 'G');
+  fillCells(ctx, goals, transform, DEFAULTS.goal);
+  for (const [col, row] of goals) {
+    const centre = transform.worldToCanvas(col + 0.5, row + 0.5);
+    drawFinishFlag(ctx, centre.x, centre.y, transform.toCanvasLength(0.9));
+  }
 }
 
 /** Faint lines every `step` world units, the cells of the visit-count grid. */
@@ -151,13 +164,16 @@ function drawFloor(ctx, arena, transform) {
   const extent = arenaExtent(arena);
   fillShape(ctx, { shape: 'rect', x: 0, y: 0, w: extent.width, h: extent.height }, transform, arena.floor || DEFAULTS.floor);
   for (const region of arena.regions || []) fillShape(ctx, region, transform, region.colour || DEFAULTS.floor);
-  if (arena.kind === 'grid') drawGridWorld(ctx, arena, transform, 'GE');
+  if (arena.kind === 'grid') drawGridFloor(ctx, arena, transform);
   if (arena.goal) drawGoalShape(ctx, arena.goal, transform);
 }
 
 /** Everything solid on top of the floor (and the heatmap): walls, obstacles, grid cells, boundary. */
 function drawStructure(ctx, arena, transform, { grid = false, eatenCells = new Set() } = {}) {
-  if (arena.kind === 'grid') drawGridWorld(ctx, arena, transform, '#F', eatenCells);
+  if (arena.kind === 'grid') {
+    fillCells(ctx, cellsOf(arena, '#'), transform, DEFAULTS.wall);
+    drawFood(ctx, cellsOf(arena, 'F'), transform, eatenCells);
+  }
   drawSolids(ctx, arena.walls, transform, DEFAULTS.wall);
   drawSolids(ctx, arena.obstacles, transform, DEFAULTS.obstacle);
   if (grid) drawGridLines(ctx, arena, transform, arena.kind === 'grid' ? 1 : arena.cellSize);

@@ -30,17 +30,27 @@ function drawHeatmap(ctx, arena, visits, transform, { scale = 'log', alpha = HEA
   const cellW = extent.width / visits.width;
   const cellH = extent.height / visits.height;
   const max = maxVisits(visits);
+  // One path per distinct count (cells sharing a count share a colour): a few dozen fills
+  // instead of one per cell, which keeps a 100×100 world quick to redraw every frame.
+  const cellsByCount = new Map();
+  visits.counts.forEach((count, i) => {
+    if (!(count > 0)) return;
+    if (!cellsByCount.has(count)) cellsByCount.set(count, []);
+    cellsByCount.get(count).push(i);
+  });
   ctx.save();
   ctx.globalAlpha = alpha;
-  for (let row = 0; row < visits.height; row += 1) {
-    for (let col = 0; col < visits.width; col += 1) {
-      const count = visits.counts[row * visits.width + col];
-      if (!(count > 0)) continue;
+  for (const [count, cells] of cellsByCount) {
+    ctx.beginPath();
+    for (const i of cells) {
+      const col = i % visits.width;
+      const row = (i - col) / visits.width;
       const cell = snappedRect(transform, col * cellW, row * cellH, cellW, cellH);
-      const [r, g, b] = heatmapColour(countToUnit(count, max, scale));
-      ctx.fillStyle = `rgb(${r}, ${g}, ${b})`;
-      ctx.fillRect(cell.x, cell.y, cell.width, cell.height);
+      ctx.rect(cell.x, cell.y, cell.width, cell.height);
     }
+    const [r, g, b] = heatmapColour(countToUnit(count, max, scale));
+    ctx.fillStyle = `rgb(${r}, ${g}, ${b})`;
+    ctx.fill();
   }
   ctx.restore();
   return max;
