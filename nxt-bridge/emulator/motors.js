@@ -110,7 +110,7 @@ function createOutputs({ overshootDeg = 0 } = {}) {
       if (done) {
         // The firmware copies TachoCount and the goal of one motor to the other (§2.1).
         follower.tachoZero = Math.round(follower.position) - counter(leader, leader.tachoZero);
-        follower.goal = leader.goal;
+        follower.goal = leader.goal - leader.tachoZero + follower.tachoZero; // the same goal in TachoCount terms
         follower.limited = leader.limited;
         finish(leader);
         finish(follower);

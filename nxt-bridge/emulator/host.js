@@ -1,0 +1,83 @@
+'use strict';
+// Puts an emulated firmware behind a byte stream, as the brick's Bluetooth module does: incoming
+// bytes are deframed and handed over after the link latency, replies go back framed after latency
+// plus jitter. Everything is scheduled in brick milliseconds; start() drives the brick from the
+// wall clock (that is the device, not the simulator), optionally faster (`speed` brick ms per
+// wall ms), and tests can call advance(ms) instead for a fully deterministic run.
+const { frame, createDeframer } = require('../framing');
+const { createRng } = require('../../sim/rng');
+
+const STALE_PARTIAL_MS = 200; // a half frame that long unfinished is dropped (the client went away)
+
+/**
+ * @param {{createFirmware: function(object): object, firmwareOptions?: object, write: function(Uint8Array),
+ *   latencyMs?: number, jitterMs?: number, seed?: number, speed?: number}} options
+ */
+function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, latencyMs = 0, jitterMs = 0, seed = 7, speed = 1 }) {
+  const rng = createRng(seed);
+  const delay = () => latencyMs + (jitterMs > 0 ? rng.next() * jitterMs : 0);
+  const inbound = []; // {at, telegram}
+  const outbound = []; // {at, bytes}
+  const deframer = createDeframer();
+  let partialSince = null;
+  let timer = null;
+  let lastWall = 0;
+  let lastOutAt = 0;
+
+  const firmware = createFirmware({
+    ...firmwareOptions,
+    onReply(reply) {
+      // Replies leave in order: a later one never overtakes an earlier one.
+      lastOutAt = Math.max(lastOutAt, firmware.now + delay());
+      outbound.push({ at: lastOutAt, bytes: frame(reply) });
+    },
+  });
+
+  function input(chunk) {
+    const telegrams = deframer.push(chunk instanceof Uint8Array ? chunk : Uint8Array.from(chunk));
+    partialSince = deframer.buffered > 0 ? (partialSince === null ? firmware.now : partialSince) : null;
+    const at = firmware.now + delay();
+    for (const telegram of telegrams) inbound.push({ at, telegram });
+  }
+
+  function tick() {
+    while (inbound.length && inbound[0].at <= firmware.now) firmware.receive(inbound.shift().telegram);
+    firmware.tick();
+    while (outbound.length && outbound[0].at <= firmware.now) write(outbound.shift().bytes);
+    if (partialSince !== null && firmware.now - partialSince > STALE_PARTIAL_MS) {
+      deframer.reset();
+      partialSince = null;
+    }
+  }
+
+  function advance(ms) {
+    for (let i = 0; i < ms; i++) tick();
+  }
+
+  return {
+    firmware,
+    input,
+    advance,
+    start({ intervalMs = 2 } = {}) {
+      lastWall = Date.now();
+      let owed = 0;
+      timer = setInterval(() => {
+        const wall = Date.now();
+        owed += (wall - lastWall) * speed;
+        lastWall = wall;
+        // Catch up, but never more than a second of brick time in one go (a stalled host).
+        const ticks = Math.min(Math.floor(owed), 1000);
+        owed = Math.min(owed - ticks, 1000);
+        advance(ticks);
+      }, intervalMs);
+    },
+    stop() {
+      clearInterval(timer);
+      timer = null;
+    },
+    /** Forget a half-received frame (the client closed the port). */
+    resetInput: () => deframer.reset(),
+  };
+}
+
+module.exports = { createEmulatorHost };

@@ -1,0 +1,135 @@
+'use strict';
+// One conversation with a brick over a byte transport: framing, one request in flight at a time
+// (replies carry no id, only the opcode), a timeout on every reply, and rate-limited sends (§6:
+// the brick takes one telegram per ms and wants a pause after answering). Pure: no Node built-ins.
+//
+// A transport is {write(Uint8Array) → Promise|void, onData(fn), onClose(fn), close() → Promise|void}.
+const { encodeRequest, decodeReply, replyKeyOf, expectOk } = require('./codec');
+const { frame, createDeframer, usbTransfer } = require('./framing');
+const { timeoutError, closedError } = require('./errors');
+const { createEmitter } = require('./emitter');
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+/**
+ * @param {object} transport
+ * @param {{replyTimeoutMs?: number, sendSpacingMs?: number, turnaroundMs?: number, usb?: boolean}} [options]
+ *   sendSpacingMs: least time between two sends; turnaroundMs: least time after a reply before the next send
+ * @returns link with call(), send(), request(), close() and events 'closed', 'garbage'
+ */
+function createLink(transport, options = {}) {
+  const { replyTimeoutMs = 1000, sendSpacingMs = 5, turnaroundMs = 0, usb = false } = options;
+  const events = createEmitter();
+  const deframer = createDeframer();
+  let waiting = null; // {op, system, resolve, reject, timer}
+  let chain = Promise.resolve(); // serialises every send
+  let lastSend = -Infinity;
+  let lastReply = -Infinity;
+  let closed = null; // the reason, once closed
+  const stats = { sent: 0, replies: 0, timeouts: 0, discarded: 0 };
+
+  function onTelegram(telegram) {
+    let reply;
+    try {
+      reply = decodeReply(telegram, waiting ? { system: waiting.system } : {});
+    } catch (err) {
+      stats.discarded += 1;
+      events.emit('garbage', { bytes: telegram, reason: err.message });
+      return;
+    }
+    if (!waiting || reply.op !== waiting.op) {
+      stats.discarded += 1; // a late reply to a request that already timed out
+      events.emit('garbage', { bytes: telegram, reason: `unexpected reply to opcode 0x${reply.op.toString(16)}` });
+      return;
+    }
+    const w = waiting;
+    waiting = null;
+    clearTimeout(w.timer);
+    lastReply = Date.now();
+    stats.replies += 1;
+    w.resolve(reply);
+  }
+
+  transport.onData((chunk) => {
+    const data = chunk instanceof Uint8Array ? chunk : Uint8Array.from(chunk);
+    if (usb) onTelegram(data);
+    else deframer.push(data).forEach(onTelegram);
+  });
+  transport.onClose((why) => shutDown(why || 'the port closed'));
+
+  function shutDown(why) {
+    if (closed) return;
+    closed = why;
+    if (waiting) {
+      clearTimeout(waiting.timer);
+      waiting.reject(closedError(why));
+      waiting = null;
+    }
+    events.emit('closed', why);
+  }
+
+  async function pace() {
+    const now = Date.now();
+    const wait = Math.max(lastSend + sendSpacingMs, lastReply + turnaroundMs) - now;
+    if (wait > 0) await sleep(wait);
+  }
+
+  function enqueue(job) {
+    const run = chain.then(job);
+    chain = run.catch(() => {});
+    return run;
+  }
+
+  async function write(telegram) {
+    if (closed) throw closedError(closed);
+    await pace();
+    lastSend = Date.now();
+    stats.sent += 1;
+    await transport.write(usb ? usbTransfer(telegram) : frame(telegram));
+  }
+
+  /** Sends a command and resolves with its decoded reply {command, status, statusName, ok, values}. */
+  function request(name, values = {}, { timeoutMs = replyTimeoutMs } = {}) {
+    const telegram = encodeRequest(name, values);
+    const { op, system } = replyKeyOf(name);
+    return enqueue(async () => {
+      if (closed) throw closedError(closed);
+      const reply = new Promise((resolve, reject) => {
+        waiting = {
+          op, system, resolve, reject,
+          timer: setTimeout(() => {
+            waiting = null;
+            stats.timeouts += 1;
+            deframer.reset(); // whatever half frame is buffered can only be garbage now
+            reject(timeoutError(name, timeoutMs));
+          }, timeoutMs),
+        };
+      });
+      try {
+        await write(telegram);
+      } catch (err) {
+        clearTimeout(waiting && waiting.timer);
+        waiting = null;
+        throw err;
+      }
+      return reply;
+    });
+  }
+
+  return {
+    request,
+    /** Sends a command and resolves with its values; a non-success status rejects with NxtStatusError. */
+    call: async (name, values, opts) => expectOk(await request(name, values, opts)),
+    /** Sends a command with bit 7 set: the brick executes it and does not answer. */
+    send: (name, values = {}) => enqueue(() => write(encodeRequest(name, values, { reply: false }))),
+    on: events.on,
+    stats,
+    get closed() { return closed; },
+    async close(why = 'closed by the program') {
+      shutDown(why);
+      await transport.close();
+    },
+  };
+}
+
+module.exports = { createLink };

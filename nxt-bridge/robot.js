@@ -1,0 +1,351 @@
+'use strict';
+// NxtRobot: the Robot interface on a tethered NXT with the stock firmware. The same language
+// machine that drives the simulator drives the brick: each action becomes direct commands (tacho-
+// limited synchronised moves, spins by angle from the robot profile), the sensors are refreshed
+// between actions, and the pose comes from RotationCount odometry. Pure: runs in Node and the app.
+const lang = require('../lang');
+const { makeProfile } = require('../sim/profile');
+const { createColourClassifier } = require('../sim/colour-sensor');
+const { mazeFitness } = require('../sim/metrics');
+const { createRng } = require('../sim/rng');
+const { OutputPort, OutputMode, RegulationMode, RunState, SensorType, SensorMode, Property } = require('./constants');
+const sensors = require('./sensors');
+const { createOdometry } = require('./odometry');
+const { createEmitter } = require('./emitter');
+const { NxtLinkError } = require('./errors');
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+const GOAL_MARKER_PORT = 1; // S2: the emulator's goal marker (docs/nxt.md)
+const PROGRAM_SEED_SALT = 0x5bd1e995; // as the simulator's episode runner: `random` gets its own stream
+const MOVES = new Set(['forward', 'backward', 'forward-until-bump']);
+const TURNS = new Set(['left', 'right', 'turn-around']);
+
+function sensorsUsed(node, found = new Set()) {
+  if (Array.isArray(node)) node.forEach((n) => sensorsUsed(n, found));
+  else if (node && typeof node === 'object') {
+    if (node.type === 'Sensor') found.add(node.name);
+    Object.values(node).forEach((v) => sensorsUsed(v, found));
+  }
+  return found;
+}
+
+/**
+ * @param {object} link from createLink
+ * @param {object} [options]
+ * @param {object} [options.profile] robot profile (sim/profile.js)
+ * @param {'marker'|'colour'|'none'} [options.goal] how `goal-reached?` is sensed: the emulator's S2 goal marker,
+ *   the colour sensor seeing `goalColour`, or never
+ * @param {string} [options.goalColour] arena colour name of the goal region (goal: 'colour')
+ * @param {number} [options.pollMs] pause between two status polls while a move runs
+ * @param {number} [options.keepAliveMs] KEEPALIVE period (the brick sleeps otherwise, §6)
+ * @param {number} [options.batteryLowMv] below this, a 'battery' event carries low: true
+ */
+function createNxtRobot(link, options = {}) {
+  const {
+    profile = makeProfile(), goal = 'marker', goalColour = 'yellow', pollMs = 10, keepAliveMs = 30000,
+    batteryLowMv = 6500,
+  } = options;
+  const events = createEmitter();
+  const classifier = createColourClassifier(profile);
+  const port = (name) => {
+    const p = OutputPort[profile.ports[name]];
+    if (p === undefined) throw new NxtLinkError(`profile port ${name} = '${profile.ports[name]}' is not A, B or C`, 'BAD_PORT');
+    return p;
+  };
+  const left = port('leftMotor');
+  const right = port('rightMotor');
+  const touch = sensors.inputPort(profile.ports.touch);
+  const colour = sensors.inputPort(profile.ports.colour);
+  const sonar = sensors.inputPort(profile.ports.ultrasonic);
+  const degPerCm = 360 / (Math.PI * (profile.wheelDiameterMm / 10));
+  const wheelDegPerTurnDeg = profile.trackWidthMm / profile.wheelDiameterMm; // §7.2: N = θ·W/D
+  // Positive turn ratio slows MotorOne (the lower port): with the left wheel as MotorOne, +100 spins left.
+  const leftSpinRatio = left < right ? 100 : -100;
+  const odometry = createOdometry(profile, options.startPose);
+  const errors = [];
+  let straightDeg = 0; // cumulative intended wheel degrees, so rounding never accumulates
+  let spinDeg = 0;
+  let moving = false;
+  let stopRequested = false;
+  let keepAliveTimer = null;
+  let closed = false;
+
+  function report(err) {
+    errors.push(err.message);
+    events.emit('error', err);
+  }
+
+  link.on('closed', (why) => {
+    closed = true;
+    clearInterval(keepAliveTimer);
+    moving = false;
+    events.emit('disconnected', { reason: why });
+  });
+
+  async function battery() {
+    const { millivolts } = await link.call('getBatteryLevel');
+    const status = { millivolts, low: millivolts < batteryLowMv };
+    events.emit('battery', status);
+    return status;
+  }
+
+  async function keepAlive() {
+    try {
+      await link.call('keepAlive');
+      await battery();
+    } catch (err) {
+      report(err);
+    }
+  }
+
+  /** Configures the sensors as the profile wires them and starts the keep-alive (call once). */
+  async function start() {
+    await sensors.configureInput(link, touch, SensorType.SWITCH, SensorMode.BOOLEAN);
+    if (goal === 'marker') await sensors.configureInput(link, GOAL_MARKER_PORT, SensorType.SWITCH, SensorMode.BOOLEAN);
+    await sensors.configureInput(link, colour, SensorType.COLOR_FULL, SensorMode.RAW);
+    await sensors.startUltrasonic(link, sonar);
+    await link.call('keepAlive');
+    await updatePose();
+    keepAliveTimer = setInterval(keepAlive, keepAliveMs);
+    if (keepAliveTimer.unref) keepAliveTimer.unref();
+    const b = await battery();
+    events.emit('connected', { battery: b });
+  }
+
+  async function updatePose() {
+    const w = await sensors.readWheels(link, left, right);
+    const pose = odometry.update(w.left.rotationCount, w.right.rotationCount);
+    events.emit('pose', pose);
+    return { wheels: w, pose };
+  }
+
+  async function coast() {
+    for (const p of [left, right]) {
+      await link.send('setOutputState', { port: p, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0 });
+    }
+    moving = false;
+  }
+
+  /**
+   * A tacho-limited synchronised move of both wheels (§7.1, §7.2); resolves when the brick reports
+   * both idle, or when `until()` turns true or stop() is called (then the motors coast).
+   */
+  async function syncMove({ power, limit, turnRatio, until }) {
+    if (limit <= 0) return { interrupted: false };
+    stopRequested = false;
+    for (const p of [left, right]) await link.send('resetMotorPosition', { port: p, relative: true });
+    for (const p of [Math.min(left, right), Math.max(left, right)]) {
+      await link.send('setOutputState', {
+        port: p, power, mode: OutputMode.MOTOR_ON | OutputMode.REGULATED, regulationMode: RegulationMode.MOTOR_SYNC,
+        turnRatio, runState: RunState.RUNNING, tachoLimit: limit,
+      });
+    }
+    moving = true;
+    const expectedMs = (limit / (Math.abs(power) / 100)) * 3 + 5000;
+    const started = Date.now();
+    for (;;) {
+      await sleep(pollMs);
+      const { wheels } = await updatePose();
+      if (!wheels.left.running && !wheels.right.running) break;
+      if (stopRequested || (until && (await until()))) {
+        await coast();
+        return { interrupted: true };
+      }
+      if (Date.now() - started > expectedMs) {
+        await coast();
+        throw new NxtLinkError(`the move did not finish within ${Math.round(expectedMs)} ms (wheels blocked?)`, 'MOVE_TIMEOUT');
+      }
+    }
+    moving = false;
+    return { interrupted: false };
+  }
+
+  const pressed = () => sensors.readTouch(link, touch);
+
+  async function drive(cm) {
+    const target = straightDeg + cm * degPerCm;
+    const limit = Math.abs(Math.round(target) - Math.round(straightDeg));
+    straightDeg = target;
+    // Driving forward, the bumper stops the robot (the wheels would stall at the wall).
+    return syncMove({ power: Math.sign(cm) * profile.motorPower, limit, turnRatio: 0, until: cm > 0 ? pressed : null });
+  }
+
+  async function turn(degreesLeft) {
+    const target = spinDeg + degreesLeft * wheelDegPerTurnDeg;
+    const limit = Math.abs(Math.round(target) - Math.round(spinDeg));
+    spinDeg = target;
+    return syncMove({ power: profile.motorPower, limit, turnRatio: degreesLeft >= 0 ? leftSpinRatio : -leftSpinRatio });
+  }
+
+  async function forwardUntilBump() {
+    const limit = Math.round(profile.forwardUntilBumpMaxCm * degPerCm);
+    return syncMove({ power: profile.motorPower, limit, turnRatio: 0, until: pressed });
+  }
+
+  /** Every sensor at once (what the panel's monitors show). */
+  async function snapshot(wanted = null) {
+    const want = (name) => !wanted || wanted.has(name);
+    const s = {};
+    if (want('bump')) s.bumped = await pressed();
+    if (want('distance')) s.distanceCm = await sensors.readUltrasonic(link, sonar);
+    if (want('colour')) {
+      const rgb = await sensors.readColourRgb(link, colour);
+      s.colour = { ...rgb, name: classifier.classify([rgb.r, rgb.g, rgb.b]) };
+    }
+    if (want('goal')) s.goalReached = await goalReached(s);
+    return s;
+  }
+
+  async function goalReached(s) {
+    if (goal === 'marker') return sensors.readTouch(link, GOAL_MARKER_PORT);
+    if (goal === 'colour') {
+      const c = s.colour || (await sensors.readColourRgb(link, colour));
+      return classifier.matches([c.r, c.g, c.b], goalColour);
+    }
+    return false;
+  }
+
+  function wantedFor(names) {
+    const wanted = new Set(['goal']);
+    if (names.has('obstacle-ahead?') || names.has('distance')) wanted.add('distance');
+    if (names.has('bumped?')) wanted.add('bump');
+    if (names.has('colour-ahead?') || names.has('colour')) wanted.add('colour');
+    return wanted;
+  }
+
+  /**
+   * Plays a program tethered: the same counters as `evobot run` (sim/episode.js).
+   * @param {object} program a Program AST
+   * @param {{steps?: number, seed?: number, onStep?: function(object)}} [opts]
+   */
+  async function run(program, { steps = 300, seed = 0, onStep = () => {} } = {}) {
+    const compiled = lang.compile(program);
+    const wanted = wantedFor(sensorsUsed(program));
+    const rng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
+    const threshold = profile.obstacleThresholdCm;
+    let snap = await snapshot(wanted);
+    let obstacleSeen = false;
+    let lastMoved = false;
+    const machine = lang.createMachine(compiled, {
+      random: rng.next,
+      sense(name, arg) {
+        switch (name) {
+          case 'obstacle-ahead?': {
+            const seen = snap.distanceCm < threshold;
+            if (seen) obstacleSeen = true;
+            return seen;
+          }
+          case 'distance': return snap.distanceCm;
+          case 'bumped?': return snap.bumped;
+          case 'colour-ahead?': return classifier.matches([snap.colour.r, snap.colour.g, snap.colour.b], arg);
+          case 'colour': return snap.colour.name;
+          case 'moving?': return lastMoved;
+          case 'food-ahead?': return false;
+          case 'goal-reached?': return snap.goalReached;
+          default: throw new NxtLinkError(`the NXT has no sensor '${name}'`, 'NO_SENSOR');
+        }
+      },
+    });
+    const counters = { steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0 };
+    stopRequested = false;
+    let stopped = false;
+    for (let step = 1; step <= steps && !snap.goalReached; step++) {
+      if (stopRequested || closed) { stopped = true; break; }
+      obstacleSeen = false;
+      const action = machine.next();
+      const before = odometry.pose;
+      let bumped = false;
+      await perform(action);
+      if (MOVES.has(action.name)) {
+        counters.moves += 1;
+        bumped = action.name !== 'backward' && (await pressed());
+        const after = odometry.pose;
+        lastMoved = Math.hypot(after.x - before.x, after.y - before.y) > 0.05;
+      } else {
+        lastMoved = false;
+        if (TURNS.has(action.name)) counters.turns += 1;
+      }
+      if (bumped) counters.bumps += 1;
+      if (obstacleSeen) counters.obstaclesDetected += 1;
+      counters.steps = step;
+      snap = await snapshot(wanted);
+      onStep({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: bumped, sensors: snap });
+    }
+    return {
+      goalReached: Boolean(snap.goalReached),
+      ...counters,
+      stopped,
+      fitness: { maze: mazeFitness({ maxSteps: steps, ...counters, goalReached: Boolean(snap.goalReached) }) },
+      pose: odometry.pose,
+    };
+  }
+
+  async function perform(action) {
+    const stepCm = profile.stepLengthCm;
+    switch (action.name) {
+      case 'forward': return drive(stepCm);
+      case 'backward': return drive(-stepCm);
+      case 'forward-until-bump': return forwardUntilBump();
+      case 'left': return turn(action.arg === undefined ? profile.turnAngleDeg : Number(action.arg));
+      case 'right': return turn(-(action.arg === undefined ? profile.turnAngleDeg : Number(action.arg)));
+      case 'turn-around': return turn(180);
+      case 'stop': return coast();
+      case 'beep': return link.send('playTone', { frequencyHz: 880, durationMs: 100 });
+      case 'wait': return sleep(Math.max(0, Number(action.arg) || 0));
+      default: return undefined; // idle: a step passes
+    }
+  }
+
+  return {
+    on: events.on,
+    start,
+    run,
+    sensors: () => snapshot(null),
+    // Thesis Table 3.1 (NXTLogo), one method each.
+    forward: (cm = profile.stepLengthCm) => drive(cm),
+    backward: (cm = profile.stepLengthCm) => drive(-cm),
+    forwardUntilBump,
+    turnLeft: (deg = profile.turnAngleDeg) => turn(deg),
+    turnRight: (deg = profile.turnAngleDeg) => turn(-deg),
+    /** Stops any running move (coast), preempting it. */
+    async stop() {
+      stopRequested = true;
+      await coast();
+    },
+    bumpData: pressed,
+    colourData: async () => ({ ...(await sensors.readColourRgb(link, colour)), ...(await sensors.readColourNumber(link, colour)) }),
+    ultrasonicData: () => sensors.readUltrasonic(link, sonar),
+    angleData: async () => (await updatePose()).pose.heading,
+    tachoData: async () => {
+      const { wheels } = await updatePose();
+      return { left: wheels.left.rotationCount, right: wheels.right.rotationCount };
+    },
+    moving: async () => {
+      const { wheels } = await updatePose();
+      return wheels.left.running || wheels.right.running;
+    },
+    /** Pops the most recent error message (thesis `get-errors`), or null. */
+    getErrors: () => (errors.length ? errors.pop() : null),
+    battery,
+    get pose() { return odometry.pose; },
+    get isMoving() { return moving; },
+    /** Thesis `terminate`: motors coast if the link still works, then the connection closes. */
+    async terminate() {
+      clearInterval(keepAliveTimer);
+      stopRequested = true;
+      if (!closed) {
+        try {
+          await coast();
+          await link.call('getBatteryLevel'); // a round trip: the coast commands have been taken
+        } catch (err) {
+          report(err);
+        }
+        await link.close('terminated');
+      }
+    },
+    /** Sleep timeout of the brick in ms (0 = never), for the panel. */
+    sleepTimeout: async () => (await link.call('getProperty', { property: Property.SLEEP_TIMEOUT })).value,
+  };
+}
+
+module.exports = { createNxtRobot, sensorsUsed, GOAL_MARKER_PORT };

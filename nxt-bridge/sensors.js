@@ -1,0 +1,90 @@
+'use strict';
+// Reading the NXT 2.0 kit's sensors with direct commands (§2.2, §4, §5), over a link.
+const { SensorType, SensorMode, Status, Ultrasonic: US, ModuleId, ColourNumber, InputPort } = require('./constants');
+const { NxtStatusError } = require('./codec');
+const { adcToRgb } = require('./colour-scale');
+const { NxtLinkError } = require('./errors');
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+const COLOUR_NAMES = Object.fromEntries(Object.entries(ColourNumber).map(([k, v]) => [v, k.toLowerCase()]));
+
+/** 'S1'..'S4' → 0..3, with a clear error for anything else. */
+function inputPort(name) {
+  const port = InputPort[String(name).toUpperCase()];
+  if (port === undefined) throw new NxtLinkError(`unknown sensor port '${name}' (expected S1..S4)`, 'BAD_PORT');
+  return port;
+}
+
+/** Sets a port's type and mode, then waits until the brick reports valid data (or gives up). */
+async function configureInput(link, port, sensorType, sensorMode, { timeoutMs = 2000 } = {}) {
+  await link.call('setInputMode', { port, sensorType, sensorMode });
+  const started = Date.now();
+  for (;;) {
+    const v = await link.call('getInputValues', { port });
+    if (v.valid) return v;
+    if (Date.now() - started > timeoutMs) {
+      throw new NxtLinkError(`the sensor on S${port + 1} never became ready (is it plugged in?)`, 'SENSOR_NOT_READY');
+    }
+    await sleep(20);
+  }
+}
+
+/** Touch sensor: true while pressed (BOOLEAN mode, §2.2). */
+async function readTouch(link, port) {
+  return (await link.call('getInputValues', { port })).scaled === 1;
+}
+
+/** Starts the ultrasonic sensor's continuous mode (after the port is LOWSPEED_9V and valid). */
+async function startUltrasonic(link, port) {
+  await configureInput(link, port, SensorType.LOWSPEED_9V, SensorMode.RAW);
+  await link.call('lsWrite', { port, txData: [US.ADDRESS, US.REG_COMMAND, US.CMD_CONTINUOUS], rxLength: 0 });
+}
+
+/**
+ * Ultrasonic distance in cm (255 = no echo). One reply-less LSWRITE, then LSREAD until the bytes are
+ * there (§4 "optimisation"): bus errors retry the whole read, as nxt-python does.
+ */
+async function readUltrasonic(link, port, { attempts = 3, polls = 30 } = {}) {
+  let lastStatus = null;
+  for (let attempt = 0; attempt < attempts; attempt++) {
+    await link.send('lsWrite', { port, txData: [US.ADDRESS, US.REG_MEASUREMENT_0], rxLength: 1 });
+    for (let i = 0; i < polls; i++) {
+      const reply = await link.request('lsRead', { port });
+      if (reply.ok && reply.values.bytesRead > 0) return reply.values.data[reply.values.bytesRead - 1];
+      lastStatus = reply.status;
+      if (reply.status !== Status.PENDING_COMMUNICATION && !reply.ok) break;
+      await sleep(2);
+    }
+  }
+  throw new NxtStatusError('ultrasonic read', lastStatus === null ? Status.BUS_ERROR : lastStatus);
+}
+
+/** Colour sensor in COLORFULL: RGB (0–255) from the Input IOMap, one round trip (§5). */
+async function readColourRgb(link, port) {
+  const { data } = await link.call('ioMapRead', { moduleId: ModuleId.INPUT, offset: 80 + 84 * port + 52, count: 29 });
+  const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  const raw = (i) => view.getUint16(8 + 2 * i, true);
+  return { r: adcToRgb(raw(0)), g: adcToRgb(raw(1)), b: adcToRgb(raw(2)) };
+}
+
+/** Colour sensor: the firmware's colour number and name (1 black … 6 white). */
+async function readColourNumber(link, port) {
+  const number = (await link.call('getInputValues', { port })).scaled;
+  return { number, name: COLOUR_NAMES[number] || 'none' };
+}
+
+/** Left and right wheel counters from the same millisecond: one Output IOMap read (§6). */
+async function readWheels(link, leftPort, rightPort) {
+  const { data } = await link.call('ioMapRead', { moduleId: ModuleId.OUTPUT, offset: 0, count: 96 });
+  const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  const wheel = (p) => ({
+    rotationCount: view.getInt32(32 * p + 8, true),
+    tachoCount: view.getInt32(32 * p, true),
+    running: data[32 * p + 25] !== 0,
+  });
+  return { left: wheel(leftPort), right: wheel(rightPort) };
+}
+
+module.exports = {
+  inputPort, configureInput, readTouch, startUltrasonic, readUltrasonic, readColourRgb, readColourNumber, readWheels,
+};
