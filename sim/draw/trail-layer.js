@@ -46,7 +46,51 @@ function trailWidth(arena, transform) {
   return Math.max(transform.px(2.5), Math.min(transform.px(6), transform.toCanvasLength(unit)));
 }
 
-/** Draws the trail and a ring at its start; `path` entries are [x, y, heading]. */
+/**
+ * Where the direction marks go: every `spacing` px of travel along each run, skipping spots
+ * within half a spacing of an earlier mark, so a loop driven twenty times is marked once.
+ * Turns on the spot add no travel and so no marks. Returns [{x, y, dx, dy}] in canvas px.
+ */
+function directionMarks(runs, transform, spacing) {
+  const marks = [];
+  const crowded = (x, y) => marks.some((m) => Math.hypot(m.x - x, m.y - y) < spacing / 2);
+  for (const run of runs) {
+    let untilNext = spacing / 2;
+    for (let i = 1; i < run.length; i += 1) {
+      const a = transform.worldToCanvas(run[i - 1].x, run[i - 1].y);
+      const b = transform.worldToCanvas(run[i].x, run[i].y);
+      const length = Math.hypot(b.x - a.x, b.y - a.y);
+      if (length === 0) continue;
+      const [dx, dy] = [(b.x - a.x) / length, (b.y - a.y) / length];
+      for (; untilNext <= length; untilNext += spacing) {
+        const [x, y] = [a.x + dx * untilNext, a.y + dy * untilNext];
+        if (!crowded(x, y)) marks.push({ x, y, dx, dy });
+      }
+      untilNext -= length;
+    }
+  }
+  return marks;
+}
+
+/** White arrowheads on the line, so the direction the robot went reads from a still picture. */
+function drawDirectionMarks(ctx, runs, transform, width) {
+  const size = width * 2.4;
+  ctx.beginPath();
+  for (const { x, y, dx, dy } of directionMarks(runs, transform, transform.px(90))) {
+    ctx.moveTo(x + dx * size * 0.6, y + dy * size * 0.6);
+    ctx.lineTo(x - dx * size * 0.4 - dy * size * 0.45, y - dy * size * 0.4 + dx * size * 0.45);
+    ctx.lineTo(x - dx * size * 0.15, y - dy * size * 0.15);
+    ctx.lineTo(x - dx * size * 0.4 + dy * size * 0.45, y - dy * size * 0.4 - dx * size * 0.45);
+    ctx.closePath();
+  }
+  ctx.fillStyle = '#ffffff';
+  ctx.fill();
+  ctx.lineWidth = transform.px(1);
+  ctx.strokeStyle = TRAIL_COLOUR;
+  ctx.stroke();
+}
+
+/** Draws the trail, its direction marks and a ring at its start; `path` entries are [x, y, heading]. */
 function drawTrail(ctx, arena, path, transform) {
   if (path.length === 0) return;
   const runs = trailRuns(arena, path);
@@ -60,6 +104,7 @@ function drawTrail(ctx, arena, path, transform) {
   ctx.strokeStyle = TRAIL_COLOUR;
   ctx.lineWidth = width;
   strokeRuns(ctx, runs, transform);
+  drawDirectionMarks(ctx, runs, transform, width);
   const start = transform.worldToCanvas(runs[0][0].x, runs[0][0].y);
   ctx.beginPath();
   ctx.arc(start.x, start.y, width * 1.6, 0, 2 * Math.PI);
@@ -71,4 +116,4 @@ function drawTrail(ctx, arena, path, transform) {
   ctx.restore();
 }
 
-module.exports = { TRAIL_COLOUR, drawTrail, trailRuns, trailWidth };
+module.exports = { TRAIL_COLOUR, drawTrail, trailRuns, trailWidth, directionMarks };
