@@ -1,0 +1,515 @@
+'use strict';
+// Behaviour program → a standalone NXC program for the NXT brick (compiles with `nbc`).
+// It mirrors the language's semantics (docs/language.md): the body runs again and again,
+// every action is one step, an iteration or pass without an action costs a step, and the
+// program ends when the step budget is spent. Motors, sensor ports and calibration come
+// from the robot profile (sim/profile.js), so one calibration serves sim and robot.
+const { compile } = require('../lang');
+const { NETLOGO_NUMBERS, COLOUR_NAMES } = require('../lang/colours');
+const { makeProfile } = require('../sim/profile');
+
+const DEFAULT_STEPS = 300;
+const BEEP_HZ = 880;
+const BEEP_MS = 200;
+
+class NxcError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'NxcError';
+    this.userFacing = true;
+  }
+}
+
+// ---------------------------------------------------------------- profile → constants
+
+function port(profile, key, pattern, expected) {
+  const value = profile.ports[key];
+  if (!pattern.test(String(value))) throw new NxcError(`robot profile: ports.${key} must be ${expected}, got '${value}'`);
+  return value;
+}
+
+function positive(profile, key) {
+  const value = profile[key];
+  if (typeof value !== 'number' || !(value > 0)) throw new NxcError(`robot profile: ${key} must be a positive number, got '${value}'`);
+  return value;
+}
+
+function hardware(profile) {
+  const left = port(profile, 'leftMotor', /^[ABC]$/, 'A, B or C');
+  const right = port(profile, 'rightMotor', /^[ABC]$/, 'A, B or C');
+  if (left === right) throw new NxcError(`robot profile: ports.leftMotor and ports.rightMotor are both '${left}'`);
+  const wheelMm = positive(profile, 'wheelDiameterMm');
+  const wheelDegreesPerCm = 3600 / (Math.PI * wheelMm); // one wheel turn moves π·d mm
+  return {
+    touch: port(profile, 'touch', /^S[1-4]$/, 'S1 to S4'),
+    colour: port(profile, 'colour', /^S[1-4]$/, 'S1 to S4'),
+    sonar: port(profile, 'ultrasonic', /^S[1-4]$/, 'S1 to S4'),
+    left: `OUT_${left}`,
+    right: `OUT_${right}`,
+    both: `OUT_${[left, right].sort().join('')}`,
+    stepDegrees: Math.round(positive(profile, 'stepLengthCm') * wheelDegreesPerCm),
+    // Turning on the spot: each wheel runs along a circle of the track's diameter.
+    turnRatio: positive(profile, 'trackWidthMm') / wheelMm,
+    maxRunDegrees: Math.round(positive(profile, 'forwardUntilBumpMaxCm') * wheelDegreesPerCm),
+    power: positive(profile, 'motorPower'),
+    turnAngle: positive(profile, 'turnAngleDeg'),
+    obstacleCm: positive(profile, 'obstacleThresholdCm'),
+    tolerance: profile.colourToleranceRgb,
+  };
+}
+
+// ---------------------------------------------------------------- names
+
+/** Unique NXC identifiers for language names ('seen?' → v_seen_q), never clashing. */
+function createNamer(prefix) {
+  const names = new Map();
+  const taken = new Set();
+  return (name) => {
+    if (!names.has(name)) {
+      const base = prefix + name.replace(/\?/g, '_q').replace(/[^A-Za-z0-9]/g, '_');
+      let id = base;
+      for (let n = 2; taken.has(id); n++) id = `${base}_${n}`;
+      taken.add(id);
+      names.set(name, id);
+    }
+    return names.get(name);
+  };
+}
+
+// ---------------------------------------------------------------- procedure order
+
+/** Procedures callees-first (NXC needs a function defined before its use); recursion is refused. */
+function orderProcedures(program) {
+  const byName = new Map(program.procedures.map((p) => [p.name, p]));
+  const calls = (statements, out = new Set()) => {
+    for (const s of statements) {
+      if (s.type === 'Call') out.add(s.name);
+      for (const key of ['then', 'else', 'body']) if (Array.isArray(s[key])) calls(s[key], out);
+    }
+    return out;
+  };
+  const ordered = [];
+  const state = new Map(); // name → 'visiting' | 'done'
+  const visit = (name, path) => {
+    if (state.get(name) === 'done') return;
+    if (state.get(name) === 'visiting') {
+      const cycle = [...path.slice(path.indexOf(name)), name].join(' → ');
+      throw new NxcError(`the NXT cannot run procedures that call themselves (${cycle}); the simulator can`);
+    }
+    state.set(name, 'visiting');
+    for (const callee of calls(byName.get(name).body)) visit(callee, [...path, name]);
+    state.set(name, 'done');
+    ordered.push(byName.get(name));
+  };
+  for (const p of program.procedures) visit(p.name, []);
+  return ordered;
+}
+
+// ---------------------------------------------------------------- code
+
+function formatNumber(value) {
+  const text = String(value);
+  return value < 0 ? `(${text})` : text;
+}
+
+function colourIndex(name) {
+  return COLOUR_NAMES.indexOf(name);
+}
+
+class NxcWriter {
+  constructor(program, hw) {
+    this.hw = hw;
+    this.globals = createNamer('v_');
+    this.procedureNames = createNamer('p_');
+    this.params = null; // Map language name → NXC identifier inside a procedure
+    this.labels = 0;
+    this.uses = new Set();
+    this.pending = [];
+  }
+
+  variable(name) {
+    if (this.params && this.params.has(name)) return this.params.get(name);
+    this.uses.add(`global:${name}`);
+    return this.globals(name);
+  }
+
+  unique(stem) {
+    this.labels += 1;
+    return `${stem}_${this.labels}`;
+  }
+
+  // ---- expressions: every value is a float, every truth value a float 0 or 1 ----
+  // NXC cannot nest a call inside another call's arguments (nbc refuses f(f(x))), so an
+  // argument that itself calls a function is computed first into a temporary, which
+  // `this.pending` collects for the statement being written.
+
+  value(text, calls = false) {
+    return { text, calls };
+  }
+
+  call(fn, args) {
+    const texts = args.map((arg) => {
+      if (!arg.calls) return arg.text;
+      const temporary = this.unique('value');
+      this.pending.push(`float ${temporary} = ${arg.text};`);
+      return temporary;
+    });
+    return this.value(`${fn}(${texts.join(', ')})`, true);
+  }
+
+  expr(e) {
+    switch (e.type) {
+      case 'Number': return this.value(formatNumber(e.value));
+      case 'Bool': return this.value(e.value ? '1' : '0');
+      case 'Colour': return this.value(String(NETLOGO_NUMBERS[e.name]));
+      case 'Var': return this.value(this.variable(e.name));
+      case 'Not': {
+        const arg = this.expr(e.arg);
+        return this.value(`(${arg.text} == 0)`, arg.calls);
+      }
+      case 'Random':
+        this.uses.add('random');
+        return this.call('random_below', [this.expr(e.max)]);
+      case 'Binary': return this.binary(e);
+      case 'Sensor': return this.sensor(e);
+      default: throw new NxcError(`unknown expression '${e.type}'`);
+    }
+  }
+
+  binary(e) {
+    const left = this.expr(e.left);
+    const right = this.expr(e.right);
+    if (e.op === '/') {
+      this.uses.add('divide');
+      return this.call('safe_div', [left, right]);
+    }
+    const templates = {
+      and: (l, r) => `(${l} != 0 && ${r} != 0)`,
+      or: (l, r) => `(${l} != 0 || ${r} != 0)`,
+      '=': (l, r) => `(${l} == ${r})`,
+    };
+    const template = templates[e.op] || ((l, r) => `(${l} ${e.op} ${r})`);
+    return this.value(template(left.text, right.text), left.calls || right.calls);
+  }
+
+  sensor(e) {
+    switch (e.name) {
+      case 'obstacle-ahead?': return this.value('(SensorUS(SONAR) < OBSTACLE_CM)', true);
+      case 'bumped?': return this.value('(Sensor(TOUCH) != 0)', true);
+      case 'distance': return this.value('SensorUS(SONAR)', true);
+      case 'moving?': return this.value('(MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE)', true);
+      case 'colour-ahead?': {
+        this.uses.add('colour');
+        const index = e.arg.type === 'Colour'
+          ? this.value(String(colourIndex(e.arg.name)))
+          : this.call('colour_index_of_number', [this.expr(e.arg)]);
+        return this.call('colour_matches', [index]);
+      }
+      case 'colour':
+        this.uses.add('colour');
+        return this.value('colour_number[nearest_colour()]', true);
+      // The brick has no food sensor: grid worlds exist only in the simulator.
+      case 'food-ahead?': return this.value('0');
+      // The mazes mark their goal with a yellow floor patch; on the robot that is the test.
+      case 'goal-reached?':
+        this.uses.add('colour');
+        return this.call('colour_matches', [this.value(String(colourIndex('yellow')))]);
+      default: throw new NxcError(`the NXT has no sensor for '${e.name}'`);
+    }
+  }
+
+  // ---- statements ----
+
+  block(statements, indent) {
+    return statements.map((s) => this.statement(s, indent)).join('');
+  }
+
+  /** A statement with the temporaries its expressions needed written just before it. */
+  statement(s, indent) {
+    const outer = this.pending;
+    this.pending = [];
+    const pad = '  '.repeat(indent);
+    const code = this.statementCode(s, indent, pad);
+    const before = this.pending.map((line) => `${pad}${line}\n`).join('');
+    this.pending = outer;
+    return before + code;
+  }
+
+  statementCode(s, indent, pad) {
+    switch (s.type) {
+      case 'Action': return `${pad}${this.action(s)};\n`;
+      case 'If':
+        return `${pad}if (${this.expr(s.cond).text} != 0) {\n${this.block(s.then, indent + 1)}${pad}}\n`;
+      case 'IfElse': {
+        const cond = this.expr(s.cond).text;
+        return `${pad}if (${cond} != 0) {\n${this.block(s.then, indent + 1)}${pad}} else {\n`
+          + `${this.block(s.else, indent + 1)}${pad}}\n`;
+      }
+      case 'Repeat': {
+        const counter = this.unique('repeat');
+        return `${pad}long ${counter} = ${this.expr(s.count).text};\n`
+          + this.loop(`${counter} > 0`, s.body, indent, [`${counter}--;`]);
+      }
+      case 'Forever': return this.loop('true', s.body, indent);
+      case 'While': {
+        // The condition's temporaries must be recomputed on every iteration, inside the loop.
+        const outer = this.pending;
+        this.pending = [];
+        const cond = this.expr(s.cond).text;
+        const recompute = this.pending;
+        this.pending = outer;
+        if (recompute.length === 0) return this.loop(`${cond} != 0`, s.body, indent);
+        return this.loop('true', s.body, indent, [...recompute, `if (${cond} == 0) break;`]);
+      }
+      case 'Call': return `${pad}${this.call(this.procedureNames(s.name), s.args.map((a) => this.expr(a))).text};\n`;
+      case 'Set': return `${pad}${this.variable(s.name)} = ${this.expr(s.value).text};\n`;
+      default: throw new NxcError(`unknown statement '${s.type}'`);
+    }
+  }
+
+  /** A loop whose iterations each cost a step when they perform no action. */
+  loop(condition, body, indent, first = []) {
+    const pad = '  '.repeat(indent);
+    const inner = '  '.repeat(indent + 1);
+    const mark = this.unique('mark');
+    return `${pad}while (${condition}) {\n`
+      + first.map((line) => `${inner}${line}\n`).join('')
+      + `${inner}long ${mark} = steps;\n`
+      + this.block(body, indent + 1)
+      + `${inner}idle_if_no_action(${mark});\n${pad}}\n`;
+  }
+
+  action(s) {
+    const arg = s.arg ? [this.expr(s.arg)] : [];
+    const negated = (args) => args.map((a) => this.value(`-(${a.text})`, a.calls));
+    switch (s.name) {
+      case 'forward': return 'act_move(STEP_DEGREES)';
+      case 'backward': return 'act_move(-STEP_DEGREES)';
+      case 'left': return this.call('act_turn', arg.length ? arg : [this.value('TURN_ANGLE')]).text;
+      case 'right': return this.call('act_turn', negated(arg.length ? arg : [this.value('TURN_ANGLE')])).text;
+      case 'turn-around': return 'act_turn(180)';
+      case 'stop': return 'act_stop()';
+      case 'forward-until-bump': return 'act_forward_until_bump()';
+      case 'wait': return this.call('act_wait', arg).text;
+      case 'beep': return 'act_beep()';
+      default: throw new NxcError(`the NXT has no action '${s.name}'`);
+    }
+  }
+
+  procedure(p) {
+    this.params = createNamer('a_');
+    const params = new Map(p.params.map((name) => [name, this.params(name)]));
+    this.params = params;
+    const signature = p.params.map((name) => `float ${params.get(name)}`).join(', ');
+    const body = this.block(p.body, 1);
+    this.params = null;
+    return `void ${this.procedureNames(p.name)}(${signature}) {\n${body}}\n`;
+  }
+}
+
+// ---------------------------------------------------------------- runtime pieces
+
+function header(hw, steps) {
+  return [
+    '// Generated by Evobot Studio from a behaviour program: edit the blocks or the text, not this file.',
+    '// Compile and download with: nbc -d -O=program.rxe program.nxc',
+    `#define STEP_BUDGET ${steps}`,
+    `#define POWER ${hw.power}`,
+    `#define STEP_DEGREES ${hw.stepDegrees} // wheel degrees for one step`,
+    `#define TURN_RATIO ${hw.turnRatio} // wheel degrees per degree the robot turns on the spot`,
+    `#define TURN_ANGLE ${hw.turnAngle} // left/right without an angle`,
+    `#define MAX_RUN_DEGREES ${hw.maxRunDegrees} // forward-until-bump never runs further`,
+    `#define OBSTACLE_CM ${hw.obstacleCm}`,
+    `#define TOUCH ${hw.touch}`,
+    `#define COLOUR_SENSOR ${hw.colour}`,
+    `#define SONAR ${hw.sonar}`,
+    `#define LEFT_MOTOR ${hw.left}`,
+    `#define RIGHT_MOTOR ${hw.right}`,
+    `#define MOTORS ${hw.both}`,
+    '',
+    'long steps = 0;',
+    '',
+  ].join('\n');
+}
+
+const STEP_RUNTIME = `// One step of the budget; when it is spent the program ends, as in the simulator.
+void take_step() {
+  if (steps >= STEP_BUDGET) {
+    Off(MOTORS);
+    Stop(true);
+  }
+  steps++;
+}
+
+// A pass or loop iteration that performed no action still costs a step.
+void idle_if_no_action(long mark) {
+  if (steps == mark) take_step();
+}
+
+void act_move(long degrees) {
+  take_step();
+  RotateMotorEx(MOTORS, POWER, degrees, 0, true, true);
+}
+
+// Spin on the spot: positive degrees turn left (right wheel forward, left wheel back).
+void act_turn(float robotDegrees) {
+  take_step();
+  long wheel = robotDegrees * TURN_RATIO;
+  long target = abs(wheel);
+  if (target == 0) return;
+  ResetRotationCount(MOTORS);
+  if (wheel > 0) {
+    OnFwd(RIGHT_MOTOR, POWER);
+    OnRev(LEFT_MOTOR, POWER);
+  } else {
+    OnRev(RIGHT_MOTOR, POWER);
+    OnFwd(LEFT_MOTOR, POWER);
+  }
+  until (abs(MotorRotationCount(RIGHT_MOTOR)) >= target);
+  Off(MOTORS);
+}
+
+void act_stop() {
+  take_step();
+  Off(MOTORS);
+}
+
+void act_forward_until_bump() {
+  take_step();
+  ResetRotationCount(MOTORS);
+  OnFwdSync(MOTORS, POWER, 0);
+  until (Sensor(TOUCH) != 0 || abs(MotorRotationCount(LEFT_MOTOR)) >= MAX_RUN_DEGREES);
+  Off(MOTORS);
+}
+
+void act_wait(float ms) {
+  take_step();
+  long duration = ms;
+  if (duration > 0) Wait(duration);
+}
+
+void act_beep() {
+  take_step();
+  PlayTone(${BEEP_HZ}, ${BEEP_MS});
+  Wait(${BEEP_MS});
+}
+`;
+
+const DIVIDE_RUNTIME = `// Division by zero gives 0, as in the language.
+float safe_div(float a, float b) {
+  if (b == 0) return 0;
+  return a / b;
+}
+`;
+
+const RANDOM_RUNTIME = `// random n: a whole number from 0 to n-1 (0 when n < 1).
+float random_below(float n) {
+  long whole = n;
+  if (whole < 1) return 0;
+  return Random(whole);
+}
+`;
+
+function colourRuntime(profile, hw) {
+  const table = COLOUR_NAMES.map((name) => {
+    const rgb = profile.colourTable[name];
+    if (!Array.isArray(rgb) || rgb.length !== 3) throw new NxcError(`robot profile: colourTable.${name} must be [r, g, b]`);
+    return rgb;
+  });
+  const list = (values) => `{${values.join(', ')}}`;
+  return `// The profile's colour calibration, in NetLogo colour order (${COLOUR_NAMES.join(' ')}).
+#define COLOURS ${COLOUR_NAMES.length}
+#define COLOUR_TOLERANCE ${hw.tolerance}
+int colour_r[] = ${list(table.map((c) => c[0]))};
+int colour_g[] = ${list(table.map((c) => c[1]))};
+int colour_b[] = ${list(table.map((c) => c[2]))};
+float colour_number[] = ${list(COLOUR_NAMES.map((n) => NETLOGO_NUMBERS[n]))};
+int sensed_r;
+int sensed_g;
+int sensed_b;
+
+// Reads the colour sensor as 0..255 per channel.
+void read_colour() {
+  unsigned int raw[];
+  unsigned int norm[];
+  int scaled[];
+  int value;
+  ReadSensorColorEx(COLOUR_SENSOR, value, raw, norm, scaled);
+  sensed_r = scaled[INPUT_RED] / 4;
+  sensed_g = scaled[INPUT_GREEN] / 4;
+  sensed_b = scaled[INPUT_BLUE] / 4;
+}
+
+// The calibrated colour whose RGB lies within the tolerance on every channel.
+float colour_matches(int index) {
+  read_colour();
+  if (abs(sensed_r - colour_r[index]) > COLOUR_TOLERANCE) return 0;
+  if (abs(sensed_g - colour_g[index]) > COLOUR_TOLERANCE) return 0;
+  if (abs(sensed_b - colour_b[index]) > COLOUR_TOLERANCE) return 0;
+  return 1;
+}
+
+// The colour nearest to the reading (the colour reporter).
+int nearest_colour() {
+  read_colour();
+  int best = 0;
+  long bestDistance = 1000000;
+  for (int i = 0; i < COLOURS; i++) {
+    long dr = sensed_r - colour_r[i];
+    long dg = sensed_g - colour_g[i];
+    long db = sensed_b - colour_b[i];
+    long distance = dr * dr + dg * dg + db * db;
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// A NetLogo colour number's colour: its hue band (57 is a green), or black/grey/white below 10.
+int colour_index_of_number(float n) {
+  long turns = n / 140; // truncates toward zero: step down once more for negative numbers
+  if (turns * 140 > n) turns--;
+  float wrapped = n - 140 * turns;
+  int band = wrapped / 10;
+  if (band > 0) return band + 2;
+  if (wrapped < 2.5) return 0;
+  if (wrapped < 7.45) return 1;
+  return 2;
+}
+`;
+}
+
+/**
+ * @param {object} program a Program AST (docs/language.md)
+ * @param {object} [profile] a robot profile (defaults as the NXT 2.0 kit)
+ * @param {{steps?: number}} [options] the step budget (default 300, as the thesis's real-robot runs)
+ * @returns {string} NXC source
+ */
+function generateNxc(program, profile, { steps = DEFAULT_STEPS } = {}) {
+  compile(program); // the language's own checks: unknown words, arity, malformed nodes
+  if (!Number.isInteger(steps) || steps < 1) throw new NxcError(`the step budget must be a whole number of at least 1, got ${steps}`);
+  const fullProfile = makeProfile(profile || {});
+  const hw = hardware(fullProfile);
+  const writer = new NxcWriter(program, hw);
+  const procedures = orderProcedures(program).map((p) => writer.procedure(p));
+  const main = writer.loop('true', program.body, 1);
+  const globals = [...writer.uses].filter((u) => u.startsWith('global:')).map((u) => u.slice('global:'.length));
+  const parts = [header(hw, steps)];
+  if (globals.length) parts.push(globals.map((name) => `float ${writer.globals(name)} = 0;`).join('\n') + '\n');
+  parts.push(STEP_RUNTIME);
+  if (writer.uses.has('divide')) parts.push(DIVIDE_RUNTIME);
+  if (writer.uses.has('random')) parts.push(RANDOM_RUNTIME);
+  if (writer.uses.has('colour')) parts.push(colourRuntime(fullProfile, hw));
+  parts.push(...procedures);
+  parts.push(`task main() {
+  SetSensorTouch(TOUCH);
+  SetSensorLowspeed(SONAR);
+  SetSensorColorFull(COLOUR_SENSOR);
+${main}}
+`);
+  return parts.join('\n');
+}
+
+module.exports = { generateNxc, NxcError };

@@ -1,0 +1,111 @@
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawnSync } = require('child_process');
+const { generateNxc } = require('../../blocks/nxc');
+const { parse } = require('../../lang');
+const { makeProfile } = require('../../sim/profile');
+const { examplePrograms } = require('./helpers');
+
+const GOLDEN_DIR = path.join(__dirname, 'golden');
+const goldenPrograms = fs.readdirSync(GOLDEN_DIR).filter((f) => f.endsWith('.txt')).sort();
+
+const nbcFound = spawnSync('nbc', ['-help'], { encoding: 'utf8' }).error === undefined;
+
+/** Compiles NXC with the real nbc; returns the .rxe bytes (throws with nbc's messages on failure). */
+function compileWithNbc(source, name) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxc-'));
+  try {
+    const input = path.join(dir, `${name}.nxc`);
+    const output = path.join(dir, `${name}.rxe`);
+    fs.writeFileSync(input, source);
+    const run = spawnSync('nbc', ['-q', `-O=${output}`, input], { encoding: 'utf8' });
+    if (run.status !== 0) throw new Error(`nbc failed on ${name}:\n${run.stdout}${run.stderr}`);
+    return fs.readFileSync(output);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+describe('NXC golden files', () => {
+  test.each(goldenPrograms)('%s gives the NXC stored beside it', (file) => {
+    const text = fs.readFileSync(path.join(GOLDEN_DIR, file), 'utf8');
+    const nxc = generateNxc(parse(text, { source: file }));
+    const goldenPath = path.join(GOLDEN_DIR, file.replace(/\.txt$/, '.nxc'));
+    if (process.env.UPDATE_GOLDEN === '1') fs.writeFileSync(goldenPath, nxc);
+    expect(nxc).toBe(fs.readFileSync(goldenPath, 'utf8'));
+  });
+});
+
+describe('NXC compiles with the real nbc', () => {
+  if (!nbcFound) {
+    // CI installs nbc (.ci/run); there a missing compiler is a failure, not a skip.
+    test('nbc is installed', () => {
+      if (process.env.CI) throw new Error('nbc is not installed: .ci/run must install the Debian package nbc');
+      console.warn('nbc not found: skipping the NXC compile tests (apt-get install nbc)');
+    });
+    return;
+  }
+  const programs = [
+    ...examplePrograms().map(({ file, ast }) => [`examples/${file}`, ast]),
+    ...goldenPrograms.map((file) => [`golden/${file}`, parse(fs.readFileSync(path.join(GOLDEN_DIR, file), 'utf8'))]),
+  ];
+  test.each(programs)('%s', (name, ast) => {
+    const rxe = compileWithNbc(generateNxc(ast), path.basename(name, '.txt'));
+    expect(rxe.subarray(0, 13).toString('latin1')).toBe('MindstormsNXT');
+  });
+});
+
+describe('what the NXC says', () => {
+  const nxcOf = (text, profile, options) => generateNxc(parse(text), profile, options);
+
+  test('ports, motors and calibration come from the robot profile', () => {
+    const nxc = nxcOf('forward', makeProfile({ ports: { touch: 'S2', ultrasonic: 'S1', leftMotor: 'A', rightMotor: 'C' }, stepLengthCm: 10 }));
+    expect(nxc).toContain('#define TOUCH S2\n');
+    expect(nxc).toContain('#define SONAR S1\n');
+    expect(nxc).toContain('#define MOTORS OUT_AC\n');
+    expect(nxc).toContain('#define LEFT_MOTOR OUT_A\n');
+    // 10 cm with 40 mm wheels: 100 / (π·40) turns = 286.5°
+    expect(nxc).toMatch(/#define STEP_DEGREES 286 /);
+    expect(nxc).toMatch(/#define TURN_RATIO 3.875 /);
+  });
+
+  test('the step budget bounds the program', () => {
+    expect(nxcOf('forward', undefined, { steps: 42 })).toContain('#define STEP_BUDGET 42\n');
+    expect(nxcOf('forward')).toContain('#define STEP_BUDGET 300\n');
+    expect(() => nxcOf('forward', undefined, { steps: 0 })).toThrow(/step budget must be a whole number of at least 1/);
+  });
+
+  test('recursive procedures are refused with the cycle named', () => {
+    expect(() => nxcOf('to a\n b\nend\nto b\n a\nend\na')).toThrow(/cannot run procedures that call themselves \(a → b → a\)/);
+  });
+
+  test('a bad profile is named by its field', () => {
+    expect(() => nxcOf('forward', makeProfile({ ports: { touch: 'S7' } }))).toThrow(/ports.touch must be S1 to S4, got 'S7'/);
+    expect(() => nxcOf('forward', makeProfile({ ports: { leftMotor: 'B', rightMotor: 'B' } }))).toThrow(/both 'B'/);
+  });
+
+  test('a call never sits inside another call (nbc refuses nesting)', () => {
+    const nxc = nxcOf('wait random random 9');
+    expect(nxc).toMatch(/float (value_\d+) = random_below\(9\);\n\s*float (value_\d+) = random_below\(\1\);\n\s*act_wait\(\2\);/);
+  });
+
+  test('a while condition that needs temporaries is recomputed on every iteration', () => {
+    const nxc = nxcOf('while colour-ahead? :c [forward]');
+    expect(nxc).toMatch(/while \(true\) \{\n\s*float (value_\d+) = colour_index_of_number\(v_c\);\n\s*if \(colour_matches\(\1\) == 0\) break;/);
+  });
+
+  test('only the helpers a program needs are included', () => {
+    const plain = nxcOf('forward');
+    expect(plain).not.toContain('colour_matches');
+    expect(plain).not.toContain('safe_div');
+    expect(nxcOf('set x 1 / 0')).toContain('float safe_div');
+  });
+
+  test('a malformed AST gets the language\'s own error', () => {
+    expect(() => generateNxc({ type: 'Program', body: [{ type: 'Call', name: 'nope', args: [] }], procedures: [] }))
+      .toThrow(/unknown procedure 'nope'/);
+  });
+});
+
