@@ -59,7 +59,7 @@ function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () =
       frame = replay.episode.frames[replay.index];
       result = replay.finished ? full : { ...full, visits: visitsUpTo(arena, full, frame.step) };
     }
-    drawScene(ctx, { arena, profile, result, frame, show: { ...show, robot: true } });
+    drawScene(ctx, { arena, profile, result, frame, pixelRatio: devicePixelRatio, show: { ...show, robot: true } });
   }
 
   return {

@@ -58,6 +58,11 @@ function createCodeView({ textarea, status, t, onProgram }) {
       if (textarea.value !== text) textarea.value = text;
       showStatus('', false);
     },
+    /** The blocks cannot be read as a program right now (an unfinished block). */
+    showProblem(message) {
+      status.textContent = message;
+      status.classList.add('error');
+    },
     get text() { return textarea.value; },
     /** Applies pending typing at once (before a run or a save). */
     flush() {

@@ -62,6 +62,13 @@ function createEditor({ Blockly, container, onChange }) {
     highlight(blockId) {
       if (workspace) workspace.highlightBlock(blockId || null);
     },
+    /** Selects a block and brings it into view (to point at the one that needs attention). */
+    select(blockId) {
+      const block = blockId && workspace.getBlockById(blockId);
+      if (!block) return;
+      block.select();
+      workspace.centerOnBlock(blockId);
+    },
     setLanguage(language) {
       settings = { ...settings, language };
       quietly(() => switchLanguage(Blockly, workspace, language, { level: settings.level }));

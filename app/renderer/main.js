@@ -7,6 +7,7 @@ const { listArenas, getArena } = require('../../sim/arenas');
 const { renderThumbnail } = require('../../sim/draw');
 const { makeProfile } = require('../../sim/profile');
 const { parse, print } = require('../../lang');
+const { BlocksError, wordForBlockType } = require('../../blocks');
 const { createHostClient } = require('./host-client');
 const { createI18n, LANGUAGES } = require('./i18n');
 const { createEditor } = require('./editor');
@@ -100,7 +101,8 @@ function startApp() {
     t,
     request: () => {
       codeView.flush();
-      const program = editor.getAst();
+      const program = completeProgram();
+      if (!program) return null;
       if (program.body.length === 0 && program.procedures.length === 0) {
         showRunError(t('emptyProgram'));
         return null;
@@ -121,9 +123,11 @@ function startApp() {
     Blockly,
     container: $('blocks'),
     onChange: () => {
-      const ast = editor.getAst();
-      codeView.showAst(ast);
-      nxcView.show(ast);
+      const ast = completeProgram({ quiet: true });
+      if (ast) {
+        codeView.showAst(ast);
+        nxcView.show(ast);
+      }
       programChanged();
     },
   });
@@ -139,12 +143,33 @@ function startApp() {
   });
   const nxcView = createNxcView({ pre: $('code-nxc'), profile: () => makeProfile(doc.project.profile) });
 
+  /**
+   * The blocks' program, or null while a block is unfinished (an empty slot): then the text
+   * view says which block, and (unless quiet, i.e. mid-edit) the arena says so too.
+   */
+  function completeProgram({ quiet = false } = {}) {
+    try {
+      return editor.getAst();
+    } catch (err) {
+      if (!(err instanceof BlocksError)) throw err;
+      const word = wordForBlockType(err.blockType);
+      const message = t('unfinishedBlock', { word: Array.isArray(word) ? word.join(' ') : word || err.blockType, detail: err.detail });
+      codeView.showProblem(message);
+      if (!quiet) {
+        showRunError(message);
+        editor.select(err.blockId);
+      }
+      return null;
+    }
+  }
+
   /** The project as it would be saved now. */
   function snapshot() {
-    const ast = editor.getAst();
+    // An unfinished block leaves the text as it last was; the workspace keeps every block.
+    const ast = completeProgram({ quiet: true });
     return {
       ...doc.project,
-      program: { text: print(ast), workspace: editor.saveJson() },
+      program: { text: ast ? print(ast) : codeView.text, workspace: editor.saveJson() },
       view: showFlags(),
     };
   }
@@ -269,7 +294,7 @@ function startApp() {
   fileActions.recover();
 
   // A handle for tests and for curious teachers in the developer console.
-  window.evobotStudio = { editor, runControls, session, snapshot, loadProject, doc };
+  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc };
 }
 
 startApp();
