@@ -119,8 +119,8 @@ function drawCounters(ctx, counters, left, top, width, fontPx) {
  * visits (`maxCount` > 0 labels its top) and the `counters`, a list of [label, value], on the right.
  */
 function drawLegend(ctx, box, { maxCount, scale = 'log', counters = [] }) {
-  const fontPx = Math.max(10, Math.min(15, box.height / 4.2));
-  const countersWidth = counters.length > 0 ? Math.min(box.width * 0.45, 360) : 0;
+  const fontPx = Math.max(10, box.height / 4.2); // the box's height sets the text size
+  const countersWidth = counters.length > 0 ? Math.min(box.width * 0.45, fontPx * 24) : 0;
   ctx.save();
   ctx.textBaseline = 'alphabetic';
   if (maxCount > 0) drawScaleSection(ctx, box, box.width - countersWidth, fontPx, { maxCount, scale });

@@ -7,8 +7,8 @@ const { drawLegend, resultCounters } = require('./legend');
 const { fontOf } = require('./shapes');
 const { arenaExtent } = require('./transform');
 
-const MARGIN = 16;
 const BACKGROUND = '#f6f5f0';
+const DESIGN_WIDTH = 800; // the width the sizes below are chosen for; others scale them
 
 function checkWidth(width) {
   if (!Number.isInteger(width) || width < 200 || width > 8000) {
@@ -16,53 +16,66 @@ function checkWidth(width) {
   }
 }
 
-function drawTitle(ctx, arena, caption, width) {
+/** Where everything goes, in px, for an image `width` wide: text and margins grow with it. */
+function layoutFor(arena, width, { caption, withLegend }) {
+  const ui = Math.min(3, Math.max(0.6, width / DESIGN_WIDTH));
+  const margin = Math.round(16 * ui);
+  const extent = arenaExtent(arena);
+  const scale = (width - 2 * margin) / extent.width;
+  const title = { x: margin, baseline: margin + 20 * ui, sizePx: 22 * ui };
+  const captionLine = { x: margin, baseline: margin + 44 * ui, sizePx: 15 * ui };
+  const arenaTop = margin + Math.round((caption ? 54 : 30) * ui);
+  const arenaHeight = Math.round(extent.height * scale);
+  const legendGap = Math.round(14 * ui);
+  const legendHeight = withLegend ? Math.round(62 * ui) : 0;
+  const legend = { x: margin, y: arenaTop + arenaHeight + legendGap, width: width - 2 * margin, height: legendHeight };
+  const height = legend.y + legendHeight + (withLegend ? 0 : -legendGap) + margin;
+  return { ui, margin, scale, title, captionLine, arenaTop, arenaHeight, legend, height };
+}
+
+function drawTitle(ctx, arena, caption, layout, width) {
   ctx.fillStyle = '#1b1b1b';
   ctx.textBaseline = 'alphabetic';
-  ctx.font = fontOf(22, 'bold');
-  ctx.fillText(arena.title || arena.name || 'Arena', MARGIN, MARGIN + 20);
+  ctx.font = fontOf(layout.title.sizePx, 'bold');
+  ctx.fillText(arena.title || arena.name || 'Arena', layout.title.x, layout.title.baseline);
   if (!caption) return;
   ctx.fillStyle = '#444444';
-  ctx.font = fontOf(15);
+  ctx.font = fontOf(layout.captionLine.sizePx);
   let text = String(caption);
   // Long captions (evolved phenotypes) are shortened with an ellipsis rather than run off the edge.
-  while (text.length > 1 && ctx.measureText(text).width > width - 2 * MARGIN) text = `${text.slice(0, -2)}…`;
-  ctx.fillText(text, MARGIN, MARGIN + 44);
+  while (text.length > 1 && ctx.measureText(text).width > width - 2 * layout.margin) text = `${text.slice(0, -2)}…`;
+  ctx.fillText(text, layout.captionLine.x, layout.captionLine.baseline);
 }
 
 /**
  * The picture as PNG bytes. `width` is the image width in px; the height follows the arena's
  * proportions. `caption` is a line under the title (the program, a run's seed, …).
  */
-function renderPng({ arena, result, frame, profile, width = 800, show = {}, caption, heatmapScale = 'log' }) {
+function renderPng({ arena, result, frame, profile, width = DESIGN_WIDTH, show = {}, caption, heatmapScale = 'log' }) {
   checkWidth(width);
   const layers = { ...DEFAULT_SHOW, legend: true, ...show };
-  const extent = arenaExtent(arena);
-  const titleHeight = MARGIN + (caption ? 54 : 30);
-  const scale = (width - 2 * MARGIN) / extent.width;
-  const arenaHeight = Math.round(extent.height * scale);
   const withLegend = layers.legend && Boolean(result);
-  const legendHeight = withLegend ? 76 : 0;
-  const height = titleHeight + arenaHeight + legendHeight + MARGIN;
-  const canvas = createCanvas(width, height);
+  const layout = layoutFor(arena, width, { caption, withLegend });
+  const canvas = createCanvas(width, layout.height);
   const ctx = canvas.getContext('2d');
   ctx.fillStyle = BACKGROUND;
-  ctx.fillRect(0, 0, width, height);
-  drawTitle(ctx, arena, caption, width);
+  ctx.fillRect(0, 0, width, layout.height);
+  drawTitle(ctx, arena, caption, layout, width);
+  const edge = Math.max(1, Math.round(2 * layout.ui));
   ctx.fillStyle = 'rgba(0, 0, 0, 0.12)';
-  ctx.fillRect(MARGIN - 2, titleHeight - 2, width - 2 * MARGIN + 4, arenaHeight + 4);
+  ctx.fillRect(layout.margin - edge, layout.arenaTop - edge, width - 2 * layout.margin + 2 * edge, layout.arenaHeight + 2 * edge);
   const { maxCount } = drawScene(ctx, {
     arena, result, frame, profile, heatmapScale,
     show: { ...layers, legend: false },
-    scale,
-    offset: { x: MARGIN, y: titleHeight },
+    scale: layout.scale,
+    offset: { x: layout.margin, y: layout.arenaTop },
+    pixelRatio: layout.ui,
   });
   if (withLegend) {
-    const box = { x: MARGIN, y: titleHeight + arenaHeight + 14, width: width - 2 * MARGIN, height: legendHeight - 14 };
     const heatmap = layers.heatmap && result.visits;
-    drawLegend(ctx, box, { maxCount: heatmap ? maxCount : 0, scale: heatmapScale, counters: resultCounters(result, arena) });
+    drawLegend(ctx, layout.legend, { maxCount: heatmap ? maxCount : 0, scale: heatmapScale, counters: resultCounters(result, arena) });
   }
   return canvas.toBuffer('image/png');
 }
 
-module.exports = { renderPng };
+module.exports = { renderPng, layoutFor };

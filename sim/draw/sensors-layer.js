@@ -14,7 +14,17 @@ function sensorOrigin(pose, profile) {
   return { x: pose.x + dx * profile.sensorOffsetCm, y: pose.y + dy * profile.sensorOffsetCm, dx, dy };
 }
 
-function drawUltrasonic(ctx, profile, origin, distanceCm, transform) {
+/** A point moved inside the arena's canvas rectangle, `inset` px from its edges. */
+function keepInside(arena, transform, point, inset) {
+  const topLeft = transform.worldToCanvas(0, 0);
+  const bottomRight = transform.worldToCanvas(arena.width, arena.height);
+  return {
+    x: Math.min(bottomRight.x - inset, Math.max(topLeft.x + inset, point.x)),
+    y: Math.min(bottomRight.y - inset, Math.max(topLeft.y + inset, point.y)),
+  };
+}
+
+function drawUltrasonic(ctx, arena, profile, origin, distanceCm, transform) {
   const hit = Number.isFinite(distanceCm) && distanceCm < profile.ultrasonicMaxCm;
   const length = hit ? Math.max(0, distanceCm) : profile.ultrasonicMaxCm;
   const from = transform.worldToCanvas(origin.x, origin.y);
@@ -41,9 +51,13 @@ function drawUltrasonic(ctx, profile, origin, distanceCm, transform) {
     ctx.fill();
   }
   const label = hit ? `${Math.round(distanceCm)} cm` : 'nothing';
-  // The label sits beside the ray's middle, off to the robot's left so it does not cover the line.
   const aside = transform.px(12);
-  const middle = { x: (from.x + to.x) / 2 + origin.dy * aside, y: (from.y + to.y) / 2 - origin.dx * aside };
+  // Beside the ray's middle, off to the robot's left so it does not cover the line, and inside
+  // the arena even when the ray runs into the boundary wall.
+  const middle = keepInside(arena, transform, {
+    x: (from.x + to.x) / 2 + origin.dy * aside,
+    y: (from.y + to.y) / 2 - origin.dx * aside,
+  }, transform.px(24));
   haloText(ctx, label, middle.x, middle.y, { sizePx: transform.px(13), weight: 'bold', colour, align: 'center', baseline: 'middle' });
   ctx.restore();
 }
@@ -88,7 +102,7 @@ function drawSensors(ctx, arena, profile, pose, frame, transform) {
   if (frame.bump) drawBumpFlash(ctx, arena, profile, pose, transform);
   if (arena.kind === 'grid') return;
   const origin = sensorOrigin(pose, profile);
-  if (frame.distanceCm !== undefined) drawUltrasonic(ctx, profile, origin, frame.distanceCm, transform);
+  if (frame.distanceCm !== undefined) drawUltrasonic(ctx, arena, profile, origin, frame.distanceCm, transform);
   if (frame.colour) drawColourSpot(ctx, origin, frame.colour, transform);
 }
 

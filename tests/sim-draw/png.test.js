@@ -1,6 +1,6 @@
 'use strict';
 const { loadImage } = require('@napi-rs/canvas');
-const { renderPng } = require('../../sim/draw/png-node');
+const { renderPng, layoutFor } = require('../../sim/draw/png-node');
 const { DEFAULT_PROFILE } = require('../../sim/profile');
 const { makeCanvas, pixelAt, near, testArena, visitsWith } = require('./canvas-probe');
 
@@ -38,10 +38,9 @@ describe('renderPng', () => {
   test('the arena appears in it with its colours and the trail', async () => {
     const png = renderPng({ arena: testArena(), result, width: 400 });
     const ctx = await decode(png);
-    // 368 px for 100 cm; the arena's top-left corner sits at the left margin, under the title.
-    const scale = 368 / 100;
-    const top = 16 + 30;
-    const at = (x, y) => pixelAt(ctx, 16 + x * scale, top + y * scale);
+    const layout = layoutFor(testArena(), 400, { withLegend: true });
+    expect(layout.scale).toBeCloseTo((400 - 2 * layout.margin) / 100, 10);
+    const at = (x, y) => pixelAt(ctx, layout.margin + x * layout.scale, layout.arenaTop + y * layout.scale);
     expect(near(at(82, 32), DEFAULT_PROFILE.colourTable.yellow)).toBe(true);
     expect(near(at(25, 25), [0xe8, 0x17, 0x5d], 6)).toBe(true);
   });
@@ -56,6 +55,14 @@ describe('renderPng', () => {
     const plain = pngSize(renderPng({ arena: testArena() })).height;
     const captioned = pngSize(renderPng({ arena: testArena(), caption: 'seed 4' })).height;
     expect(captioned).toBeGreaterThan(plain);
+  });
+
+  test('text and margins grow with the image width', () => {
+    const small = layoutFor(testArena(), 400, { caption: 'x', withLegend: true });
+    const large = layoutFor(testArena(), 1600, { caption: 'x', withLegend: true });
+    expect(large.title.sizePx).toBeGreaterThan(small.title.sizePx);
+    expect(large.legend.height).toBeGreaterThan(small.legend.height);
+    expect(pngSize(renderPng({ arena: testArena(), result, width: 1600, caption: 'x' })).height).toBe(large.height);
   });
 
   test('a bad width is refused with what was expected', () => {
