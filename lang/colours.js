@@ -38,7 +38,7 @@ function colourNumber(name) {
  * in band 0 the nearest of black 0, grey 5, white 9.9. Numbers wrap at 140 as in NetLogo.
  */
 function colourNameOfNumber(n) {
-  const wrapped = ((n % 140) + 140) % 140;
+  const wrapped = n >= 0 && n < 140 ? n : ((n % 140) + 140) % 140;
   const band = Math.floor(wrapped / 10);
   if (band > 0) return HUE_BANDS[band - 1];
   if (wrapped < 2.5) return 'black';

@@ -83,9 +83,10 @@ class Compiler {
     }
     program.procedures.forEach((proc, index) => this.declare(proc, index));
     const passMark = this.mark();
+    const passIdle = this.idle(program); // index 0: the machine also uses it for its call budget
     this.emit(OP.MARK, passMark);
     this.statements(program.body);
-    this.emit(OP.IDLE_IF_NONE, passMark, 0, this.idle(program));
+    this.emit(OP.IDLE_IF_NONE, passMark, 0, passIdle);
     const procedures = program.procedures.map((proc) => this.compileProcedure(proc));
     return this.result(procedures);
   }

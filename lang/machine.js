@@ -3,7 +3,9 @@
 // program performs an action and returns it; sensing (the synchronous `sense` callback) costs
 // no step. The loop allocates nothing: actions with a fixed argument are prebuilt, the others
 // reuse one object per instruction (read it before calling next() again).
-const { OP } = require('./opcodes');
+//
+// Speed: the switch uses literal opcode numbers (listed in opcodes.js; a test keeps the two in
+// step) so V8 compiles it to a jump table; the program counter and action count live in locals.
 const { errorAt } = require('./errors');
 const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
 
@@ -35,32 +37,34 @@ function createMachine(compiled, { sense, random } = {}) {
   const stack = new Float64Array(compiled.stackSize);
   const calls = new Int32Array(MAX_CALL_DEPTH * 3); // return pc, frame base, mark base
 
-  let pc = 0;
+  let savedPc = 0;
+  let count = 0; // actions (idle included) performed so far
   let fp = 0; // frame base in mem (meaningful inside a procedure)
   let mfp = 0; // frame base in marks
   let memTop = compiled.globalSlots;
   let markTop = compiled.globalMarks;
   let csp = 0;
-  let count = 0; // actions (idle included) performed so far
 
   function reset() {
-    pc = 0;
+    savedPc = 0;
+    count = 0;
     fp = 0;
     mfp = 0;
     memTop = compiled.globalSlots;
     markTop = compiled.globalMarks;
     csp = 0;
-    count = 0;
     mem.fill(0);
     marks.fill(0);
   }
 
-  // Pushes a frame for `proc` with its arguments from stack[argBase ..] and jumps to its entry.
-  function enter(proc, nodeIndex, argBase) {
-    if (csp >= calls.length) {
-      throw errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`);
-    }
-    calls[csp++] = pc + 1;
+  function tooDeep(proc, nodeIndex) {
+    return errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`);
+  }
+
+  // Pushes a frame for `proc`, its arguments taken from stack[argBase ..]; returns its entry.
+  function enter(proc, nodeIndex, argBase, returnPc) {
+    if (csp >= calls.length) throw tooDeep(proc, nodeIndex);
+    calls[csp++] = returnPc;
     calls[csp++] = fp;
     calls[csp++] = mfp;
     fp = memTop;
@@ -68,50 +72,51 @@ function createMachine(compiled, { sense, random } = {}) {
     memTop += proc.frameSlots;
     markTop += proc.frameMarks;
     for (let k = 0; k < proc.params; k++) mem[fp + k] = stack[argBase + k];
-    mem.fill(0, fp + proc.params, memTop); // fresh repeat counters keep stateKey() exact
-    pc = proc.entry;
+    for (let k = fp + proc.params; k < memTop; k++) mem[k] = 0; // fresh repeat counters keep stateKey() exact
+    return proc.entry;
   }
 
   function next() {
+    let pc = savedPc;
     let sp = 0;
     let callsLeft = MAX_CALLS_PER_STEP;
     for (;;) {
       const i = pc << 2;
       switch (code[i]) {
-        case OP.ACT:
-          pc++;
+        case 0: // ACT
+          savedPc = pc + 1;
           count++;
           return actions[code[i + 1]];
-        case OP.ACT_ARG: {
+        case 1: { // ACT_ARG
           const action = dynamic[code[i + 1]];
           action.arg = stack[--sp];
-          pc++;
+          savedPc = pc + 1;
           count++;
           return action;
         }
-        case OP.IDLE_IF_NONE: {
+        case 2: { // IDLE_IF_NONE
           const a = code[i + 1];
-          const markAt = a >= 0 ? a : mfp - 1 - a;
           pc = code[i + 2];
-          if (marks[markAt] === count) {
+          if (marks[a >= 0 ? a : mfp - 1 - a] === count) {
+            savedPc = pc;
             count++;
             return idles[code[i + 3]];
           }
           break;
         }
-        case OP.MARK: {
+        case 3: { // MARK
           const a = code[i + 1];
           marks[a >= 0 ? a : mfp - 1 - a] = count;
           pc++;
           break;
         }
-        case OP.JUMP:
+        case 4: // JUMP
           pc = code[i + 1];
           break;
-        case OP.JUMP_FALSE:
+        case 5: // JUMP_FALSE
           pc = stack[--sp] ? pc + 1 : code[i + 1];
           break;
-        case OP.JUMP_FALSE_KEEP:
+        case 6: // JUMP_FALSE_KEEP
           if (stack[sp - 1]) {
             sp--;
             pc++;
@@ -119,7 +124,7 @@ function createMachine(compiled, { sense, random } = {}) {
             pc = code[i + 1];
           }
           break;
-        case OP.JUMP_TRUE_KEEP:
+        case 7: // JUMP_TRUE_KEEP
           if (stack[sp - 1]) {
             pc = code[i + 1];
           } else {
@@ -127,79 +132,78 @@ function createMachine(compiled, { sense, random } = {}) {
             pc++;
           }
           break;
-        case OP.SENSE_JUMP_FALSE:
+        case 8: // SENSE_JUMP_FALSE
           pc = sense(strings[code[i + 1]]) ? pc + 1 : code[i + 2];
           break;
-        case OP.SENSE_ARG_JUMP_FALSE:
+        case 9: // SENSE_ARG_JUMP_FALSE
           pc = sense(strings[code[i + 1]], strings[code[i + 2]]) ? pc + 1 : code[i + 3];
           break;
-        case OP.SENSE:
-          stack[sp++] = sense(strings[code[i + 1]]);
+        case 10: // SENSE
+          stack[sp++] = +sense(strings[code[i + 1]]);
           pc++;
           break;
-        case OP.SENSE_ARG:
-          stack[sp++] = sense(strings[code[i + 1]], strings[code[i + 2]]);
+        case 11: // SENSE_ARG
+          stack[sp++] = +sense(strings[code[i + 1]], strings[code[i + 2]]);
           pc++;
           break;
-        case OP.SENSE_COLOUR_ARG: {
+        case 12: { // SENSE_COLOUR_ARG
           const n = stack[sp - 1];
-          stack[sp - 1] = sense(strings[code[i + 1]], Number.isFinite(n) ? colourNameOfNumber(n) : null);
+          stack[sp - 1] = +sense(strings[code[i + 1]], Number.isFinite(n) ? colourNameOfNumber(n) : null);
           pc++;
           break;
         }
-        case OP.SENSE_COLOUR:
+        case 13: // SENSE_COLOUR
           stack[sp++] = colourValue(sense(strings[code[i + 1]]));
           pc++;
           break;
-        case OP.PUSH:
+        case 14: // PUSH
           stack[sp++] = numbers[code[i + 1]];
           pc++;
           break;
-        case OP.LOAD: {
+        case 15: { // LOAD
           const a = code[i + 1];
           stack[sp++] = mem[a >= 0 ? a : fp - 1 - a];
           pc++;
           break;
         }
-        case OP.STORE: {
+        case 16: { // STORE
           const a = code[i + 1];
           mem[a >= 0 ? a : fp - 1 - a] = stack[--sp];
           pc++;
           break;
         }
-        case OP.ADD: sp--; stack[sp - 1] += stack[sp]; pc++; break;
-        case OP.SUB: sp--; stack[sp - 1] -= stack[sp]; pc++; break;
-        case OP.MUL: sp--; stack[sp - 1] *= stack[sp]; pc++; break;
-        case OP.DIV: {
-          // Division by zero gives 0 rather than stopping the robot.
+        case 17: sp--; stack[sp - 1] += stack[sp]; pc++; break; // ADD
+        case 18: sp--; stack[sp - 1] -= stack[sp]; pc++; break; // SUB
+        case 19: sp--; stack[sp - 1] *= stack[sp]; pc++; break; // MUL
+        case 20: { // DIV: division by zero gives 0 rather than stopping the robot
           sp--;
           const d = stack[sp];
           stack[sp - 1] = d === 0 ? 0 : stack[sp - 1] / d;
           pc++;
           break;
         }
-        case OP.LT: sp--; stack[sp - 1] = stack[sp - 1] < stack[sp]; pc++; break;
-        case OP.GT: sp--; stack[sp - 1] = stack[sp - 1] > stack[sp]; pc++; break;
-        case OP.EQ: sp--; stack[sp - 1] = stack[sp - 1] === stack[sp]; pc++; break;
-        case OP.LE: sp--; stack[sp - 1] = stack[sp - 1] <= stack[sp]; pc++; break;
-        case OP.GE: sp--; stack[sp - 1] = stack[sp - 1] >= stack[sp]; pc++; break;
-        case OP.NE: sp--; stack[sp - 1] = stack[sp - 1] !== stack[sp]; pc++; break;
-        case OP.NOT: stack[sp - 1] = !stack[sp - 1]; pc++; break;
-        case OP.TRUTH: stack[sp - 1] = stack[sp - 1] ? 1 : 0; pc++; break;
-        case OP.RANDOM: {
+        case 21: sp--; stack[sp - 1] = stack[sp - 1] < stack[sp] ? 1 : 0; pc++; break; // LT
+        case 22: sp--; stack[sp - 1] = stack[sp - 1] > stack[sp] ? 1 : 0; pc++; break; // GT
+        case 23: sp--; stack[sp - 1] = stack[sp - 1] === stack[sp] ? 1 : 0; pc++; break; // EQ
+        case 24: sp--; stack[sp - 1] = stack[sp - 1] <= stack[sp] ? 1 : 0; pc++; break; // LE
+        case 25: sp--; stack[sp - 1] = stack[sp - 1] >= stack[sp] ? 1 : 0; pc++; break; // GE
+        case 26: sp--; stack[sp - 1] = stack[sp - 1] !== stack[sp] ? 1 : 0; pc++; break; // NE
+        case 27: stack[sp - 1] = stack[sp - 1] ? 0 : 1; pc++; break; // NOT
+        case 28: stack[sp - 1] = stack[sp - 1] ? 1 : 0; pc++; break; // TRUTH
+        case 29: { // RANDOM
           const n = Math.floor(stack[sp - 1]);
           stack[sp - 1] = n > 0 ? Math.floor(rng() * n) : 0;
           pc++;
           break;
         }
-        case OP.REPEAT_INIT: {
+        case 30: { // REPEAT_INIT
           const a = code[i + 1];
           const n = Math.floor(stack[--sp]);
           mem[a >= 0 ? a : fp - 1 - a] = n > 0 ? n : 0;
           pc++;
           break;
         }
-        case OP.REPEAT_NEXT: {
+        case 31: { // REPEAT_NEXT
           const a = code[i + 1];
           const at = a >= 0 ? a : fp - 1 - a;
           if (mem[at] > 0) {
@@ -210,17 +214,18 @@ function createMachine(compiled, { sense, random } = {}) {
           }
           break;
         }
-        case OP.CALL: {
+        case 32: { // CALL
           const proc = procedures[code[i + 1]];
           sp -= proc.params;
-          enter(proc, code[i + 2], sp);
+          pc = enter(proc, code[i + 2], sp, pc + 1);
           if (--callsLeft < 0) {
+            savedPc = pc; // resume at the procedure's first instruction, its frame in place
             count++;
-            return budgetIdle; // resumes at the procedure's first instruction, frame in place
+            return budgetIdle;
           }
           break;
         }
-        case OP.RET:
+        case 33: // RET
           memTop = fp;
           markTop = mfp;
           mfp = calls[--csp];
@@ -234,8 +239,8 @@ function createMachine(compiled, { sense, random } = {}) {
   }
 
   function stateKey() {
-    if (!compiled.hasState) return pc;
-    let key = String(pc);
+    if (!compiled.hasState) return savedPc;
+    let key = String(savedPc);
     for (let k = 0; k < memTop; k++) key += ',' + mem[k];
     for (let k = 0; k < csp; k += 3) key += '/' + calls[k];
     return key;

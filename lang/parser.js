@@ -39,7 +39,9 @@ class Parser {
     return new LangError(detail, { line: token.line, col: token.col, expected, source: this.source });
   }
 
+  // A typo is the likeliest reason for an unexpected word, so say so when the word is unknown.
   expected(token, what) {
+    if (token.type === 'word' && !builtIn(token.word) && !this.procedures.has(token.word)) return this.unknownWord(token, what);
     return this.fail(token, `expected ${what}, found ${describe(token)}`, what);
   }
 

@@ -10,6 +10,21 @@ const NUMBER = /^(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?$/i;
 const TWO_CHAR_OPS = new Set(['<=', '>=', '!=', '<>']);
 const ONE_CHAR_OPS = new Set(['+', '-', '*', '/', '<', '>', '=']);
 const BRACKETS = new Set(['[', ']', '(', ')']);
+const OP_START = new Set(['<', '>', '!']);
+
+// ASCII word characters by char code (the evolver tokenizes thousands of phenotypes a second,
+// so the common case avoids regular expressions); other characters go through WORD_CHAR.
+const ASCII_WORD = new Uint8Array(128);
+for (const ch of 'abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-?:.') ASCII_WORD[ch.charCodeAt(0)] = 1;
+
+function isWordChar(text, i) {
+  const code = text.charCodeAt(i);
+  return code < 128 ? ASCII_WORD[code] === 1 : WORD_CHAR.test(text[i]);
+}
+
+function isSpace(code) {
+  return code === 32 || (code >= 9 && code <= 13) || (code > 127 && /\s/.test(String.fromCharCode(code)));
+}
 
 /**
  * @returns {Array<{type:'word'|'number'|'var'|'op'|'['|']'|'('|')'|'eof', text, word?, value?, line, col}>}
@@ -22,15 +37,16 @@ function tokenize(text, source) {
   const fail = (detail, col, expected) => new LangError(detail, { line, col, expected, source });
 
   while (i < text.length) {
+    const code = text.charCodeAt(i);
     const ch = text[i];
     const col = i - lineStart + 1;
-    if (ch === '\n') {
+    if (code === 10) {
       i++;
       line++;
       lineStart = i;
       continue;
     }
-    if (/\s/.test(ch)) {
+    if (isSpace(code)) {
       i++;
       continue;
     }
@@ -43,7 +59,7 @@ function tokenize(text, source) {
       i++;
       continue;
     }
-    const pair = text.slice(i, i + 2);
+    const pair = OP_START.has(ch) ? text.slice(i, i + 2) : '';
     if (TWO_CHAR_OPS.has(pair)) {
       tokens.push({ type: 'op', text: pair === '<>' ? '!=' : pair, line, col });
       i += 2;
@@ -54,16 +70,39 @@ function tokenize(text, source) {
       i++;
       continue;
     }
-    if (!WORD_CHAR.test(ch) && ch !== '-') {
+    if (!isWordChar(text, i)) {
       throw fail(`unexpected character '${ch}'`, col, 'a word, a number, an operator or a bracket');
     }
     const start = i;
-    i++;
-    while (i < text.length && WORD_CHAR.test(text[i])) i++;
+    i = startsNumber(text, i) ? numberEnd(text, i) : wordEnd(text, i);
     tokens.push(wordToken(text.slice(start, i), line, col, fail));
   }
   tokens.push({ type: 'eof', text: 'end of program', line, col: i - lineStart + 1 });
   return tokens;
+}
+
+function wordEnd(text, i) {
+  let end = i + 1;
+  while (end < text.length && isWordChar(text, end)) end++;
+  return end;
+}
+
+function startsNumber(text, i) {
+  const first = text[i] === '-' ? i + 1 : i;
+  return /[\d]/.test(text[first]) || (text[first] === '.' && /\d/.test(text[first + 1] || ''));
+}
+
+// A number runs over word characters except '-' ('3-5' is a subtraction), but takes the sign of
+// an exponent (1e-7, 1e+21); letters stay in it so that '12abc' is reported as a bad number.
+function numberEnd(text, i) {
+  let end = i + 1;
+  while (end < text.length) {
+    const ch = text[end];
+    const exponentSign = (ch === '-' || ch === '+') && /e/i.test(text[end - 1]) && /\d/.test(text[end + 1] || '');
+    if (!exponentSign && (ch === '-' || !isWordChar(text, end))) break;
+    end++;
+  }
+  return end;
 }
 
 // '-' starts a negative number when a digit follows and it does not directly follow a value

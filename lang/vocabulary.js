@@ -3,6 +3,7 @@
 // sensor (colour-ahead-red?) or nothing built in. Shared by the parser (reading) and the
 // compiler (checking ASTs that come from blocks rather than text).
 const { KEYWORDS, primitive, primitiveWords } = require('./primitives');
+const { memoize } = require('./words');
 const { COLOUR_NAMES, britishSpelling, canonicalColourName } = require('./colours');
 
 const KEYWORD_SET = new Set(KEYWORDS);
@@ -12,7 +13,7 @@ const NAMED_COLOUR_SENSOR = /^colour-ahead-(.+)\?$/;
  * @returns {{kind:'keyword'} | {kind:'action'|'reporter', entry} | {kind:'colour-sensor', colour}
  *           | {kind:'colour', colour} | null}
  */
-function builtIn(word) {
+function lookUp(word) {
   if (KEYWORD_SET.has(word)) return { kind: 'keyword' };
   const british = britishSpelling(word);
   const entry = primitive(word) || primitive(british);
@@ -23,6 +24,8 @@ function builtIn(word) {
   if (colour) return { kind: 'colour', colour };
   return null;
 }
+
+const builtIn = memoize(lookUp);
 
 /** Every built-in word, for "did you mean" suggestions. */
 function builtInWords() {

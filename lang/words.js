@@ -5,10 +5,25 @@
 const ROBOT_PREFIX = /^robot::/;
 const DASHES = /[_\u2010-\u2015\u2212]/g; // underscore, hyphen/en/em dashes, minus sign
 
-/** Canonical form of a word: lower case, '-' for any dash or underscore, no `ROBOT::` prefix. */
-function canonicalWord(raw) {
-  return raw.toLowerCase().replace(DASHES, '-').replace(ROBOT_PREFIX, '');
+/**
+ * Remembers fn(word) for up to `limit` distinct words (the evolver parses thousands of
+ * phenotypes a second, all from one small vocabulary).
+ */
+function memoize(fn, limit = 4096) {
+  const cache = new Map();
+  return (word) => {
+    let value = cache.get(word);
+    if (value === undefined && !cache.has(word)) {
+      if (cache.size >= limit) cache.clear();
+      value = fn(word);
+      cache.set(word, value);
+    }
+    return value;
+  };
 }
+
+/** Canonical form of a word: lower case, '-' for any dash or underscore, no `ROBOT::` prefix. */
+const canonicalWord = memoize((raw) => raw.toLowerCase().replace(DASHES, '-').replace(ROBOT_PREFIX, ''));
 
 /** Edit distance (insert, delete, substitute, swap two neighbours), for "did you mean" hints. */
 function editDistance(a, b) {
@@ -47,4 +62,4 @@ function closestWord(word, known) {
   return bestDistance <= allowed ? best : null;
 }
 
-module.exports = { canonicalWord, editDistance, closestWord };
+module.exports = { memoize, canonicalWord, editDistance, closestWord };

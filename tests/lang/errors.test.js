@@ -1,0 +1,90 @@
+'use strict';
+const { parse, compile, LangError } = require('../../lang');
+
+function parseError(text, options) {
+  try {
+    parse(text, options);
+  } catch (err) {
+    return err;
+  }
+  throw new Error(`expected a parse error for: ${text}`);
+}
+
+describe('parse errors name the line, the column and what was expected', () => {
+  test.each([
+    ['unknown word with a suggestion', 'forward\nforwrd', 2, 1, /unknown word 'forwrd'; did you mean 'forward'\?/],
+    ['unknown sensor with a suggestion', 'if obstacle-ahed? [ left ]', 1, 4, /did you mean 'obstacle-ahead\?'/],
+    ['unknown word, nothing close', 'xyzzyplugh', 1, 1, /^line 1, col 1: unknown word 'xyzzyplugh'$/],
+    ['missing ]', 'forward\nif bumped? [ left\n  right', 3, 8, /expected '\]' to close the '\[' at line 2, col 12, found end of program/],
+    ['missing ] before end', 'to spin\n  repeat 4 [ left\nend', 3, 1, /expected '\]' to close the '\[' at line 2, col 12, found 'end'/],
+    ['missing end', 'to spin\n  left\n', 3, 1, /expected 'end' to finish procedure 'spin' started at line 1, col 1, found end of program/],
+    ['missing end before the next to', 'to a\n  left\nto b\n  right\nend', 3, 1, /expected 'end' to finish procedure 'a'/],
+    ['end without to', 'forward\nend', 2, 1, /'end' without a matching 'to'/],
+    [']' + ' without [', 'forward ]', 1, 9, /'\]' without a matching '\['/],
+    ['bad number', 'left 12abc', 1, 6, /'12abc' is not a number/],
+    ['bad number with two points', 'wait 1.2.3', 1, 6, /'1.2.3' is not a number/],
+    ['too few inputs', 'to turn :a :b\n  left :a\nend\nturn 5', 4, 7, /procedure 'turn' takes 2 inputs \(:a :b\) but got 1; expected a value for :b, found end of program/],
+    ['too many inputs', 'to turn :a\n  left :a\nend\nturn 5 6', 4, 8, /a number can't start a command \(procedure 'turn' takes 1 input: :a\)/],
+    ['number after an action without argument', 'forward 3', 1, 9, /'forward' takes no number/],
+    ['required argument missing', 'wait\nforward', 2, 1, /expected a number of milliseconds after 'wait', found 'forward'/],
+    ['colour missing', 'if colour-ahead? [ left ]', 1, 18, /expected a colour .* after 'colour-ahead\?', found '\['/],
+    ['missing )', 'if (bumped? [ left ]', 1, 13, /expected '\)' to close the '\(' at line 1, col 4/],
+    ['missing block', 'if bumped? left', 1, 12, /expected '\[' to start the commands of 'if', found 'left'/],
+    ['missing else block', 'ifelse bumped? [ left ]', 1, 24, /expected '\[' to start the commands of 'ifelse … \[ … \]'/],
+    ['missing condition', 'if [ left ]', 1, 4, /expected a condition after 'if'/],
+    ['reporter used as a command', 'obstacle-ahead?', 1, 1, /is a sensor question/],
+    ['variable used as a command', ':x', 1, 1, /to change a variable write 'set x …'/],
+    ['set with a colon', 'set :x 3', 1, 5, /without ':'/],
+    ['set of a built-in word', 'set forward 3', 1, 5, /built-in word/],
+    ['procedure named like a primitive', 'to left\nend', 1, 4, /'left' is a built-in action; pick another name/],
+    ['procedure defined twice', 'to a\nend\nto a\nend', 3, 4, /procedure 'a' is already defined at line 1, col 1/],
+    ['to inside a block', 'repeat 2 [ to a end ]', 1, 12, /expected '\]' to close the '\['/],
+    ['unexpected character', 'forward @', 1, 9, /unexpected character '@'/],
+    ['operator without its operand', 'set x 3 +', 1, 10, /expected a value after '\+'|expected a value/],
+    ['action used as a value', 'set x forward', 1, 7, /expected a value for x, found 'forward'/],
+  ])('%s', (_, text, line, col, message) => {
+    const err = parseError(text);
+    expect(err).toBeInstanceOf(LangError);
+    expect(err.userFacing).toBe(true);
+    expect({ line: err.line, col: err.col }).toEqual({ line, col });
+    expect(err.message).toMatch(message);
+    expect(err.message.startsWith(`line ${line}, col ${col}: `)).toBe(true);
+    expect(typeof err.expected).toBe('string');
+    expect(err.message).not.toMatch(/\n\s+at /); // no stack trace in the message
+  });
+
+  test('the source name leads the message', () => {
+    const err = parseError('forwrd', { source: 'my-robot.txt' });
+    expect(err.message).toBe("my-robot.txt: line 1, col 1: unknown word 'forwrd'; did you mean 'forward'?");
+    expect(err.source).toBe('my-robot.txt');
+  });
+});
+
+describe('compile checks ASTs made elsewhere (blocks)', () => {
+  const program = (body, procedures = []) => ({ type: 'Program', body, procedures });
+  test.each([
+    ['unknown action', [{ type: 'Action', name: 'fly', id: 'b1' }], /unknown action 'fly'/],
+    ['argument for an action without one', [{ type: 'Action', name: 'forward', arg: { type: 'Number', value: 1 }, id: 'b1' }], /takes no argument/],
+    ['missing required argument', [{ type: 'Action', name: 'wait', id: 'b1' }], /needs an argument/],
+    ['unknown sensor', [{ type: 'If', cond: { type: 'Sensor', name: 'smell?', id: 'b1' }, then: [] }], /unknown sensor 'smell\?'/],
+    ['unknown colour', [{ type: 'If', cond: { type: 'Sensor', name: 'colour-ahead?', arg: { type: 'Colour', name: 'mauve', id: 'b1' } }, then: [] }], /unknown colour 'mauve'/],
+    ['unknown procedure', [{ type: 'Call', name: 'dance', args: [], id: 'b1' }], /unknown procedure 'dance'/],
+    ['unknown statement type', [{ type: 'Jump', id: 'b1' }], /unknown statement type 'Jump'/],
+    ['unknown operator', [{ type: 'Set', name: 'x', value: { type: 'Binary', op: '^', left: { type: 'Number', value: 1 }, right: { type: 'Number', value: 2 }, id: 'b1' } }], /unknown operator/],
+  ])('%s', (_, statements, message) => {
+    let err;
+    try {
+      compile(program(statements));
+    } catch (e) {
+      err = e;
+    }
+    expect(err).toBeInstanceOf(LangError);
+    expect(err.message).toMatch(message);
+    expect(err.nodeId).toBe('b1');
+  });
+
+  test('wrong number of inputs in a block-made call', () => {
+    const proc = { type: 'Procedure', name: 'turn', params: ['a'], body: [] };
+    expect(() => compile(program([{ type: 'Call', name: 'turn', args: [] }], [proc]))).toThrow(/takes 1 input\(s\) but got 0/);
+  });
+});
