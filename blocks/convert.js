@@ -62,13 +62,9 @@ function astToWorkspace(program) {
   const paramsOf = new Map(program.procedures.map((p) => [p.name, p.params]));
 
   function stack(statements) {
-    let first;
-    for (let i = statements.length - 1; i >= 0; i--) {
-      const block = statementBlock(statements[i]);
-      if (first) block.next = { block: first };
-      first = block;
-    }
-    return first;
+    const blocks = statements.map(statementBlock);
+    for (let i = blocks.length - 2; i >= 0; i--) blocks[i].next = { block: blocks[i + 1] };
+    return blocks[0];
   }
 
   function withBody(block, name, statements) {
@@ -77,8 +73,10 @@ function astToWorkspace(program) {
     return block;
   }
 
-  function blockOf(node, type, extra = {}) {
-    return { type, id: nextId(node), ...extra };
+  // The block's id is taken before its children's, so ids read top-down.
+  function blockOf(node, type, extra = () => ({})) {
+    const block = { type, id: nextId(node) };
+    return Object.assign(block, extra());
   }
 
   /** A value input: the expression as a shadow when the slot's default can hold it, else a block over the default. */
@@ -100,34 +98,34 @@ function astToWorkspace(program) {
         return block;
       }
       case 'If':
-        return withBody(blockOf(node, 'evobot_if', { inputs: { COND: valueInput('evobot_if', 'COND', node.cond) } }), 'DO', node.then);
+        return withBody(blockOf(node, 'evobot_if', () => ({ inputs: { COND: valueInput('evobot_if', 'COND', node.cond) } })), 'DO', node.then);
       case 'IfElse': {
-        const block = blockOf(node, 'evobot_ifelse', { inputs: { COND: valueInput('evobot_ifelse', 'COND', node.cond) } });
+        const block = blockOf(node, 'evobot_ifelse', () => ({ inputs: { COND: valueInput('evobot_ifelse', 'COND', node.cond) } }));
         return withBody(withBody(block, 'DO', node.then), 'ELSE', node.else);
       }
       case 'Repeat':
-        return withBody(blockOf(node, 'evobot_repeat', { inputs: { TIMES: valueInput('evobot_repeat', 'TIMES', node.count) } }), 'DO', node.body);
+        return withBody(blockOf(node, 'evobot_repeat', () => ({ inputs: { TIMES: valueInput('evobot_repeat', 'TIMES', node.count) } })), 'DO', node.body);
       case 'Forever':
         return withBody(blockOf(node, 'evobot_forever'), 'DO', node.body);
       case 'While':
-        return withBody(blockOf(node, 'evobot_while', { inputs: { COND: valueInput('evobot_while', 'COND', node.cond) } }), 'DO', node.body);
+        return withBody(blockOf(node, 'evobot_while', () => ({ inputs: { COND: valueInput('evobot_while', 'COND', node.cond) } })), 'DO', node.body);
       case 'Call': {
         const params = paramsOf.get(node.name);
         if (!params) throw new TypeError(`call to '${node.name}', which the program does not define`);
         if (params.length !== node.args.length) {
           throw new TypeError(`call to '${node.name}' with ${node.args.length} inputs; the procedure takes ${params.length}`);
         }
-        const block = blockOf(node, 'procedures_callnoreturn', { extraState: { name: node.name, params: [...params] } });
+        const block = blockOf(node, 'procedures_callnoreturn', () => ({ extraState: { name: node.name, params: [...params] } }));
         if (node.args.length) {
           block.inputs = Object.fromEntries(node.args.map((arg, i) => [`ARG${i}`, valueInput(block.type, `ARG${i}`, arg)]));
         }
         return block;
       }
       case 'Set':
-        return blockOf(node, 'variables_set', {
+        return blockOf(node, 'variables_set', () => ({
           fields: { VAR: { id: variableId(node.name) } },
           inputs: { VALUE: valueInput('variables_set', 'VALUE', node.value) },
-        });
+        }));
       default:
         throw new TypeError(`unknown statement node type '${node.type}'`);
     }
@@ -136,12 +134,12 @@ function astToWorkspace(program) {
   function expressionBlock(node) {
     switch (node.type) {
       case 'Number':
-        return blockOf(node, 'math_number', { fields: { NUM: node.value } });
+        return blockOf(node, 'math_number', () => ({ fields: { NUM: node.value } }));
       case 'Bool':
-        return blockOf(node, 'logic_boolean', { fields: { BOOL: node.value ? 'TRUE' : 'FALSE' } });
+        return blockOf(node, 'logic_boolean', () => ({ fields: { BOOL: node.value ? 'TRUE' : 'FALSE' } }));
       case 'Colour':
         if (!COLOURS.has(node.name)) throw new TypeError(`unknown colour '${node.name}'`);
-        return blockOf(node, 'evobot_colour_pick', { fields: { COLOUR: node.name } });
+        return blockOf(node, 'evobot_colour_pick', () => ({ fields: { COLOUR: node.name } }));
       case 'Sensor': {
         const entry = blockForWord(node.name, node.arg != null);
         if (!entry || entry.kind !== 'reporter') throw new TypeError(`no block for the reporter '${node.name}'`);
@@ -150,19 +148,19 @@ function astToWorkspace(program) {
         return block;
       }
       case 'Var':
-        return blockOf(node, 'variables_get', { fields: { VAR: { id: variableId(node.name) } } });
+        return blockOf(node, 'variables_get', () => ({ fields: { VAR: { id: variableId(node.name) } } }));
       case 'Binary': {
         const type = BINARY_BLOCK.get(node.op);
         if (!type) throw new TypeError(`unknown operator '${node.op}'`);
-        return blockOf(node, type, {
+        return blockOf(node, type, () => ({
           fields: { OP: node.op },
           inputs: { A: valueInput(type, 'A', node.left), B: valueInput(type, 'B', node.right) },
-        });
+        }));
       }
       case 'Not':
-        return blockOf(node, 'evobot_not', { inputs: { BOOL: valueInput('evobot_not', 'BOOL', node.arg) } });
+        return blockOf(node, 'evobot_not', () => ({ inputs: { BOOL: valueInput('evobot_not', 'BOOL', node.arg) } }));
       case 'Random':
-        return blockOf(node, 'evobot_random', { inputs: { MAX: valueInput('evobot_random', 'MAX', node.max) } });
+        return blockOf(node, 'evobot_random', () => ({ inputs: { MAX: valueInput('evobot_random', 'MAX', node.max) } }));
       default:
         throw new TypeError(`unknown expression node type '${node.type}'`);
     }
@@ -170,10 +168,10 @@ function astToWorkspace(program) {
 
   const top = [withBody(blockOf(null, 'evobot_program'), 'DO', program.body)];
   for (const procedure of program.procedures) {
-    top.push(withBody(blockOf(procedure, 'procedures_defnoreturn', {
+    top.push(withBody(blockOf(procedure, 'procedures_defnoreturn', () => ({
       fields: { NAME: procedure.name },
       extraState: { params: procedure.params.map((name) => ({ name, id: variableId(name) })) },
-    }), 'STACK', procedure.body));
+    })), 'STACK', procedure.body));
   }
   arrangeColumn(top);
   const workspace = { blocks: { languageVersion: 0, blocks: top } };

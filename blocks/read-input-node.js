@@ -1,0 +1,36 @@
+'use strict';
+// Node-only: reads a CLI input named by a path or '-' (stdin), failing with a clear,
+// user-facing message rather than a stack trace.
+const fs = require('fs');
+
+function userError(message) {
+  const err = new Error(message);
+  err.userFacing = true;
+  return err;
+}
+
+/** {text, name} of a file or of stdin ('-'); `what` names the input in messages. */
+async function readInput(source, io, what) {
+  if (source === '-') return { text: await io.readStdin(), name: '<stdin>' };
+  try {
+    return { text: fs.readFileSync(source, 'utf8'), name: source };
+  } catch (err) {
+    throw userError(`cannot read ${what} file '${source}': ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
+  }
+}
+
+/** Parses JSON text, naming the input and the line and column of a syntax error. */
+function parseJsonInput(text, name) {
+  try {
+    return JSON.parse(text);
+  } catch (err) {
+    const at = /position (\d+)/.exec(err.message);
+    if (!at) throw userError(`${name}: not valid JSON (${err.message})`);
+    const before = text.slice(0, Number(at[1]));
+    const line = before.split('\n').length;
+    const col = before.length - before.lastIndexOf('\n');
+    throw userError(`${name}: line ${line}, col ${col}: not valid JSON (${err.message.replace(/ in JSON at position \d+.*$/, '')})`);
+  }
+}
+
+module.exports = { readInput, parseJsonInput, userError };

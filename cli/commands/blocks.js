@@ -1,0 +1,36 @@
+'use strict';
+// `evobot blocks --program <file|-> [--json] [--nxc [--steps N]]`: the Blockly workspace JSON
+// a behaviour program becomes (what the editor loads), or with --nxc the program as NXC
+// for the NXT brick.
+const { parseArgs, UsageError } = require('../args');
+const { parse } = require('../../lang');
+const { astToWorkspace } = require('../../blocks/convert');
+const { generateNxc } = require('../../blocks/nxc');
+const { readInput } = require('../../blocks/read-input-node');
+
+const summary = 'a behaviour program as Blockly workspace JSON (or --nxc: NXC for the NXT)';
+
+async function run(argv, io) {
+  const { options, positional } = parseArgs(argv, {
+    program: { type: 'string' },
+    json: { type: 'boolean', default: false },
+    nxc: { type: 'boolean', default: false },
+    steps: { type: 'integer', min: 1 },
+  });
+  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  if (!options.program) throw new UsageError('--program <file|-> is required');
+  if (options.steps !== undefined && !options.nxc) throw new UsageError('--steps only applies with --nxc');
+  if (options.nxc && options.json) throw new UsageError('--nxc prints NXC source; it cannot be combined with --json');
+
+  const { text, name } = await readInput(options.program, io, 'program');
+  const ast = parse(text, { source: name });
+  if (options.nxc) {
+    io.stdout(generateNxc(ast, undefined, options.steps ? { steps: options.steps } : {}));
+    return 0;
+  }
+  const workspace = astToWorkspace(ast);
+  io.stdout((options.json ? JSON.stringify(workspace) : JSON.stringify(workspace, null, 2)) + '\n');
+  return 0;
+}
+
+module.exports = { summary, run };
