@@ -10,6 +10,7 @@ const { timeoutError, closedError } = require('./errors');
 const { createEmitter } = require('./emitter');
 
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+const BT_BURST_LIMIT = 128; // SIZE_OF_INBUF: one burst must fit the brick's receive buffer
 
 /**
  * @param {object} transport
@@ -122,6 +123,27 @@ function createLink(transport, options = {}) {
     call: async (name, values, opts) => expectOk(await request(name, values, opts)),
     /** Sends a command with bit 7 set: the brick executes it and does not answer. */
     send: (name, values = {}) => enqueue(() => write(encodeRequest(name, values, { reply: false }))),
+    /**
+     * Sends several reply-less commands in one write, so they reach the brick together and run on
+     * consecutive milliseconds (a synchronised pair must start together). Keep the burst within the
+     * brick's 128-byte receive buffer (§6).
+     */
+    sendBurst: (commands) => enqueue(async () => {
+      const frames = commands.map(([name, values]) => frame(encodeRequest(name, values, { reply: false })));
+      const total = frames.reduce((n, f) => n + f.length, 0);
+      if (usb || total > BT_BURST_LIMIT) {
+        for (const [name, values] of commands) await write(encodeRequest(name, values, { reply: false }));
+        return;
+      }
+      if (closed) throw closedError(closed);
+      await pace();
+      lastSend = Date.now();
+      stats.sent += commands.length;
+      const burst = new Uint8Array(total);
+      let at = 0;
+      for (const f of frames) { burst.set(f, at); at += f.length; }
+      await transport.write(burst);
+    }),
     on: events.on,
     stats,
     get closed() { return closed; },

@@ -120,9 +120,8 @@ function createNxtRobot(link, options = {}) {
   }
 
   async function coast() {
-    for (const p of [left, right]) {
-      await link.send('setOutputState', { port: p, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0 });
-    }
+    const idle = (p) => ['setOutputState', { port: p, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0 }];
+    await link.sendBurst([idle(left), idle(right)]);
     moving = false;
   }
 
@@ -133,13 +132,15 @@ function createNxtRobot(link, options = {}) {
   async function syncMove({ power, limit, turnRatio, until }) {
     if (limit <= 0) return { interrupted: false };
     stopRequested = false;
-    for (const p of [left, right]) await link.send('resetMotorPosition', { port: p, relative: true });
-    for (const p of [Math.min(left, right), Math.max(left, right)]) {
-      await link.send('setOutputState', {
-        port: p, power, mode: OutputMode.MOTOR_ON | OutputMode.REGULATED, regulationMode: RegulationMode.MOTOR_SYNC,
-        turnRatio, runState: RunState.RUNNING, tachoLimit: limit,
-      });
-    }
+    const drive = (p) => ['setOutputState', {
+      port: p, power, mode: OutputMode.MOTOR_ON | OutputMode.REGULATED, regulationMode: RegulationMode.MOTOR_SYNC,
+      turnRatio, runState: RunState.RUNNING, tachoLimit: limit,
+    }];
+    // Both block counters reset (the sync error is computed from them), then both motors in one burst.
+    await link.sendBurst([
+      ['resetMotorPosition', { port: left, relative: true }], ['resetMotorPosition', { port: right, relative: true }],
+      drive(Math.min(left, right)), drive(Math.max(left, right)),
+    ]);
     moving = true;
     const expectedMs = (limit / (Math.abs(power) / 100)) * 3 + 5000;
     const started = Date.now();

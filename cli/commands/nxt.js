@@ -1,0 +1,248 @@
+'use strict';
+// `evobot nxt <list|info|run|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
+const fs = require('fs');
+const { parseArgs, UsageError } = require('../args');
+
+const summary = 'LEGO NXT: list, info, run a program tethered, drive, emulate a brick on a pty';
+
+const TARGET = { port: { type: 'string' }, name: { type: 'string' }, address: { type: 'string' } };
+const SUBCOMMANDS = { list, info, run: runProgram, drive, emulate };
+
+function userError(message) {
+  return Object.assign(new Error(message), { userFacing: true });
+}
+
+function targetOf(options) {
+  const given = ['port', 'name', 'address'].filter((k) => options[k]);
+  if (given.length !== 1) throw new UsageError('say which NXT with exactly one of --port P, --name N or --address A');
+  return { [given[0]]: options[given[0]] };
+}
+
+async function openRobot(options, robotOptions = {}) {
+  const { connect } = require('../../nxt-bridge/connect-node');
+  const { createNxtRobot } = require('../../nxt-bridge/robot');
+  const { link, path } = await connect(targetOf(options), { sendSpacingMs: options['send-spacing'] });
+  const robot = createNxtRobot(link, robotOptions);
+  await robot.start();
+  return { robot, link, path };
+}
+
+async function list(argv, io) {
+  const { options } = parseArgs(argv, { json: { type: 'boolean', default: false } });
+  const { listBricks } = require('../../nxt-bridge/connect-node');
+  const bricks = await listBricks();
+  if (options.json) {
+    io.stdout(JSON.stringify(bricks) + '\n');
+    return 0;
+  }
+  if (bricks.length === 0) io.stdout('no serial ports and no running emulators found\n');
+  for (const b of bricks) {
+    io.stdout(`${b.path.padEnd(28)} ${b.info ? `NXT '${b.info.name}' (${b.info.address})` : `no NXT answered (${b.error})`}${b.kind === 'emulator' ? ' [emulator]' : ''}\n`);
+  }
+  return 0;
+}
+
+async function info(argv, io) {
+  const { options } = parseArgs(argv, { ...TARGET, json: { type: 'boolean', default: false } });
+  const { connect } = require('../../nxt-bridge/connect-node');
+  const { brickInfo } = require('../../nxt-bridge/info');
+  const { link, path } = await connect(targetOf(options));
+  try {
+    const i = await brickInfo(link);
+    io.stdout(options.json ? JSON.stringify({ path, ...i }) + '\n'
+      : `name       ${i.name}\nport       ${path}\naddress    ${i.address}\nfirmware   ${i.firmware} (protocol ${i.protocol})\n` +
+        `battery    ${(i.batteryMv / 1000).toFixed(2)} V\nfree flash ${i.freeFlash} bytes\n`);
+  } finally {
+    await link.close('done');
+  }
+  return 0;
+}
+
+function readProgramFile(file) {
+  const lang = require('../../lang');
+  let text;
+  try {
+    text = fs.readFileSync(file, 'utf8');
+  } catch (err) {
+    throw userError(`cannot read program file '${file}': ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
+  }
+  return lang.parse(text, { source: file });
+}
+
+function outcomeText(o) {
+  return [
+    `steps      ${o.steps}${o.stopped ? ' (stopped)' : ''}`,
+    `goal       ${o.goalReached ? 'reached' : 'not reached'}`,
+    `moves      ${o.moves}`,
+    `turns      ${o.turns}`,
+    `obstacles  ${o.obstaclesDetected} steps with an obstacle detected`,
+    `bumps      ${o.bumps}`,
+    `fitness    maze ${o.fitness.maze}`,
+    `pose       x ${o.pose.x.toFixed(1)} cm, y ${o.pose.y.toFixed(1)} cm, heading ${o.pose.heading.toFixed(1)}° (odometry)`,
+  ].join('\n') + '\n';
+}
+
+async function runProgram(argv, io) {
+  const { options } = parseArgs(argv, {
+    ...TARGET,
+    program: { type: 'string' },
+    steps: { type: 'integer', default: 300, min: 0 },
+    seed: { type: 'integer', default: 0 },
+    arena: { type: 'string' },
+    goal: { type: 'string', default: 'marker', choices: ['marker', 'colour', 'none'] },
+    'goal-colour': { type: 'string', default: 'yellow' },
+    poll: { type: 'integer', default: 10, min: 1 },
+    'send-spacing': { type: 'integer', default: 5, min: 0 },
+    json: { type: 'boolean', default: false },
+  });
+  if (!options.program) throw new UsageError('--program <file> is required');
+  const program = readProgramFile(options.program);
+  const robotOptions = { goal: options.goal, goalColour: options['goal-colour'], pollMs: options.poll };
+  if (options.arena) {
+    const { loadArena } = require('../../sim/arenas/load-node');
+    const arena = loadArena(options.arena);
+    robotOptions.startPose = arena.start[Math.abs(options.seed) % arena.start.length];
+    if (arena.goal && arena.goal.colour) robotOptions.goalColour = options['goal-colour'] === 'yellow' ? arena.goal.colour : options['goal-colour'];
+  }
+  const { robot } = await openRobot(options, robotOptions);
+  robot.on('battery', (b) => { if (b.low) io.stderr(`warning: NXT battery low (${(b.millivolts / 1000).toFixed(2)} V)\n`); });
+  robot.on('disconnected', ({ reason }) => { if (reason !== 'terminated') io.stderr(`NXT disconnected: ${reason}\n`); });
+  const onSignal = () => { io.stderr('stopping the robot…\n'); robot.stop(); };
+  process.once('SIGINT', onSignal);
+  try {
+    const outcome = await robot.run(program, {
+      steps: options.steps,
+      seed: options.seed,
+      onStep: options.json ? undefined : (s) => io.stdout(
+        `step ${String(s.step).padStart(4)}  ${(s.action + (s.arg !== undefined ? ` ${s.arg}` : '')).padEnd(20)} ` +
+        `x ${s.pose.x.toFixed(1).padStart(6)} y ${s.pose.y.toFixed(1).padStart(6)} h ${s.pose.heading.toFixed(0).padStart(3)}°` +
+        `${s.sensors.distanceCm !== undefined ? `  distance ${s.sensors.distanceCm}` : ''}${s.bump ? '  BUMP' : ''}\n`),
+    });
+    await robot.terminate();
+    io.stdout(options.json ? JSON.stringify(outcome) + '\n' : outcomeText(outcome));
+    return 0;
+  } catch (err) {
+    await robot.terminate();
+    throw Object.assign(err, { userFacing: true, message: `tethered run failed: ${err.message}` });
+  } finally {
+    process.removeListener('SIGINT', onSignal);
+  }
+}
+
+const KEYS = {
+  w: 'forward', s: 'backward', a: 'turn-left 90', d: 'turn-right 90', b: 'forward-until-bump', ' ': 'stop',
+  '\u001b[A': 'forward', '\u001b[B': 'backward', '\u001b[D': 'turn-left 15', '\u001b[C': 'turn-right 15',
+};
+
+async function execute(robot, line) {
+  const { parseCommandLine } = require('../../nxt-bridge/nxtlogo');
+  const { command, arg } = parseCommandLine(line);
+  if (command.name === 'connect') throw userError('already connected (connect is what --port/--name does)');
+  return { command: command.name, result: await command.run(robot, arg) };
+}
+
+async function drive(argv, io) {
+  const { options } = parseArgs(argv, { ...TARGET, json: { type: 'boolean', default: false } });
+  const { robot } = await openRobot(options, { goal: 'none' });
+  const show = (r) => io.stdout((options.json ? JSON.stringify(r) : `${r.command}${r.result === undefined ? '' : ` → ${JSON.stringify(r.result)}`}`) + '\n');
+  if (!process.stdin.isTTY) {
+    // A script of Table 3.1 commands, one per line.
+    const lines = (await io.readStdin()).split('\n').map((l) => l.replace(/;.*/, '').trim()).filter(Boolean);
+    let failed = 0;
+    for (const [i, line] of lines.entries()) {
+      try {
+        const r = await execute(robot, line);
+        show(r);
+        if (r.command === 'terminate') return failed ? 1 : 0;
+      } catch (err) {
+        failed += 1;
+        io.stderr(`line ${i + 1}: ${err.message}\n`);
+      }
+    }
+    await robot.terminate();
+    return failed ? 1 : 0;
+  }
+  io.stdout('w/↑ forward, s/↓ backward, a d turn 90°, ← → turn 15°, b forward-until-bump, space stop, q quit\n');
+  process.stdin.setRawMode(true);
+  process.stdin.setEncoding('utf8');
+  return new Promise((resolve) => {
+    let busy = false;
+    process.stdin.on('data', async (key) => {
+      if (key === 'q' || key === '\u0003') {
+        process.stdin.setRawMode(false);
+        process.stdin.pause();
+        await robot.terminate();
+        resolve(0);
+        return;
+      }
+      const line = KEYS[key];
+      if (!line) return;
+      if (line === 'stop') { await robot.stop(); io.stdout('stop\n'); return; }
+      if (busy) return; // one move at a time; space preempts
+      busy = true;
+      try {
+        await execute(robot, line);
+        const s = await robot.sensors();
+        const p = robot.pose;
+        io.stdout(`${line.padEnd(20)} x ${p.x.toFixed(1)} y ${p.y.toFixed(1)} h ${p.heading.toFixed(0)}°  distance ${s.distanceCm}  bump ${s.bumped}  colour ${s.colour.name}\n`);
+      } catch (err) {
+        io.stderr(`${err.message}\n`);
+      } finally {
+        busy = false;
+      }
+    });
+  });
+}
+
+async function emulate(argv, io) {
+  const { options } = parseArgs(argv, {
+    arena: { type: 'string', default: 'maze1' },
+    name: { type: 'string', default: 'NXT' },
+    json: { type: 'boolean', default: false },
+    speed: { type: 'number', default: 1, min: 0.1, max: 1000 },
+    latency: { type: 'number', default: 0, min: 0 },
+    jitter: { type: 'number', default: 0, min: 0 },
+    overshoot: { type: 'number', default: 0, min: 0 },
+    'distance-noise': { type: 'number', default: 0, min: 0 },
+    'colour-noise': { type: 'number', default: 0, min: 0 },
+    battery: { type: 'integer', default: 7800, min: 0, max: 65535 },
+    seed: { type: 'integer', default: 0 },
+  });
+  if (options.name.length > 15) throw new UsageError(`--name: a brick name has at most 15 characters, got ${options.name.length}`);
+  const { loadArena } = require('../../sim/arenas/load-node');
+  const { createWorld } = require('../../sim/world');
+  const { makeProfile } = require('../../sim/profile');
+  const { createTwin } = require('../../nxt-bridge/emulator/twin');
+  const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
+  const { register } = require('../../nxt-bridge/emulator/registry-node');
+  const arena = loadArena(options.arena);
+  const profile = makeProfile();
+  const world = createWorld(arena, profile, { seed: options.seed });
+  const twin = createTwin({ world, profile, seed: options.seed, noise: { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] } });
+  const emulator = await startPtyEmulator({
+    speed: options.speed, latencyMs: options.latency, jitterMs: options.jitter, seed: options.seed,
+    firmwareOptions: { name: options.name, twin, devices: twin.devices, overshootDeg: options.overshoot, batteryMv: options.battery },
+  });
+  const unregister = register({ path: emulator.path, name: options.name, arena: arena.name });
+  io.stdout(options.json ? JSON.stringify({ path: emulator.path, name: options.name, arena: arena.name }) + '\n'
+    : `NXT '${options.name}' emulated in ${arena.title} on ${emulator.path} (Ctrl-C stops)\n`);
+  return new Promise((resolve) => {
+    const finish = async () => {
+      unregister();
+      await emulator.stop();
+      resolve(0);
+    };
+    process.once('SIGINT', finish);
+    process.once('SIGTERM', finish);
+  });
+}
+
+async function run(argv, io) {
+  const [sub, ...rest] = argv;
+  if (!SUBCOMMANDS[sub]) {
+    throw new UsageError(`${sub ? `unknown subcommand '${sub}'` : 'a subcommand is needed'}: list, info, run, drive or emulate`);
+  }
+  return SUBCOMMANDS[sub](rest, io);
+}
+
+module.exports = { summary, run };

@@ -1,0 +1,69 @@
+'use strict';
+// Finding and opening a brick from Node: by port, by Bluetooth address, or by brick name (the
+// thesis's `connect <robot-name>`): list the candidate ports, ask each for GET DEVICE INFO, match.
+const { createLink } = require('./link');
+const { NxtLinkError } = require('./errors');
+const { openSerialTransport, listSerialPorts } = require('./transports/serial-node');
+const { listRegistered } = require('./emulator/registry-node');
+const { deviceInfo } = require('./info');
+
+/** Every port an NXT might answer on: emulators first, then the OS's serial ports. */
+async function candidatePorts() {
+  const emulators = listRegistered().map((e) => ({ path: e.path, kind: 'emulator' }));
+  let serial = [];
+  try {
+    serial = (await listSerialPorts()).map((p) => ({ ...p, kind: 'serial' }));
+  } catch {
+    serial = []; // no udev: the emulators can still be found
+  }
+  const seen = new Set();
+  return [...emulators, ...serial].filter((p) => !seen.has(p.path) && seen.add(p.path));
+}
+
+async function openLink(target, linkOptions) {
+  if (target.address) {
+    const { openBluetoothTransport } = require('./transports/bluetooth-node');
+    return createLink(await openBluetoothTransport(target.address), linkOptions);
+  }
+  return createLink(await openSerialTransport(target.port), linkOptions);
+}
+
+/** Asks one port who it is; resolves {path, info} or {path, error}. */
+async function probe(path, { timeoutMs = 1500 } = {}) {
+  let link;
+  try {
+    link = createLink(await openSerialTransport(path), { replyTimeoutMs: timeoutMs });
+    return { path, info: await deviceInfo(link) };
+  } catch (err) {
+    return { path, error: err.message };
+  } finally {
+    if (link) await link.close('probe finished');
+  }
+}
+
+/** Candidate ports with the names of the bricks that answer. */
+async function listBricks(options) {
+  const ports = await candidatePorts();
+  const results = [];
+  for (const p of ports) results.push({ ...p, ...(await probe(p.path, options)) });
+  return results;
+}
+
+/**
+ * Opens a link to a brick.
+ * @param {{port?: string, name?: string, address?: string}} target
+ * @returns {Promise<{link, path}>}
+ */
+async function connect(target, linkOptions = {}) {
+  if (target.port || target.address) return { link: await openLink(target, linkOptions), path: target.port || target.address };
+  if (!target.name) throw new NxtLinkError('say which NXT: a port, a Bluetooth address or a brick name', 'NO_TARGET');
+  const bricks = await listBricks();
+  const match = bricks.find((b) => b.info && b.info.name.toLowerCase() === target.name.toLowerCase());
+  if (!match) {
+    const seen = bricks.filter((b) => b.info).map((b) => `'${b.info.name}' on ${b.path}`);
+    throw new NxtLinkError(`no NXT named '${target.name}' answered${seen.length ? ` (found ${seen.join(', ')})` : ' (no NXT answered on any port)'}`, 'NOT_FOUND');
+  }
+  return { link: await openLink({ port: match.path }, linkOptions), path: match.path };
+}
+
+module.exports = { connect, listBricks, probe, candidatePorts };
