@@ -180,4 +180,4 @@ function drawStructure(ctx, arena, transform, { grid = false, eatenCells = new S
   drawBoundary(ctx, arena, transform);
 }
 
-module.exports = { DEFAULTS, drawFloor, drawStructure, drawFinishFlag };
+module.exports = { DEFAULTS, drawFloor, drawStructure };

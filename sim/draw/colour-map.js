@@ -39,9 +39,4 @@ function countToUnit(count, maxCount, scale = 'log') {
   return Math.min(1, unit);
 }
 
-/** The count that sits at `unit` on the scale: the inverse of countToUnit, for legend ticks. */
-function unitToCount(unit, maxCount, scale = 'log') {
-  return scale === 'log' ? Math.expm1(unit * Math.log1p(maxCount)) : unit * maxCount;
-}
-
-module.exports = { CIVIDIS, SCALES, heatmapColour, countToUnit, unitToCount };
+module.exports = { CIVIDIS, heatmapColour, countToUnit };

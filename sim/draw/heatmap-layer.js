@@ -56,4 +56,4 @@ function drawHeatmap(ctx, arena, visits, transform, { scale = 'log', alpha = HEA
   return max;
 }
 
-module.exports = { HEATMAP_ALPHA, drawHeatmap, maxVisits };
+module.exports = { HEATMAP_ALPHA, drawHeatmap };

@@ -38,13 +38,4 @@ function shade(colour, amount) {
   return colourToRgb(colour).map((c) => Math.round(c + (target - c) * weight));
 }
 
-/** Relative luminance in [0, 1] (sRGB), to pick dark or light text over a colour. */
-function luminance(colour) {
-  const [r, g, b] = colourToRgb(colour).map((c) => {
-    const s = c / 255;
-    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
-  });
-  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
-}
-
-module.exports = { colourToRgb, cssColour, shade, luminance };
+module.exports = { colourToRgb, cssColour, shade };

@@ -106,4 +106,4 @@ function drawSensors(ctx, arena, profile, pose, frame, transform) {
   if (frame.colour) drawColourSpot(ctx, origin, frame.colour, transform);
 }
 
-module.exports = { drawSensors, sensorOrigin };
+module.exports = { drawSensors };

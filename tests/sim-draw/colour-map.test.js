@@ -1,10 +1,13 @@
 'use strict';
-const { heatmapColour, countToUnit, unitToCount, CIVIDIS } = require('../../sim/draw/colour-map');
-const { luminance } = require('../../sim/draw/palette');
+const { heatmapColour, countToUnit, CIVIDIS } = require('../../sim/draw/colour-map');
 
-// CIE L* from relative luminance: the lightness people perceive.
+// CIE L* of an sRGB colour: the lightness people perceive.
 const lightness = (rgb) => {
-  const y = luminance(rgb);
+  const [r, g, b] = rgb.map((c) => {
+    const s = c / 255;
+    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+  });
+  const y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
   return y > 216 / 24389 ? 116 * Math.cbrt(y) - 16 : (24389 / 27) * y;
 };
 
@@ -57,12 +60,6 @@ describe('countToUnit', () => {
     expect(countToUnit(1, 500, 'linear')).toBeCloseTo(0.002, 5);
     expect(countToUnit(1, 500, 'log')).toBeCloseTo(Math.log(2) / Math.log(501), 10);
     expect(countToUnit(1, 500, 'log')).toBeGreaterThan(0.1);
-  });
-
-  test('unitToCount inverts it', () => {
-    for (const scale of ['log', 'linear']) {
-      expect(unitToCount(countToUnit(37, 400, scale), 400, scale)).toBeCloseTo(37, 8);
-    }
   });
 
   test('an unknown scale is refused by name', () => {
