@@ -1,6 +1,7 @@
 'use strict';
 const { parse, compile, createMachine, LangError, MAX_CALL_DEPTH } = require('../../lang');
 const { createRandom } = require('../../lang/testing/random-ast');
+const { ACTION_NAMES } = require('../../lang/primitives');
 
 // A robot whose sensors answer from a table (functions of the call number, or constants).
 function robot(answers = {}) {
@@ -223,7 +224,7 @@ describe('stateKey', () => {
 });
 
 describe('robustness', () => {
-  test('random programs run 300 steps without allocating surprises or hanging', () => {
+  test('random programs run 300 steps of known actions without hanging', () => {
     const { randomProgram } = require('../../lang/testing/random-ast');
     for (let seed = 1; seed <= 200; seed++) {
       const rng = createRandom(seed);
@@ -231,7 +232,9 @@ describe('robustness', () => {
         sense: (name) => (name === 'colour' ? 'red' : name === 'distance' ? 40 : rng() < 0.5), random: rng,
       });
       try {
-        for (let step = 0; step < 300; step++) expect(typeof machine.next().name).toBe('string');
+        const names = new Set();
+        for (let step = 0; step < 300; step++) names.add(machine.next().name);
+        for (const name of names) expect(['idle', ...ACTION_NAMES]).toContain(name);
       } catch (err) {
         expect(err).toBeInstanceOf(LangError); // only runaway recursion may stop a program
         expect(err.message).toMatch(/levels deep/);

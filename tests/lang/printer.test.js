@@ -15,8 +15,9 @@ describe('printer', () => {
   test('parse(print(ast)) gives back 400 random ASTs exactly', () => {
     for (let seed = 1; seed <= 400; seed++) {
       const ast = randomProgram(seed, { maxDepth: 4, maxStatements: 4 });
-      const text = print(ast);
-      expect({ seed, ast: withoutLocations(parse(text)) }).toEqual({ seed, ast });
+      const back = withoutLocations(parse(print(ast)));
+      // Cheap comparison first; toEqual (order-insensitive, with a diff) only when it differs.
+      if (JSON.stringify(back) !== JSON.stringify(ast)) expect({ seed, ast: back }).toEqual({ seed, ast });
     }
   });
 
