@@ -37,6 +37,11 @@ function drawFinishFlag(ctx, x, y, size) {
   ctx.restore();
 }
 
+/** An outline `width` world units wide, kept between 1 and 4 px so it reads at any zoom. */
+function outlineWidth(transform, width) {
+  return Math.min(transform.px(4), Math.max(transform.px(1), transform.toCanvasLength(width)));
+}
+
 function fillShape(ctx, shape, transform, colour, { outline, outlineWidth = 1, dash } = {}) {
   traceShape(ctx, shape, transform);
   ctx.fillStyle = cssColour(colour);
@@ -55,7 +60,7 @@ function drawGoalShape(ctx, goal, transform) {
   const colour = goal.colour || DEFAULTS.goal;
   fillShape(ctx, goal, transform, colour, {
     outline: shade(colour, 0.45),
-    outlineWidth: Math.max(transform.px(1.5), transform.scale * 0.6),
+    outlineWidth: outlineWidth(transform, 0.6),
     dash: [transform.px(6), transform.px(4)],
   });
   const centre = shapeCentre(goal);
@@ -66,7 +71,7 @@ function drawGoalShape(ctx, goal, transform) {
 function drawSolids(ctx, shapes, transform, defaultColour) {
   for (const shape of shapes || []) {
     const colour = shape.colour || defaultColour;
-    fillShape(ctx, shape, transform, colour, { outline: shade(colour, 0.4), outlineWidth: Math.max(transform.px(1), transform.scale * 0.4) });
+    fillShape(ctx, shape, transform, colour, { outline: shade(colour, 0.4), outlineWidth: outlineWidth(transform, 0.4) });
   }
 }
 

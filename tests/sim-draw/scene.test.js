@@ -30,6 +30,15 @@ describe('drawScene: the arena', () => {
     expect(near(probe(25, 45), TABLE.pink)).toBe(true);
   });
 
+  test('show.grid draws faint lines on the visit-count cells', () => {
+    const withGrid = draw({ show: { ...NO_ROBOT, grid: true } });
+    const line = withGrid(10 + 0.5 / SCALE, 5);
+    expect(near(line, WHITE, 10)).toBe(false);
+    expect(line[0]).toBeGreaterThan(180); // faint, not black
+    expect(near(withGrid(12.5, 5), WHITE)).toBe(true);
+    expect(near(probe(10 + 0.5 / SCALE, 5), WHITE)).toBe(true);
+  });
+
   test('"#rrggbb" colours and the floor field are honoured', () => {
     const { ctx } = makeCanvas(400, 200);
     drawScene(ctx, { arena: testArena({ floor: '#102030', regions: [] }), scale: SCALE, show: NO_ROBOT });
