@@ -7,6 +7,7 @@ const { ARITHMETIC_OPS, COMPARE_OPS, LOGIC_OPS, primitiveBlock, blockForWord, wo
 const { shadowFor } = require('./shadows');
 const { arrangeColumn } = require('./layout');
 const { COLOUR_NAMES } = require('../lang/colours');
+const { builtIn } = require('../lang/vocabulary');
 
 const COLOURS = new Set(COLOUR_NAMES);
 const BINARY_BLOCK = new Map([
@@ -202,12 +203,19 @@ function isDisabled(block) {
   return block.enabled === false || (Array.isArray(block.disabledReasons) && block.disabledReasons.length > 0);
 }
 
-// Names typed into blocks follow the language's canonical form: lower case, '-' for '_' and spaces.
+// Names typed into blocks follow the language's canonical form: lower case, '-' for '_' and
+// spaces; then they must be words the parser reads back as names (a letter first, then
+// letters, digits, '-', '?' or '.'), and a procedure may not take a built-in word.
+const NAME = /^[\p{L}-][\p{L}\p{N}\-?.]*$/u;
+
 function canonicalName(block, text, what) {
   const name = String(text == null ? '' : text).trim().toLowerCase().replace(/[\s_]+/g, '-');
   if (!name) throw new BlocksError(block, `the ${what} has no name`);
-  if (/[[\]();:"'\\]/.test(name) || /^[0-9.]/.test(name)) {
+  if (!NAME.test(name)) {
     throw new BlocksError(block, `'${text}' cannot be a ${what} name (use letters, digits and '-', starting with a letter)`);
+  }
+  if (what === 'procedure' && builtIn(name)) {
+    throw new BlocksError(block, `'${name}' is a built-in word of the language; pick another name for the procedure`);
   }
   return name;
 }

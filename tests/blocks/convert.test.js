@@ -122,6 +122,8 @@ describe('workspace → AST from blocks a child made', () => {
     expect(workspaceToAst(def('Go Home')).procedures[0].name).toBe('go-home');
     expect(() => workspaceToAst(def('go [home]'))).toThrow(/block 'd'.*cannot be a procedure name/);
     expect(() => workspaceToAst(def('  '))).toThrow(/has no name/);
+    expect(() => workspaceToAst(def('a+b'))).toThrow(/'a\+b' cannot be a procedure name/);
+    expect(() => workspaceToAst(def('Forward'))).toThrow(/block 'd'.*'forward' is a built-in word/);
   });
 
   test('disabled blocks and loose stacks are left out; an empty workspace is an empty program', () => {
