@@ -8,13 +8,14 @@ const THUMBNAIL_LAYERS = Object.freeze({ trail: false, heatmap: false, legend: f
 
 /**
  * Draws `arena` into the size×size square at (x, y) of ctx, centred; with `result` its trail too
- * (gallery cards show where an evolved behaviour went). Returns the transform used.
+ * (gallery cards show where an evolved behaviour went). `size`, x and y are canvas px; give
+ * `pixelRatio` on a high-density canvas. Returns the transform used.
  */
-function renderThumbnail(ctx, arena, { size = 96, x = 0, y = 0, result, profile } = {}) {
+function renderThumbnail(ctx, arena, { size = 96, x = 0, y = 0, result, profile, pixelRatio = 1 } = {}) {
   const fit = fitTransform(arena, size, size, { x, y, margin: 1 });
   const layers = { ...THUMBNAIL_LAYERS, trail: Boolean(result?.path), robot: !result?.path };
   const { transform } = drawScene(ctx, {
-    arena, result, profile, show: layers, scale: fit.scale, offset: { x: fit.offsetX, y: fit.offsetY },
+    arena, result, profile, pixelRatio, show: layers, scale: fit.scale, offset: { x: fit.offsetX, y: fit.offsetY },
   });
   return transform;
 }
