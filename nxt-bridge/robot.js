@@ -131,7 +131,6 @@ function createNxtRobot(link, options = {}) {
    */
   async function syncMove({ power, limit, turnRatio, until }) {
     if (limit <= 0) return { interrupted: false };
-    stopRequested = false;
     const drive = (p) => ['setOutputState', {
       port: p, power, mode: OutputMode.MOTOR_ON | OutputMode.REGULATED, regulationMode: RegulationMode.MOTOR_SYNC,
       turnRatio, runState: RunState.RUNNING, tachoLimit: limit,
@@ -147,8 +146,9 @@ function createNxtRobot(link, options = {}) {
     for (;;) {
       await sleep(pollMs);
       const { wheels } = await updatePose();
+      if (stopRequested) return { interrupted: true }; // stop() has already set the motors coasting
       if (!wheels.left.running && !wheels.right.running) break;
-      if (stopRequested || (until && (await until()))) {
+      if (until && (await until())) {
         await coast();
         return { interrupted: true };
       }
@@ -162,6 +162,10 @@ function createNxtRobot(link, options = {}) {
   }
 
   const pressed = () => sensors.readTouch(link, touch);
+  const fresh = (move) => {
+    stopRequested = false;
+    return move();
+  };
 
   async function drive(cm) {
     const target = straightDeg + cm * degPerCm;
@@ -302,12 +306,12 @@ function createNxtRobot(link, options = {}) {
     start,
     run,
     sensors: () => snapshot(null),
-    // Thesis Table 3.1 (NXTLogo), one method each.
-    forward: (cm = profile.stepLengthCm) => drive(cm),
-    backward: (cm = profile.stepLengthCm) => drive(-cm),
-    forwardUntilBump,
-    turnLeft: (deg = profile.turnAngleDeg) => turn(deg),
-    turnRight: (deg = profile.turnAngleDeg) => turn(-deg),
+    // Thesis Table 3.1 (NXTLogo), one method each. A new command clears an earlier stop().
+    forward: (cm = profile.stepLengthCm) => fresh(() => drive(cm)),
+    backward: (cm = profile.stepLengthCm) => fresh(() => drive(-cm)),
+    forwardUntilBump: () => fresh(forwardUntilBump),
+    turnLeft: (deg = profile.turnAngleDeg) => fresh(() => turn(deg)),
+    turnRight: (deg = profile.turnAngleDeg) => fresh(() => turn(-deg)),
     /** Stops any running move (coast), preempting it. */
     async stop() {
       stopRequested = true;

@@ -17,7 +17,7 @@ function createEmulatedTransport(hostOptions = {}) {
     ...hostOptions,
     write: (bytes) => { if (open) dataListeners.forEach((fn) => fn(bytes)); },
   });
-  host.start();
+  host.start({ intervalMs: 1 });
   const transport = {
     write(bytes) {
       if (open) host.input(bytes);

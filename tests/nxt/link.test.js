@@ -1,0 +1,92 @@
+'use strict';
+// The link: reply matching, timeouts, garbage, closing, pacing and bursts, against a hand-played brick.
+const { createLink } = require('../../nxt-bridge/link');
+const { NxtStatusError } = require('../../nxt-bridge/codec');
+const { NxtLinkError } = require('../../nxt-bridge/errors');
+const { createFakeTransport } = require('./support/fake-transport');
+const { bytes, hex } = require('./support/hex');
+
+const BATTERY_REPLY = bytes('05 00 02 0B 00 78 1E');
+
+test('a request resolves with its decoded reply; a bad status rejects with a named error', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0 });
+  fake.answer((w) => setTimeout(() => fake.inject(hex(w) === '02 00 00 0B' ? BATTERY_REPLY : bytes('03 00 02 01 EC')), 1));
+  await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
+  const err = await link.call('stopProgram').catch((e) => e);
+  expect(err).toBeInstanceOf(NxtStatusError);
+  expect(err.statusName).toBe('NO_ACTIVE_PROGRAM');
+});
+
+test('a reply that never comes is a timeout error, and the link keeps working', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30 });
+  const err = await link.call('getBatteryLevel').catch((e) => e);
+  expect(err).toBeInstanceOf(NxtLinkError);
+  expect(err).toMatchObject({ code: 'TIMEOUT', userFacing: true });
+  expect(err.message).toMatch(/no reply from the NXT to getBatteryLevel within 30 ms/);
+  fake.answer(() => setTimeout(() => fake.inject(BATTERY_REPLY), 1));
+  await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
+  expect(link.stats.timeouts).toBe(1);
+});
+
+test('a late reply to a timed-out request is discarded, not taken for the next one', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 20 });
+  const garbage = [];
+  link.on('garbage', (g) => garbage.push(g.reason));
+  await link.call('keepAlive').catch(() => {});
+  fake.answer(() => setTimeout(() => {
+    fake.inject(bytes('07 00 02 0D 00 C0 27 09 00')); // the keep-alive answer, too late
+    fake.inject(BATTERY_REPLY);
+  }, 1));
+  await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
+  expect(garbage).toEqual(['unexpected reply to opcode 0xd']);
+});
+
+test('garbage and truncated frames never crash the link; a timeout resynchronises the framing', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30 });
+  const garbage = [];
+  link.on('garbage', (g) => garbage.push(g.reason));
+  fake.answer(() => setTimeout(() => fake.inject(bytes('03 00 99 98 97 04 00 02 0B')), 1)); // junk, then half a reply
+  await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'TIMEOUT' });
+  expect(garbage[0]).toMatch(/not a reply telegram/);
+  fake.answer(() => setTimeout(() => fake.inject(BATTERY_REPLY), 1));
+  await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
+});
+
+test('closing mid-request rejects it and every later call, and says so once', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 5000 });
+  const closed = [];
+  link.on('closed', (why) => closed.push(why));
+  const pending = link.call('getBatteryLevel');
+  await new Promise((r) => setTimeout(r, 5));
+  fake.sever('/dev/rfcomm0 went away');
+  await expect(pending).rejects.toMatchObject({ code: 'CLOSED', message: expect.stringMatching(/went away/) });
+  await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'CLOSED' });
+  await expect(link.send('keepAlive')).rejects.toMatchObject({ code: 'CLOSED' });
+  expect(closed).toEqual(['/dev/rfcomm0 went away']);
+});
+
+test('sends are spaced; a burst is one write of several reply-less frames', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 25 });
+  const started = Date.now();
+  await link.send('playTone', { frequencyHz: 440, durationMs: 200 });
+  await link.send('playTone', { frequencyHz: 440, durationMs: 200 });
+  expect(Date.now() - started).toBeGreaterThanOrEqual(24);
+  await link.sendBurst([['resetMotorPosition', { port: 1, relative: true }], ['resetMotorPosition', { port: 2, relative: true }]]);
+  expect(fake.writes).toHaveLength(3);
+  expect(hex(fake.writes[0])).toBe('06 00 80 03 B8 01 C8 00');
+  expect(hex(fake.writes[2])).toBe('04 00 80 0A 01 01 04 00 80 0A 02 01');
+});
+
+test('USB framing: telegrams travel without a length prefix', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, usb: true });
+  fake.answer(() => setTimeout(() => fake.inject(bytes('02 0B 00 28 23')), 1));
+  await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 9000 });
+  expect(hex(fake.writes[0])).toBe('00 0B');
+});

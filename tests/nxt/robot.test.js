@@ -1,0 +1,144 @@
+'use strict';
+// NxtRobot on an in-process emulated brick whose twin lives in a sim arena: every Table 3.1
+// command, the tethered run against the simulator, safety on stop and disconnect.
+const fs = require('fs');
+const path = require('path');
+const lang = require('../../lang');
+const { runEpisode } = require('../../sim/episode');
+const { createRig } = require('./support/twin-rig');
+const { NXTLOGO, parseCommandLine } = require('../../nxt-bridge/nxtlogo');
+
+const example = (name) => lang.parse(fs.readFileSync(path.join(__dirname, '../../examples', name), 'utf8'));
+const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
+
+let rig;
+afterEach(async () => {
+  if (rig) await rig.robot.terminate();
+  rig = null;
+});
+
+describe('Table 3.1 commands', () => {
+  test('forward, backward and turns move the twin by the profile step and angle', async () => {
+    rig = await createRig();
+    const { robot, world } = rig;
+    await robot.forward();
+    expect(world.pose.x).toBeCloseTo(55, 1);
+    await robot.backward();
+    expect(world.pose.x).toBeCloseTo(50, 1);
+    await robot.turnLeft(90);
+    expect(angleDiff(world.pose.heading, 90)).toBeLessThan(0.5);
+    expect(angleDiff(await robot.angleData(), 90)).toBeLessThan(0.5);
+    await robot.turnRight(45);
+    expect(angleDiff(world.pose.heading, 45)).toBeLessThan(0.5);
+    const tacho = await robot.tachoData();
+    // 5 cm forward and back cancel; the spins leave the wheels ±(90−45)·W/D degrees apart.
+    expect(tacho.right).toBeCloseTo(45 * (155 / 40), -1);
+    expect(tacho.left).toBeCloseTo(-tacho.right, -1);
+    expect(await robot.moving()).toBe(false);
+  });
+
+  test('forward-until-bump stops at the wall; bump-data, ultrasonic-data and colour-data read the arena', async () => {
+    rig = await createRig();
+    const { robot, world } = rig;
+    expect(await robot.bumpData()).toBe(false);
+    expect(await robot.ultrasonicData()).toBe(world.sense().distanceCm);
+    await robot.forwardUntilBump();
+    expect(await robot.bumpData()).toBe(true);
+    expect(world.pose.x).toBeGreaterThan(190);
+    expect(await robot.ultrasonicData()).toBe(world.sense().distanceCm);
+    const colour = await robot.colourData();
+    // The twin's colour sensor reads one step ahead (as the simulator's colour-ahead?): the red boundary.
+    expect(colour).toMatchObject({ r: 215, g: 50, b: 41, name: 'red' });
+    // Against the wall the wheels slip until the bumper is seen: odometry can only over-count.
+    expect(robot.pose.x).toBeGreaterThan(world.pose.x - 0.5);
+  });
+
+  test('stop preempts a running move; get-errors pops errors; the table parses the thesis spellings', async () => {
+    rig = await createRig({ speed: 5 });
+    const { robot, world } = rig;
+    const run = robot.forwardUntilBump();
+    await new Promise((r) => setTimeout(r, 150));
+    await robot.stop();
+    await expect(run).resolves.toEqual({ interrupted: true });
+    const x = world.pose.x;
+    expect(x).toBeGreaterThan(50);
+    expect(x).toBeLessThan(150);
+    await new Promise((r) => setTimeout(r, 50));
+    expect(world.pose.x).toBeCloseTo(x, 0); // coasting, not driving
+    expect(robot.getErrors()).toBeNull();
+    expect(NXTLOGO.map((c) => c.name)).toEqual(['connect', 'forward', 'forward-until-bump', 'backward', 'turn-left',
+      'turn-right', 'stop', 'bump-data', 'colour-data', 'ultrasonic-data', 'angle-data', 'tacho-data', 'moving',
+      'get-errors', 'terminate']);
+    expect(parseCommandLine('nxtlogo:turn_left 30')).toMatchObject({ command: { name: 'turn-left' }, arg: 30 });
+    expect(() => parseCommandLine('turn-left')).toThrow(/needs an angle in degrees/);
+    expect(() => parseCommandLine('jump')).toThrow(/unknown command 'jump' \(expected one of: connect, forward/);
+  });
+
+  test('terminate coasts the motors and closes the link', async () => {
+    rig = await createRig();
+    const { robot, link } = rig;
+    const events = [];
+    robot.on('disconnected', (e) => events.push(e.reason));
+    await robot.terminate();
+    expect(link.closed).toBe('terminated');
+    expect(events).toEqual(['terminated']);
+    rig = null;
+  });
+
+  test('battery level is reported and warned about below the threshold', async () => {
+    rig = await createRig({ firmware: { batteryMv: 6200 } });
+    const b = await rig.robot.battery();
+    expect(b).toEqual({ millivolts: 6200, low: true });
+  });
+});
+
+describe('tethered runs', () => {
+  test('the Maze I solution ends where the simulated run ends (same counters; pose within 1 cm, 1°)', async () => {
+    const program = example('maze1-solution.txt');
+    rig = await createRig({ arena: 'maze1' });
+    const steps = 120;
+    const sim = runEpisode({ program, arena: 'maze1', profile: rig.profile, steps });
+    const out = await rig.robot.run(program, { steps });
+    const pick = ({ goalReached, steps: s, moves, turns, obstaclesDetected, bumps }) => ({ goalReached, s, moves, turns, obstaclesDetected, bumps });
+    expect(pick(out)).toEqual(pick(sim));
+    const [x, y, heading] = sim.path[sim.path.length - 1];
+    expect(Math.hypot(rig.world.pose.x - x, rig.world.pose.y - y)).toBeLessThan(1);
+    expect(angleDiff(rig.world.pose.heading, heading)).toBeLessThan(1);
+    expect(Math.hypot(out.pose.x - x, out.pose.y - y)).toBeLessThan(2); // odometry
+  }, 30000);
+
+  test('the goal marker ends the run when the body centre enters the goal', async () => {
+    rig = await createRig();
+    const program = lang.parse('forward');
+    const sim = runEpisode({ program, arena: rig.arena, profile: rig.profile, steps: 100 });
+    const out = await rig.robot.run(program, { steps: 100 });
+    expect(sim.goalReached).toBe(true);
+    expect(out).toMatchObject({ goalReached: true, steps: sim.steps, moves: sim.moves });
+  });
+
+  test('with motor overshoot the robot coasts past each goal, but the next move absorbs it (cumulative goals)', async () => {
+    rig = await createRig({ firmware: { overshootDeg: 60 } });
+    const { robot, world } = rig;
+    await robot.forward();
+    await new Promise((r) => setTimeout(r, 30));
+    const afterOne = world.pose.x - 50;
+    expect(afterOne).toBeGreaterThan(5.5);
+    await robot.forward();
+    await robot.forward();
+    await new Promise((r) => setTimeout(r, 30));
+    expect(world.pose.x - 50 - 15).toBeLessThan(afterOne - 5 + 0.3);
+  });
+
+  test('a disconnect mid-run rejects the run with a clear error, reports it, and does not hang', async () => {
+    rig = await createRig({ speed: 5 });
+    const { robot, transport } = rig;
+    const events = [];
+    robot.on('disconnected', (e) => events.push(e.reason));
+    const run = robot.run(lang.parse('forward right'), { steps: 300 });
+    setTimeout(() => transport.close(), 200);
+    await expect(run).rejects.toMatchObject({ code: 'CLOSED', userFacing: true });
+    expect(events).toEqual(['closed']);
+    await robot.terminate(); // nothing left to stop: must return at once
+    rig = null;
+  });
+});
