@@ -89,15 +89,20 @@ function astToWorkspace(program) {
     return input;
   }
 
+  // The block of an Action or Sensor node; the word's argument goes into the block's slot.
+  function primitiveBlockOf(node, kind) {
+    const withArg = node.arg != null;
+    const entry = blockForWord(node.name, withArg);
+    if (!entry || entry.kind !== kind) throw new TypeError(`no block for the ${kind} '${node.name}'${withArg ? ' with an argument' : ''}`);
+    const block = blockOf(node, entry.type);
+    if (entry.input) block.inputs = { [entry.input]: valueInput(entry.type, entry.input, node.arg) };
+    return block;
+  }
+
   function statementBlock(node) {
     switch (node.type) {
-      case 'Action': {
-        const entry = blockForWord(node.name, node.arg != null);
-        if (!entry || entry.kind !== 'action') throw new TypeError(`no block for the action '${node.name}'${node.arg != null ? ' with an argument' : ''}`);
-        const block = blockOf(node, entry.type);
-        if (entry.input) block.inputs = { [entry.input]: valueInput(entry.type, entry.input, node.arg) };
-        return block;
-      }
+      case 'Action':
+        return primitiveBlockOf(node, 'action');
       case 'If':
         return withBody(blockOf(node, 'evobot_if', () => ({ inputs: { COND: valueInput('evobot_if', 'COND', node.cond) } })), 'DO', node.then);
       case 'IfElse': {
@@ -141,13 +146,8 @@ function astToWorkspace(program) {
       case 'Colour':
         if (!COLOURS.has(node.name)) throw new TypeError(`unknown colour '${node.name}'`);
         return blockOf(node, 'evobot_colour_pick', () => ({ fields: { COLOUR: node.name } }));
-      case 'Sensor': {
-        const entry = blockForWord(node.name, node.arg != null);
-        if (!entry || entry.kind !== 'reporter') throw new TypeError(`no block for the reporter '${node.name}'`);
-        const block = blockOf(node, entry.type);
-        if (entry.input) block.inputs = { [entry.input]: valueInput(entry.type, entry.input, node.arg) };
-        return block;
-      }
+      case 'Sensor':
+        return primitiveBlockOf(node, 'reporter');
       case 'Var':
         return blockOf(node, 'variables_get', () => ({ fields: { VAR: { id: variableId(node.name) } } }));
       case 'Binary': {
@@ -261,13 +261,18 @@ function workspaceToAst(workspace) {
   const body = (block, name) => statements(block.inputs && block.inputs[name]);
   const node = (block, fields) => (block.id !== undefined ? { ...fields, id: block.id } : fields);
 
+  // An action or reporter block: its word, and its argument when the block has a slot for one.
+  function primitiveNode(block, entry, type) {
+    const result = node(block, { type, name: entry.word });
+    if (entry.input) result.arg = child(block, entry.input, true);
+    return result;
+  }
+
   function statement(block) {
     const entry = primitiveBlock(block.type);
     if (entry) {
       if (entry.kind !== 'action') throw new BlocksError(block, 'this reporter block must sit in a slot, not in a stack of statements');
-      const action = node(block, { type: 'Action', name: entry.word });
-      if (entry.input) action.arg = child(block, entry.input, true);
-      return action;
+      return primitiveNode(block, entry, 'Action');
     }
     switch (block.type) {
       case 'evobot_if':
@@ -302,9 +307,7 @@ function workspaceToAst(workspace) {
     const entry = primitiveBlock(block.type);
     if (entry) {
       if (entry.kind !== 'reporter') throw new BlocksError(block, 'this statement block cannot sit in a value slot');
-      const sensor = node(block, { type: 'Sensor', name: entry.word });
-      if (entry.input) sensor.arg = child(block, entry.input, true);
-      return sensor;
+      return primitiveNode(block, entry, 'Sensor');
     }
     const fields = block.fields || {};
     switch (block.type) {

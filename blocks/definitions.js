@@ -63,66 +63,15 @@ const STRUCTURE_DEFINITIONS = [
     style: 'evobot_hat',
     tooltip: '%{BKY_EVOBOT_PROGRAM_TOOLTIP}',
   },
-  {
-    type: 'evobot_if',
-    message0: '%{BKY_CONTROLS_IF_MSG_IF} %1',
-    args0: [{ type: 'input_value', name: 'COND' }],
-    message1: '%1',
-    args1: [statementBody('DO')],
-    previousStatement: null,
-    nextStatement: null,
-    style: CONTROL_STYLE,
-    tooltip: '%{BKY_CONTROLS_IF_TOOLTIP_1}',
-  },
-  {
-    type: 'evobot_ifelse',
-    message0: '%{BKY_CONTROLS_IF_MSG_IF} %1',
-    args0: [{ type: 'input_value', name: 'COND' }],
-    message1: '%1',
-    args1: [statementBody('DO')],
-    message2: '%{BKY_CONTROLS_IF_MSG_ELSE} %1',
-    args2: [statementBody('ELSE')],
-    previousStatement: null,
-    nextStatement: null,
-    style: CONTROL_STYLE,
-    tooltip: '%{BKY_CONTROLS_IF_TOOLTIP_2}',
-  },
-  {
-    type: 'evobot_repeat',
-    message0: '%{BKY_CONTROLS_REPEAT_TITLE}',
-    args0: [{ type: 'input_value', name: 'TIMES' }],
-    message1: '%1',
-    args1: [statementBody('DO')],
-    inputsInline: true,
-    previousStatement: null,
-    nextStatement: null,
-    style: CONTROL_STYLE,
-    tooltip: '%{BKY_CONTROLS_REPEAT_TOOLTIP}',
-  },
-  {
-    // A forever loop can still have blocks after it: the language allows (unreachable)
-    // statements there, and the blocks must be able to say everything the text can.
-    type: 'evobot_forever',
-    message0: '%1 %{BKY_EVOBOT_FOREVER}',
-    args0: [icon('forever', 'EVOBOT_FOREVER_ICON')],
-    message1: '%1',
-    args1: [statementBody('DO')],
-    previousStatement: null,
-    nextStatement: null,
-    style: CONTROL_STYLE,
-    tooltip: '%{BKY_EVOBOT_FOREVER_TOOLTIP}',
-  },
-  {
-    type: 'evobot_while',
-    message0: '%{BKY_CONTROLS_WHILEUNTIL_OPERATOR_WHILE} %1',
-    args0: [{ type: 'input_value', name: 'COND' }],
-    message1: '%1',
-    args1: [statementBody('DO')],
-    previousStatement: null,
-    nextStatement: null,
-    style: CONTROL_STYLE,
-    tooltip: '%{BKY_CONTROLS_WHILEUNTIL_TOOLTIP_WHILE}',
-  },
+  controlDefinition('evobot_if', '%{BKY_CONTROLS_IF_MSG_IF} %1', [conditionInput()], '%{BKY_CONTROLS_IF_TOOLTIP_1}'),
+  controlDefinition('evobot_ifelse', '%{BKY_CONTROLS_IF_MSG_IF} %1', [conditionInput()], '%{BKY_CONTROLS_IF_TOOLTIP_2}', { withElse: true }),
+  controlDefinition('evobot_repeat', '%{BKY_CONTROLS_REPEAT_TITLE}', [{ type: 'input_value', name: 'TIMES' }],
+    '%{BKY_CONTROLS_REPEAT_TOOLTIP}', { inline: true }),
+  // A forever loop can still have blocks after it: the language allows (unreachable)
+  // statements there, and the blocks must be able to say everything the text can.
+  controlDefinition('evobot_forever', '%1 %{BKY_EVOBOT_FOREVER}', [icon('forever', 'EVOBOT_FOREVER_ICON')], '%{BKY_EVOBOT_FOREVER_TOOLTIP}'),
+  controlDefinition('evobot_while', '%{BKY_CONTROLS_WHILEUNTIL_OPERATOR_WHILE} %1', [conditionInput()],
+    '%{BKY_CONTROLS_WHILEUNTIL_TOOLTIP_WHILE}'),
   binaryDefinition('evobot_arithmetic', ARITHMETIC_OPS, 'Number', { '-': '−', '*': '×', '/': '÷' }),
   binaryDefinition('evobot_compare', COMPARE_OPS, 'Boolean', { '<=': '≤', '>=': '≥', '!=': '≠' }),
   binaryDefinition('evobot_logic', LOGIC_OPS, 'Boolean', {
@@ -163,6 +112,18 @@ const STRUCTURE_DEFINITIONS = [
     tooltip: '%{BKY_EVOBOT_ANGLE_TOOLTIP}',
   },
 ];
+
+function conditionInput() {
+  return { type: 'input_value', name: 'COND' };
+}
+
+/** A C-shaped control block: a header row, the DO body and, for if-else, an ELSE body. */
+function controlDefinition(type, header, headerArgs, tooltip, { withElse = false, inline = false } = {}) {
+  const def = { type, message0: header, args0: headerArgs, message1: '%1', args1: [statementBody('DO')] };
+  if (withElse) Object.assign(def, { message2: '%{BKY_CONTROLS_IF_MSG_ELSE} %1', args2: [statementBody('ELSE')] });
+  if (inline) def.inputsInline = true;
+  return { ...def, previousStatement: null, nextStatement: null, style: CONTROL_STYLE, tooltip };
+}
 
 function binaryDefinition(type, ops, output, labels) {
   return {
