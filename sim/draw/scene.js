@@ -30,14 +30,44 @@ function clipToArena(ctx, arena, transform) {
   ctx.clip();
 }
 
-/** A legend on a white card along the bottom of the arena, for views without a margin of their own. */
-function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
+/** The goal's bounding box in canvas px (a shape, or the grid's `G` cells), or null. */
+function goalBox(arena, transform) {
+  let points = [];
+  if (arena.goal?.shape === 'rect') points = [[arena.goal.x, arena.goal.y], [arena.goal.x + arena.goal.w, arena.goal.y + arena.goal.h]];
+  else if (arena.goal?.shape === 'polygon') points = arena.goal.points;
+  else if (arena.kind === 'grid') {
+    arena.grid.forEach((line, row) => [...line].forEach((c, col) => { if (c === 'G') points.push([col, row], [col + 1, row + 1]); }));
+  }
+  if (points.length === 0) return null;
+  const canvas = points.map(([x, y]) => transform.worldToCanvas(x, y));
+  const xs = canvas.map((p) => p.x);
+  const ys = canvas.map((p) => p.y);
+  return { x0: Math.min(...xs), y0: Math.min(...ys), x1: Math.max(...xs), y1: Math.max(...ys) };
+}
+
+/** The card's place: the bottom right, unless the goal is there; then another corner. */
+function legendCardBox(arena, transform, width, height) {
   const extent = arenaExtent(arena);
+  const inset = transform.px(14); // clear of the boundary wall
+  const topLeft = transform.worldToCanvas(0, 0);
+  const bottomRight = transform.worldToCanvas(extent.width, extent.height);
+  const goal = goalBox(arena, transform);
+  const candidates = [
+    { x: bottomRight.x - width - inset, y: bottomRight.y - height - inset },
+    { x: topLeft.x + inset, y: bottomRight.y - height - inset },
+    { x: bottomRight.x - width - inset, y: topLeft.y + inset },
+    { x: topLeft.x + inset, y: topLeft.y + inset },
+  ];
+  const clear = (c) => !goal || c.x > goal.x1 || c.x + width < goal.x0 || c.y > goal.y1 || c.y + height < goal.y0;
+  const place = candidates.find(clear) || candidates[0];
+  return { ...place, width, height };
+}
+
+/** A legend on a white card in a corner of the arena, for views without a margin of their own. */
+function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
   const px = transform.px;
-  const width = Math.min(transform.toCanvasLength(extent.width) - px(16), px(420));
-  const height = px(58);
-  const corner = transform.worldToCanvas(extent.width, extent.height);
-  const box = { x: corner.x - width - px(8), y: corner.y - height - px(8), width, height };
+  const width = Math.min(transform.toCanvasLength(arenaExtent(arena).width) - px(16), px(420));
+  const box = legendCardBox(arena, transform, width, px(58));
   ctx.save();
   traceRoundedRect(ctx, box.x - px(6), box.y - px(4), box.width + px(12), box.height + px(8), px(6));
   ctx.fillStyle = 'rgba(255, 255, 255, 0.88)';
