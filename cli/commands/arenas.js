@@ -1,0 +1,24 @@
+'use strict';
+// `evobot arenas [--json]`: the built-in arenas, [{name, title, width, height, kind}].
+const { parseArgs, UsageError } = require('../args');
+const { listArenas } = require('../../sim/arenas');
+
+const summary = 'list the built-in arenas';
+
+async function run(argv, io) {
+  const { options, positional } = parseArgs(argv, { json: { type: 'boolean', default: false } });
+  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const arenas = listArenas();
+  if (options.json) {
+    io.stdout(JSON.stringify(arenas) + '\n');
+    return 0;
+  }
+  const rows = arenas.map((a) => {
+    const unit = a.kind === 'grid' ? 'cells' : 'cm';
+    return `${a.name.padEnd(14)} ${a.title.padEnd(24)} ${`${a.width}×${a.height} ${unit}`.padEnd(16)} ${a.kind}`;
+  });
+  io.stdout(rows.join('\n') + '\n');
+  return 0;
+}
+
+module.exports = { summary, run };
