@@ -33,10 +33,9 @@ function connect(channel) {
   let nextId = 1;
   const fail = (err) => { for (const { reject } of pending.values()) reject(err); pending.clear(); };
   channel.onMessage((msg) => {
-    const key = msg.type === 'ready' ? 0 : msg.id;
-    const waiter = pending.get(key);
+    const waiter = pending.get(msg.id);
     if (!waiter) return;
-    pending.delete(key);
+    pending.delete(msg.id);
     if (msg.type === 'error') waiter.reject(userError(msg.message, msg.userFacing));
     else waiter.resolve(msg);
   });
@@ -46,7 +45,7 @@ function connect(channel) {
     channel.post(msg);
   });
   return {
-    init: (fitness) => request({ type: 'init', fitness }, 0),
+    init: (fitness) => request({ type: 'init', id: 0, fitness }, 0),
     evaluate: (jobs) => { const id = nextId++; return request({ type: 'evaluate', id, jobs }, id).then((m) => m.results); },
     terminate: () => channel.terminate(),
   };

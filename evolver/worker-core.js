@@ -1,7 +1,7 @@
 'use strict';
 // The message protocol of an evaluation worker, shared by the worker_threads glue
 // (worker-node.js) and the Web Worker glue (worker-web.js):
-//   {type:'init', fitness: spec}             → {type:'ready'}
+//   {type:'init', id, fitness: spec}         → {type:'ready', id}
 //   {type:'evaluate', id, jobs:[{phenotype}]} → {type:'results', id, results:[{fitness, key} | {invalid}]}
 //   any failure                              → {type:'error', id, message, userFacing}
 const { createFitness } = require('./fitness');
@@ -17,7 +17,7 @@ function createWorkerCore({ loadModule } = {}) {
     try {
       if (msg.type === 'init') {
         evaluate = createFitness(msg.fitness, { loadModule });
-        return { type: 'ready' };
+        return { type: 'ready', id: msg.id };
       }
       if (msg.type === 'evaluate') {
         if (!evaluate) throw new Error('evaluate before init');
