@@ -3,13 +3,9 @@
 // table gives the reading for each named arena colour; "#rrggbb" colours read as themselves) and
 // how that reading is classified: a target colour matches when every channel is within the
 // profile's tolerance of the table's entry; the reported name is the nearest entry within tolerance.
-const { NETLOGO_COLOURS } = require('./profile');
+const { canonicalColourName, colourNameOfNumber } = require('../lang/colours');
 
 const HEX = /^#([0-9a-f]{6})$/i;
-const SPELLINGS = Object.freeze({ gray: 'grey' });
-// NetLogo numbers below 10 are the grey ramp (0 black … 9.9 white); above, each decade is one hue.
-const GREY_RAMP = [['black', 0], ['grey', 5], ['white', 9.9]];
-const NAME_OF_NUMBER = new Map(Object.entries(NETLOGO_COLOURS).map(([name, n]) => [n, name]));
 
 /** The RGB the sensor reads on an arena colour (a palette name or "#rrggbb"). */
 function readingOf(colour, profile) {
@@ -18,23 +14,15 @@ function readingOf(colour, profile) {
     const value = parseInt(hex[1], 16);
     return [(value >> 16) & 255, (value >> 8) & 255, value & 255];
   }
-  const rgb = profile.colourTable[SPELLINGS[colour] || colour];
+  const rgb = profile.colourTable[canonicalColourName(colour) || colour];
   if (!rgb) throw new Error(`the robot profile's colour table has no entry for ${JSON.stringify(colour)}`);
   return [rgb[0], rgb[1], rgb[2]];
 }
 
 /** A colour name for `colour-ahead?`'s argument: a name, or a NetLogo number (55 = green; 52 = a green shade). */
 function targetName(arg) {
-  if (typeof arg === 'string') {
-    const name = arg.toLowerCase();
-    return SPELLINGS[name] || name;
-  }
-  if (typeof arg !== 'number' || !Number.isFinite(arg)) return null;
-  if (NAME_OF_NUMBER.has(arg)) return NAME_OF_NUMBER.get(arg);
-  if (arg >= 0 && arg < 10) {
-    return GREY_RAMP.reduce((best, entry) => (Math.abs(entry[1] - arg) < Math.abs(best[1] - arg) ? entry : best))[0];
-  }
-  return NAME_OF_NUMBER.get(Math.floor(arg / 10) * 10 + 5) || null;
+  if (typeof arg === 'string') return canonicalColourName(arg.toLowerCase());
+  return typeof arg === 'number' && Number.isFinite(arg) ? colourNameOfNumber(arg) : null;
 }
 
 function createColourClassifier(profile) {

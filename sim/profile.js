@@ -4,6 +4,8 @@
 // Defaults follow the NXT 2.0 kit and the thesis (turn calibration of listing 5.9, 10 cm obstacle
 // threshold, ±30 RGB colour tolerance of chapter 3).
 
+const { NETLOGO_NUMBERS } = require('../lang/colours');
+
 const DEFAULT_PROFILE = Object.freeze({
   version: 1,
   name: 'NXT 2.0 explorer',
@@ -45,11 +47,8 @@ const DEFAULT_PROFILE = Object.freeze({
   noise: Object.freeze({ distanceCm: 0, colourRgb: 0, moveFraction: 0, turnDeg: 0 }),
 });
 
-// NetLogo colour numbers the thesis's grammars use for `colour-ahead? <n>`.
-const NETLOGO_COLOURS = Object.freeze({
-  black: 0, grey: 5, white: 9.9, red: 15, orange: 25, brown: 35, yellow: 45, green: 55,
-  lime: 65, turquoise: 75, cyan: 85, sky: 95, blue: 105, violet: 115, magenta: 125, pink: 135,
-});
+// NetLogo colour numbers the thesis's grammars use for `colour-ahead? <n>` (one table, in lang/).
+const NETLOGO_COLOURS = NETLOGO_NUMBERS;
 
 /** A full profile from partial overrides (nested objects merge one level deep). */
 function makeProfile(overrides = {}) {

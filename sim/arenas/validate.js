@@ -4,12 +4,12 @@
 // Each problem is an ArenaError naming the file and the JSON path of the field.
 const { ArenaError } = require('../errors');
 const { DEFAULT_PROFILE } = require('../profile');
+const { canonicalColourName } = require('../../lang/colours');
 
 const FORMAT = 'evobot-arena';
 const VERSION = 1;
 const NAME_PATTERN = /^[a-z0-9-]+$/;
 const HEX_COLOUR = /^#[0-9a-f]{6}$/i;
-const COLOUR_SPELLINGS = Object.freeze({ gray: 'grey' });
 const GRID_CELLS = '#.FSGE';
 const TOP_LEVEL_FIELDS = ['format', 'version', 'name', 'title', 'description', 'kind', 'width', 'height',
   'cellSize', 'floor', 'boundary', 'wrap', 'regions', 'walls', 'obstacles', 'goal', 'start', 'grid'];
@@ -44,9 +44,9 @@ function checkerFor(fileName) {
     colour(value, path) {
       if (typeof value === 'string') {
         const name = value.trim().toLowerCase();
-        const canonical = COLOUR_SPELLINGS[name] || name;
-        if (HEX_COLOUR.test(canonical)) return canonical;
-        if (Object.prototype.hasOwnProperty.call(DEFAULT_PROFILE.colourTable, canonical)) return canonical;
+        if (HEX_COLOUR.test(name)) return name;
+        const canonical = canonicalColourName(name);
+        if (canonical && Object.prototype.hasOwnProperty.call(DEFAULT_PROFILE.colourTable, canonical)) return canonical;
       }
       const names = Object.keys(DEFAULT_PROFILE.colourTable).join(', ');
       return fail(path, `expected a colour ("#rrggbb" or one of ${names}), got ${describe(value)}`);
