@@ -29,7 +29,10 @@ function resolveWorkers(workers) {
 function withVisits(entries, spec) {
   if (entries.length === 0) return entries;
   const replay = createFitness({ ...spec, kind: 'maze', module: null, score: undefined, seeds: 1 });
-  return entries.map((e) => ({ ...e, visits: replay(e.phenotype).visits }));
+  return entries.map((e) => {
+    const { width, height, counts } = replay(e.phenotype).visits;
+    return { ...e, visits: { width, height, counts: Array.from(counts) } }; // plain array: survives JSON
+  });
 }
 
 /** Genomes for the programs to start from (e.g. the child's own), so they join the first population. */

@@ -83,7 +83,7 @@ async function run(argv, io) {
     return 1;
   }
   io.stdout(`${result.cancelled ? 'stopped early; ' : ''}best fitness ${result.best.fitness} (run ${result.best.run + 1}, generation ${result.best.generation}), ${result.evaluations} evaluations in ${result.seconds.toFixed(1)} s\n`);
-  io.stdout(readable(result.best.phenotype) + '\n');
+  io.stdout(readable(result.best.phenotype).trimEnd() + '\n');
   if (options.out) io.stdout(`results written to ${options.out}\n`);
   return 0;
 }

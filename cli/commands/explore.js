@@ -1,0 +1,72 @@
+'use strict';
+// `evobot explore (--grammar <file|name> | --program <file>) [--samples N] [--angle-range lo,hi]
+//  [--arena colour] [--fitness codelength] [--json] [--out dir]`: random search ranked by
+// fitness (codelength by default), the thesis's Interesting-Behaviours model.
+const fs = require('fs');
+const { parseArgs, UsageError } = require('../args');
+const { explore } = require('../../evolver/explore');
+const { createNodePool } = require('../../evolver/pool-node');
+const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
+const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, asUsageError } = require('../../evolver/cli-options');
+
+const summary = 'random search for interesting behaviours, ranked by codelength';
+
+const OPTIONS = {
+  ...MAPPING_OPTIONS,
+  ...FITNESS_OPTIONS,
+  program: { type: 'string' },
+  samples: { type: 'number', default: 1000 },
+  'angle-range': { type: 'string' },
+};
+
+function angleRange(text) {
+  if (text === undefined) return undefined;
+  const m = /^(\d+),(\d+)$/.exec(text);
+  if (!m) throw new UsageError(`--angle-range expects lo,hi (e.g. 1,360), got '${text}'`);
+  return [Number(m[1]), Number(m[2])];
+}
+
+async function run(argv, io) {
+  const { options, positional } = parseArgs(argv, OPTIONS);
+  if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  if (Boolean(options.grammar) === Boolean(options.program)) throw new UsageError('give one of --grammar <file|name> or --program <file>');
+  const fitness = fitnessFrom(options, loadArena, { kind: 'codelength', arena: 'colour' });
+  const settings = { ...settingsFrom(options), samples: options.samples, fitness, angleRange: angleRange(options['angle-range']) };
+  if (options.grammar) settings.grammar = loadGrammar(options.grammar);
+  else {
+    if (!fs.existsSync(options.program)) throw new UsageError(`--program: no such file '${options.program}'`);
+    settings.program = fs.readFileSync(options.program, 'utf8');
+  }
+  const signal = { aborted: false };
+  const stop = () => { signal.aborted = true; };
+  process.once('SIGINT', stop);
+  const onProgress = options.json ? undefined : (e) => io.stderr(`\r${e.done}/${e.samples} programs, ${e.evaluations} distinct, best ${e.best === null ? '–' : e.best.toFixed(1)}\x1b[K`);
+  let result;
+  try {
+    result = await explore(settings, { onProgress, signal, makePool: createNodePool });
+  } catch (err) {
+    throw asUsageError(err);
+  } finally {
+    process.removeListener('SIGINT', stop);
+  }
+  const view = {
+    samples: result.samples, evaluations: result.evaluations, invalid: result.invalid, seconds: result.seconds, cancelled: result.cancelled,
+    top: result.top.map(({ phenotype, fitness }) => ({ phenotype, fitness })),
+    bottom: result.bottom.map(({ phenotype, fitness }) => ({ phenotype, fitness })),
+  };
+  if (options.out) {
+    writeResults({ dir: options.out, result: { ...view, best: result.top[0] || null, top: result.top, bottom: result.bottom },
+      arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
+  }
+  if (options.json) {
+    io.stdout(JSON.stringify(view) + '\n');
+    return 0;
+  }
+  io.stderr('\n');
+  io.stdout(`${result.evaluations} distinct programs in ${result.seconds.toFixed(1)} s; the most interesting:\n`);
+  result.top.slice(0, 5).forEach((t, i) => io.stdout(`${i + 1}. ${t.fitness.toFixed(1)}: ${readable(t.phenotype).replace(/\n/g, ' ')}\n`));
+  if (options.out) io.stdout(`results written to ${options.out}\n`);
+  return 0;
+}
+
+module.exports = { summary, run };
