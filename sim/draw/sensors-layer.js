@@ -3,7 +3,7 @@
 // the colour sensor's spot filled with the colour it read, and a flash when the bumper touches.
 const { cssColour } = require('./palette');
 const { haloText } = require('./shapes');
-const { headingVector } = require('./transform');
+const { headingVector, snappedRect } = require('./transform');
 const { robotRadius } = require('./robot-layer');
 
 const RAY_COLOUR = '#1565c0';
@@ -24,9 +24,13 @@ function keepInside(arena, transform, point, inset) {
   };
 }
 
-function drawUltrasonic(ctx, arena, profile, origin, distanceCm, transform) {
+/**
+ * The ray from `origin` (world units, with its direction dx, dy); `unitsPerCm` turns the
+ * reading into world units (1 in a continuous arena, 1 / cellSize in a grid world).
+ */
+function drawUltrasonic(ctx, arena, profile, origin, distanceCm, transform, unitsPerCm) {
   const hit = Number.isFinite(distanceCm) && distanceCm < profile.ultrasonicMaxCm;
-  const length = hit ? Math.max(0, distanceCm) : profile.ultrasonicMaxCm;
+  const length = (hit ? Math.max(0, distanceCm) : profile.ultrasonicMaxCm) * unitsPerCm;
   const from = transform.worldToCanvas(origin.x, origin.y);
   const to = transform.worldToCanvas(origin.x + origin.dx * length, origin.y + origin.dy * length);
   const near = hit && distanceCm < profile.obstacleThresholdCm;
@@ -94,15 +98,43 @@ function drawBumpFlash(ctx, arena, profile, pose, transform) {
   ctx.restore();
 }
 
+/** The cell `food-ahead?` looks at, outlined (wrapping round in a toroidal world). */
+function drawCellAhead(ctx, arena, pose, transform) {
+  const { dx, dy } = headingVector(pose.heading);
+  let col = Math.floor(pose.x + Math.round(dx));
+  let row = Math.floor(pose.y + Math.round(dy));
+  if (arena.wrap) {
+    col = (col + arena.width) % arena.width;
+    row = (row + arena.height) % arena.height;
+  } else if (col < 0 || row < 0 || col >= arena.width || row >= arena.height) {
+    return;
+  }
+  const cell = snappedRect(transform, col, row, 1, 1);
+  const width = transform.px(2);
+  ctx.save();
+  ctx.strokeStyle = RAY_COLOUR;
+  ctx.lineWidth = width;
+  ctx.setLineDash([transform.px(4), transform.px(3)]);
+  ctx.strokeRect(cell.x + width / 2, cell.y + width / 2, cell.width - width, cell.height - width);
+  ctx.restore();
+}
+
 /**
- * Draws a frame's sensor readings around the robot at `pose`. Grid worlds have no ultrasonic or
- * colour sensor (only `food-ahead?`), so only the bumper shows there.
+ * Draws a frame's sensor readings around the robot at `pose`. In a grid world the ray starts at
+ * the edge of the robot's cell and counts whole cells; the colour spot is left out there (the
+ * reading is of the robot's own cell, under it), and the cell ahead is outlined instead.
  */
 function drawSensors(ctx, arena, profile, pose, frame, transform) {
   if (frame.bump) drawBumpFlash(ctx, arena, profile, pose, transform);
-  if (arena.kind === 'grid') return;
+  if (arena.kind === 'grid') {
+    const { dx, dy } = headingVector(pose.heading);
+    drawCellAhead(ctx, arena, pose, transform);
+    const edge = { x: pose.x + dx / 2, y: pose.y + dy / 2, dx, dy };
+    if (frame.distanceCm !== undefined) drawUltrasonic(ctx, arena, profile, edge, frame.distanceCm, transform, 1 / arena.cellSize);
+    return;
+  }
   const origin = sensorOrigin(pose, profile);
-  if (frame.distanceCm !== undefined) drawUltrasonic(ctx, arena, profile, origin, frame.distanceCm, transform);
+  if (frame.distanceCm !== undefined) drawUltrasonic(ctx, arena, profile, origin, frame.distanceCm, transform, 1);
   if (frame.colour) drawColourSpot(ctx, origin, frame.colour, transform);
 }
 

@@ -50,6 +50,19 @@ describe('grid worlds', () => {
     expect(near(at, WHITE, 30)).toBe(false);
   });
 
+  test('sensors: the ray counts whole cells to the wall face, the cell ahead is outlined', () => {
+    // At (2, 1) facing west: one free cell, then the wall in column 0 (10 cm at 10 cm a cell).
+    const frame = { x: 2, y: 1, heading: 180, distanceCm: 10, colour: { r: 255, g: 255, b: 255 }, bump: false, step: 0 };
+    const sensed = draw({ frame, show: { trail: false, heatmap: false } });
+    const RAY = [0x15, 0x65, 0xc0];
+    expect(near(sensed(1.4 * CELL, 1.5 * CELL), RAY)).toBe(true);
+    expect(near(sensed(0.5 * CELL, 1.5 * CELL), TABLE.green)).toBe(true); // stops at the wall
+    const edge = [];
+    for (let x = CELL + 2; x < 2 * CELL - 2; x += 1) edge.push(near(sensed(x, CELL + 1), RAY, 10));
+    expect(edge.filter(Boolean).length).toBeGreaterThan(10); // dashed, so not every pixel
+    expect(edge.every(Boolean)).toBe(false);
+  });
+
   test('eaten food is counted up to the replayed frame only', () => {
     const early = draw({ result: { path }, frame: { x: 4, y: 1, heading: 90, step: 2 }, show: { trail: false } });
     expect(near(early(4 * CELL + 12, 20), DEFAULTS.food)).toBe(true);
