@@ -112,6 +112,23 @@ function formatNumber(value) {
   return value < 0 ? `(${text})` : text;
 }
 
+/** A value as a C truth value (`x != 0` unless it already is one). */
+function isTrue(value) {
+  return value.truth ? value.text : `${value.text} != 0`;
+}
+
+/** A truth value without the outer parentheses, for `if (…)` and `while (…)`. */
+function condition(value) {
+  const text = isTrue(value);
+  if (!text.startsWith('(')) return text;
+  let depth = 0;
+  for (let i = 0; i < text.length; i++) {
+    depth += text[i] === '(' ? 1 : text[i] === ')' ? -1 : 0;
+    if (depth === 0) return i === text.length - 1 ? text.slice(1, -1) : text;
+  }
+  return text;
+}
+
 function colourIndex(name) {
   return COLOUR_NAMES.indexOf(name);
 }
@@ -143,8 +160,9 @@ class NxcWriter {
   // argument that itself calls a function is computed first into a temporary, which
   // `this.pending` collects for the statement being written.
 
-  value(text, calls = false) {
-    return { text, calls };
+  // `truth` marks text that is already a C truth value (a comparison), needing no `!= 0`.
+  value(text, calls = false, truth = false) {
+    return { text, calls, truth };
   }
 
   call(fn, args) {
@@ -165,7 +183,7 @@ class NxcWriter {
       case 'Var': return this.value(this.variable(e.name));
       case 'Not': {
         const arg = this.expr(e.arg);
-        return this.value(`(${arg.text} == 0)`, arg.calls);
+        return this.value(arg.truth ? `(!${arg.text})` : `(${arg.text} == 0)`, arg.calls, true);
       }
       case 'Random':
         this.uses.add('random');
@@ -183,21 +201,18 @@ class NxcWriter {
       this.uses.add('divide');
       return this.call('safe_div', [left, right]);
     }
-    const templates = {
-      and: (l, r) => `(${l} != 0 && ${r} != 0)`,
-      or: (l, r) => `(${l} != 0 || ${r} != 0)`,
-      '=': (l, r) => `(${l} == ${r})`,
-    };
-    const template = templates[e.op] || ((l, r) => `(${l} ${e.op} ${r})`);
-    return this.value(template(left.text, right.text), left.calls || right.calls);
+    const c = { and: '&&', or: '||', '=': '==' }[e.op] || e.op;
+    const logical = e.op === 'and' || e.op === 'or';
+    const text = logical ? `(${isTrue(left)} ${c} ${isTrue(right)})` : `(${left.text} ${c} ${right.text})`;
+    return this.value(text, left.calls || right.calls, true);
   }
 
   sensor(e) {
     switch (e.name) {
-      case 'obstacle-ahead?': return this.value('(SensorUS(SONAR) < OBSTACLE_CM)', true);
-      case 'bumped?': return this.value('(Sensor(TOUCH) != 0)', true);
+      case 'obstacle-ahead?': return this.value('(SensorUS(SONAR) < OBSTACLE_CM)', true, true);
+      case 'bumped?': return this.value('(Sensor(TOUCH) != 0)', true, true);
       case 'distance': return this.value('SensorUS(SONAR)', true);
-      case 'moving?': return this.value('(MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE)', true);
+      case 'moving?': return this.value('(MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE)', true, true);
       case 'colour-ahead?': {
         this.uses.add('colour');
         const index = e.arg.type === 'Colour'
@@ -239,10 +254,10 @@ class NxcWriter {
     switch (s.type) {
       case 'Action': return `${pad}${this.action(s)};\n`;
       case 'If':
-        return `${pad}if (${this.expr(s.cond).text} != 0) {\n${this.block(s.then, indent + 1)}${pad}}\n`;
+        return `${pad}if (${condition(this.expr(s.cond))}) {\n${this.block(s.then, indent + 1)}${pad}}\n`;
       case 'IfElse': {
-        const cond = this.expr(s.cond).text;
-        return `${pad}if (${cond} != 0) {\n${this.block(s.then, indent + 1)}${pad}} else {\n`
+        const cond = condition(this.expr(s.cond));
+        return `${pad}if (${cond}) {\n${this.block(s.then, indent + 1)}${pad}} else {\n`
           + `${this.block(s.else, indent + 1)}${pad}}\n`;
       }
       case 'Repeat': {
@@ -255,11 +270,11 @@ class NxcWriter {
         // The condition's temporaries must be recomputed on every iteration, inside the loop.
         const outer = this.pending;
         this.pending = [];
-        const cond = this.expr(s.cond).text;
+        const cond = this.expr(s.cond);
         const recompute = this.pending;
         this.pending = outer;
-        if (recompute.length === 0) return this.loop(`${cond} != 0`, s.body, indent);
-        return this.loop('true', s.body, indent, [...recompute, `if (${cond} == 0) break;`]);
+        if (recompute.length === 0) return this.loop(condition(cond), s.body, indent);
+        return this.loop('true', s.body, indent, [...recompute, `if (!(${condition(cond)})) break;`]);
       }
       case 'Call': return `${pad}${this.call(this.procedureNames(s.name), s.args.map((a) => this.expr(a))).text};\n`;
       case 'Set': return `${pad}${this.variable(s.name)} = ${this.expr(s.value).text};\n`;

@@ -93,7 +93,7 @@ describe('what the NXC says', () => {
 
   test('a while condition that needs temporaries is recomputed on every iteration', () => {
     const nxc = nxcOf('while colour-ahead? :c [forward]');
-    expect(nxc).toMatch(/while \(true\) \{\n\s*float (value_\d+) = colour_index_of_number\(v_c\);\n\s*if \(colour_matches\(\1\) == 0\) break;/);
+    expect(nxc).toMatch(/while \(true\) \{\n\s*float (value_\d+) = colour_index_of_number\(v_c\);\n\s*if \(!\(colour_matches\(\1\) != 0\)\) break;/);
   });
 
   test('only the helpers a program needs are included', () => {
