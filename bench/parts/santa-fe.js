@@ -1,0 +1,36 @@
+'use strict';
+// Santa Fe trail evaluations per second: distinct random programs from the classic GE grammar,
+// each parsed, compiled and run for 600 steps (the Langdon & Poli / DEAP / GEVA budget).
+const { loadGrammar } = require('../../evolver/files-node');
+const { mapGenome } = require('../../evolver/mapper');
+const { createFitness } = require('../../evolver/fitness');
+const { createRandom } = require('../../evolver/random');
+
+const STEPS = 600;
+
+function distinctPrograms(count, seed) {
+  const grammar = loadGrammar('santa-fe');
+  const random = createRandom(seed);
+  const programs = new Set();
+  for (let tries = 0; programs.size < count && tries < count * 50; tries++) {
+    const genome = Array.from({ length: 10 + random.int(60) }, () => random.int(256));
+    const { phenotype } = mapGenome(grammar, genome, { maxWraps: 10 });
+    if (phenotype !== null) programs.add(phenotype);
+  }
+  return [...programs];
+}
+
+async function run({ quick, log }) {
+  const programs = distinctPrograms(quick ? 2000 : 20000, 1);
+  const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS });
+  for (const p of programs.slice(0, 200)) evaluate(p); // warm the JIT
+  const started = process.hrtime.bigint();
+  let food = 0;
+  for (const p of programs) food += evaluate(p).fitness;
+  const seconds = Number(process.hrtime.bigint() - started) / 1e9;
+  const evaluationsPerSecond = Math.round(programs.length / seconds);
+  log(`santa fe: ${programs.length} distinct programs × ${STEPS} steps in ${seconds.toFixed(2)} s = ${evaluationsPerSecond} evaluations/s (mean food ${(food / programs.length).toFixed(1)}; target ≥ 10,000/s)`);
+  return { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds };
+}
+
+module.exports = { key: 'santaFe', title: 'Santa Fe trail evaluations per second (600 steps)', run };
