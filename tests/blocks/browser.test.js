@@ -1,0 +1,100 @@
+'use strict';
+// The blocks in a real Chromium: injected with injectOptions and setupWorkspace, offline
+// (every request is answered from this repository; any other is a failure), dynamic
+// categories filled, language switched on a live workspace.
+const fs = require('fs');
+const path = require('path');
+const esbuild = require('esbuild');
+const { describeInBrowser, launchBrowser, ROOT } = require('../e2e/support/browser');
+
+const ORIGIN = 'http://blocks.test/';
+const MEDIA = path.join(ROOT, 'node_modules/blockly/media');
+const PROGRAM = 'to avoid :angle\n  right :angle\nend\nset speed 2\nifelse obstacle-ahead? [avoid 45] [forward]\n';
+
+const ENTRY = `
+const Blockly = require('blockly');
+const blocks = require('./blocks');
+const { textToWorkspace } = require('./blocks/code-view');
+window.start = (program) => {
+  blocks.setLocale(Blockly, 'de');
+  blocks.defineBlocks(Blockly);
+  const workspace = Blockly.inject(document.getElementById('blocks'), blocks.injectOptions({ locale: 'de', level: 'expert', media: 'media/' }));
+  blocks.setupWorkspace(Blockly, workspace);
+  Blockly.serialization.workspaces.load(textToWorkspace(program), workspace);
+  window.Blockly = Blockly;
+  window.blocks = blocks;
+  window.workspace = workspace;
+};
+window.flyoutOf = (position) => {
+  const toolbox = window.workspace.getToolbox();
+  toolbox.selectItemByPosition(position);
+  return toolbox.getFlyout().getWorkspace().getTopBlocks(true).map((b) => b.type + ':' + b.toString());
+};
+window.categoryNames = () => window.workspace.getToolbox().getToolboxItems().map((item) => item.getName());
+`;
+
+describeInBrowser('blocks in Chromium', () => {
+  let browser;
+  let page;
+  const problems = [];
+
+  beforeAll(async () => {
+    const bundle = await esbuild.build({
+      stdin: { contents: ENTRY, resolveDir: ROOT, sourcefile: 'blocks-entry.js' },
+      bundle: true, platform: 'browser', write: false, logLevel: 'silent',
+    });
+    const files = {
+      '': ['text/html', '<!doctype html><div id="blocks" style="width:1000px;height:700px"></div><script src="bundle.js"></script>'],
+      'bundle.js': ['text/javascript', bundle.outputFiles[0].text],
+    };
+    browser = await launchBrowser();
+    page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
+    page.on('pageerror', (err) => problems.push(err.message));
+    page.on('console', (msg) => { if (msg.type() === 'error') problems.push(msg.text()); });
+    await page.route('**/*', (route) => {
+      const url = route.request().url();
+      if (url.startsWith('data:')) return route.continue();
+      const name = url.startsWith(ORIGIN) ? url.slice(ORIGIN.length) : null;
+      if (name !== null && files[name]) return route.fulfill({ contentType: files[name][0], body: files[name][1] });
+      if (name !== null && name.startsWith('media/') && fs.existsSync(path.join(MEDIA, name.slice(6)))) {
+        return route.fulfill({ body: fs.readFileSync(path.join(MEDIA, name.slice(6))) });
+      }
+      problems.push(`request outside the app: ${url}`);
+      return route.abort();
+    });
+    await page.goto(ORIGIN);
+    await page.evaluate((program) => window.start(program), PROGRAM);
+  }, 60000);
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+  });
+
+  test('the program opens as blocks, with no request leaving the app and no error', async () => {
+    const types = await page.evaluate(() => window.workspace.getAllBlocks(false).map((b) => b.type));
+    expect(types).toEqual(expect.arrayContaining(['evobot_program', 'evobot_ifelse', 'procedures_defnoreturn', 'procedures_callnoreturn']));
+    expect(problems).toEqual([]);
+  });
+
+  test('the variables and procedures categories list the workspace\'s own', async () => {
+    const names = await page.evaluate(() => window.categoryNames());
+    expect(names).toEqual(['Bewegung', 'Fühlen', 'Klang und Zeit', 'Steuerung', 'Zahlen und Logik', 'Variablen', 'Meine Blöcke']);
+    const variables = await page.evaluate(() => window.flyoutOf(5));
+    expect(variables.filter((b) => b.startsWith('variables_get:'))).toEqual(['variables_get:angle', 'variables_get:speed']);
+    expect(variables.some((b) => b.startsWith('variables_set:'))).toBe(true);
+    const procedures = await page.evaluate(() => window.flyoutOf(6));
+    expect(procedures.map((b) => b.split(':')[0])).toEqual(['procedures_defnoreturn', 'procedures_callnoreturn']);
+    expect(procedures[1]).toContain('avoid');
+    expect(problems).toEqual([]);
+  });
+
+  test('switching language relabels the blocks and the toolbox', async () => {
+    const before = await page.evaluate(() => window.workspace.getAllBlocks(true).map((b) => b.toString()).join(' | '));
+    expect(before).toContain('Hindernis vorn?');
+    await page.evaluate(() => window.blocks.switchLanguage(window.Blockly, window.workspace, 'fr', { level: 'expert' }));
+    const after = await page.evaluate(() => window.workspace.getAllBlocks(true).map((b) => b.toString()).join(' | '));
+    expect(after).toContain('obstacle devant ?');
+    expect(await page.evaluate(() => window.categoryNames()[0])).toBe('Mouvement');
+    expect(problems).toEqual([]);
+  });
+});
