@@ -34,9 +34,10 @@ describe('resultCounters', () => {
   });
 
   test('a trail world shows the food eaten', () => {
-    const arena = { kind: 'grid', grid: ['F..', '...'] };
-    expect(resultCounters(result, arena)).toContainEqual(['food eaten', 12]);
+    const arena = { kind: 'grid', grid: ['FFFFFFFF', 'FFFF..FF'] }; // 14 food cells
+    expect(resultCounters(result, arena)).toContainEqual(['food eaten', '12 of 14']);
     expect(resultCounters(result, arena).map(([label]) => label)).not.toContain('goal reached');
+    expect(resultCounters(result, arena).map(([label]) => label)).not.toContain('maze fitness');
   });
 });
 
