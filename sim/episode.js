@@ -29,10 +29,11 @@ function resolveArena(arena) {
  * Runs one episode on a prepared world (reset to the seed's start) and returns the result.
  * @param {object} world      from createWorld
  * @param {object} compiled   from lang.compile
- * @param {{steps:number, seed:number, omega:number, trace:boolean, path:boolean, cycles:boolean}} options
- *   cycles: detect a periodic tail and extrapolate it (results are identical either way)
+ * @param {{steps:number, seed:number, omega:number, trace:boolean, path:boolean, cycles:boolean, observe?:object}} options
+ *   cycles: detect a periodic tail and extrapolate it (results are identical either way);
+ *   observe: if given, receives {cycle: {at, period}} when a tail was extrapolated (tests, benchmarks)
  */
-function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles }) {
+function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles, observe }) {
   const { profile } = world;
   const turnDefault = world.kind === 'grid' ? 90 : profile.turnAngleDeg;
   const threshold = profile.obstacleThresholdCm;
@@ -133,6 +134,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
 
   /** The state after `at` equals the state `period` steps earlier: the rest repeats exactly. */
   function extrapolate(at, period) {
+    if (observe) observe.cycle = { at, period };
     for (let s = at + 1; s <= steps; s += 1) {
       const from = s - period;
       events[s] = events[from];
@@ -202,27 +204,28 @@ function normaliseOptions({ steps = 300, seed = 0, omega = 1 }) {
 
 /**
  * One episode with everything the CLI prints (path) and, with trace, one frame per step.
- * @param {{program, arena, profile?, steps?, seed?, omega?, trace?, cycleDetection?}} options
+ * @param {{program, arena, profile?, steps?, seed?, omega?, trace?, cycleDetection?, observe?}} options
  *   program: a Program AST or lang.compile output; arena: a validated arena or a built-in name
  */
-function runEpisode({ program, arena, profile = makeProfile(), trace = false, cycleDetection = true, ...rest }) {
+function runEpisode({ program, arena, profile = makeProfile(), trace = false, cycleDetection = true, observe, ...rest }) {
   const { steps, seed, omega } = normaliseOptions(rest);
   // A robot with noise changes nothing about cycle safety (draws are part of the state), so
   // detection stays on; it simply never fires while the generators are being drawn from.
   const world = createWorld(resolveArena(arena), profile, { seed });
-  return simulate(world, compiledOf(program), { steps, seed, omega, trace, path: true, cycles: cycleDetection });
+  return simulate(world, compiledOf(program), { steps, seed, omega, trace, path: true, cycles: cycleDetection, observe });
 }
 
 /**
  * The evolver's fast path: one world built once, reset per evaluation; results carry no path.
  * @returns {(program) => object}
  */
-function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, ...rest }) {
+function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, observe, ...rest }) {
   const { steps, seed, omega } = normaliseOptions(rest);
   const world = createWorld(resolveArena(arena), profile, { seed });
   return function evaluate(program) {
     world.reset({ seed });
-    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection });
+    if (observe) delete observe.cycle;
+    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection, observe });
   };
 }
 

@@ -3,15 +3,37 @@
 // Layers are painted in the order the drawing uses: floor, regions (in order), goal, walls,
 // obstacles; outside the arena lies the boundary wall's colour (or bare floor on an open edge).
 // Each raster cell holds an index into a small palette of the arena's distinct colours.
-const { insideShape, outline } = require('./shapes');
 
 const RASTER_CM = 1;
 
-function shapeBounds(shape) {
-  const points = outline(shape);
-  const xs = points.map((p) => p[0]);
-  const ys = points.map((p) => p[1]);
-  return { minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) };
+// A raster cell takes the colour of the shape covering its centre (insideShape's rule).
+function paintRect(cells, cols, rows, { x, y, w, h }, colour) {
+  const c0 = Math.max(0, Math.ceil(x / RASTER_CM - 0.5));
+  const c1 = Math.min(cols - 1, Math.ceil((x + w) / RASTER_CM - 0.5) - 1);
+  const r0 = Math.max(0, Math.ceil(y / RASTER_CM - 0.5));
+  const r1 = Math.min(rows - 1, Math.ceil((y + h) / RASTER_CM - 0.5) - 1);
+  for (let r = r0; r <= r1; r += 1) cells.fill(colour, r * cols + c0, r * cols + c1 + 1);
+}
+
+/** Even-odd scanline fill through the cell centres of each row (concave polygons too). */
+function paintPolygon(cells, cols, rows, points, colour) {
+  const crossings = [];
+  for (let r = 0; r < rows; r += 1) {
+    const y = (r + 0.5) * RASTER_CM;
+    crossings.length = 0;
+    for (let i = 0, j = points.length - 1; i < points.length; j = i, i += 1) {
+      const yi = points[i][1];
+      const yj = points[j][1];
+      if ((yi > y) !== (yj > y)) crossings.push(points[i][0] + ((points[j][0] - points[i][0]) * (y - yi)) / (yj - yi));
+    }
+    crossings.sort((a, b) => a - b);
+    for (let k = 0; k + 1 < crossings.length; k += 2) {
+      // centres x with left <= x < right, as insidePolygon decides them
+      const c0 = Math.max(0, Math.ceil(crossings[k] / RASTER_CM - 0.5));
+      const c1 = Math.min(cols - 1, Math.ceil(crossings[k + 1] / RASTER_CM - 0.5) - 1);
+      if (c1 >= c0) cells.fill(colour, r * cols + c0, r * cols + c1 + 1);
+    }
+  }
 }
 
 /** @returns {{palette: string[], colourAt(x, y): number}} colourAt gives a palette index */
@@ -31,17 +53,8 @@ function createFloorMap(arena) {
 
   for (const shape of layers) {
     const colour = indexOf(shape.colour);
-    const b = shapeBounds(shape);
-    const c0 = Math.max(0, Math.floor(b.minX / RASTER_CM));
-    const c1 = Math.min(cols - 1, Math.ceil(b.maxX / RASTER_CM));
-    const r0 = Math.max(0, Math.floor(b.minY / RASTER_CM));
-    const r1 = Math.min(rows - 1, Math.ceil(b.maxY / RASTER_CM));
-    for (let r = r0; r <= r1; r += 1) {
-      for (let c = c0; c <= c1; c += 1) {
-        // A raster cell takes the colour of the shape covering its centre.
-        if (insideShape(shape, (c + 0.5) * RASTER_CM, (r + 0.5) * RASTER_CM)) cells[r * cols + c] = colour;
-      }
-    }
+    if (shape.shape === 'rect') paintRect(cells, cols, rows, shape, colour);
+    else paintPolygon(cells, cols, rows, shape.points, colour);
   }
 
   function colourAt(x, y) {

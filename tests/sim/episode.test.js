@@ -1,0 +1,179 @@
+'use strict';
+const { runEpisode, createEvaluator } = require('../../sim/episode');
+const { validateArena } = require('../../sim/arenas');
+const { example, kozaAnt, THESIS_PROGRAMS, lang } = require('./programs');
+
+const MAZES = ['maze1', 'maze2', 'maze3'];
+const parse = (text) => lang.parse(text);
+
+function sum(list) {
+  return list.reduce((a, b) => a + b, 0);
+}
+
+describe('the thesis programs in every maze', () => {
+  for (const name of THESIS_PROGRAMS) {
+    test.each(MAZES)(`${name} runs in %s with consistent counters`, (arena) => {
+      const r = runEpisode({ program: example(name), arena, steps: 600 });
+      expect(r.steps).toBeGreaterThan(0);
+      expect(r.steps).toBeLessThanOrEqual(600);
+      expect(r.path).toHaveLength(r.steps + 1);
+      expect(sum(r.visits.counts)).toBe(r.steps); // one visit per step, to the cell the robot ends in
+      expect(r.moves + r.turns).toBeLessThanOrEqual(r.steps);
+      expect(r.bumps).toBeLessThanOrEqual(r.moves);
+      expect(r.obstaclesDetected).toBeLessThanOrEqual(r.steps);
+      expect(r.steps < 600).toBe(r.goalReached); // only the goal ends a maze episode early
+    });
+  }
+
+  test.each([[1, 189], [2, 321], [3, 316]])('the Maze %i solution reaches its own goal (in %i steps)', (n, steps) => {
+    const r = runEpisode({ program: example(`maze${n}-solution`), arena: `maze${n}`, steps: 600 });
+    expect(r).toMatchObject({ goalReached: true, steps });
+    expect(r.fitness.maze).toBe((600 - steps) - 5 * r.obstaclesDetected + 5000 - 2 * r.turns);
+  });
+
+  test('Maze I is solved within the default 300-step budget', () => {
+    expect(runEpisode({ program: example('maze1-solution'), arena: 'maze1' }).goalReached).toBe(true);
+  });
+});
+
+describe('counters', () => {
+  test('obstacles detected counts steps on which obstacle-ahead? answered true, once per step', () => {
+    const once = runEpisode({ program: parse('ifelse obstacle-ahead? [ right ] [ forward ]'), arena: 'maze1', steps: 200 });
+    const twice = runEpisode({
+      program: parse('ifelse obstacle-ahead? [ if obstacle-ahead? [ right ] ] [ forward ]'), arena: 'maze1', steps: 200,
+    });
+    expect(once.obstaclesDetected).toBeGreaterThan(0);
+    expect(once.obstaclesDetected).toBe(once.turns); // it turns exactly when it saw an obstacle
+    expect(twice.obstaclesDetected).toBe(once.obstaclesDetected);
+  });
+
+  test('a robot driving into a wall bumps on every blocked move', () => {
+    const r = runEpisode({ program: parse('forward'), arena: 'colour', steps: 100 });
+    expect(r.moves).toBe(100);
+    // from x = 120 to the wall at 240 − 8: 22 free steps, the 23rd stops short, then it only bumps
+    expect(r.bumps).toBe(100 - 22);
+    expect(r.path[100][0]).toBeCloseTo(232, 1);
+  });
+
+  test('turns count turn actions whatever their angle; wait and beep only cost a step', () => {
+    const r = runEpisode({ program: parse('left 5 right 170 turn-around wait 100 beep'), arena: 'colour', steps: 50 });
+    expect(r).toMatchObject({ turns: 30, moves: 0, steps: 50 });
+  });
+});
+
+describe('Santa Fe trail (the grid world)', () => {
+  test("Koza's ant eats all 89 food at step 545, and 88 by step 544", () => {
+    const full = runEpisode({ program: kozaAnt(), arena: 'santa-fe', steps: 600 });
+    expect(full).toMatchObject({ foodEaten: 89, steps: 545 }); // all food eaten ends the episode
+    expect(runEpisode({ program: kozaAnt(), arena: 'santa-fe', steps: 544 }).foodEaten).toBe(88);
+  });
+
+  test('Hampton Court: the entrance faces north into the maze', () => {
+    const r = runEpisode({ program: parse('forward'), arena: 'hampton-court', steps: 3 });
+    expect(r.path.map((p) => p[1])).toEqual([22, 21, 21, 21]);
+    expect(r.bumps).toBe(2);
+  });
+});
+
+describe('cycle detection changes nothing but the speed', () => {
+  const cases = [
+    ['maze1-solution', 'maze2'], ['maze2-solution', 'maze1'], ['maze3-solution', 'maze1'],
+    ['listing-5-5', 'colour'], ['listing-5-7', 'colour'], ['subsumption-roamer', 'colour'], ['line-follower', 'line'],
+  ];
+  test.each(cases)('%s in %s: extrapolated result equals the step-by-step one', (name, arena) => {
+    const fast = runEpisode({ program: example(name), arena, steps: 1000, trace: true });
+    const slow = runEpisode({ program: example(name), arena, steps: 1000, cycleDetection: false, trace: true });
+    // Bit-identical, frames included (JSON keeps every digit of every coordinate).
+    expect(JSON.stringify(fast)).toBe(JSON.stringify(slow));
+  });
+
+  test('the detector fires on these cases (so the comparison above tests something)', () => {
+    const fired = cases.filter(([name, arena]) => {
+      const observe = {};
+      runEpisode({ program: example(name), arena, steps: 1000, observe });
+      return observe.cycle !== undefined;
+    });
+    expect(fired.length).toBeGreaterThanOrEqual(4);
+  });
+
+  test('a robot shuttling back and forth is periodic with period 2', () => {
+    const observe = {};
+    const fast = runEpisode({ program: parse('forward backward'), arena: 'colour', steps: 300, observe });
+    expect(observe.cycle.period).toBe(2);
+    expect(fast).toEqual(runEpisode({ program: parse('forward backward'), arena: 'colour', steps: 300, cycleDetection: false }));
+  });
+
+  test('random draws keep the detector off: a random walk is simulated step by step', () => {
+    const observe = {};
+    const program = parse('ifelse random 2 = 0 [ left ] [ right ]');
+    const fast = runEpisode({ program, arena: 'colour', steps: 300, seed: 4, observe });
+    expect(observe.cycle).toBeUndefined();
+    expect(fast).toEqual(runEpisode({ program, arena: 'colour', steps: 300, seed: 4, cycleDetection: false }));
+  });
+
+  test('on a grid world with food the detector waits until eating stops', () => {
+    const program = parse('ifelse food-ahead? [ forward ] [ right ]');
+    const observe = {};
+    const fast = runEpisode({ program, arena: 'santa-fe', steps: 600, observe });
+    expect(fast).toEqual(runEpisode({ program, arena: 'santa-fe', steps: 600, cycleDetection: false }));
+    expect(observe.cycle).toBeDefined();
+    expect(fast.foodEaten).toBeGreaterThan(0);
+  });
+});
+
+describe('trace frames replay the same computation', () => {
+  test('one frame per step, each at the pose the path records', () => {
+    const r = runEpisode({ program: example('listing-5-7'), arena: 'colour', steps: 120, trace: true });
+    expect(r.frames).toHaveLength(120);
+    r.frames.forEach((frame, i) => {
+      expect(frame.step).toBe(i + 1);
+      expect([frame.x, frame.y, frame.heading]).toEqual(r.path[i + 1]);
+    });
+    expect(r.frames[0]).toMatchObject({ action: 'forward', loc: { line: 4, col: 1 } });
+    expect(r.frames.some((f) => f.bump)).toBe(true);
+    const untraced = runEpisode({ program: example('listing-5-7'), arena: 'colour', steps: 120 });
+    delete r.frames;
+    expect(r).toEqual(untraced);
+  });
+});
+
+describe('episode ends and start poses', () => {
+  test('reaching the goal ends the episode and earns the 5000 bonus', () => {
+    const arena = validateArena({
+      format: 'evobot-arena', version: 1, name: 'strip', kind: 'continuous', width: 100, height: 30, cellSize: 10,
+      boundary: { colour: 'red' }, goal: { shape: 'rect', x: 60, y: 0, w: 40, h: 30 }, start: [{ x: 20, y: 15, heading: 0 }],
+    });
+    const r = runEpisode({ program: parse('forward'), arena, steps: 300 });
+    expect(r).toMatchObject({ goalReached: true, steps: 8, moves: 8 }); // 20 + 8·5 = 60
+    expect(r.fitness.maze).toBe(300 - 8 + 5000);
+  });
+
+  test('seeds pick among several start poses', () => {
+    const starts = [0, 1, 2, 3].map((seed) => runEpisode({ program: parse('stop'), arena: 'colour', steps: 1, seed }).path[0]);
+    expect(new Set(starts.map(String)).size).toBe(4);
+  });
+
+  test('bad options are refused clearly', () => {
+    expect(() => runEpisode({ program: parse('forward'), arena: 'colour', steps: -1 })).toThrow(/steps must be/);
+    expect(() => runEpisode({ program: parse('forward'), arena: 'colour', omega: 0 })).toThrow(/omega must be/);
+  });
+});
+
+describe('the evaluator (evolver fast path)', () => {
+  test('gives what runEpisode gives, without the path, however often the world is reused', () => {
+    const evaluate = createEvaluator({ arena: 'colour', steps: 300, seed: 1 });
+    const names = ['listing-5-5', 'listing-5-7', 'subsumption-roamer', 'listing-5-5'];
+    for (const name of names) {
+      const expected = runEpisode({ program: example(name), arena: 'colour', steps: 300, seed: 1 });
+      delete expected.path;
+      const got = evaluate(lang.compile(example(name)));
+      expect({ ...got, visits: { ...got.visits, counts: Array.from(got.visits.counts) } }).toEqual(expected);
+    }
+  });
+
+  test('resets food between evaluations on grid worlds', () => {
+    const evaluate = createEvaluator({ arena: 'santa-fe', steps: 600 });
+    expect(evaluate(kozaAnt()).foodEaten).toBe(89);
+    expect(evaluate(kozaAnt()).foodEaten).toBe(89);
+  });
+});
