@@ -88,9 +88,10 @@ function drawBoundary(ctx, arena, transform) {
   ctx.restore();
 }
 
-/** [col, row] of every cell of a grid world holding `symbol`. */
+/** [col, row] of every cell of a grid world holding `symbol` (none in a continuous arena). */
 function cellsOf(arena, symbol) {
   const cells = [];
+  if (arena.kind !== 'grid') return cells;
   arena.grid.forEach((line, row) => {
     for (let col = 0; col < line.length; col += 1) if (line[col] === symbol) cells.push([col, row]);
   });
@@ -185,4 +186,4 @@ function drawStructure(ctx, arena, transform, { grid = false, eatenCells = new S
   drawBoundary(ctx, arena, transform);
 }
 
-module.exports = { DEFAULTS, drawFloor, drawStructure };
+module.exports = { DEFAULTS, drawFloor, drawStructure, cellsOf };

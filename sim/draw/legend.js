@@ -3,6 +3,7 @@
 // and optionally the episode's counters beside it.
 const { heatmapColour, countToUnit } = require('./colour-map');
 const { fontOf } = require('./shapes');
+const { cellsOf } = require('./arena-layer');
 
 const TEXT = '#1b1b1b';
 
@@ -43,21 +44,15 @@ function legendTicks(maxCount, scale, maxTicks) {
   return ticks;
 }
 
-/** How many cells of a grid world hold `symbol` (0 for a continuous arena). */
-function countCells(arena, symbol) {
-  if (arena.kind !== 'grid') return 0;
-  return arena.grid.reduce((sum, row) => sum + row.split(symbol).length - 1, 0);
-}
-
 /**
  * Counters worth reading beside the picture, from an episode result: food only where there is
  * food, the goal and the maze fitness (eq. 4.2, which rewards reaching a goal) only where there is a goal.
  */
 function resultCounters(result, arena) {
   const counters = [['steps', result.steps], ['moves', result.moves], ['turns', result.turns], ['bumps', result.bumps]];
-  const food = countCells(arena, 'F');
+  const food = cellsOf(arena, 'F').length;
   if (food > 0 && result.foodEaten !== undefined) counters.push(['food eaten', `${result.foodEaten} of ${food}`]);
-  if (arena.goal || countCells(arena, 'G') > 0) {
+  if (arena.goal || cellsOf(arena, 'G').length > 0) {
     counters.push(['goal reached', result.goalReached ? 'yes' : 'no']);
     if (Number.isFinite(result.fitness?.maze)) counters.push(['maze fitness', result.fitness.maze]);
   }

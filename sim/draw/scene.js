@@ -4,7 +4,7 @@
 // Layers, bottom to top: floor and colour regions, heatmap, walls and grid cells, trail, robot,
 // sensors, legend — so the heatmap tints the floor but never hides a wall, and the trail stays on top.
 const { DEFAULT_PROFILE } = require('../profile');
-const { drawFloor, drawStructure } = require('./arena-layer');
+const { drawFloor, drawStructure, cellsOf } = require('./arena-layer');
 const { drawHeatmap } = require('./heatmap-layer');
 const { drawTrail } = require('./trail-layer');
 const { drawRobot } = require('./robot-layer');
@@ -32,12 +32,9 @@ function clipToArena(ctx, arena, transform) {
 
 /** The goal's bounding box in canvas px (a shape, or the grid's `G` cells), or null. */
 function goalBox(arena, transform) {
-  let points = [];
+  let points = cellsOf(arena, 'G').flatMap(([col, row]) => [[col, row], [col + 1, row + 1]]);
   if (arena.goal?.shape === 'rect') points = [[arena.goal.x, arena.goal.y], [arena.goal.x + arena.goal.w, arena.goal.y + arena.goal.h]];
   else if (arena.goal?.shape === 'polygon') points = arena.goal.points;
-  else if (arena.kind === 'grid') {
-    arena.grid.forEach((line, row) => [...line].forEach((c, col) => { if (c === 'G') points.push([col, row], [col + 1, row + 1]); }));
-  }
   if (points.length === 0) return null;
   const canvas = points.map(([x, y]) => transform.worldToCanvas(x, y));
   const xs = canvas.map((p) => p.x);
