@@ -3,6 +3,7 @@
 // Every visible string is a message key (%{BKY_…}) resolved from blocks/msg/<locale>.json,
 // or one of Blockly's own keys where Blockly already says the same thing.
 const { iconUri, swatchUri } = require('./icons');
+const { FIELD_TYPE } = require('./angle-field');
 const { PRIMITIVE_BLOCKS, ARITHMETIC_OPS, COMPARE_OPS, LOGIC_OPS } = require('./words');
 const { DEFAULT_PROFILE } = require('../sim/profile');
 const { COLOUR_NAMES } = require('../lang/colours');
@@ -103,10 +104,10 @@ const STRUCTURE_DEFINITIONS = [
     tooltip: '%{BKY_EVOBOT_COLOUR_VALUE_TOOLTIP}',
   },
   {
-    // Degrees for the turn-by blocks; a number field kept within one full turn.
+    // Degrees for the turn-by blocks, within one full turn: typed, or set on a dial (blocks/angle-field.js).
     type: 'evobot_angle',
     message0: '%{BKY_EVOBOT_ANGLE}',
-    args0: [{ type: 'field_number', name: 'ANGLE', value: DEFAULT_PROFILE.turnAngleDeg, min: 0, max: 360 }],
+    args0: [{ type: FIELD_TYPE, name: 'ANGLE', value: DEFAULT_PROFILE.turnAngleDeg, min: 0, max: 360 }],
     output: 'Number',
     style: 'evobot_motion',
     tooltip: '%{BKY_EVOBOT_ANGLE_TOOLTIP}',

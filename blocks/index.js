@@ -3,6 +3,7 @@
 // instance, builds the toolbox and inject options, and wires the dynamic categories.
 // Only the functions that take `Blockly` touch it; everything else is plain JSON.
 const { blockDefinitions } = require('./definitions');
+const { defineAngleField } = require('./angle-field');
 const { toolbox, toolboxBlockTypes, LEVELS } = require('./toolbox');
 const { themeDefinition } = require('./theme');
 const { LOCALES, setLocale, ourMessages } = require('./messages');
@@ -15,6 +16,7 @@ const { searchBlockTypes, findBlocksInWorkspace } = require('./search');
  * redefinition per language: Blockly resolves %{BKY_…} each time it makes a block.
  */
 function defineBlocks(Blockly) {
+  defineAngleField(Blockly);
   const missing = blockDefinitions().filter((def) => !Blockly.Blocks[def.type]);
   if (missing.length) Blockly.common.defineBlocksWithJsonArray(missing);
 }

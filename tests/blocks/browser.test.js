@@ -30,6 +30,14 @@ window.flyoutOf = (position) => {
   toolbox.selectItemByPosition(position);
   return toolbox.getFlyout().getWorkspace().getTopBlocks(true).map((b) => b.type + ':' + b.toString());
 };
+window.loadText = (text) => Blockly.serialization.workspaces.load(textToWorkspace(text), window.workspace);
+// The centre of a turn block's angle field on the page, and the field's value.
+window.angleField = (turnType) => {
+  const turn = window.workspace.getAllBlocks(false).find((b) => b.type === turnType);
+  const field = turn.getInputTargetBlock('ANGLE').getField('ANGLE');
+  const box = field.getSvgRoot().getBoundingClientRect();
+  return { x: box.left + box.width / 2, y: box.top + box.height / 2, value: field.getValue() };
+};
 window.categoryNames = () => window.workspace.getToolbox().getToolboxItems().map((item) => item.getName());
 `;
 
@@ -88,7 +96,24 @@ describeInBrowser('blocks in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
+  test('the angle opens a dial that turns the way the block turns', async () => {
+    await page.evaluate(() => window.loadText('right 30\nleft 30'));
+    for (const [type, expected] of [['evobot_right_by', 90], ['evobot_left_by', 270]]) {
+      const field = await page.evaluate((t) => window.angleField(t), type);
+      expect(field.value).toBe(30);
+      await page.mouse.click(field.x, field.y);
+      const dial = await page.waitForSelector('.blocklyDropDownDiv svg.evobotAngleDial', { state: 'visible' });
+      const box = await dial.boundingBox();
+      // The dial's right-hand edge: a quarter turn clockwise from straight ahead.
+      await page.mouse.click(box.x + box.width * 0.9, box.y + box.height / 2);
+      expect(await page.evaluate((t) => window.angleField(t).value, type)).toBe(expected);
+      await page.keyboard.press('Enter');
+    }
+    expect(problems).toEqual([]);
+  });
+
   test('switching language relabels the blocks and the toolbox', async () => {
+    await page.evaluate((program) => window.loadText(program), PROGRAM);
     const before = await page.evaluate(() => window.workspace.getAllBlocks(true).map((b) => b.toString()).join(' | '));
     expect(before).toContain('Hindernis vorn?');
     await page.evaluate(() => window.blocks.switchLanguage(window.Blockly, window.workspace, 'fr', { level: 'expert' }));
