@@ -15,6 +15,8 @@ function messageStem(word) {
   return word.replace(/\?$/, '').replace(/-/g, '_').toUpperCase();
 }
 
+// Blockly builds a block's screen-reader label from its fields, icons included, and reads
+// an image without alt text as "empty": so each icon says what it shows.
 function icon(name, altKey) {
   return { type: 'field_image', src: iconUri(name), width: ICON_SIZE, height: ICON_SIZE, alt: `%{BKY_${altKey}}` };
 }
