@@ -84,6 +84,14 @@ describeInBrowser('blocks in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
+  test('screen readers hear each block\'s words, never "empty"', async () => {
+    const labels = await page.evaluate(() => [...document.querySelectorAll('.blocklyWorkspace [role="figure"][aria-label]')]
+      .map((element) => element.getAttribute('aria-label')));
+    expect(labels.length).toBeGreaterThan(5);
+    expect(labels.filter((label) => /(^|, )(leer|empty)(,|$)/i.test(label))).toEqual([]);
+    expect(labels.some((label) => label.includes('Hindernis vorn?'))).toBe(true);
+  });
+
   test('the variables and procedures categories list the workspace\'s own', async () => {
     const names = await page.evaluate(() => window.categoryNames());
     expect(names).toEqual(['Bewegung', 'Fühlen', 'Klang und Zeit', 'Steuerung', 'Zahlen und Logik', 'Variablen', 'Meine Blöcke']);
