@@ -116,4 +116,4 @@ function drawTrail(ctx, arena, path, transform) {
   ctx.restore();
 }
 
-module.exports = { TRAIL_COLOUR, drawTrail, trailRuns, trailWidth, directionMarks };
+module.exports = { TRAIL_COLOUR, drawTrail, trailRuns, directionMarks };
