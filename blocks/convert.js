@@ -16,9 +16,13 @@ const BINARY_BLOCK = new Map([
   ...LOGIC_OPS.map((op) => [op, 'evobot_logic']),
 ]);
 
+// Problems a child can make while building, each with a sentence in blocks/msg (EVOBOT_PROBLEM_<code>).
+const PROBLEM_CODES = ['EMPTY_SLOT', 'TWO_PROGRAMS', 'NO_NAME', 'BAD_NAME', 'BUILT_IN_NAME', 'SAME_NAME'];
+
 /** A problem in a workspace, naming the block (the app highlights it, the CLI prints it). */
 class BlocksError extends Error {
-  constructor(block, detail) {
+  /** `problem` ({code, args}) lets blocks/problems.js say it to a child in their language. */
+  constructor(block, detail, problem = {}) {
     const word = block && wordForBlockType(block.type);
     const what = block ? `block '${block.id || '?'}' (${block.type}${typeof word === 'string' ? `, '${word}'` : ''})` : 'workspace';
     super(`${what}: ${detail}`);
@@ -27,6 +31,9 @@ class BlocksError extends Error {
     this.blockId = block && block.id;
     this.blockType = block && block.type;
     this.detail = detail;
+    if (problem.code !== undefined && !PROBLEM_CODES.includes(problem.code)) throw new Error(`unknown problem code '${problem.code}'`);
+    this.code = problem.code;
+    this.args = problem.args || [];
   }
 }
 
@@ -210,12 +217,14 @@ const NAME = /^[\p{L}-][\p{L}\p{N}\-?.]*$/u;
 
 function canonicalName(block, text, what) {
   const name = String(text == null ? '' : text).trim().toLowerCase().replace(/[\s_]+/g, '-');
-  if (!name) throw new BlocksError(block, `the ${what} has no name`);
+  if (!name) throw new BlocksError(block, `the ${what} has no name`, { code: 'NO_NAME' });
   if (!NAME.test(name)) {
-    throw new BlocksError(block, `'${text}' cannot be a ${what} name (use letters, digits and '-', starting with a letter)`);
+    throw new BlocksError(block, `'${text}' cannot be a ${what} name (use letters, digits and '-', starting with a letter)`,
+      { code: 'BAD_NAME', args: [String(text).trim()] });
   }
   if (what === 'procedure' && builtIn(name)) {
-    throw new BlocksError(block, `'${name}' is a built-in word of the language; pick another name for the procedure`);
+    throw new BlocksError(block, `'${name}' is a built-in word of the language; pick another name for the procedure`,
+      { code: 'BUILT_IN_NAME', args: [name] });
   }
   return name;
 }
@@ -244,7 +253,7 @@ function workspaceToAst(workspace) {
     const input = block.inputs && block.inputs[inputName];
     const target = input && (input.block || input.shadow);
     if (!target) {
-      if (required) throw new BlocksError(block, `the ${inputName} slot is empty`);
+      if (required) throw new BlocksError(block, `the ${inputName} slot is empty`, { code: 'EMPTY_SLOT', args: [inputName] });
       return undefined;
     }
     return expression(target);
@@ -344,7 +353,9 @@ function workspaceToAst(workspace) {
 
   const enabledTops = (tops || []).filter((block) => !isDisabled(block));
   const programs = enabledTops.filter((block) => block.type === 'evobot_program');
-  if (programs.length > 1) throw new BlocksError(programs[1], 'there is more than one program block; keep just one');
+  if (programs.length > 1) {
+    throw new BlocksError(programs[1], 'there is more than one program block; keep just one', { code: 'TWO_PROGRAMS' });
+  }
   for (const block of enabledTops) {
     if (block.type === 'procedures_defreturn') throw new BlocksError(block, 'procedures that report a value are not part of the behaviour language');
   }
@@ -352,7 +363,7 @@ function workspaceToAst(workspace) {
   const seen = new Set();
   for (const block of enabledTops.filter((b) => b.type === 'procedures_defnoreturn')) {
     const name = canonicalName(block, block.fields && block.fields.NAME, 'procedure');
-    if (seen.has(name)) throw new BlocksError(block, `a second procedure called '${name}'`);
+    if (seen.has(name)) throw new BlocksError(block, `a second procedure called '${name}'`, { code: 'SAME_NAME', args: [name] });
     seen.add(name);
     const params = ((block.extraState && block.extraState.params) || [])
       .map((p) => canonicalName(block, typeof p === 'string' ? p : p.name, 'parameter'));
@@ -370,4 +381,4 @@ function isExpressionType(type) {
   return EXPRESSION_TYPES.has(type);
 }
 
-module.exports = { astToWorkspace, workspaceToAst, BlocksError };
+module.exports = { astToWorkspace, workspaceToAst, BlocksError, PROBLEM_CODES };

@@ -10,6 +10,7 @@ const { LOCALES, setLocale, ourMessages } = require('./messages');
 const { wordForBlockType } = require('./words');
 const { astToWorkspace, workspaceToAst, BlocksError } = require('./convert');
 const { searchBlockTypes, findBlocksInWorkspace } = require('./search');
+const { explainProblem } = require('./problems');
 
 /**
  * Registers every block of ours with Blockly; later calls do nothing. Labels need no
@@ -84,5 +85,5 @@ function switchLanguage(Blockly, workspace, locale, { level = 'beginner' } = {})
 module.exports = {
   defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, ourMessages, LOCALES, LEVELS,
   toolbox, toolboxBlockTypes, wordForBlockType, blockDefinitions, themeDefinition,
-  astToWorkspace, workspaceToAst, BlocksError, searchBlockTypes, findBlocksInWorkspace,
+  astToWorkspace, workspaceToAst, BlocksError, searchBlockTypes, findBlocksInWorkspace, explainProblem,
 };

@@ -6,6 +6,7 @@ const blocklyEn = require('blockly/msg/en');
 const { blockDefinitions } = require('../../blocks/definitions');
 const { toolbox } = require('../../blocks/toolbox');
 const { translate } = require('../../blocks/messages');
+const { PROBLEM_CODES } = require('../../blocks/convert');
 
 const placeholders = (text) => (text.match(/%\d/g) || []).sort();
 
@@ -28,8 +29,13 @@ describe('messages', () => {
   test('every message of ours is used by some block, category or label', () => {
     const text = JSON.stringify([blockDefinitions(), toolbox({ level: 'expert', search: 'zzz' }), toolbox({ level: 'expert' })]);
     // Category names are built from the category list; the search category only appears with a query.
-    const used = (key) => text.includes(`BKY_${key}}`) || key === 'EVOBOT_CAT_SEARCH';
+    const problems = PROBLEM_CODES.map((code) => `EVOBOT_PROBLEM_${code}`);
+    const used = (key) => text.includes(`BKY_${key}}`) || key === 'EVOBOT_CAT_SEARCH' || problems.includes(key);
     for (const key of Object.keys(en)) expect([key, used(key)]).toEqual([key, true]);
+  });
+
+  test('every problem a child can make has a sentence', () => {
+    for (const code of PROBLEM_CODES) expect([code, typeof en[`EVOBOT_PROBLEM_${code}`]]).toEqual([code, 'string']);
   });
 
   test('translate resolves our keys and Blockly\'s in the chosen language', () => {
