@@ -5,7 +5,7 @@
 // reuse one object per instruction (read it before calling next() again).
 //
 // Speed: the switch uses literal opcode numbers (listed in opcodes.js; a test keeps the two in
-// step) so V8 compiles it to a jump table; the program counter and action count live in locals.
+// step) so V8 compiles it to a jump table; the registers (program counter, action count, frame pointers) live in locals.
 const { errorAt } = require('./errors');
 const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
 
@@ -61,52 +61,51 @@ function createMachine(compiled, { sense, random } = {}) {
     return errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`);
   }
 
-  // Pushes a frame for `proc`, its arguments taken from stack[argBase ..]; returns its entry.
-  function enter(proc, nodeIndex, argBase, returnPc) {
-    if (csp >= calls.length) throw tooDeep(proc, nodeIndex);
-    calls[csp++] = returnPc;
-    calls[csp++] = fp;
-    calls[csp++] = mfp;
-    fp = memTop;
-    mfp = markTop;
-    memTop += proc.frameSlots;
-    markTop += proc.frameMarks;
-    for (let k = 0; k < proc.params; k++) mem[fp + k] = stack[argBase + k];
-    for (let k = fp + proc.params; k < memTop; k++) mem[k] = 0; // fresh repeat counters keep stateKey() exact
-    return proc.entry;
+  // The registers live in locals while next() runs and are parked here when it returns.
+  function park(pc, n, frame, markFrame, top, markTopNow, callTop) {
+    savedPc = pc;
+    count = n;
+    fp = frame;
+    mfp = markFrame;
+    memTop = top;
+    markTop = markTopNow;
+    csp = callTop;
   }
 
   function next() {
     let pc = savedPc;
+    const n = count;
+    let frame = fp;
+    let markFrame = mfp;
+    let top = memTop;
+    let markTopNow = markTop;
+    let callTop = csp;
     let sp = 0;
     let callsLeft = MAX_CALLS_PER_STEP;
     for (;;) {
       const i = pc << 2;
       switch (code[i]) {
         case 0: // ACT
-          savedPc = pc + 1;
-          count++;
+          park(pc + 1, n + 1, frame, markFrame, top, markTopNow, callTop);
           return actions[code[i + 1]];
         case 1: { // ACT_ARG
           const action = dynamic[code[i + 1]];
           action.arg = stack[--sp];
-          savedPc = pc + 1;
-          count++;
+          park(pc + 1, n + 1, frame, markFrame, top, markTopNow, callTop);
           return action;
         }
         case 2: { // IDLE_IF_NONE
           const a = code[i + 1];
           pc = code[i + 2];
-          if (marks[a >= 0 ? a : mfp - 1 - a] === count) {
-            savedPc = pc;
-            count++;
+          if (marks[a >= 0 ? a : markFrame - 1 - a] === n) {
+            park(pc, n + 1, frame, markFrame, top, markTopNow, callTop);
             return idles[code[i + 3]];
           }
           break;
         }
         case 3: { // MARK
           const a = code[i + 1];
-          marks[a >= 0 ? a : mfp - 1 - a] = count;
+          marks[a >= 0 ? a : markFrame - 1 - a] = n;
           pc++;
           break;
         }
@@ -162,13 +161,13 @@ function createMachine(compiled, { sense, random } = {}) {
           break;
         case 15: { // LOAD
           const a = code[i + 1];
-          stack[sp++] = mem[a >= 0 ? a : fp - 1 - a];
+          stack[sp++] = mem[a >= 0 ? a : frame - 1 - a];
           pc++;
           break;
         }
         case 16: { // STORE
           const a = code[i + 1];
-          mem[a >= 0 ? a : fp - 1 - a] = stack[--sp];
+          mem[a >= 0 ? a : frame - 1 - a] = stack[--sp];
           pc++;
           break;
         }
@@ -199,13 +198,13 @@ function createMachine(compiled, { sense, random } = {}) {
         case 30: { // REPEAT_INIT
           const a = code[i + 1];
           const n = Math.floor(stack[--sp]);
-          mem[a >= 0 ? a : fp - 1 - a] = n > 0 ? n : 0;
+          mem[a >= 0 ? a : frame - 1 - a] = n > 0 ? n : 0;
           pc++;
           break;
         }
         case 31: { // REPEAT_NEXT
           const a = code[i + 1];
-          const at = a >= 0 ? a : fp - 1 - a;
+          const at = a >= 0 ? a : frame - 1 - a;
           if (mem[at] > 0) {
             mem[at]--;
             pc++;
@@ -216,21 +215,31 @@ function createMachine(compiled, { sense, random } = {}) {
         }
         case 32: { // CALL
           const proc = procedures[code[i + 1]];
+          if (callTop >= calls.length) throw tooDeep(proc, code[i + 2]);
           sp -= proc.params;
-          pc = enter(proc, code[i + 2], sp, pc + 1);
+          calls[callTop++] = pc + 1;
+          calls[callTop++] = frame;
+          calls[callTop++] = markFrame;
+          frame = top;
+          markFrame = markTopNow;
+          top += proc.frameSlots;
+          markTopNow += proc.frameMarks;
+          for (let k = 0; k < proc.params; k++) mem[frame + k] = stack[sp + k];
+          for (let k = frame + proc.params; k < top; k++) mem[k] = 0; // fresh repeat counters keep stateKey() exact
+          pc = proc.entry;
           if (--callsLeft < 0) {
-            savedPc = pc; // resume at the procedure's first instruction, its frame in place
-            count++;
+            // Resume at the procedure's first instruction, its frame in place.
+            park(pc, n + 1, frame, markFrame, top, markTopNow, callTop);
             return budgetIdle;
           }
           break;
         }
         case 33: // RET
-          memTop = fp;
-          markTop = mfp;
-          mfp = calls[--csp];
-          fp = calls[--csp];
-          pc = calls[--csp];
+          top = frame;
+          markTopNow = markFrame;
+          markFrame = calls[--callTop];
+          frame = calls[--callTop];
+          pc = calls[--callTop];
           break;
         default:
           throw new Error(`machine: bad opcode ${code[i]} at ${pc}`);

@@ -81,15 +81,22 @@ function tokenize(text, source) {
   return tokens;
 }
 
+const WORD_RUN = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]*/uy;
+
 function wordEnd(text, i) {
-  let end = i + 1;
-  while (end < text.length && isWordChar(text, end)) end++;
-  return end;
+  WORD_RUN.lastIndex = i + 1;
+  WORD_RUN.exec(text);
+  return WORD_RUN.lastIndex;
+}
+
+function isDigit(text, i) {
+  const code = text.charCodeAt(i);
+  return code >= 48 && code <= 57;
 }
 
 function startsNumber(text, i) {
   const first = text[i] === '-' ? i + 1 : i;
-  return /[\d]/.test(text[first]) || (text[first] === '.' && /\d/.test(text[first + 1] || ''));
+  return isDigit(text, first) || (text[first] === '.' && isDigit(text, first + 1));
 }
 
 // A number runs over word characters except '-' ('3-5' is a subtraction), but takes the sign of

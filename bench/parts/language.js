@@ -21,36 +21,56 @@ function makeSense() {
   };
 }
 
+// CPU time of this process: other work on a shared machine inflates wall time, not this.
+function cpuSeconds(since) {
+  const used = process.cpuUsage(since);
+  return (used.user + used.system) / 1e6;
+}
+
 function measure(compiled, episodes) {
   const machine = createMachine(compiled, { sense: makeSense(), random: Math.random });
   let sink = 0;
-  const start = process.hrtime.bigint();
+  const start = process.cpuUsage();
   for (let e = 0; e < episodes; e++) {
     machine.reset();
     for (let s = 0; s < EPISODE_STEPS; s++) sink += machine.next().name.length;
   }
-  const seconds = Number(process.hrtime.bigint() - start) / 1e9;
+  const seconds = cpuSeconds(start);
   if (sink === 0) throw new Error('benchmark produced no actions');
   return (episodes * EPISODE_STEPS) / seconds;
 }
 
+// The same machine gives very different figures under load, so each result is also given in
+// units of a fixed reference loop (one typed-array add) timed in this process.
+function referenceLoopNs(iterations) {
+  const cells = new Float64Array(16);
+  const start = process.cpuUsage();
+  for (let i = 0; i < iterations; i++) cells[i & 15] += i;
+  const ns = (cpuSeconds(start) * 1e9) / iterations;
+  if (cells[3] === 0) throw new Error('reference loop did not run');
+  return ns;
+}
+
 async function run({ quick, log }) {
   const episodes = quick ? 2000 : 20000;
+  const reference = referenceLoopNs(quick ? 2e7 : 2e8);
+  log(`reference loop ${reference.toFixed(2)} ns/iteration (figures below also in these units)`);
   const programs = {};
   for (const file of PROGRAMS) {
     const compiled = compile(parse(fs.readFileSync(path.join(EXAMPLES, file), 'utf8'), { source: file }));
     measure(compiled, Math.ceil(episodes / 10)); // warm up the JIT
     const actionsPerSecond = measure(compiled, episodes);
-    programs[file.replace(/\.txt$/, '')] = { actionsPerSecond: Math.round(actionsPerSecond), nsPerAction: +(1e9 / actionsPerSecond).toFixed(1) };
-    log(`${file.padEnd(24)} ${(actionsPerSecond / 1e6).toFixed(1)} M actions/s  (${(1e9 / actionsPerSecond).toFixed(1)} ns/action)`);
+    const ns = 1e9 / actionsPerSecond;
+    programs[file.replace(/\.txt$/, '')] = { actionsPerSecond: Math.round(actionsPerSecond), nsPerAction: +ns.toFixed(1), referenceLoops: +(ns / reference).toFixed(1) };
+    log(`${file.padEnd(24)} ${(actionsPerSecond / 1e6).toFixed(1)} M actions/s  ${ns.toFixed(1)} ns/action  = ${(ns / reference).toFixed(1)} reference loops`);
   }
   const text = fs.readFileSync(path.join(EXAMPLES, 'maze1-solution.txt'), 'utf8');
   const rounds = quick ? 500 : 5000;
-  const start = process.hrtime.bigint();
+  const start = process.cpuUsage();
   for (let i = 0; i < rounds; i++) createMachine(compile(parse(text)), { sense: makeSense() });
-  const compilesPerSecond = rounds / (Number(process.hrtime.bigint() - start) / 1e9);
+  const compilesPerSecond = rounds / cpuSeconds(start);
   log(`parse+compile+createMachine (Maze I) ${Math.round(compilesPerSecond)} /s`);
-  return { programs, parseCompilePerSecond: Math.round(compilesPerSecond) };
+  return { referenceLoopNs: +reference.toFixed(2), programs, parseCompilePerSecond: Math.round(compilesPerSecond) };
 }
 
 module.exports = { key: 'language', title: 'Behaviour language machine', run };
