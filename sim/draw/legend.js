@@ -129,7 +129,9 @@ function drawLegend(ctx, box, { maxCount, scale = 'log', counters = [] }) {
   ctx.save();
   ctx.textBaseline = 'alphabetic';
   if (maxCount > 0) drawScaleSection(ctx, box, box.width - countersWidth, fontPx, { maxCount, scale });
-  if (counters.length > 0) drawCounters(ctx, counters, box.x + box.width - countersWidth, box.y, countersWidth, fontPx);
+  // Without a colour scale the counters move to the left edge, where the eye starts reading.
+  const countersLeft = maxCount > 0 ? box.x + box.width - countersWidth : box.x;
+  if (counters.length > 0) drawCounters(ctx, counters, countersLeft, box.y, countersWidth, fontPx);
   ctx.restore();
 }
 
