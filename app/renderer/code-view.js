@@ -27,7 +27,7 @@ function createCodeView({ textarea, status, t, onProgram }) {
     if (text === shownText) return;
     let ast;
     try {
-      ast = parse(text, { source: 'text' });
+      ast = parse(text);
     } catch (err) {
       if (!err.userFacing) throw err;
       showStatus(`${t('textError')}: ${err.message}`, true);

@@ -76,7 +76,10 @@ function createDialogs(dialog, t) {
         body: (finish) => {
           input = element(doc, 'input', { type: 'text', id: 'dialog-input', 'aria-label': label, value });
           input.addEventListener('keydown', (e) => {
-            if (e.key === 'Enter' && input.value.trim()) finish(input.value.trim());
+            if (e.key !== 'Enter' || !input.value.trim()) return;
+            // Keep this Enter from also pressing the button that gets focus back.
+            e.preventDefault();
+            finish(input.value.trim());
           });
           return element(doc, 'label', {}, [element(doc, 'div', { text: label }), input]);
         },

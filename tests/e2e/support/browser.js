@@ -74,6 +74,7 @@ function tempProjectsDir() {
 /** A new page on the app, with its console errors collected (a test can assert there are none). */
 async function openApp(browser, url) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  page.setDefaultTimeout(10000);
   const errors = [];
   page.on('pageerror', (err) => errors.push(err.message));
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });

@@ -1,0 +1,253 @@
+'use strict';
+// The IDE end to end, in real Chromium against `npm run web`: what a child or a teacher does,
+// checked against what the headless runner (`evobot run`) computes.
+const fs = require('fs');
+const path = require('path');
+const { execFileSync } = require('child_process');
+const {
+  describeInBrowser, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT,
+} = require('./support/browser');
+const { dragBlock, programBlockId } = require('./support/blockly-drag');
+
+jest.setTimeout(90000);
+
+/** `evobot run --json` on a program text. */
+function evobotRun(arena, programText, steps = 300) {
+  const file = path.join(projectsDir, `program-${Date.now()}.txt`);
+  fs.writeFileSync(file, programText);
+  const out = execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), 'run', '--arena', arena, '--program', file, '--steps', String(steps), '--json'], { encoding: 'utf8' });
+  fs.rmSync(file);
+  return JSON.parse(out);
+}
+
+async function counters(page) {
+  return page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#counters [data-counter]')]
+    .map((item) => [item.dataset.counter, item.querySelector('dd').textContent])));
+}
+
+function expectCountersToMatch(shown, result) {
+  expect(shown).toMatchObject({
+    cSteps: String(result.steps),
+    cMoves: String(result.moves),
+    cTurns: String(result.turns),
+    cObstacles: String(result.obstaclesDetected),
+    cBumps: String(result.bumps),
+    cFitness: String(result.fitness.maze),
+  });
+  expect(Number(shown.cCodelength)).toBeCloseTo(result.fitness.codelength, 1);
+}
+
+/** Runs the current program at the fastest speed and waits for the replay to finish. */
+async function runToEnd(page) {
+  await page.locator('#speed-input').fill('6');
+  await page.getByRole('button', { name: 'Run', exact: true }).click();
+  await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+}
+
+/** How many pixels of the arena canvas change when a layer is switched off (counted in the page). */
+function pixelsOfLayer(page, checkboxId) {
+  return page.evaluate((id) => {
+    const canvas = document.getElementById('arena-canvas');
+    const grab = () => canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    const toggle = () => document.getElementById(id).click();
+    const withLayer = grab();
+    toggle();
+    const without = grab();
+    toggle();
+    let differing = 0;
+    for (let i = 0; i < withLayer.length; i += 4) {
+      if (withLayer[i] !== without[i] || withLayer[i + 1] !== without[i + 1] || withLayer[i + 2] !== without[i + 2]) differing += 1;
+    }
+    return differing;
+  }, checkboxId);
+}
+
+const programText = (page) => page.locator('#code-text').inputValue();
+const blockTypes = (page) => page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(true).map((b) => b.type));
+
+let projectsDir;
+let host;
+let browser;
+let page;
+let pageErrors;
+
+describeInBrowser('Evobot Studio in a browser', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+    ({ page, errors: pageErrors } = await openApp(browser, host.url));
+  });
+
+  // A test that failed with a dialog open must not take the next ones down with it.
+  beforeEach(async () => {
+    if (await page.locator('dialog[open]').count()) await page.keyboard.press('Escape');
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('names its regions and controls for screen readers; future features say they are coming', async () => {
+    for (const name of ['Blocks', 'Arena', 'Gallery']) await expect(page.getByRole('region', { name, exact: true }).count()).resolves.toBe(1);
+    for (const name of ['Run', 'Step', 'Reset', 'Stop']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
+    for (const name of ['Evolve', 'Connect']) {
+      const button = page.getByRole('button', { name, exact: true });
+      await expect(button.isDisabled()).resolves.toBe(true);
+      await expect(button.getAttribute('title')).resolves.toMatch(/^Coming soon/);
+    }
+  });
+
+  test('loads an example, runs it, and shows the numbers `evobot run` prints', async () => {
+    await page.getByRole('button', { name: 'Examples' }).click();
+    await page.getByRole('dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
+    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze3');
+    await runToEnd(page);
+    const expected = evobotRun('maze3', fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8'));
+    expectCountersToMatch(await counters(page), expected);
+    expect(await pixelsOfLayer(page, 'show-heatmap')).toBeGreaterThan(500);
+    expect(await pixelsOfLayer(page, 'show-trail')).toBeGreaterThan(200);
+    await screenshot(page, 'example-maze3-finished');
+  });
+
+  test('steps one action at a time, highlighting the running block', async () => {
+    await page.getByRole('button', { name: 'Reset', exact: true }).click();
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
+    const state = await page.evaluate(() => {
+      const { runControls, editor } = window.evobotStudio;
+      const frame = runControls.player.frame;
+      const selected = editor.workspace.getBlockById(frame.nodeId);
+      return { index: runControls.player.index, step: frame.step, highlighted: selected.getSvgRoot().classList.contains('blocklyHighlighted') };
+    });
+    expect(state).toMatchObject({ index: 1, step: 2, highlighted: true });
+    expect((await counters(page)).cSteps).toBe('2');
+  });
+
+  test('typing text changes the blocks', async () => {
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    const text = page.locator('#code-text');
+    await text.fill('repeat 3 [ forward ]\nright');
+    await text.blur();
+    await page.waitForFunction(() => window.evobotStudio.editor.workspace.getAllBlocks(false).some((b) => b.type === 'evobot_repeat'));
+    expect(await blockTypes(page)).toEqual(expect.arrayContaining(['evobot_program', 'evobot_repeat', 'evobot_forward', 'evobot_right']));
+    expect(await page.locator('#code-status').textContent()).toBe('The blocks and the text agree.');
+    await text.fill('repeat 3 [ forward');
+    await text.blur();
+    await expect(page.locator('#code-status').textContent()).resolves.toMatch(/^Text problem: line 1, col \d+: expected/);
+    expect(await blockTypes(page)).toContain('evobot_repeat');
+  });
+
+  test('adds a block with the keyboard only', async () => {
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    const discard = page.getByRole('button', { name: 'Continue without saving' });
+    if (await discard.count()) await discard.click();
+    await page.locator('#language-select').focus();
+    await page.keyboard.press('Tab'); // into the toolbox
+    expect(await page.evaluate(() => document.getElementById('blocks').contains(document.activeElement))).toBe(true);
+    await page.keyboard.press('w'); // the workspace
+    await page.keyboard.press('ArrowDown'); // the program block
+    await page.keyboard.press('ArrowDown'); // its "do" connection
+    await page.keyboard.press('t'); // the toolbox, Motion first
+    await page.keyboard.press('ArrowRight'); // into its flyout: "move forward"
+    await page.keyboard.press('Enter'); // take it
+    await page.keyboard.press('Enter'); // put it on the connection
+    await page.waitForFunction(() => document.getElementById('code-text').value.trim() === 'forward');
+    await screenshot(page, 'keyboard-added-block');
+  });
+
+  test('builds the subsumption roamer from blocks, runs it in the colour arena, saves and reopens it', async () => {
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    const discard = page.getByRole('button', { name: 'Continue without saving' });
+    if (await discard.count()) await discard.click();
+    await page.locator('#level-select').selectOption('expert');
+    const program = await programBlockId(page);
+    // avoid-obstacles subsumes stay-on-this-colour, which subsumes explore.
+    const avoid = await dragBlock(page, 'Control', 'evobot_ifelse', { blockId: program, input: 'DO' });
+    await dragBlock(page, 'Sensing', 'evobot_obstacle_ahead', { blockId: avoid, input: 'COND' });
+    await dragBlock(page, 'Motion', 'evobot_right', { blockId: avoid, input: 'DO' });
+    const stay = await dragBlock(page, 'Control', 'evobot_ifelse', { blockId: avoid, input: 'ELSE' });
+    const colour = await dragBlock(page, 'Sensing', 'evobot_colour_ahead', { blockId: stay, input: 'COND' });
+    const turnBack = await dragBlock(page, 'Motion', 'evobot_left_by', { blockId: stay, input: 'ELSE' });
+    const explore = await dragBlock(page, 'Control', 'evobot_if', { blockId: stay, input: 'DO' });
+    const not = await dragBlock(page, 'Numbers and logic', 'evobot_not', { blockId: explore, input: 'COND' });
+    await dragBlock(page, 'Sensing', 'evobot_bumped', { blockId: not, input: 'BOOL' });
+    await dragBlock(page, 'Motion', 'evobot_forward', { blockId: explore, input: 'DO' });
+    // The robot starts on yellow: stay on yellow (pick it in the colour block's menu).
+    await page.evaluate((id) => window.evobotStudio.editor.workspace.getBlockById(id).getInput('COLOUR').connection.targetBlock().getField('COLOUR').showEditor(), colour);
+    await page.getByRole('option', { name: /yellow/i }).click();
+    // Turn back by 45 degrees: click the angle and type the number, as in any block field.
+    await page.evaluate((id) => window.evobotStudio.editor.workspace.getBlockById(id).getInput('ANGLE').connection.targetBlock().getField('ANGLE').showEditor(), turnBack);
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('45');
+    await page.keyboard.press('Enter');
+    const expectedText = 'ifelse obstacle-ahead? [\n  right\n] [\n  ifelse colour-ahead? yellow [\n    if not bumped? [ forward ]\n  ] [\n    left 45\n  ]\n]\n';
+    await page.waitForFunction((t) => document.getElementById('code-text').value === t, expectedText);
+
+    await page.locator('#btn-arena-pick').click();
+    await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
+    await runToEnd(page);
+    expectCountersToMatch(await counters(page), evobotRun('colour', expectedText));
+    expect(await pixelsOfLayer(page, 'show-heatmap')).toBeGreaterThan(500);
+    expect(await pixelsOfLayer(page, 'show-trail')).toBeGreaterThan(200);
+
+    await page.getByRole('button', { name: 'Save as…' }).click();
+    await page.getByRole('textbox', { name: 'Project name' }).fill('Roamer');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Roamer.evobot' && !window.evobotStudio.session.state.dirty);
+    await screenshot(page, 'roamer-colour-arena');
+    expect(JSON.parse(fs.readFileSync(path.join(projectsDir, 'Roamer.evobot'), 'utf8'))).toMatchObject({
+      format: 'evobot-project', version: 1, title: 'Roamer', arena: { name: 'colour' }, program: { text: expectedText },
+    });
+
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    expect(await programText(page)).toBe('');
+    await page.getByRole('button', { name: 'Open…' }).click();
+    await page.getByRole('dialog').getByRole('button', { name: /^Roamer/ }).first().click();
+    await page.waitForFunction((t) => document.getElementById('code-text').value === t, expectedText);
+    expect(await page.locator('#arena-title').textContent()).toBe('Colour arena');
+    expect((await blockTypes(page)).filter((t) => t.startsWith('evobot_')).length).toBeGreaterThanOrEqual(11);
+  });
+
+  test('switches language, blocks included', async () => {
+    await page.locator('#language-select').selectOption('de');
+    await expect(page.getByRole('button', { name: 'Start', exact: true }).count()).resolves.toBe(1);
+    await expect(page.getByRole('treeitem', { name: 'Bewegung' }).count()).resolves.toBe(1);
+    await expect(page.getByRole('region', { name: 'Blöcke' }).count()).resolves.toBe(1);
+    await screenshot(page, 'german');
+    await page.locator('#language-select').selectOption('en');
+    await expect(page.getByRole('treeitem', { name: 'Motion' }).count()).resolves.toBe(1);
+  });
+
+  test('a damaged or newer project opens with a clear message and is left untouched', async () => {
+    const damaged = path.join(projectsDir, 'Broken.evobot');
+    fs.writeFileSync(damaged, '{"format": "evobot-project", "version": 1, "title": ');
+    const newer = path.join(projectsDir, 'Future.evobot');
+    fs.writeFileSync(newer, JSON.stringify({ format: 'evobot-project', version: 7, title: 'x' }));
+    for (const [name, message] of [['Broken', /Broken\.evobot is damaged: it is not valid JSON/], ['Future', /saved by a newer Evobot Studio/]]) {
+      await page.getByRole('button', { name: 'Open…' }).click();
+      await page.getByRole('dialog').getByRole('button', { name: new RegExp(`^${name}`) }).first().click();
+      await expect(page.getByRole('dialog').textContent()).resolves.toMatch(message);
+      await page.getByRole('dialog').getByRole('button', { name: 'Cancel' }).click();
+    }
+    expect(fs.readFileSync(damaged, 'utf8')).toBe('{"format": "evobot-project", "version": 1, "title": ');
+    expect(await page.evaluate(() => window.evobotStudio.session.state.fileName)).toBe('Roamer.evobot');
+  });
+
+  test('after a crash, reopening brings back unsaved work', async () => {
+    const text = page.locator('#code-text');
+    await text.fill('forward\nleft 30\nforward');
+    await text.blur();
+    await page.waitForFunction(() => window.evobotStudio.session.state.dirty && window.evobotStudio.session.state.autosaved);
+    await stopChild(host.child, 'SIGKILL');
+    await page.close();
+    host = await startWebHost(projectsDir);
+    ({ page, errors: pageErrors } = await openApp(browser, host.url));
+    await page.waitForFunction(() => document.getElementById('code-text').value === 'forward\nleft 30\nforward\n');
+    await expect(page.getByRole('alert').textContent()).resolves.toMatch(/Welcome back/);
+    expect(await page.evaluate(() => window.evobotStudio.session.state)).toMatchObject({ fileName: 'Roamer.evobot', dirty: true });
+    expect(pageErrors).toEqual([]);
+  });
+});
