@@ -60,7 +60,11 @@ async function run(argv, io) {
   const signal = { aborted: false };
   const stop = () => { signal.aborted = true; };
   process.once('SIGINT', stop);
-  const onProgress = options.json ? undefined : (e) => { if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`); };
+  const runs = settings.runs || 1;
+  const onProgress = options.json ? undefined : (e) => {
+    if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`);
+    else io.stderr(`\rrun ${e.run + 1}/${runs} done: best ${e.best ? e.best.fitness : '–'} (generation ${e.best ? e.best.generation : '–'})\x1b[K\n`);
+  };
   let result;
   try {
     result = await evolve(settings, { onProgress, signal, makePool: createNodePool });
@@ -71,7 +75,7 @@ async function run(argv, io) {
   }
   if (options.out) {
     writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
-      arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top } });
+      arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
   }
   if (options.json) {
     io.stdout(JSON.stringify(contractView(result)) + '\n');
