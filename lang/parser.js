@@ -152,7 +152,8 @@ class Parser {
     if (meaning && meaning.kind === 'action') return this.parseAction(meaning.entry);
     if (this.procedures.has(token.word)) return this.parseCall(this.procedures.get(token.word));
     if (meaning && (meaning.kind === 'reporter' || meaning.kind === 'colour-sensor')) {
-      throw this.fail(token, `'${token.text}' is a sensor question: it gives a value but does nothing by itself; use it in a condition, e.g. ifelse ${token.word} [ … ] [ … ]`, 'a command');
+      const example = meaning.entry && meaning.entry.arg ? `${meaning.entry.name} ${meaning.entry.arg.example}` : token.word;
+      throw this.fail(token, `'${token.text}' is a sensor question: it gives a value but does nothing by itself; use it in a condition, e.g. ifelse ${example} [ … ] [ … ]`, 'a command');
     }
     if (meaning) throw this.fail(token, `'${token.text}' is a colour, not a command`, 'a command');
     throw this.unknownWord(token, 'a command');

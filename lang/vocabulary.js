@@ -27,12 +27,14 @@ function lookUp(word) {
 
 const builtIn = memoize(lookUp);
 
+const BUILT_IN_WORDS = Object.freeze([
+  ...KEYWORDS, ...primitiveWords(), ...COLOUR_NAMES,
+  ...COLOUR_NAMES.map((c) => `colour-ahead-${c}?`),
+]);
+
 /** Every built-in word, for "did you mean" suggestions. */
 function builtInWords() {
-  return [
-    ...KEYWORDS, ...primitiveWords(), ...COLOUR_NAMES,
-    ...COLOUR_NAMES.map((c) => `colour-ahead-${c}?`),
-  ];
+  return BUILT_IN_WORDS;
 }
 
 module.exports = { builtIn, builtInWords };

@@ -88,3 +88,37 @@ describe('compile checks ASTs made elsewhere (blocks)', () => {
     expect(() => compile(program([{ type: 'Call', name: 'turn', args: [] }], [proc]))).toThrow(/takes 1 input\(s\) but got 0/);
   });
 });
+
+describe('damaged programs', () => {
+  test('any edit of an example either parses or gives a positioned LangError, never another error', () => {
+    const fs = require('fs');
+    const path = require('path');
+    const { createRandom } = require('../../lang/testing/random-ast');
+    const dir = path.join(__dirname, '..', '..', 'examples');
+    const texts = fs.readdirSync(dir).map((f) => fs.readFileSync(path.join(dir, f), 'utf8'));
+    const pieces = ['[', ']', '(', ')', ' ', '\n', '-', '5', '.', 'e', '+', ':', '?', 'to', 'end', 'if', 'x', '\u2014', '\u00e9', '\t', '"', '!', '=', '<', 'colour-ahead?', 'robot::', ';'];
+    const random = createRandom(42);
+    const outcomes = { parsed: 0, rejected: 0 };
+    for (let k = 0; k < 3000; k++) {
+      let text = texts[k % texts.length];
+      for (let edits = 1 + Math.floor(random() * 3); edits > 0; edits--) {
+        const at = Math.floor(random() * text.length);
+        text = random() < 0.4
+          ? text.slice(0, at) + text.slice(at + 1 + Math.floor(random() * 5))
+          : text.slice(0, at) + pieces[Math.floor(random() * pieces.length)] + text.slice(at);
+      }
+      try {
+        compile(parse(text));
+        outcomes.parsed++;
+      } catch (err) {
+        if (!(err instanceof LangError)) throw new Error(`not a LangError for:\n${text}\n${err.stack}`);
+        expect(err.userFacing).toBe(true);
+        expect(err.line).toBeGreaterThan(0);
+        expect(err.col).toBeGreaterThan(0);
+        outcomes.rejected++;
+      }
+    }
+    expect(outcomes.parsed).toBeGreaterThan(100); // the edits are not all fatal...
+    expect(outcomes.rejected).toBeGreaterThan(100); // ...nor all harmless
+  });
+});
