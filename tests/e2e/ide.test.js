@@ -63,6 +63,16 @@ function pixelsOfLayer(page, checkboxId) {
 }
 
 const programText = (page) => page.locator('#code-text').inputValue();
+
+/** New project (leaving unsaved edits if asked), then waits until the blank program shows. */
+async function startNewProject(page) {
+  await page.getByRole('button', { name: 'New', exact: true }).click();
+  const discard = page.getByRole('button', { name: 'Continue without saving' });
+  await page.waitForFunction(() => document.querySelector('dialog[open]') || window.evobotStudio.session.state.fileName === null);
+  if (await discard.count()) await discard.click();
+  await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null && !window.evobotStudio.session.state.dirty &&
+    window.evobotStudio.editor.workspace.getAllBlocks(false).length === 1);
+}
 const blockTypes = (page) => page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(true).map((b) => b.type));
 
 let projectsDir;
@@ -127,7 +137,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
   });
 
   test('typing text changes the blocks', async () => {
-    await page.getByRole('button', { name: 'New', exact: true }).click();
+    await startNewProject(page);
     const text = page.locator('#code-text');
     await text.fill('repeat 3 [ forward ]\nright');
     await text.blur();
@@ -141,9 +151,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
   });
 
   test('adds a block with the keyboard only', async () => {
-    await page.getByRole('button', { name: 'New', exact: true }).click();
-    const discard = page.getByRole('button', { name: 'Continue without saving' });
-    if (await discard.count()) await discard.click();
+    await startNewProject(page);
     await page.locator('#language-select').focus();
     await page.keyboard.press('Tab'); // into the toolbox
     expect(await page.evaluate(() => document.getElementById('blocks').contains(document.activeElement))).toBe(true);
@@ -159,9 +167,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
   });
 
   test('builds the subsumption roamer from blocks, runs it in the colour arena, saves and reopens it', async () => {
-    await page.getByRole('button', { name: 'New', exact: true }).click();
-    const discard = page.getByRole('button', { name: 'Continue without saving' });
-    if (await discard.count()) await discard.click();
+    await startNewProject(page);
     await page.locator('#level-select').selectOption('expert');
     const program = await programBlockId(page);
     // avoid-obstacles subsumes stay-on-this-colour, which subsumes explore.
@@ -202,7 +208,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
       format: 'evobot-project', version: 1, title: 'Roamer', arena: { name: 'colour' }, program: { text: expectedText },
     });
 
-    await page.getByRole('button', { name: 'New', exact: true }).click();
+    await startNewProject(page);
     expect(await programText(page)).toBe('');
     await page.getByRole('button', { name: 'Open…' }).click();
     await page.getByRole('dialog').getByRole('button', { name: /^Roamer/ }).first().click();
