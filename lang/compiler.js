@@ -109,27 +109,36 @@ class Compiler {
     return compiled;
   }
 
+  // The compiled program is shared by every machine made from it and never changed after this;
+  // only the action objects handed to robots are frozen (freezing everything costs more than
+  // compiling a short evolved program).
   result(procedures) {
-    return Object.freeze({
+    let frameSlots = 0;
+    let frameMarks = 0;
+    for (const p of procedures) {
+      frameSlots = Math.max(frameSlots, p.frameSlots);
+      frameMarks = Math.max(frameMarks, p.frameMarks);
+    }
+    return {
       program: this.program,
       code: Int32Array.from(this.code),
       numbers: Float64Array.from(this.numbers),
-      strings: Object.freeze(this.strings),
-      nodes: Object.freeze(this.nodes),
-      actions: Object.freeze(this.actions),
-      dynamicActions: Object.freeze(this.dynamicActions),
-      idles: Object.freeze(this.idles),
-      procedures: Object.freeze(procedures),
-      globals: Object.freeze([...this.globals.keys()]),
+      strings: this.strings,
+      nodes: this.nodes,
+      actions: this.actions,
+      dynamicActions: this.dynamicActions,
+      idles: this.idles,
+      procedures,
+      globals: [...this.globals.keys()],
       globalSlots: this.globalSlots,
       globalMarks: this.globalMarks,
-      frameSlots: Math.max(0, ...procedures.map((p) => p.frameSlots)),
-      frameMarks: Math.max(0, ...procedures.map((p) => p.frameMarks)),
+      frameSlots,
+      frameMarks,
       stackSize: Math.max(1, this.maxDepth),
       // stateKey() is the bare program counter unless variables, counters or calls exist.
       hasState: this.globalSlots > 0 || this.hasCalls,
       usesRandom: this.usesRandom,
-    });
+    };
   }
 
   // ---- statements ----
@@ -184,7 +193,7 @@ class Compiler {
     }
     this.expression(stmt.arg);
     this.grow(-1);
-    return this.emit(OP.ACT_ARG, this.dynamicActions.push(Object.freeze({ name: stmt.name, node: stmt })) - 1);
+    return this.emit(OP.ACT_ARG, this.dynamicActions.push({ name: stmt.name, node: stmt }) - 1);
   }
 
   repeat(stmt) {
