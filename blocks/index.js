@@ -7,7 +7,7 @@ const { defineAngleField } = require('./angle-field');
 const { toolbox, toolboxBlockTypes, LEVELS } = require('./toolbox');
 const { themeDefinition } = require('./theme');
 const { LOCALES, setLocale, ourMessages } = require('./messages');
-const { wordForBlockType } = require('./words');
+const { wordForBlockType, primitiveBlock } = require('./words');
 const { astToWorkspace, workspaceToAst, BlocksError } = require('./convert');
 const { searchBlockTypes, findBlocksInWorkspace } = require('./search');
 const { explainProblem } = require('./problems');
@@ -84,6 +84,6 @@ function switchLanguage(Blockly, workspace, locale, { level = 'beginner' } = {})
 
 module.exports = {
   defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, ourMessages, LOCALES, LEVELS,
-  toolbox, toolboxBlockTypes, wordForBlockType, blockDefinitions, themeDefinition,
+  toolbox, toolboxBlockTypes, wordForBlockType, primitiveBlock, blockDefinitions, themeDefinition,
   astToWorkspace, workspaceToAst, BlocksError, searchBlockTypes, findBlocksInWorkspace, explainProblem,
 };

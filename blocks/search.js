@@ -71,7 +71,8 @@ function findBlocksInWorkspace(workspace, query, { locale = 'en' } = {}) {
     if (block.extraState && block.extraState.name) values.push(block.extraState.name);
     const text = blockText(block.type, locale) + ' ' + normalise(values.join(' '));
     if (wanted.every((w) => text.includes(w))) found.push(block.id);
-    for (const input of Object.values(block.inputs || {})) visit(input.block);
+    // a slot shows its block, or its default value (the shadow) when it holds none
+    for (const input of Object.values(block.inputs || {})) visit(input.block || input.shadow);
     if (block.next) visit(block.next.block);
   };
   for (const top of (workspace && workspace.blocks && workspace.blocks.blocks) || []) visit(top);

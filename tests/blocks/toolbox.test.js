@@ -69,5 +69,8 @@ describe('search', () => {
     expect(byId(findBlocksInWorkspace(ws, 'avoid'))).toEqual(['procedures_callnoreturn', 'procedures_defnoreturn']);
     expect(byId(findBlocksInWorkspace(ws, 'angle'))).toEqual(expect.arrayContaining(['variables_get']));
     expect(byId(findBlocksInWorkspace(ws, 'Hindernis', { locale: 'de' }))).toEqual(['evobot_obstacle_ahead']);
+    const waits = astToWorkspace(parse('wait 250 wait 300'));
+    // the first wait's default number (its shadow) is block b3
+    expect(findBlocksInWorkspace(waits, '250')).toEqual(['b3']);
   });
 });
