@@ -242,3 +242,30 @@ describe('robustness', () => {
     }
   });
 });
+
+describe('an asynchronous robot', () => {
+  test('drives the same machine: await each action, refresh the sensor snapshot, call next() again', async () => {
+    // A fake brick: actions take time; the wall is in front after two steps forward.
+    let position = 0;
+    let snapshot = { distance: 50 };
+    const brick = {
+      perform: (action) => new Promise((resolve) => setImmediate(() => {
+        if (action.name === 'forward') position++;
+        if (action.name === 'right') position = 0;
+        resolve();
+      })),
+      readSensors: async () => ({ distance: position >= 2 ? 5 : 50 }),
+    };
+    const machine = createMachine(compile(parse('ifelse obstacle-ahead? [ right ] [ forward ]')), {
+      sense: (name) => name === 'obstacle-ahead?' && snapshot.distance < 10, // synchronous, from the snapshot
+    });
+    const log = [];
+    for (let step = 0; step < 6; step++) {
+      const action = machine.next();
+      log.push(action.name);
+      await brick.perform(action);
+      snapshot = await brick.readSensors();
+    }
+    expect(log).toEqual(['forward', 'forward', 'right', 'forward', 'forward', 'right']);
+  });
+});
