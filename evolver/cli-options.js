@@ -72,4 +72,21 @@ function asUsageError(err) {
   return err;
 }
 
-module.exports = { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, asUsageError };
+/**
+ * Runs a search with Ctrl-C mapped to its cancellation signal (the search stops after the current
+ * generation or batch and returns what it found); settings errors come out as usage errors.
+ */
+async function runInterruptible(search) {
+  const signal = { aborted: false };
+  const stop = () => { signal.aborted = true; };
+  process.once('SIGINT', stop);
+  try {
+    return await search(signal);
+  } catch (err) {
+    throw asUsageError(err);
+  } finally {
+    process.removeListener('SIGINT', stop);
+  }
+}
+
+module.exports = { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, asUsageError, runInterruptible };

@@ -5,6 +5,7 @@ const { loadGrammar } = require('../../evolver/files-node');
 const { mapGenome } = require('../../evolver/mapper');
 const { createFitness } = require('../../evolver/fitness');
 const { createRandom } = require('../../evolver/random');
+const { evolve } = require('../../evolver/evolve');
 
 const STEPS = 600;
 
@@ -30,7 +31,27 @@ async function run({ quick, log }) {
   const seconds = Number(process.hrtime.bigint() - started) / 1e9;
   const evaluationsPerSecond = Math.round(programs.length / seconds);
   log(`santa fe: ${programs.length} distinct programs × ${STEPS} steps in ${seconds.toFixed(2)} s = ${evaluationsPerSecond} evaluations/s (mean food ${(food / programs.length).toFixed(1)}; target ≥ 10,000/s)`);
-  return { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds };
+  const report = { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds };
+  if (!quick) report.memory = await peakMemory(log);
+  return report;
+}
+
+/** Peak heap and RSS of a population 1,000 × 100 generations search (target: under 300 MB). */
+async function peakMemory(log) {
+  let heapMB = 0;
+  let rssMB = 0;
+  const sample = () => {
+    const m = process.memoryUsage();
+    heapMB = Math.max(heapMB, m.heapUsed / 2 ** 20);
+    rssMB = Math.max(rssMB, m.rss / 2 ** 20);
+  };
+  const result = await evolve({
+    grammar: loadGrammar('santa-fe'), population: 1000, generations: 100, seed: 1,
+    fitness: { kind: 'food', arenas: ['santa-fe'], steps: STEPS },
+  }, { onProgress: sample });
+  const memory = { population: 1000, generations: 100, peakHeapMB: Math.round(heapMB), peakRssMB: Math.round(rssMB), evaluations: result.evaluations };
+  log(`santa fe memory: population 1000 × 100 generations, peak heap ${memory.peakHeapMB} MB, peak RSS ${memory.peakRssMB} MB (target < 300 MB)`);
+  return memory;
 }
 
 module.exports = { key: 'santaFe', title: 'Santa Fe trail evaluations per second (600 steps)', run };

@@ -8,7 +8,7 @@ const { parseArgs, UsageError } = require('../args');
 const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
-const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, asUsageError } = require('../../evolver/cli-options');
+const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 
@@ -57,22 +57,12 @@ async function run(argv, io) {
     if (!fs.existsSync(options.start)) throw new UsageError(`--start: no such program file '${options.start}'`);
     settings.startPrograms = [fs.readFileSync(options.start, 'utf8')];
   }
-  const signal = { aborted: false };
-  const stop = () => { signal.aborted = true; };
-  process.once('SIGINT', stop);
   const runs = settings.runs || 1;
   const onProgress = options.json ? undefined : (e) => {
     if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`);
     else io.stderr(`\rrun ${e.run + 1}/${runs} done: best ${e.best ? e.best.fitness : '–'} (generation ${e.best ? e.best.generation : '–'})\x1b[K\n`);
   };
-  let result;
-  try {
-    result = await evolve(settings, { onProgress, signal, makePool: createNodePool });
-  } catch (err) {
-    throw asUsageError(err);
-  } finally {
-    process.removeListener('SIGINT', stop);
-  }
+  const result = await runInterruptible((signal) => evolve(settings, { onProgress, signal, makePool: createNodePool }));
   if (options.out) {
     writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });

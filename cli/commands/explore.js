@@ -7,7 +7,7 @@ const { parseArgs, UsageError } = require('../args');
 const { explore } = require('../../evolver/explore');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
-const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, asUsageError } = require('../../evolver/cli-options');
+const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 
 const summary = 'random search for interesting behaviours, ranked by codelength';
 
@@ -37,18 +37,8 @@ async function run(argv, io) {
     if (!fs.existsSync(options.program)) throw new UsageError(`--program: no such file '${options.program}'`);
     settings.program = fs.readFileSync(options.program, 'utf8');
   }
-  const signal = { aborted: false };
-  const stop = () => { signal.aborted = true; };
-  process.once('SIGINT', stop);
   const onProgress = options.json ? undefined : (e) => io.stderr(`\r${e.done}/${e.samples} programs, ${e.evaluations} distinct, best ${e.best === null ? '–' : e.best.toFixed(1)}\x1b[K`);
-  let result;
-  try {
-    result = await explore(settings, { onProgress, signal, makePool: createNodePool });
-  } catch (err) {
-    throw asUsageError(err);
-  } finally {
-    process.removeListener('SIGINT', stop);
-  }
+  const result = await runInterruptible((signal) => explore(settings, { onProgress, signal, makePool: createNodePool }));
   const view = {
     samples: result.samples, evaluations: result.evaluations, invalid: result.invalid, seconds: result.seconds, cancelled: result.cancelled,
     top: result.top.map(({ phenotype, fitness }) => ({ phenotype, fitness })),

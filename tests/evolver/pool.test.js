@@ -60,3 +60,30 @@ describe('worker pool', () => {
     }
   });
 });
+
+describe('Web Worker glue', () => {
+  // A stand-in for the browser's Worker: runs the worker protocol asynchronously on this thread.
+  class FakeWorker {
+    constructor(url) {
+      this.url = url;
+      this.listeners = { message: [], error: [] };
+      this.handle = require('../../evolver/worker-core').createWorkerCore();
+    }
+    addEventListener(type, fn) { this.listeners[type].push(fn); }
+    postMessage(msg) {
+      const reply = this.handle(structuredClone(msg));
+      setTimeout(() => this.listeners.message.forEach((fn) => fn({ data: structuredClone(reply) })), 0);
+    }
+    terminate() { this.terminated = true; }
+  }
+
+  test('createWebPool evaluates like the in-thread pool', async () => {
+    const { createWebPool } = require('../../evolver/pool-web');
+    const fitness = { kind: 'maze', arenas: ['maze1'], steps: 120 };
+    const jobs = ['forward', 'ifelse (obstacle-ahead?) [ right ] [ forward ]', 'left forward', 'beep'].map((phenotype) => ({ phenotype }));
+    const web = await createWebPool({ workers: 2, fitness, workerUrl: 'worker.js', WorkerClass: FakeWorker });
+    const local = await createPool({ fitness });
+    expect(await web.evaluate(jobs)).toEqual(await local.evaluate(jobs));
+    await web.close();
+  });
+});

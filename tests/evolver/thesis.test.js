@@ -28,7 +28,8 @@ describe('Table 4.1: evolving maze solvers (eq. 4.2 fitness, listing 4.1 grammar
     expect(reachesGoal(result.best.phenotype, 'maze3')).toBe(true);
     const episode = runEpisode({ program: lang.parse(result.best.phenotype), arena: 'maze3', steps: 1000 });
     expect(result.best.fitness).toBe(episode.fitness.maze); // eq. 4.2, goal bonus included
-    expect(result.best.fitness).toBeGreaterThan(5000 - 1000);
+    // Without the goal, Ms − Cs = 0 and the penalties make eq. 4.2 ≤ 0: > 0 means the bonus was earned.
+    expect(result.best.fitness).toBeGreaterThan(0);
   });
 
   test.each(['maze1', 'maze2'])('%s: evolution started from the thesis solution (examples/) keeps a goal-reaching program', async (arena) => {
