@@ -10,6 +10,7 @@ const { createFloorMap } = require('./floor-map');
 const { readingOf, createColourClassifier } = require('./colour-sensor');
 const { insideShape } = require('./shapes');
 const { createRng } = require('./rng');
+const { MOVED, BUMPED } = require('./motion-codes');
 
 const FIXED = 1024; // fixed-point units per cm (a power of two: conversions to cm are exact)
 const MILLI = 1000; // heading units per degree
@@ -37,14 +38,21 @@ function normaliseHeading(milli) {
 
 function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const matter = createMatterArena(arena, profile, arena.start[0]);
-  const segments = createSegmentGrid(segmentsOf(matter.statics), { minX: 0, minY: 0, maxX: arena.width, maxY: arena.height });
+  const bounds = { minX: 0, minY: 0, maxX: arena.width, maxY: arena.height };
+  // One step (plus the noise's stretch) is the sweep the runner makes nearly every step.
+  const stepReach = profile.bodyRadiusCm + profile.stepLengthCm * (1 + profile.noise.moveFraction);
+  const segments = createSegmentGrid(segmentsOf(matter.statics), bounds, stepReach);
   const floor = createFloorMap(arena);
   const classifier = createColourClassifier(profile);
   const readings = floor.palette.map((colour) => readingOf(colour, profile));
   const paletteNames = readings.map((rgb) => classifier.classify(rgb));
   const matchCache = new Map(); // target -> Uint8Array over palette indices (noise-free readings)
+  let lastTarget = null;
+  let lastRow = null;
   const radius = profile.bodyRadiusCm;
   const noise = profile.noise;
+  const moveNoise = noise.moveFraction;
+  const cellSize = arena.cellSize;
   const noisy = noise.distanceCm > 0 || noise.colourRgb > 0 || noise.moveFraction > 0 || noise.turnDeg > 0;
   const visitCols = Math.ceil(arena.width / arena.cellSize);
   const visitRows = Math.ceil(arena.height / arena.cellSize);
@@ -57,6 +65,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let dirX;
   let dirY;
   let distanceCache; // the ultrasonic reading for the current pose (noise-free), or -1
+  let lastTravel = 0; // cm the last drive() covered (negative: backwards)
 
   function setHeading(milli) {
     hm = normaliseHeading(milli);
@@ -88,9 +97,12 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     return amount > 0 ? (2 * rng.next() - 1) * amount : 0;
   }
 
-  /** Drives the body cm along the heading (negative: backwards); stops at the first wall. */
-  function advance(cm) {
-    const wanted = cm * (1 + jitter(noise.moveFraction));
+  /**
+   * Drives the body cm along the heading (negative: backwards); stops at the first wall.
+   * Returns MOVED | BUMPED bits (no allocation: the runner calls this every step).
+   */
+  function drive(cm) {
+    const wanted = moveNoise > 0 ? cm * (1 + jitter(moveNoise)) : cm;
     const sign = wanted < 0 ? -1 : 1;
     const dx = dirX * sign;
     const dy = dirY * sign;
@@ -104,13 +116,20 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     const my = roundSymmetric(travel * dy * FIXED);
     xi += mx;
     yi += my;
-    if (mx !== 0 || my !== 0) distanceCache = -1;
-    return { moved: travel * sign, bumped };
+    lastTravel = travel * sign;
+    if (mx === 0 && my === 0) return bumped ? BUMPED : 0;
+    distanceCache = -1;
+    return MOVED | (bumped ? BUMPED : 0);
+  }
+
+  function advance(cm) {
+    const code = drive(cm);
+    return { moved: lastTravel, bumped: (code & BUMPED) !== 0 };
   }
 
   /** `forward-until-bump`: one sweep up to maxCm (never further, as the profile bounds it). */
-  function advanceUntilBump(maxCm) {
-    return advance(maxCm);
+  function driveUntilBump(maxCm) {
+    return drive(maxCm);
   }
 
   function rotate(deg) {
@@ -153,12 +172,16 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   function colourAheadMatches(target) {
     const index = paletteIndexAt(profile.stepLengthCm);
     if (noise.colourRgb > 0) return classifier.matches(noisyReading(index), target);
-    let row = matchCache.get(target);
-    if (!row) {
-      row = Uint8Array.from(readings, (rgb) => (classifier.matches(rgb, target) ? 1 : 0));
-      matchCache.set(target, row);
+    // Programs ask about one or two colours over and over: remember the last one asked.
+    if (target !== lastTarget) {
+      lastRow = matchCache.get(target);
+      if (!lastRow) {
+        lastRow = Uint8Array.from(readings, (rgb) => (classifier.matches(rgb, target) ? 1 : 0));
+        matchCache.set(target, lastRow);
+      }
+      lastTarget = target;
     }
-    return row[index] === 1;
+    return lastRow[index] === 1;
   }
 
   function colourName() {
@@ -172,8 +195,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   /** Adds one visit to the cell under the body centre and returns that cell's index. */
   function markVisit() {
-    const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi / FIXED / arena.cellSize)));
-    const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi / FIXED / arena.cellSize)));
+    const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi / FIXED / cellSize)));
+    const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi / FIXED / cellSize)));
     const cell = r * visitCols + c;
     visits.counts[cell] += 1;
     return cell;
@@ -192,8 +215,11 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     set pose(pose) { setPose(pose); },
     /** The pose as exact integers (fixed-point), for equality tests. */
     poseKey: () => [xi, yi, hm],
+    /** The same, written into out[0..2] (no allocation, for the cycle detector). */
+    readPoseKey(out) { out[0] = xi; out[1] = yi; out[2] = hm; },
     advance,
-    advanceUntilBump,
+    drive,
+    driveUntilBump,
     rotate,
     reset,
     distanceCm,

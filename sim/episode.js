@@ -7,7 +7,8 @@ const lang = require('../lang');
 const { createWorld } = require('./world');
 const { makeProfile } = require('./profile');
 const { createRng } = require('./rng');
-const { mazeFitness, codelength } = require('./metrics');
+const { mazeFitness, codelengthOfNonZero } = require('./metrics');
+const { MOVED, BUMPED } = require('./motion-codes');
 const { getArena } = require('./arenas');
 
 // Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
@@ -15,6 +16,7 @@ const MOVE = 1;
 const TURN = 2;
 const OBSTACLE = 4;
 const BUMP = 8;
+const STATE_FIELDS = 7; // pose (3), machine key, moving, food eaten, random draws
 const PROGRAM_SEED_SALT = 0x5bd1e995; // the program's `random` draws from its own stream
 
 function compiledOf(program) {
@@ -39,23 +41,29 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   const threshold = profile.obstacleThresholdCm;
   const programRng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
   const hasFood = world.kind === 'grid' && world.foodTotal > 0;
+  // The world's methods, looked up once: the world object has accessors (pose), which makes
+  // property lookups slow, and these run every step. None of them uses `this`.
+  const {
+    drive, driveUntilBump, rotate, distanceCm, bumped, colourAheadMatches, colourName, foodAhead,
+    goalReached: atGoal, readPoseKey, foodEaten, foodLeft, randomDraws, markVisit,
+  } = world;
   let obstacleSeen = false;
   let moving = false;
 
   function sense(name, arg) {
     switch (name) {
       case 'obstacle-ahead?': {
-        const seen = world.distanceCm() < threshold;
+        const seen = distanceCm() < threshold;
         if (seen) obstacleSeen = true;
         return seen;
       }
-      case 'distance': return world.distanceCm();
-      case 'bumped?': return world.bumped();
-      case 'colour-ahead?': return world.colourAheadMatches(arg);
-      case 'colour': return world.colourName();
+      case 'distance': return distanceCm();
+      case 'bumped?': return bumped();
+      case 'colour-ahead?': return colourAheadMatches(arg);
+      case 'colour': return colourName();
       case 'moving?': return moving;
-      case 'food-ahead?': return world.foodAhead();
-      case 'goal-reached?': return world.goalReached();
+      case 'food-ahead?': return foodAhead();
+      case 'goal-reached?': return atGoal();
       default: throw new Error(`the simulator has no sensor '${name}'`);
     }
   }
@@ -69,38 +77,46 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   let turns = 0;
   let obstacles = 0;
   let bumps = 0;
-  let goalReached = world.goalReached();
+  let goalReached = atGoal();
   let used = 0;
   // Brent's cycle detection: compare each state with a saved one, re-saving at powers of two.
   let power = 1;
   let lambda = 0;
+  let current = new Array(STATE_FIELDS);
   let saved = null;
+  const counts = world.visits.counts;
+  const visited = new Int32Array(steps + 1); // distinct cells, in first-visit order
+  let visitedCount = 0;
 
   function perform(action) {
     const name = action.name;
     if (name === 'forward' || name === 'backward' || name === 'forward-until-bump') {
-      const result = name === 'forward-until-bump'
-        ? world.advanceUntilBump(profile.forwardUntilBumpMaxCm)
-        : world.advance(name === 'forward' ? profile.stepLengthCm : -profile.stepLengthCm);
-      moving = result.moved !== 0;
-      return MOVE | (result.bumped ? BUMP : 0);
+      const code = name === 'forward-until-bump'
+        ? driveUntilBump(profile.forwardUntilBumpMaxCm)
+        : drive(name === 'forward' ? profile.stepLengthCm : -profile.stepLengthCm);
+      moving = (code & MOVED) !== 0;
+      return MOVE | (code & BUMPED ? BUMP : 0);
     }
     moving = false;
     if (name === 'left' || name === 'right' || name === 'turn-around') {
       const angle = name === 'turn-around' ? 180 : action.arg === undefined ? turnDefault : Number(action.arg);
-      world.rotate(name === 'right' ? -angle : angle);
+      rotate(name === 'right' ? -angle : angle);
       return TURN;
     }
     return 0; // stop, wait, beep, idle: time passes, nothing moves
   }
 
-  function stateOf() {
-    const [a, b, c] = world.poseKey();
-    return [a, b, c, machine.stateKey(), moving, world.foodEaten(), world.randomDraws(), programRng.draws()];
+  // Everything the future depends on; random draws are counted, so a cycle never spans one.
+  function readState(out) {
+    readPoseKey(out);
+    out[3] = machine.stateKey();
+    out[4] = moving;
+    out[5] = foodEaten();
+    out[6] = randomDraws() + programRng.draws();
   }
 
   function sameState(p, q) {
-    for (let i = 0; i < p.length; i += 1) if (p[i] !== q[i]) return false;
+    for (let i = 0; i < STATE_FIELDS; i += 1) if (p[i] !== q[i]) return false;
     return true;
   }
 
@@ -111,22 +127,26 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     let event = perform(action);
     if (obstacleSeen) event |= OBSTACLE;
     events[step] = event;
-    cells[step] = world.markVisit();
+    const cell = markVisit();
+    cells[step] = cell;
+    if (counts[cell] === 1) visited[visitedCount++] = cell;
     if (poses) poses.push(poseEntry(world.pose));
     if (frames) frames.push(frameOf(world, action, step, event));
     used = step;
-    goalReached = world.goalReached();
-    if (goalReached || (hasFood && world.foodLeft() === 0)) break;
+    goalReached = atGoal();
+    if (goalReached || (hasFood && foodLeft() === 0)) break;
     if (!cycles) continue;
-    const state = stateOf();
-    if (saved !== null && sameState(state, saved)) {
+    readState(current);
+    if (saved !== null && sameState(current, saved)) {
       extrapolate(step, lambda + 1);
       used = steps;
       break;
     }
     lambda += 1;
     if (saved === null || lambda === power) {
-      saved = state;
+      const spare = saved || new Array(STATE_FIELDS);
+      saved = current;
+      current = spare;
       power *= 2;
       lambda = 0;
     }
@@ -139,7 +159,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       const from = s - period;
       events[s] = events[from];
       cells[s] = cells[from];
-      world.visits.counts[cells[s]] += 1;
+      counts[cells[s]] += 1;
       if (poses) poses.push(poses[from]);
       if (frames) frames.push({ ...frames[from - 1], step: s });
     }
@@ -152,7 +172,8 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     if (e & OBSTACLE) obstacles += 1;
     if (e & BUMP) bumps += 1;
   }
-  const counts = world.visits.counts;
+  // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
+  const nonZero = Array.from(visited.subarray(0, visitedCount).sort(), (c) => counts[c]);
   const result = {
     goalReached,
     steps: used,
@@ -160,10 +181,10 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     turns,
     obstaclesDetected: obstacles,
     bumps,
-    foodEaten: world.foodEaten(),
+    foodEaten: foodEaten(),
     fitness: {
       maze: mazeFitness({ maxSteps: steps, steps: used, obstaclesDetected: obstacles, goalReached, turns }),
-      codelength: codelength(counts, { omega }),
+      codelength: codelengthOfNonZero(nonZero, counts.length, { omega }),
       omega,
     },
     visits: { width: world.visits.width, height: world.visits.height, counts: wantPath ? Array.from(counts) : counts.slice() },

@@ -6,6 +6,7 @@
 // one cell ahead. Pure integer state: the evolver's fast path.
 const { readingOf, createColourClassifier } = require('./colour-sensor');
 const { createRng } = require('./rng');
+const { MOVED, BUMPED } = require('./motion-codes');
 
 const WALL = 1;
 const FOOD = 2;
@@ -70,29 +71,33 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   /** One cell per call whatever the distance asked (the grid's unit of motion); negative = backwards. */
-  function advance(cm) {
-    if (cm === 0) return { moved: 0, bumped: false };
+  function drive(cm) {
+    if (cm === 0) return 0;
     const d = cm < 0 ? (dir + 2) % 4 : dir;
     const next = neighbour(x, y, d);
-    if (next < 0 || cells[next] === WALL) return { moved: 0, bumped: true };
+    if (next < 0 || cells[next] === WALL) return BUMPED;
     x = next % width;
     y = (next - x) / width;
     if (food[next] === 1) {
       food[next] = 0;
       eaten += 1;
     }
-    return { moved: cm < 0 ? -1 : 1, bumped: false };
+    return MOVED;
+  }
+
+  function advance(cm) {
+    const code = drive(cm);
+    return { moved: code & MOVED ? Math.sign(cm) : 0, bumped: (code & BUMPED) !== 0 };
   }
 
   /** `forward-until-bump`: cell by cell until blocked, at most maxCm worth of cells. */
-  function advanceUntilBump(maxCm) {
+  function driveUntilBump(maxCm) {
     let moved = 0;
     for (let n = Math.floor(maxCm / arena.cellSize); n > 0; n -= 1) {
-      const step = advance(1);
-      if (step.bumped) return { moved, bumped: true };
-      moved += 1;
+      if (drive(1) & BUMPED) return moved | BUMPED;
+      moved = MOVED;
     }
-    return { moved, bumped: false };
+    return moved;
   }
 
   function rotate(deg) {
@@ -152,8 +157,10 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     get pose() { return { x, y, heading: dir * 90 }; },
     set pose(pose) { setPose(pose); },
     poseKey: () => [x, y, dir],
+    readPoseKey(out) { out[0] = x; out[1] = y; out[2] = dir; },
     advance,
-    advanceUntilBump,
+    drive,
+    driveUntilBump,
     rotate,
     reset,
     distanceCm,

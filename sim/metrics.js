@@ -22,18 +22,30 @@ function mazeFitness({ maxSteps, steps, obstaclesDetected, goalReached, turns })
  *   'eq5.1'   (the text's equation):      I = Σ_ρ −log2 P_ρ
  * plus `bonus` (0, or CODELENGTH_BONUS as the thesis's GE runs added). Higher = more interesting.
  */
-function codelength(counts, { omega = 1, form = 'listing', bonus = 0 } = {}) {
+function codelength(counts, options = {}) {
+  const nonZero = [];
+  for (let i = 0; i < counts.length; i += 1) if (counts[i] !== 0) nonZero.push(counts[i]);
+  return codelengthOfNonZero(nonZero, counts.length, options);
+}
+
+/**
+ * The same codelength from the non-zero counts alone (in cell order) and the number of cells:
+ * unvisited cells all have adjusted count 1, so they share one term. The episode runner calls
+ * this with the cells it saw visited, which costs O(visited cells) instead of O(arena).
+ */
+function codelengthOfNonZero(nonZero, cellCount, { omega = 1, form = 'listing', bonus = 0 } = {}) {
   if (form !== 'listing' && form !== 'eq5.1') throw new Error(`codelength form must be 'listing' or 'eq5.1', got ${JSON.stringify(form)}`);
-  let total = 0;
-  for (let i = 0; i < counts.length; i += 1) total += counts[i] * omega + 1;
-  let sum = 0;
+  const zeros = cellCount - nonZero.length;
+  let total = zeros;
+  for (let i = 0; i < nonZero.length; i += 1) total += nonZero[i] * omega + 1;
   const weighted = form === 'listing';
-  for (let i = 0; i < counts.length; i += 1) {
-    const adjusted = counts[i] * omega + 1;
+  let sum = zeros * Math.log2(total);
+  for (let i = 0; i < nonZero.length; i += 1) {
+    const adjusted = nonZero[i] * omega + 1;
     const bits = -Math.log2(adjusted / total);
     sum += weighted ? adjusted * bits : bits;
   }
   return sum + bonus;
 }
 
-module.exports = { mazeFitness, codelength, GOAL_BONUS, CODELENGTH_BONUS };
+module.exports = { mazeFitness, codelength, codelengthOfNonZero, GOAL_BONUS, CODELENGTH_BONUS };

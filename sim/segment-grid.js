@@ -4,13 +4,47 @@
 // Built once per arena from the matter-js bodies' vertices; queries touch only nearby buckets.
 
 const BUCKET_CM = 20;
+const NEAR_CELL_CM = 5; // cells of the near-segment lists that answer short sweeps
 const NO_HIT = Infinity;
+
+function pointSegmentDistance(px, py, ax, ay, bx, by) {
+  const ex = bx - ax;
+  const ey = by - ay;
+  const len2 = ex * ex + ey * ey;
+  const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * ex + (py - ay) * ey) / len2));
+  const dx = px - (ax + t * ex);
+  const dy = py - (ay + t * ey);
+  return Math.sqrt(dx * dx + dy * dy);
+}
+
+/**
+ * For each cell, the segments a circle of radius + travel <= reach starting anywhere in the cell
+ * could touch: those within reach of the cell centre plus half the cell diagonal.
+ */
+function nearSegmentLists(segments, minX, minY, cols, rows, reach) {
+  const lists = new Array(cols * rows);
+  const limit = reach + (NEAR_CELL_CM * Math.SQRT2) / 2;
+  for (let r = 0; r < rows; r += 1) {
+    for (let c = 0; c < cols; c += 1) {
+      const cx = minX + (c + 0.5) * NEAR_CELL_CM;
+      const cy = minY + (r + 0.5) * NEAR_CELL_CM;
+      const near = [];
+      segments.forEach((s, i) => {
+        if (pointSegmentDistance(cx, cy, s.ax, s.ay, s.bx, s.by) <= limit) near.push(i);
+      });
+      lists[r * cols + c] = Int32Array.from(near);
+    }
+  }
+  return lists;
+}
 
 /**
  * @param {{ax, ay, bx, by, visible}[]} segments  visible = seen by the ultrasonic sensor
  * @param {{minX, minY, maxX, maxY}} bounds        the area the robot can be in (cm)
+ * @param {number} sweepReach  radius + travel of the common short sweep (one step), answered from
+ *   per-cell lists of nearby segments; longer sweeps walk the buckets
  */
-function createSegmentGrid(segments, bounds) {
+function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const minX = bounds.minX - BUCKET_CM;
   const minY = bounds.minY - BUCKET_CM;
   const cols = Math.max(1, Math.ceil((bounds.maxX - minX + BUCKET_CM) / BUCKET_CM));
@@ -33,6 +67,9 @@ function createSegmentGrid(segments, bounds) {
     }
   });
   const bucketLists = buckets.map((list) => Int32Array.from(list));
+  const nearCols = Math.ceil((cols * BUCKET_CM) / NEAR_CELL_CM);
+  const nearRows = Math.ceil((rows * BUCKET_CM) / NEAR_CELL_CM);
+  const nearLists = nearSegmentLists(segments, minX, minY, nearCols, nearRows, sweepReach);
   // Stamps dedupe segments met in several buckets within one query.
   const stamp = new Uint32Array(count);
   let query = 0;
@@ -122,6 +159,17 @@ function createSegmentGrid(segments, bounds) {
 
   /** How far a circle of radius rad at p can travel along the unit direction d (up to dist) before touching. */
   function sweepCircle(px, py, dx, dy, rad, dist) {
+    const nc = Math.floor((px - minX) / NEAR_CELL_CM);
+    const nr = Math.floor((py - minY) / NEAR_CELL_CM);
+    if (rad + dist <= sweepReach && nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows) {
+      const near = nearLists[nr * nearCols + nc];
+      let nearest = dist;
+      for (let k = 0; k < near.length; k += 1) {
+        const t = sweepSegment(px, py, dx, dy, rad, near[k]);
+        if (t < nearest) nearest = t;
+      }
+      return nearest;
+    }
     query += 1;
     const ex = px + dx * dist;
     const ey = py + dy * dist;

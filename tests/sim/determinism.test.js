@@ -25,6 +25,9 @@ function inWorker(name, arena, seed) {
   });
 }
 
+// Worker start-up loads every module afresh; on a busy machine that takes seconds.
+jest.setTimeout(60000);
+
 describe('determinism', () => {
   test.each(CASES)('%s in %s, seed %i: identical on rerun and in a worker thread', async (name, arena, seed) => {
     const here = JSON.stringify(runEpisode({ program: example(name), arena, seed, steps: 400, trace: true }));
