@@ -25,7 +25,7 @@ function createI18n(language = 'en') {
     },
     /** Relabels every marked element under root. */
     apply(root) {
-      root.documentElement && (root.documentElement.lang = current);
+      if (root.documentElement) root.documentElement.lang = current;
       for (const el of root.querySelectorAll('[data-i18n]')) el.textContent = t(el.dataset.i18n);
       for (const el of root.querySelectorAll('[data-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.i18nAria));
       for (const el of root.querySelectorAll('[data-i18n-title]')) el.title = t(el.dataset.i18nTitle);

@@ -7,7 +7,7 @@ const { listArenas, getArena } = require('../../sim/arenas');
 const { renderThumbnail } = require('../../sim/draw');
 const { makeProfile } = require('../../sim/profile');
 const { parse, print } = require('../../lang');
-const { BlocksError, wordForBlockType } = require('../../blocks');
+const { BlocksError, explainProblem } = require('../../blocks');
 const { createHostClient } = require('./host-client');
 const { createI18n, LANGUAGES } = require('./i18n');
 const { createEditor } = require('./editor');
@@ -152,8 +152,7 @@ function startApp() {
       return editor.getAst();
     } catch (err) {
       if (!(err instanceof BlocksError)) throw err;
-      const word = wordForBlockType(err.blockType);
-      const message = t('unfinishedBlock', { word: Array.isArray(word) ? word.join(' ') : word || err.blockType, detail: err.detail });
+      const message = explainProblem(err, i18n.language);
       codeView.showProblem(message);
       if (!quiet) {
         showRunError(message);

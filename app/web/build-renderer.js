@@ -32,7 +32,10 @@ async function buildRenderer({ minify = false } = {}) {
     entryPoints: {
       app: path.join(RENDERER_DIR, 'main.js'),
       'sim-worker': path.join(RENDERER_DIR, 'sim-worker.js'),
+      'evolve-worker': path.join(RENDERER_DIR, 'evolve', 'evolve-worker.js'),
+      'evolve-eval-worker': path.join(RENDERER_DIR, '..', '..', 'evolver', 'worker-web.js'),
     },
+    loader: { '.bnf': 'text' }, // the shipped grammars, bundled for the evolve panel
     outdir: DIST_DIR,
     bundle: true,
     format: 'iife',
