@@ -94,7 +94,11 @@ describeInBrowser('blocks in Chromium', () => {
 
   test('the variables and procedures categories list the workspace\'s own', async () => {
     const names = await page.evaluate(() => window.categoryNames());
-    expect(names).toEqual(['Bewegung', 'Fühlen', 'Klang und Zeit', 'Steuerung', 'Zahlen und Logik', 'Variablen', 'Meine Blöcke']);
+    expect(names).toEqual(['Bewegung', 'Fühlen', 'Klang', 'Steuerung', 'Zahlen und Logik', 'Variablen', 'Meine Blöcke']);
+    // every static category's blocks render in its flyout
+    for (let position = 0; position < 5; position++) {
+      expect((await page.evaluate((p) => window.flyoutOf(p), position)).length).toBeGreaterThan(0);
+    }
     const variables = await page.evaluate(() => window.flyoutOf(5));
     expect(variables.filter((b) => b.startsWith('variables_get:'))).toEqual(['variables_get:angle', 'variables_get:speed']);
     expect(variables.some((b) => b.startsWith('variables_set:'))).toBe(true);
@@ -111,6 +115,7 @@ describeInBrowser('blocks in Chromium', () => {
       expect(field.value).toBe(30);
       await page.mouse.click(field.x, field.y);
       const dial = await page.waitForSelector('.blocklyDropDownDiv svg.evobotAngleDial', { state: 'visible' });
+      await page.waitForTimeout(400); // the drop-down slides into place
       const box = await dial.boundingBox();
       // The dial's right-hand edge: a quarter turn clockwise from straight ahead.
       await page.mouse.click(box.x + box.width * 0.9, box.y + box.height / 2);
