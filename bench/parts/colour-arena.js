@@ -1,0 +1,78 @@
+'use strict';
+// Colour-arena episodes per second: 300-step episodes of thesis-style colour programs (listings
+// 5.5 and 5.7 and Example 2 grammar mixes) through the evolver's fast path (createEvaluator),
+// compared with the ~203 behaviours/s of the thesis's NetLogo runs (Table 5.2: 93,750 in 516.74 s
+// is 181/s, 5,000 in 24.63 s is 203/s). The evaluator runs the same code as the replayed
+// animation (runEpisode with trace), so the display-equals-score rule holds at this speed.
+const fs = require('fs');
+const path = require('path');
+const lang = require('../../lang');
+const { createEvaluator } = require('../../sim/episode');
+
+const THESIS_PER_SECOND = 5000 / 24.63;
+const STEPS = 300;
+const SEEDS = [0, 1, 2, 3]; // the colour arena's four start poses
+const EXAMPLES = path.join(__dirname, '..', '..', 'examples');
+const MIXES = {
+  'colour-ahead? 55 [left 75]': 'ifelse (colour-ahead? 55) [ left 75 ] [ forward ]',
+  'Example 2 mix A': 'ifelse (ROBOT::COLOUR-AHEAD? 55) [ROBOT::LEFT 75] [ROBOT::FORWARD] ifelse (ROBOT::COLOUR-AHEAD? 15) [ROBOT::RIGHT 40] [ROBOT::FORWARD] ifelse (ROBOT::COLOUR-AHEAD? 95) [ROBOT::LEFT 20] [ROBOT::FORWARD]',
+  'Example 2 mix B': 'ifelse (ROBOT::COLOUR-AHEAD? 35) [ROBOT::RIGHT 65] [ROBOT::FORWARD] ROBOT::FORWARD ifelse (ROBOT::COLOUR-AHEAD? 5) [ROBOT::LEFT 15] [ROBOT::FORWARD] ROBOT::RIGHT 05',
+};
+
+function programs() {
+  const fromExamples = ['listing-5-5', 'listing-5-7'].map((name) => [name, fs.readFileSync(path.join(EXAMPLES, `${name}.txt`), 'utf8')]);
+  return [...fromExamples, ...Object.entries(MIXES)].map(([name, text]) => ({ name, compiled: lang.compile(lang.parse(text, { source: name })) }));
+}
+
+// CPU time of this process: on a shared machine other work inflates wall time, not this.
+function cpuSeconds(since) {
+  const used = process.cpuUsage(since);
+  return (used.user + used.system) / 1e6;
+}
+
+function measure(evaluators, compiled, minSeconds) {
+  let episodes = 0;
+  let cycles = 0;
+  const observe = {};
+  const wallStart = process.hrtime.bigint();
+  const cpuStart = process.cpuUsage();
+  while (cpuSeconds(cpuStart) < minSeconds) {
+    for (const evaluate of evaluators) {
+      evaluate(compiled);
+      episodes += 1;
+    }
+  }
+  const cpu = cpuSeconds(cpuStart);
+  const wall = Number(process.hrtime.bigint() - wallStart) / 1e9;
+  // How many of these episodes ended in an extrapolated periodic tail (one run per start).
+  for (const seed of SEEDS) {
+    createEvaluator({ arena: 'colour', steps: STEPS, seed, observe })(compiled);
+    if (observe.cycle) cycles += 1;
+  }
+  return { episodes, cpu, wall, cycles };
+}
+
+async function run({ quick, log }) {
+  const evaluators = SEEDS.map((seed) => createEvaluator({ arena: 'colour', steps: STEPS, seed }));
+  const list = programs();
+  for (const { compiled } of list) for (let i = 0; i < 50; i += 1) evaluators.forEach((e) => e(compiled)); // warm the JIT
+  let episodes = 0;
+  let cpu = 0;
+  let wall = 0;
+  const perProgram = {};
+  for (const { name, compiled } of list) {
+    const m = measure(evaluators, compiled, quick ? 0.2 : 1.5);
+    episodes += m.episodes;
+    cpu += m.cpu;
+    wall += m.wall;
+    perProgram[name] = Math.round(m.episodes / m.cpu);
+    log(`  ${name.padEnd(28)} ${String(perProgram[name]).padStart(7)} episodes/s  (periodic tail in ${m.cycles} of ${SEEDS.length} starts)`);
+  }
+  const episodesPerSecond = Math.round(episodes / cpu);
+  const ratioToThesis = Math.round((episodesPerSecond / THESIS_PER_SECOND) * 10) / 10;
+  log(`colour arena: ${episodesPerSecond} episodes/s of ${STEPS} steps per CPU second on one thread `
+    + `(${Math.round(episodes / wall)}/s wall clock) = ${ratioToThesis}× the thesis's ${Math.round(THESIS_PER_SECOND)}/s; target ≥ 10,000/s`);
+  return { episodesPerSecond, ratioToThesis, wallEpisodesPerSecond: Math.round(episodes / wall), steps: STEPS, programs: perProgram };
+}
+
+module.exports = { key: 'colourArena', title: 'colour arena episodes (sim)', run };
