@@ -22,6 +22,7 @@ const { createProjectSession } = require('./project-session');
 const { newProject } = require('./project-format');
 const { createFileActions } = require('./file-actions');
 const { createArenaActions } = require('./arena-actions');
+const { mountEvolvePanel } = require('./evolve/mount');
 
 const $ = (id) => document.getElementById(id);
 const PREFERENCES_KEY = 'evobot.preferences';
@@ -207,9 +208,12 @@ function startApp() {
 
   function readSetting(input, field, min, max) {
     const value = Number(input.value);
-    const ok = Number.isInteger(value) && value >= min && value <= max;
+    const ok = input.value.trim() !== '' && Number.isInteger(value) && value >= min && value <= max;
     input.setAttribute('aria-invalid', String(!ok));
-    if (!ok) return;
+    if (!ok) {
+      toast(t('badWholeNumber', { field: t(field === 'steps' ? 'maxSteps' : 'seed'), min, max }), true);
+      return;
+    }
     doc.project = { ...doc.project, run: { ...doc.project.run, [field]: value } };
     programChanged();
   }
@@ -292,8 +296,22 @@ function startApp() {
   loadProject(doc.project);
   fileActions.recover();
 
+  // The evolve panel (app/renderer/evolve/): a program it opens as blocks runs with its arena and settings.
+  const evolve = mountEvolvePanel({
+    Blockly, editor, i18n, button: $('btn-evolve'), container: document.querySelector('.workbench'),
+    program: () => completeProgram({ quiet: true }),
+    useRunSettings: ({ arena, steps, seed }) => {
+      doc.project = { ...doc.project, arena: { name: arena, custom: null }, run: { ...doc.project.run, steps, seed } };
+      $('steps-input').value = String(steps);
+      $('seed-input').value = String(seed);
+      arenaActions.showCurrent();
+      programChanged();
+    },
+  });
+  $('language-select').addEventListener('change', () => evolve.relabel());
+
   // A handle for tests and for curious teachers in the developer console.
-  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc };
+  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel };
 }
 
 startApp();

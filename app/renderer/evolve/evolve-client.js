@@ -1,0 +1,45 @@
+'use strict';
+// The panel's end of the evolution worker: start a job, hear its progress, stop it. Where no
+// worker can start (a file:// page) the same service runs on this thread, slower but working.
+const { createEvolveService } = require('./evolve-service');
+
+/**
+ * @param {{createWorker: () => Worker|null}} options
+ * @returns {{start(job, handlers): {stop()}, usesWorker: boolean}}
+ *   handlers: {onProgress(event), onBest(message), onDone(message), onError(message)}
+ */
+function createEvolveClient({ createWorker }) {
+  let worker = null;
+  try {
+    worker = createWorker();
+  } catch {
+    worker = null;
+  }
+  let handlers = null;
+  const receive = (message) => {
+    if (!handlers) return;
+    const current = handlers;
+    if (message.type === 'progress') current.onProgress(message.event);
+    else if (message.type === 'best') current.onBest(message);
+    else if (message.type === 'done' || message.type === 'error') {
+      handlers = null;
+      (message.type === 'done' ? current.onDone : current.onError)(message);
+    }
+  };
+  const local = worker ? null : createEvolveService({ post: receive });
+  if (worker) worker.onmessage = (event) => receive(event.data);
+  const send = (message) => (worker ? worker.postMessage(message) : local(message));
+
+  return {
+    get usesWorker() { return worker !== null; },
+    get running() { return handlers !== null; },
+    start(job, nextHandlers) {
+      if (handlers) throw new Error('an evolution is already running');
+      handlers = nextHandlers;
+      send({ type: 'start', job });
+      return { stop: () => send({ type: 'stop' }) };
+    },
+  };
+}
+
+module.exports = { createEvolveClient };

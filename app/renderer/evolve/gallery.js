@@ -1,0 +1,72 @@
+'use strict';
+// The gallery: one card per distinct behaviour (thumbnail with trail and heatmap, its score,
+// Watch / Open as blocks / Compare), the most interesting first and the least interesting at
+// the other end for contrast (thesis fig. 5.5). It only renders; the panel gives the actions.
+const { drawScene, fitTransform } = require('../../../sim/draw');
+const { getArena } = require('../../../sim/arenas');
+
+const THUMB = 132;
+
+/** The score as the arena's counters print it (whole numbers as they are, else one decimal). */
+const formatScore = (n) => (Number.isInteger(n) ? String(n) : n.toFixed(1));
+
+/** Draws a behaviour's first episode (trail and heatmap) into a size×size square of ctx. */
+function drawBehaviour(ctx, episode, { size, x = 0, y = 0, pixelRatio = 1 }) {
+  const arena = getArena(episode.arena);
+  const fit = fitTransform(arena, size, size, { x, y, margin: 2 });
+  drawScene(ctx, {
+    arena, result: episode, pixelRatio, scale: fit.scale, offset: { x: fit.offsetX, y: fit.offsetY },
+    show: { trail: true, heatmap: true, legend: false, robot: false, sensors: false, grid: false },
+  });
+}
+
+function button(doc, text, className, onClick) {
+  const b = doc.createElement('button');
+  b.type = 'button';
+  b.className = className;
+  b.textContent = text;
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+/**
+ * @param {HTMLElement} list where the cards go (emptied first)
+ * @param {Object[]} entries gallery entries from the evolution worker
+ * @param {{t, scoreName: string, pixelRatio?: number, onWatch, onOpen, onCompare, least?: boolean}} options
+ */
+function renderCards(list, entries, { t, scoreName, pixelRatio = 1, onWatch, onOpen, onCompare, least = false }) {
+  const doc = list.ownerDocument;
+  list.replaceChildren();
+  entries.forEach((entry, i) => {
+    const card = doc.createElement('li');
+    card.className = `ev-card${least ? ' least' : ''}`;
+    card.dataset.rank = String(i);
+    const canvas = doc.createElement('canvas');
+    canvas.width = THUMB * pixelRatio;
+    canvas.height = THUMB * pixelRatio;
+    canvas.style.width = `${THUMB}px`;
+    canvas.style.height = `${THUMB}px`;
+    canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', entry.phenotype);
+    drawBehaviour(canvas.getContext('2d'), entry.episodes[0], { size: THUMB * pixelRatio, pixelRatio });
+    canvas.addEventListener('click', () => onWatch(entry));
+    const score = doc.createElement('div');
+    score.className = 'ev-score';
+    score.innerHTML = `<span class="ev-place"></span> <span class="small"></span> <strong class="ev-score-value"></strong>`;
+    score.children[0].textContent = `#${i + 1}`;
+    score.children[1].textContent = scoreName;
+    score.children[2].textContent = formatScore(entry.score);
+    if (entry.episodes.some((e) => e.goalReached)) score.append(Object.assign(doc.createElement('span'), { className: 'ev-goal', textContent: '★' }));
+    const actions = doc.createElement('div');
+    actions.className = 'ev-card-actions';
+    actions.append(
+      button(doc, t('evWatch'), 'ev-watch', () => onWatch(entry)),
+      button(doc, t('evOpen'), 'ev-open go', () => onOpen(entry)),
+      button(doc, t('evCompare'), 'ev-compare-btn', () => onCompare(entry)),
+    );
+    card.append(canvas, score, actions);
+    list.append(card);
+  });
+}
+
+module.exports = { renderCards, drawBehaviour, formatScore, THUMB };

@@ -1,0 +1,298 @@
+'use strict';
+// The evolve panel: goal, arenas, grammar, settings → the evolution worker; while it runs, a
+// progress bar with time left, the live chart and the best behaviour replaying; when it ends,
+// the gallery. It only renders and asks: evolution runs in the worker, replays in the sim worker.
+const { parse, print } = require('../../../lang');
+const { listArenas } = require('../../../sim/arenas');
+const { PANEL_HTML } = require('./panel-markup');
+const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft } = require('./settings');
+const { toolboxGrammar } = require('./toolbox-grammar');
+const { lockedGrammarText } = require('./locks');
+const { drawFitnessChart, drawHistogram } = require('./chart');
+const { renderCards, formatScore } = require('./gallery');
+const { createReplayView } = require('./replay-view');
+const { renderCompare } = require('./compare');
+const { galleryFileName, gallerySheet, galleryJson, runJson } = require('./export');
+
+const SCORE_WORD = { maze: 'evScoreMaze', codelength: 'evScoreCodelength', food: 'evScoreFood' };
+const GOAL_WORD = { reach: 'evGoalReach', interesting: 'evGoalInteresting', food: 'evGoalFood' };
+
+/**
+ * @param {{root: HTMLElement, t, client, sim, shippedGrammars: Object<string,string>,
+ *   program: () => Object|null, workspaceJson: () => Object, level: () => string,
+ *   openProgram: (ast, {arena, steps, seed, comment}) => void, download: (blob, name) => void,
+ *   devicePixelRatio?: number, raf?: Function}} deps
+ */
+function createEvolvePanel(deps) {
+  const { root, t, client, sim, shippedGrammars } = deps;
+  root.innerHTML = PANEL_HTML;
+  const $ = (id) => root.querySelector(`#${id}`);
+  const form = $('ev-form');
+  const replayView = createReplayView({ canvas: $('ev-arena'), stage: root.querySelector('.ev-stage'), devicePixelRatio: deps.devicePixelRatio || 1, raf: deps.raf });
+  const state = { mode: 'evolve', running: null, job: null, history: [], gallery: null, result: null, compare: [], grammarName: 'toolbox' };
+
+  // Arenas: one checkbox each; the goal picks a sensible one.
+  for (const arena of listArenas()) {
+    const label = root.ownerDocument.createElement('label');
+    label.className = 'ev-arena-choice';
+    label.innerHTML = '<input type="checkbox" name="ev-arena"> <span></span>';
+    label.firstChild.value = arena.name;
+    label.lastChild.textContent = arena.title;
+    $('ev-arena-list').append(label);
+  }
+  const grammarSelect = $('ev-grammar');
+  const grammarOptions = [['toolbox', t('evGrammarToolbox')], ...Object.keys(shippedGrammars).map((n) => [n, n]), ['file', t('evGrammarFile')]];
+  for (const [value, text] of grammarOptions) grammarSelect.append(new Option(text, value));
+
+  const goal = () => form.querySelector('input[name="ev-goal"]:checked').value;
+  const chosenArenas = () => [...form.querySelectorAll('input[name="ev-arena"]:checked')].map((i) => i.value);
+
+  function useGrammar(name) {
+    state.grammarName = name;
+    grammarSelect.value = name;
+    $('ev-grammar-text').value = name === 'toolbox' ? toolboxGrammar(deps.level()).text : shippedGrammars[name];
+  }
+
+  function fillDefaults() {
+    const values = defaultSettings(goal(), Number($('ev-duration').value));
+    for (const key of Object.keys(EXPERT_FIELDS)) $(`ev-${key}`).value = String(values[key]);
+    $('ev-duration-label').textContent = t('evDurations')[Number($('ev-duration').value)];
+  }
+
+  function chooseGoal() {
+    const g = GOALS[goal()];
+    for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = g.arenas.includes(box.value);
+    useGrammar(g.grammar);
+    fillDefaults();
+    replayView.showArena(g.arenas[0]);
+  }
+
+  function setMode(mode) {
+    state.mode = mode;
+    $('ev-mode-evolve').setAttribute('aria-selected', String(mode === 'evolve'));
+    $('ev-mode-explore').setAttribute('aria-selected', String(mode === 'explore'));
+    root.querySelector('.ev-evolve-only').hidden = mode !== 'evolve';
+    root.querySelector('.ev-explore-only').hidden = mode !== 'explore';
+    root.querySelector('[data-ev-i18n="evGo"]').textContent = mode === 'evolve' ? t('evGo') : t('evExploreGo');
+  }
+
+  function showFieldError(err) {
+    for (const input of form.querySelectorAll('[aria-invalid="true"]')) input.setAttribute('aria-invalid', 'false');
+    $('ev-form-error').textContent = err ? err.message : '';
+    if (!err) return;
+    const input = err.field && $(`ev-${err.field}`);
+    if (input) {
+      input.setAttribute('aria-invalid', 'true');
+      if (input.closest('details')) input.closest('details').open = true;
+      input.focus();
+    }
+  }
+
+  /** The program text of the workspace, or a FieldError saying why there is none. */
+  function myProgram() {
+    const ast = deps.program();
+    if (!ast || (ast.body.length === 0 && ast.procedures.length === 0)) throw new FieldError('start-mine', t('evNeedProgram'));
+    return ast;
+  }
+
+  function formJob() {
+    let grammarText = $('ev-grammar-text').value;
+    if (state.mode === 'evolve' && $('ev-use-locks').checked) {
+      const ast = myProgram();
+      grammarText = lockedGrammarText(ast, deps.workspaceJson(), toolboxGrammar(deps.level()).object);
+    }
+    const values = Object.fromEntries(Object.keys(EXPERT_FIELDS).map((key) => [key, $(`ev-${key}`).value]));
+    return buildJob({
+      mode: state.mode, goal: goal(), arenas: chosenArenas(), grammarText, values,
+      startProgram: state.mode === 'evolve' && $('ev-start-mine').checked ? print(myProgram()) : undefined,
+      samples: $('ev-samples').value,
+      angleProgram: state.mode === 'explore' && $('ev-angles').checked ? print(myProgram()) : undefined,
+    });
+  }
+
+  const scoreName = () => t(SCORE_WORD[state.job.replay.fitness]);
+
+  function progressTotal(job) {
+    return job.kind === 'explore' ? job.settings.samples : (job.settings.runs || 1) * ((job.settings.generations ?? 50) + 1);
+  }
+
+  function onProgress(event) {
+    const job = state.job;
+    if (event.type === 'generation') {
+      state.history.push({ run: event.run, generation: event.generation, best: event.best, mean: event.mean });
+      const done = state.history.length;
+      const left = timeLeft(event, { runs: job.settings.runs || 1, generations: job.settings.generations ?? 50 });
+      $('ev-progress').value = done / progressTotal(job);
+      $('ev-progress-text').textContent = t('evProgress', { generation: event.generation, run: event.run + 1, best: formatScore(event.best ?? 0), left: Math.ceil(left ?? 0) });
+      drawChart();
+    } else if (event.type === 'explore') {
+      $('ev-progress').value = event.done / event.samples;
+      const left = event.done ? (event.elapsed / event.done) * (event.samples - event.done) : 0;
+      $('ev-progress-text').textContent = t('evExploreProgress', { done: event.done, samples: event.samples, best: formatScore(event.best ?? 0), left: Math.ceil(left) });
+    }
+  }
+
+  function drawChart() {
+    const canvas = $('ev-chart');
+    drawFitnessChart(canvas.getContext('2d'), state.history, { width: canvas.width, height: canvas.height, label: t('evGenerations') });
+  }
+
+  function watch(episode, phenotype, caption) {
+    replayView.play(episode, state.job.replay.arenas[0]);
+    $('ev-watch-caption').textContent = caption;
+    $('ev-watch-program').textContent = print(parse(phenotype, { source: 'behaviour' }));
+  }
+
+  async function watchEntry(entry) {
+    const { replay } = state.job;
+    const episode = await sim.run({ program: parse(entry.phenotype, { source: 'behaviour' }), arena: entry.episodes[0].arena, profile: {}, seed: replay.seed, steps: replay.steps });
+    watch(episode, entry.phenotype, t('evWatching', { score: formatScore(entry.score), name: scoreName() }));
+  }
+
+  function openEntry(entry) {
+    const { replay } = state.job;
+    const found = entry.found ? t('evFoundAt', { run: entry.found.run + 1, generation: entry.found.generation }) : '';
+    const comment = t('evComment', {
+      grammar: state.job.grammarLabel, goal: t(GOAL_WORD[state.job.goal]), found, score: formatScore(entry.score), name: scoreName(),
+    });
+    deps.openProgram(parse(entry.phenotype, { source: 'behaviour' }), { arena: replay.arenas[0], steps: replay.steps, seed: replay.seed, comment });
+  }
+
+  function compareEntry(entry) {
+    state.compare = [...state.compare.filter((e) => e !== entry), entry].slice(-2);
+    const box = $('ev-compare');
+    box.hidden = false;
+    box.replaceChildren();
+    const doc = root.ownerDocument;
+    const heading = doc.createElement('h4');
+    heading.textContent = state.compare.length < 2 ? t('evComparePickAnother') : t('evCompareTitle');
+    box.append(heading);
+    box.append(renderCompare(doc, state.compare, { scoreName: scoreName(), pixelRatio: deps.devicePixelRatio || 1 }));
+  }
+
+  function showGallery() {
+    const { top, bottom } = state.gallery;
+    const actions = { t, scoreName: scoreName(), pixelRatio: deps.devicePixelRatio || 1, onWatch: watchEntry, onOpen: openEntry, onCompare: compareEntry };
+    renderCards($('ev-top'), top, actions);
+    renderCards($('ev-bottom'), bottom, { ...actions, least: true });
+    $('ev-gallery-count').textContent = t('evGalleryCount', { n: top.length });
+    for (const id of ['ev-export-sheet', 'ev-export-json', 'ev-export-run']) $(id).disabled = top.length === 0;
+    const histogram = $('ev-histogram');
+    histogram.hidden = state.job.kind !== 'explore';
+    if (!histogram.hidden) {
+      drawHistogram(histogram.getContext('2d'), state.result.scores || top.concat(bottom).map((e) => e.score), { width: histogram.width, height: histogram.height, label: scoreName() });
+    }
+  }
+
+  function finish(message) {
+    state.running = null;
+    $('ev-go').disabled = false;
+    $('ev-stop').disabled = true;
+    root.classList.remove('running');
+    if (message.type === 'error') {
+      $('ev-progress-text').textContent = '';
+      showFieldError(new FieldError(message.field, message.message));
+      return;
+    }
+    state.result = message.result;
+    state.gallery = message.gallery;
+    $('ev-progress').value = 1;
+    $('ev-progress-text').textContent = t(message.result.cancelled ? 'evStopped' : 'evFinished', { n: message.gallery.top.length });
+    showGallery();
+    const best = message.gallery.top[0];
+    if (best) watchEntry(best);
+  }
+
+  function start() {
+    if (state.running) return;
+    let job;
+    try {
+      job = formJob();
+    } catch (err) {
+      if (!(err instanceof FieldError) && !(err && err.userFacing)) throw err;
+      showFieldError(err instanceof FieldError ? err : new FieldError(null, err.message));
+      return;
+    }
+    showFieldError(null);
+    state.job = { ...job, goal: goal(), grammarLabel: $('ev-use-locks').checked && state.mode === 'evolve' ? t('evGrammarLocked') : grammarSelect.selectedOptions[0].textContent };
+    state.history = [];
+    state.compare = [];
+    $('ev-compare').hidden = true;
+    $('ev-progress').value = 0;
+    $('ev-progress-text').textContent = t('evStarting');
+    drawChart();
+    replayView.showArena(job.replay.arenas[0]);
+    $('ev-go').disabled = true;
+    $('ev-stop').disabled = false;
+    root.classList.add('running');
+    state.running = client.start(job, {
+      onProgress,
+      onBest: (m) => watch(m.episode, m.phenotype, t('evBestSoFar', { score: formatScore(m.fitness), name: scoreName() })),
+      onDone: finish,
+      onError: finish,
+    });
+  }
+
+  function stop() {
+    if (!state.running) return;
+    state.running.stop();
+    $('ev-stop').disabled = true;
+    $('ev-progress-text').textContent = t('evStopping');
+  }
+
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    start();
+  });
+  $('ev-stop').addEventListener('click', stop);
+  for (const radio of form.querySelectorAll('input[name="ev-goal"]')) radio.addEventListener('change', chooseGoal);
+  $('ev-duration').addEventListener('input', fillDefaults);
+  $('ev-mode-evolve').addEventListener('click', () => setMode('evolve'));
+  $('ev-mode-explore').addEventListener('click', () => setMode('explore'));
+  grammarSelect.addEventListener('change', () => {
+    if (grammarSelect.value === 'file') {
+      grammarSelect.value = state.grammarName;
+      $('ev-grammar-file').click();
+      return;
+    }
+    useGrammar(grammarSelect.value);
+  });
+  $('ev-grammar-file').addEventListener('change', async () => {
+    const file = $('ev-grammar-file').files[0];
+    if (!file) return;
+    $('ev-grammar-text').value = await file.text();
+    root.querySelector('.ev-teacher').open = true;
+  });
+  const download = (build, kind) => async () => {
+    const blob = await build();
+    deps.download(blob, galleryFileName(state.job, kind));
+  };
+  $('ev-export-sheet').addEventListener('click', download(() => gallerySheet(root.ownerDocument, state.gallery, { scoreName: scoreName() }), 'png'));
+  $('ev-export-json').addEventListener('click', download(() => galleryJson(state.job, state.gallery), 'gallery.json'));
+  $('ev-export-run').addEventListener('click', download(() => runJson(state.job, state.result, state.gallery), 'run.json'));
+
+  chooseGoal();
+  setMode('evolve');
+
+  return {
+    state,
+    start,
+    stop,
+    /** Shows the panel; the toolbox grammar follows the level the child has now. */
+    open() {
+      root.hidden = false;
+      if (state.grammarName === 'toolbox') useGrammar('toolbox');
+      drawChart();
+    },
+    close() { root.hidden = true; },
+    /** Words changed language: labels that JS wrote. */
+    relabel() {
+      fillDefaults();
+      setMode(state.mode);
+      grammarSelect.options[0].textContent = t('evGrammarToolbox');
+      grammarSelect.options[grammarSelect.options.length - 1].textContent = t('evGrammarFile');
+    },
+  };
+}
+
+module.exports = { createEvolvePanel };

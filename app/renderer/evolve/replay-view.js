@@ -1,0 +1,48 @@
+'use strict';
+// The panel's own arena picture: replays an episode the evolution worker computed (the best so
+// far, or a gallery card) with the app's player and arena view, so it looks like a normal run.
+const { createPlayer } = require('../player');
+const { createArenaView } = require('../arena-view');
+const { getArena } = require('../../../sim/arenas');
+const { makeProfile } = require('../../../sim/profile');
+
+const REPLAY_SPEED = 5; // 'faster': a 300-step episode plays in a few seconds
+
+function createReplayView({ canvas, stage, devicePixelRatio = 1, raf = requestAnimationFrame }) {
+  const view = createArenaView({ canvas, stage, devicePixelRatio, maxHeight: () => 260 });
+  const profile = makeProfile({});
+  const show = { trail: true, heatmap: true, sensors: false, legend: false };
+  let arena = null;
+  let scheduled = false;
+  const player = createPlayer({ onChange: () => schedule() });
+  player.setSpeed(REPLAY_SPEED);
+
+  function schedule() {
+    if (scheduled) return;
+    scheduled = true;
+    raf(loop);
+  }
+  function loop() {
+    scheduled = false;
+    player.tick();
+    if (arena) view.show({ arena, profile, show, replay: player });
+    if (player.state === 'playing') schedule();
+  }
+
+  return {
+    player,
+    /** @param {{frames, result}} episode @param {string} arenaName */
+    play(episode, arenaName) {
+      arena = getArena(arenaName);
+      player.load(episode);
+      player.play();
+    },
+    /** The arena with no robot path yet (before the first behaviour arrives). */
+    showArena(arenaName) {
+      arena = getArena(arenaName);
+      player.clear();
+    },
+  };
+}
+
+module.exports = { createReplayView };

@@ -1,0 +1,95 @@
+'use strict';
+// The evolve panel's words in the app's three languages, kept here (not in app/renderer/msg)
+// so the panel's words travel with the panel. Elements name them with data-ev-i18n (text) and
+// data-ev-i18n-aria (aria-label); the language is the app's (i18n.language).
+const WORDS = {
+  en: {
+    evolve: 'Evolve', evTitle: 'Let evolution write a program', evModeEvolve: 'Evolve', evModeExplore: 'Explore',
+    evClose: 'Back to my blocks', evGoal: 'What should the robot do?', evGoalReach: 'Reach the goal',
+    evGoalInteresting: 'Do something interesting', evGoalFood: 'Eat the food', evArenas: 'Where?',
+    evGrammar: 'Which blocks may evolution use?', evGrammarToolbox: 'Use the blocks in my toolbox', evGrammarFile: 'A grammar file…',
+    evGrammarLocked: 'my locked blocks + my toolbox', evGrammarText: 'Grammar (for teachers, editable)',
+    evHowLong: 'How long to search', evDurations: ['a quick look', 'a short while', 'a while', 'a long time', 'as long as the thesis'],
+    evStartMine: 'Start from my program', evUseLocks: 'Keep my locked blocks, evolve the rest',
+    evSamples: 'How many programs', evAngles: 'Try random turn angles of my program', evExpert: 'Expert settings',
+    evGo: 'Evolve!', evExploreGo: 'Explore!', evStop: 'Stop and keep', evIdle: 'Pick a goal and press Evolve!',
+    evStarting: 'Getting ready…', evStopping: 'Stopping after this generation…', evBest: 'best', evMean: 'mean',
+    evProgress: 'Generation {generation} of run {run} · best {best} · about {left} s left',
+    evExploreProgress: '{done} of {samples} programs · best {best} · about {left} s left',
+    evFinished: 'Done! {n} different behaviours in the gallery.', evStopped: 'Stopped. {n} different behaviours kept in the gallery.',
+    evGenerations: 'generations', evBestSoFar: 'Best so far: {name} {score}', evWatching: 'Watching: {name} {score}',
+    evGalleryTitle: 'Gallery', evGalleryCount: '{n} behaviours, best first', evLeast: 'Least interesting',
+    evExportSheet: 'Save gallery picture', evExportJson: 'Save gallery (JSON)', evExportRun: 'Save the whole run',
+    evWatch: 'Watch', evOpen: 'Open as blocks', evCompare: 'Compare', evCompareTitle: 'Side by side',
+    evComparePickAnother: 'Pick one more behaviour to compare', evScoreMaze: 'fitness', evScoreCodelength: 'codelength', evScoreFood: 'food',
+    evNeedProgram: 'Build a program with blocks first.', evFoundAt: ', run {run}, generation {generation}',
+    evComment: 'Found by evolution: {goal}, grammar "{grammar}"{found}, {name} {score}.',
+    evLock: 'Lock for evolution', evUnlock: 'Unlock for evolution',
+    evHint: 'Press Evolve to let evolution write programs for you. The robot connection is coming soon.',
+  },
+  de: {
+    evolve: 'Evolution', evTitle: 'Lass die Evolution ein Programm schreiben', evModeEvolve: 'Evolution', evModeExplore: 'Erkunden',
+    evClose: 'Zurück zu meinen Blöcken', evGoal: 'Was soll der Roboter tun?', evGoalReach: 'Das Ziel erreichen',
+    evGoalInteresting: 'Etwas Interessantes tun', evGoalFood: 'Das Futter fressen', evArenas: 'Wo?',
+    evGrammar: 'Welche Blöcke darf die Evolution nehmen?', evGrammarToolbox: 'Die Blöcke aus meinem Werkzeugkasten', evGrammarFile: 'Eine Grammatik-Datei…',
+    evGrammarLocked: 'meine gesperrten Blöcke + mein Werkzeugkasten', evGrammarText: 'Grammatik (für Lehrkräfte, änderbar)',
+    evHowLong: 'Wie lange suchen', evDurations: ['kurz reinschauen', 'ein Weilchen', 'eine Weile', 'lange', 'so lange wie in der Doktorarbeit'],
+    evStartMine: 'Mit meinem Programm anfangen', evUseLocks: 'Gesperrte Blöcke behalten, den Rest entwickeln',
+    evSamples: 'Wie viele Programme', evAngles: 'Zufällige Drehwinkel meines Programms probieren', evExpert: 'Einstellungen für Profis',
+    evGo: 'Los!', evExploreGo: 'Erkunden!', evStop: 'Anhalten und behalten', evIdle: 'Wähle ein Ziel und drücke Los!',
+    evStarting: 'Einen Moment…', evStopping: 'Hält nach dieser Generation an…', evBest: 'beste', evMean: 'Mittel',
+    evProgress: 'Generation {generation} von Lauf {run} · beste {best} · noch etwa {left} s',
+    evExploreProgress: '{done} von {samples} Programmen · beste {best} · noch etwa {left} s',
+    evFinished: 'Fertig! {n} verschiedene Verhalten in der Galerie.', evStopped: 'Angehalten. {n} verschiedene Verhalten in der Galerie.',
+    evGenerations: 'Generationen', evBestSoFar: 'Bisher am besten: {name} {score}', evWatching: 'Du siehst: {name} {score}',
+    evGalleryTitle: 'Galerie', evGalleryCount: '{n} Verhalten, das beste zuerst', evLeast: 'Am wenigsten interessant',
+    evExportSheet: 'Galerie als Bild speichern', evExportJson: 'Galerie speichern (JSON)', evExportRun: 'Den ganzen Lauf speichern',
+    evWatch: 'Ansehen', evOpen: 'Als Blöcke öffnen', evCompare: 'Vergleichen', evCompareTitle: 'Nebeneinander',
+    evComparePickAnother: 'Wähle noch ein Verhalten zum Vergleichen', evScoreMaze: 'Fitness', evScoreCodelength: 'Codelänge', evScoreFood: 'Futter',
+    evNeedProgram: 'Baue zuerst ein Programm aus Blöcken.', evFoundAt: ', Lauf {run}, Generation {generation}',
+    evComment: 'Von der Evolution gefunden: {goal}, Grammatik „{grammar}“{found}, {name} {score}.',
+    evLock: 'Für die Evolution sperren', evUnlock: 'Für die Evolution freigeben',
+    evHint: 'Drücke Evolution, dann schreibt die Evolution Programme für dich. Die Roboter-Verbindung kommt bald.',
+  },
+  fr: {
+    evolve: 'Évoluer', evTitle: "Laisse l'évolution écrire un programme", evModeEvolve: 'Évoluer', evModeExplore: 'Explorer',
+    evClose: 'Retour à mes blocs', evGoal: 'Que doit faire le robot ?', evGoalReach: 'Atteindre le but',
+    evGoalInteresting: 'Faire quelque chose d’intéressant', evGoalFood: 'Manger la nourriture', evArenas: 'Où ?',
+    evGrammar: "Quels blocs l'évolution peut-elle utiliser ?", evGrammarToolbox: 'Les blocs de ma boîte à outils', evGrammarFile: 'Un fichier de grammaire…',
+    evGrammarLocked: 'mes blocs verrouillés + ma boîte à outils', evGrammarText: 'Grammaire (pour les enseignants, modifiable)',
+    evHowLong: 'Combien de temps chercher', evDurations: ['un coup d’œil', 'un petit moment', 'un moment', 'longtemps', 'aussi longtemps que la thèse'],
+    evStartMine: 'Partir de mon programme', evUseLocks: 'Garder mes blocs verrouillés, faire évoluer le reste',
+    evSamples: 'Combien de programmes', evAngles: 'Essayer des angles au hasard dans mon programme', evExpert: 'Réglages experts',
+    evGo: 'Évoluer !', evExploreGo: 'Explorer !', evStop: 'Arrêter et garder', evIdle: 'Choisis un but et appuie sur Évoluer !',
+    evStarting: 'Préparation…', evStopping: "Arrêt après cette génération…", evBest: 'meilleur', evMean: 'moyenne',
+    evProgress: 'Génération {generation} du tour {run} · meilleur {best} · encore environ {left} s',
+    evExploreProgress: '{done} sur {samples} programmes · meilleur {best} · encore environ {left} s',
+    evFinished: 'Fini ! {n} comportements différents dans la galerie.', evStopped: 'Arrêté. {n} comportements différents gardés dans la galerie.',
+    evGenerations: 'générations', evBestSoFar: 'Le meilleur pour l’instant : {name} {score}', evWatching: 'Tu regardes : {name} {score}',
+    evGalleryTitle: 'Galerie', evGalleryCount: '{n} comportements, le meilleur d’abord', evLeast: 'Les moins intéressants',
+    evExportSheet: 'Enregistrer l’image de la galerie', evExportJson: 'Enregistrer la galerie (JSON)', evExportRun: 'Enregistrer toute la recherche',
+    evWatch: 'Regarder', evOpen: 'Ouvrir en blocs', evCompare: 'Comparer', evCompareTitle: 'Côte à côte',
+    evComparePickAnother: 'Choisis encore un comportement à comparer', evScoreMaze: 'fitness', evScoreCodelength: 'longueur de code', evScoreFood: 'nourriture',
+    evNeedProgram: "Construis d'abord un programme avec des blocs.", evFoundAt: ', tour {run}, génération {generation}',
+    evComment: "Trouvé par l'évolution : {goal}, grammaire « {grammar} »{found}, {name} {score}.",
+    evLock: "Verrouiller pour l'évolution", evUnlock: "Déverrouiller pour l'évolution",
+    evHint: "Appuie sur Évoluer : l'évolution écrit des programmes pour toi. La connexion au robot arrive bientôt.",
+  },
+};
+
+/** @param {{language: string}} i18n the app's i18n (its language is followed live) */
+function createEvolveWords(i18n) {
+  const t = (key, vars = {}) => {
+    const text = (WORDS[i18n.language] || WORDS.en)[key] ?? WORDS.en[key] ?? key;
+    return typeof text === 'string' ? text.replace(/\{(\w+)\}/g, (_, name) => String(vars[name] ?? '')) : text;
+  };
+  return {
+    t,
+    apply(root) {
+      for (const el of root.querySelectorAll('[data-ev-i18n]')) el.textContent = t(el.dataset.evI18n);
+      for (const el of root.querySelectorAll('[data-ev-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.evI18nAria));
+    },
+  };
+}
+
+module.exports = { createEvolveWords, WORDS };
