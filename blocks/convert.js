@@ -174,7 +174,8 @@ function astToWorkspace(program) {
     }
   }
 
-  const top = [withBody(blockOf(null, 'evobot_program'), 'DO', program.body)];
+  // The program block stands for the Program node itself, so it keeps the Program's id.
+  const top = [withBody(blockOf(program, 'evobot_program'), 'DO', program.body)];
   for (const procedure of program.procedures) {
     top.push(withBody(blockOf(procedure, 'procedures_defnoreturn', () => ({
       fields: { NAME: procedure.name },
@@ -369,7 +370,8 @@ function workspaceToAst(workspace) {
       .map((p) => canonicalName(block, typeof p === 'string' ? p : p.name, 'parameter'));
     procedures.push(node(block, { type: 'Procedure', name, params, body: body(block, 'STACK') }));
   }
-  return { type: 'Program', body: programs.length ? body(programs[0], 'DO') : [], procedures };
+  if (programs.length === 0) return { type: 'Program', body: [], procedures };
+  return node(programs[0], { type: 'Program', body: body(programs[0], 'DO'), procedures });
 }
 
 const STATEMENT_TYPES = new Set(['evobot_if', 'evobot_ifelse', 'evobot_repeat', 'evobot_forever', 'evobot_while',
