@@ -8,6 +8,8 @@ const { builtIn, builtInWords } = require('./vocabulary');
 const { closestWord } = require('./words');
 
 const COMPARISONS = new Set(['<', '>', '=', '<=', '>=', '!=']);
+// Deeper nesting than this is surely a mistake, and would otherwise overflow the JS stack.
+const MAX_NESTING = 200;
 const ARG_WORDS = { degrees: 'a number of degrees', ms: 'a number of milliseconds', colour: 'a colour (a name like green or a NetLogo number like 55)' };
 
 function describe(token) {
@@ -28,6 +30,19 @@ class Parser {
     this.pos = 0;
     this.procedures = this.collectProcedures();
     this.lastStatement = null;
+    this.nesting = 0;
+  }
+
+  // Runs parse() one nesting level deeper (blocks, parentheses, prefix operators).
+  nested(token, parse) {
+    if (++this.nesting > MAX_NESTING) throw this.tooDeep(token);
+    const result = parse();
+    this.nesting--;
+    return result;
+  }
+
+  tooDeep(token) {
+    return this.fail(token, `more than ${MAX_NESTING} levels of nesting here; split the program into procedures`, 'less nesting');
   }
 
   peek() { return this.tokens[this.pos]; }
@@ -114,6 +129,10 @@ class Parser {
   parseBlock(owner) {
     const open = this.peek();
     if (open.type !== '[') throw this.expected(open, `'[' to start the commands of '${owner}'`);
+    return this.nested(open, () => this.blockBody(open));
+  }
+
+  blockBody(open) {
     this.advance();
     const body = [];
     this.lastStatement = null;
@@ -287,13 +306,19 @@ class Parser {
     return this.parseOr();
   }
 
+  // Left-associative chain `a op b op c`; each operator makes the tree one level deeper, so it
+  // counts as nesting too (the compiler and printer recurse over the tree).
   binaryLevel(parseOperand, matches) {
     let left = parseOperand();
+    let chain = 0;
     while (matches(this.peek())) {
       const op = this.advance();
+      if (++this.nesting > MAX_NESTING) throw this.tooDeep(op);
+      chain++;
       const right = parseOperand();
       left = { type: 'Binary', op: op.type === 'word' ? op.word : op.text, left, right, loc: left.loc };
     }
+    this.nesting -= chain;
     return left;
   }
 
@@ -327,7 +352,7 @@ class Parser {
   // An operand that must be there: a clear error instead of a confusing one further on.
   parseOperand(parse, after) {
     if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `a value after ${after}`);
-    return parse();
+    return this.nested(this.peek(), parse);
   }
 
   parseUnary() {

@@ -89,6 +89,23 @@ describe('compile checks ASTs made elsewhere (blocks)', () => {
   });
 });
 
+describe('absurd nesting is a LangError, not a JavaScript stack overflow', () => {
+  test.each([
+    ['nested blocks', 'repeat 2 ['.repeat(3000) + ']'.repeat(3000)],
+    ['nested parentheses', 'set x ' + '('.repeat(3000) + '1' + ')'.repeat(3000)],
+    ['a chain of prefix operators', 'set x ' + 'not '.repeat(3000) + 'true'],
+    ['a very long operator chain', 'set x ' + '1 + '.repeat(3000) + '1'],
+  ])('%s', (_, text) => {
+    const err = parseError(text);
+    expect(err).toBeInstanceOf(LangError);
+    expect(err.message).toMatch(/more than 200 levels of nesting/);
+  });
+
+  test('ordinary depth is fine', () => {
+    expect(() => compile(parse('set x ' + '(1 + '.repeat(50) + '1' + ')'.repeat(50)))).not.toThrow();
+  });
+});
+
 describe('damaged programs', () => {
   test('any edit of an example either parses or gives a positioned LangError, never another error', () => {
     const fs = require('fs');
