@@ -82,8 +82,33 @@ function switchLanguage(Blockly, workspace, locale, { level = 'beginner' } = {})
   workspace.updateToolbox(toolbox({ level, locale }));
 }
 
+/**
+ * Toolbox search as the child types: a first "Search results" category with the level's
+ * matching blocks, opened; an empty query puts the plain toolbox back.
+ */
+function searchToolbox(workspace, query, { level = 'beginner', locale = 'en' } = {}) {
+  workspace.updateToolbox(toolbox({ level, locale, search: query }));
+  const box = workspace.getToolbox();
+  if (query.trim()) box.selectItemByPosition(0);
+  else box.clearSelection();
+}
+
+/**
+ * Workspace search: the ids of the blocks whose words, numbers or names match, in
+ * workspace order; the `index`-th match (wrapping round) is selected and scrolled to.
+ */
+function searchWorkspace(Blockly, workspace, query, { locale = 'en', index = 0 } = {}) {
+  const ids = findBlocksInWorkspace(Blockly.serialization.workspaces.save(workspace), query, { locale });
+  if (ids.length) {
+    const id = ids[((index % ids.length) + ids.length) % ids.length];
+    Blockly.common.setSelected(workspace.getBlockById(id));
+    workspace.centerOnBlock(id);
+  }
+  return ids;
+}
+
 module.exports = {
-  defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, ourMessages, LOCALES, LEVELS,
+  defineBlocks, injectOptions, setupWorkspace, switchLanguage, searchToolbox, searchWorkspace, setLocale, ourMessages, LOCALES, LEVELS,
   toolbox, toolboxBlockTypes, wordForBlockType, primitiveBlock, blockDefinitions, themeDefinition,
   astToWorkspace, workspaceToAst, BlocksError, searchBlockTypes, findBlocksInWorkspace, explainProblem,
 };

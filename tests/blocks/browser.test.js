@@ -125,6 +125,26 @@ describeInBrowser('blocks in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
+  test('toolbox search opens a results category; workspace search selects the matching block', async () => {
+    await page.evaluate((program) => window.loadText(program), PROGRAM);
+    const found = await page.evaluate(() => {
+      window.blocks.searchToolbox(window.workspace, 'links', { level: 'expert', locale: 'de' });
+      const toolbox = window.workspace.getToolbox();
+      return { first: window.categoryNames()[0], flyout: toolbox.getFlyout().getWorkspace().getTopBlocks(true).map((b) => b.type) };
+    });
+    expect(found).toEqual({ first: 'Suchergebnisse', flyout: ['evobot_left', 'evobot_left_by'] });
+    expect(await page.evaluate(() => {
+      window.blocks.searchToolbox(window.workspace, '', { level: 'expert', locale: 'de' });
+      return window.categoryNames()[0];
+    })).toBe('Bewegung');
+    const selected = await page.evaluate(() => {
+      const ids = window.blocks.searchWorkspace(window.Blockly, window.workspace, 'Hindernis', { locale: 'de' });
+      return { ids: ids.length, type: window.Blockly.common.getSelected().type };
+    });
+    expect(selected).toEqual({ ids: 1, type: 'evobot_obstacle_ahead' });
+    expect(problems).toEqual([]);
+  });
+
   test('switching language relabels the blocks and the toolbox', async () => {
     await page.evaluate((program) => window.loadText(program), PROGRAM);
     const before = await page.evaluate(() => window.workspace.getAllBlocks(true).map((b) => b.toString()).join(' | '));
