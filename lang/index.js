@@ -6,5 +6,8 @@ const { print, printExpr } = require('./printer');
 const { compile } = require('./compiler');
 const { createMachine, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP } = require('./machine');
 const { LangError } = require('./errors');
+const { disassemble } = require('./disassemble');
 
-module.exports = { parse, print, printExpr, compile, createMachine, LangError, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP };
+module.exports = {
+  parse, print, printExpr, compile, createMachine, disassemble, LangError, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP,
+};
