@@ -16,7 +16,7 @@ function translateRows(rows, legend, name) {
   }).join(''));
 }
 
-function trailArena({ name, title, description, rows }) {
+function gridArena({ name, title, description, grid, wrap, start }) {
   return {
     format: 'evobot-arena',
     version: 1,
@@ -24,13 +24,18 @@ function trailArena({ name, title, description, rows }) {
     title,
     description,
     kind: 'grid',
-    width: rows[0].length,
-    height: rows.length,
+    width: grid[0].length,
+    height: grid.length,
     cellSize: GRID_CELL_CM,
-    wrap: true,
-    grid: translateRows(rows, TRAIL_TO_ARENA, name),
-    start: [{ x: 0, y: 0, heading: 0 }],
+    wrap,
+    grid,
+    start: [start],
   };
+}
+
+function trailArena({ name, title, description, rows }) {
+  const grid = translateRows(rows, TRAIL_TO_ARENA, name);
+  return gridArena({ name, title, description, grid, wrap: true, start: { x: 0, y: 0, heading: 0 } });
 }
 
 /** The heading that points from an entrance gap in the outer wall into the maze. */
@@ -46,20 +51,8 @@ function mazeArena({ name, title, description, rows }) {
   const grid = translateRows(rows, MAZE_TO_ARENA, name);
   const y = grid.findIndex((row) => row.includes('E'));
   const x = grid[y].indexOf('E');
-  return {
-    format: 'evobot-arena',
-    version: 1,
-    name,
-    title,
-    description,
-    kind: 'grid',
-    width: grid[0].length,
-    height: grid.length,
-    cellSize: GRID_CELL_CM,
-    wrap: false,
-    grid,
-    start: [{ x, y, heading: headingInto(x, y, grid[0].length, grid.length) }],
-  };
+  const start = { x, y, heading: headingInto(x, y, grid[0].length, grid.length) };
+  return gridArena({ name, title, description, grid, wrap: false, start });
 }
 
 module.exports = { trailArena, mazeArena };
