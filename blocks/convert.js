@@ -8,6 +8,7 @@ const { shadowFor } = require('./shadows');
 const { arrangeColumn } = require('./layout');
 const { COLOUR_NAMES } = require('../lang/colours');
 const { builtIn } = require('../lang/vocabulary');
+const { checkWorkspaceShape } = require('./workspace-shape');
 
 const COLOURS = new Set(COLOUR_NAMES);
 const BINARY_BLOCK = new Map([
@@ -236,11 +237,8 @@ function canonicalName(block, text, what) {
  * are left out, as in Scratch. Disabled statement blocks are skipped.
  */
 function workspaceToAst(workspace) {
-  if (!workspace || typeof workspace !== 'object' || Array.isArray(workspace)) {
-    throw new BlocksError(null, 'expected a workspace JSON object (as Blockly.serialization.workspaces.save makes)');
-  }
+  checkWorkspaceShape(workspace);
   const tops = workspace.blocks && workspace.blocks.blocks;
-  if (tops !== undefined && !Array.isArray(tops)) throw new BlocksError(null, "'blocks.blocks' must be an array of blocks");
   const variableNames = new Map((workspace.variables || []).map((v) => [v.id, v.name]));
 
   function variableName(block) {
@@ -299,7 +297,8 @@ function workspaceToAst(workspace) {
         return node(block, { type: 'Set', name: variableName(block), value: child(block, 'VALUE', true) });
       case 'procedures_callnoreturn': {
         const state = block.extraState || {};
-        const params = Array.isArray(state.params) ? state.params : [];
+        const params = state.params === undefined ? [] : state.params;
+        if (!Array.isArray(params)) throw new BlocksError(block, 'extraState.params must be a list of parameter names');
         return node(block, {
           type: 'Call',
           name: canonicalName(block, state.name, 'procedure'),
@@ -324,8 +323,8 @@ function workspaceToAst(workspace) {
       case 'math_number':
       case 'evobot_angle': {
         const raw = block.type === 'math_number' ? fields.NUM : fields.ANGLE;
-        const value = typeof raw === 'number' ? raw : Number(raw);
-        if (raw === undefined || raw === '' || !Number.isFinite(value)) throw new BlocksError(block, `'${raw}' is not a number`);
+        const value = typeof raw === 'number' || (typeof raw === 'string' && raw.trim() !== '') ? Number(raw) : NaN;
+        if (!Number.isFinite(value)) throw new BlocksError(block, `'${raw}' is not a number`);
         return node(block, { type: 'Number', value });
       }
       case 'logic_boolean':
@@ -366,9 +365,10 @@ function workspaceToAst(workspace) {
     const name = canonicalName(block, block.fields && block.fields.NAME, 'procedure');
     if (seen.has(name)) throw new BlocksError(block, `a second procedure called '${name}'`, { code: 'SAME_NAME', args: [name] });
     seen.add(name);
-    const params = ((block.extraState && block.extraState.params) || [])
-      .map((p) => canonicalName(block, typeof p === 'string' ? p : p.name, 'parameter'));
-    procedures.push(node(block, { type: 'Procedure', name, params, body: body(block, 'STACK') }));
+    const params = (block.extraState && block.extraState.params) || [];
+    if (!Array.isArray(params)) throw new BlocksError(block, 'extraState.params must be a list of parameters');
+    const paramNames = params.map((p) => canonicalName(block, typeof p === 'string' ? p : p && p.name, 'parameter'));
+    procedures.push(node(block, { type: 'Procedure', name, params: paramNames, body: body(block, 'STACK') }));
   }
   if (programs.length === 0) return { type: 'Program', body: [], procedures };
   return node(programs[0], { type: 'Program', body: body(programs[0], 'DO'), procedures });

@@ -140,6 +140,63 @@ describe('workspace → AST from blocks a child made', () => {
 
   test('something that is not a workspace is refused clearly', () => {
     expect(() => workspaceToAst([])).toThrow(/expected a workspace JSON object/);
-    expect(() => workspaceToAst({ blocks: { blocks: 3 } })).toThrow(/must be an array/);
+    expect(() => workspaceToAst({ blocks: { blocks: 3 } })).toThrow('workspace JSON at blocks.blocks: expected a list of blocks');
+  });
+
+  test('a damaged workspace names the JSON path of the first thing wrong', () => {
+    const cases = [
+      [{ blocks: { blocks: [null] } }, 'at blocks.blocks[0]: expected a block'],
+      [program(5), 'at blocks.blocks[0].inputs.DO.block: expected a block'],
+      [program({ type: 'evobot_forward', next: { block: 'x' } }), 'at blocks.blocks[0].inputs.DO.block.next.block: expected a block'],
+      [program({ type: 'evobot_wait', inputs: { MS: 7 } }), 'at blocks.blocks[0].inputs.DO.block.inputs.MS: expected an input object'],
+      [{ variables: 5 }, 'at variables: expected a list of variables'],
+      [{ variables: [{ id: 'v' }] }, 'at variables[0]: expected a variable'],
+      [{ blocks: { blocks: [{ type: 'evobot_program', inputs: 5 }] } }, 'at blocks.blocks[0].inputs: expected an object'],
+    ];
+    for (const [workspace, message] of cases) {
+      let error;
+      try { workspaceToAst(workspace); } catch (err) { error = err; }
+      expect([message, error && error.userFacing, error && error.message.includes(message)]).toEqual([message, true, true]);
+    }
+    const badParams = { blocks: { blocks: [{ type: 'procedures_defnoreturn', id: 'd', fields: { NAME: 'a' }, extraState: { params: [null] } }] } };
+    expect(() => workspaceToAst(badParams)).toThrow(/block 'd'.*the parameter has no name/);
+    const badCall = program({ type: 'procedures_callnoreturn', id: 'c', extraState: { name: 'a', params: 5 } });
+    expect(() => workspaceToAst(badCall)).toThrow(/block 'c'.*params must be a list/);
+    const arrayNumber = program({ type: 'evobot_wait', id: 'w', inputs: { MS: { block: { type: 'math_number', id: 'n', fields: { NUM: [1] } } } } });
+    expect(() => workspaceToAst(arrayNumber)).toThrow("block 'n' (math_number, '<number>'): '1' is not a number");
+  });
+});
+
+describe('damaged workspaces never crash the converter', () => {
+  const { createRandom } = require('../../lang/testing/random-ast');
+
+  // Every object and array in the JSON, with a way to replace one of its entries.
+  function slots(value, out = []) {
+    if (value && typeof value === 'object') {
+      for (const key of Object.keys(value)) {
+        out.push({ parent: value, key });
+        slots(value[key], out);
+      }
+    }
+    return out;
+  }
+
+  test('random damage gives a result or a user-facing error, never another exception', () => {
+    const random = createRandom(99);
+    const junk = [null, 5, 'x', [], {}, true, { type: 'nope' }, { type: 'evobot_forward' }, { block: 3 }];
+    for (let seed = 1; seed <= 600; seed++) {
+      const workspace = astToWorkspace(randomProgram(seed, { maxDepth: 3 }));
+      const all = slots(workspace);
+      for (let hits = 0; hits < 3; hits++) {
+        const { parent, key } = all[Math.floor(random() * all.length)];
+        if (random() < 0.3) delete parent[key];
+        else parent[key] = junk[Math.floor(random() * junk.length)];
+      }
+      try {
+        workspaceToAst(workspace);
+      } catch (err) {
+        if (!err.userFacing) throw new Error(`seed ${seed}: ${err.stack}`);
+      }
+    }
   });
 });
