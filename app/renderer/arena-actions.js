@@ -38,20 +38,22 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
     if (chosen) choose(chosen.name, chosen.custom);
   }
 
+  elements.file.addEventListener('change', async () => {
+    const file = elements.file.files[0];
+    if (!file) return;
+    try {
+      const arena = parseArenaText(await readPickedFile(file), file.name);
+      choose(arena.name, arena);
+      toast(`${t('arenaImported')}: ${arena.title || arena.name}`);
+    } catch (err) {
+      if (!err.userFacing) throw err;
+      dialogs.tell(t('importArena'), err.message);
+    } finally {
+      elements.file.value = ''; // picking the same file again is a new import
+    }
+  });
+
   function importFile() {
-    elements.file.value = '';
-    elements.file.onchange = async () => {
-      const file = elements.file.files[0];
-      if (!file) return;
-      try {
-        const arena = parseArenaText(await readPickedFile(file), file.name);
-        choose(arena.name, arena);
-        toast(`${t('arenaImported')}: ${arena.title || arena.name}`);
-      } catch (err) {
-        if (!err.userFacing) throw err;
-        dialogs.tell(t('importArena'), err.message);
-      }
-    };
     elements.file.click();
   }
 

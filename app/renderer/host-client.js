@@ -2,6 +2,7 @@
 // The renderer's one door to the host: call(method, params) and on(event, fn).
 // In Electron the preload script provides window.evobotHost; in a browser the web host
 // offers the same handler table over a WebSocket at /host.
+const { createEmitter } = require('../../nxt-bridge/emitter');
 
 class HostCallError extends Error {
   constructor({ message, code }) {
@@ -12,23 +13,9 @@ class HostCallError extends Error {
   }
 }
 
-function createEventHub() {
-  const listeners = new Map();
-  return {
-    on(event, fn) {
-      if (!listeners.has(event)) listeners.set(event, new Set());
-      listeners.get(event).add(fn);
-      return () => listeners.get(event).delete(fn);
-    },
-    emit(event, data) {
-      for (const fn of listeners.get(event) || []) fn(data);
-    },
-  };
-}
-
 /** A host over a WebSocket-like object (open/message/close events, send()). */
 function createSocketHost(openSocket) {
-  const hub = createEventHub();
+  const hub = createEmitter();
   const pending = new Map();
   let nextId = 1;
   let socket = null;
@@ -86,7 +73,7 @@ function createSocketHost(openSocket) {
 
 /** A host over the preload bridge (Electron): errors arrive as {error} payloads. */
 function createBridgeHost(bridge) {
-  const hub = createEventHub();
+  const hub = createEmitter();
   bridge.onEvent((msg) => hub.emit(msg.event, msg.data));
   return {
     async call(method, params = {}) {

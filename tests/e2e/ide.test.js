@@ -100,14 +100,12 @@ describeInBrowser('Evobot Studio in a browser', () => {
     fs.rmSync(projectsDir, { recursive: true, force: true });
   });
 
-  test('names its regions and controls for screen readers; future features say they are coming', async () => {
+  test('names its regions and controls for screen readers; the robot connection says it is coming', async () => {
     for (const name of ['Blocks', 'Arena', 'Gallery']) await expect(page.getByRole('region', { name, exact: true }).count()).resolves.toBe(1);
-    for (const name of ['Run', 'Step', 'Reset', 'Stop']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
-    for (const name of ['Evolve', 'Connect']) {
-      const button = page.getByRole('button', { name, exact: true });
-      await expect(button.isDisabled()).resolves.toBe(true);
-      await expect(button.getAttribute('title')).resolves.toMatch(/^Coming soon/);
-    }
+    for (const name of ['Run', 'Step', 'Reset', 'Stop', 'Evolve']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
+    const connect = page.getByRole('button', { name: 'Connect', exact: true });
+    await expect(connect.isDisabled()).resolves.toBe(true);
+    await expect(connect.getAttribute('title')).resolves.toMatch(/^Coming soon/);
   });
 
   test('loads an example, runs it, and shows the numbers `evobot run` prints', async () => {
@@ -225,6 +223,44 @@ describeInBrowser('Evobot Studio in a browser', () => {
     await screenshot(page, 'german');
     await page.locator('#language-select').selectOption('en');
     await expect(page.getByRole('treeitem', { name: 'Motion' }).count()).resolves.toBe(1);
+  });
+
+  test('imports and exports arenas, saves the view as a PNG, and refuses bad settings clearly', async () => {
+    const arena = {
+      format: 'evobot-arena', version: 1, name: 'box', title: 'Little box', kind: 'continuous', width: 100, height: 80,
+      cellSize: 10, boundary: { colour: 'red' }, walls: [{ shape: 'rect', x: 40, y: 20, w: 5, h: 40, colour: 'green' }],
+      start: [{ x: 15, y: 40, heading: 0 }],
+    };
+    const pick = (name, data) => ({ name, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(data)) });
+    await page.locator('#arena-file').setInputFiles(pick('box.json', { ...arena, walls: [{ ...arena.walls[0], w: 'ten' }] }));
+    await expect(page.getByRole('dialog').textContent()).resolves.toMatch('box.json: walls[0].w: expected a positive number, got "ten"');
+    await page.getByRole('dialog').getByRole('button', { name: 'Cancel' }).click();
+    expect(await page.locator('#arena-title').textContent()).toBe('Colour arena');
+
+    await page.locator('#arena-file').setInputFiles(pick('box.json', arena));
+    await page.waitForFunction(() => document.getElementById('arena-title').textContent === 'Little box');
+    await page.locator('#code-text').fill('ifelse obstacle-ahead? [ right ] [ forward ]');
+    await page.locator('#code-text').blur();
+    await runToEnd(page);
+    expect(Number((await counters(page)).cSteps)).toBeGreaterThan(0);
+
+    const [arenaDownload] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export arena' }).click()]);
+    expect(arenaDownload.suggestedFilename()).toBe('box.json');
+    expect(JSON.parse(fs.readFileSync(await arenaDownload.path(), 'utf8'))).toMatchObject({ name: 'box', title: 'Little box', walls: [{ w: 5 }] });
+    const [picture] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save picture' }).click()]);
+    expect(picture.suggestedFilename()).toMatch(/-box\.png$/);
+    expect(fs.readFileSync(await picture.path()).subarray(1, 4).toString()).toBe('PNG');
+
+    await page.locator('#steps-input').fill('0');
+    await page.locator('#steps-input').dispatchEvent('change');
+    await expect(page.getByRole('alert').textContent()).resolves.toMatch('Max steps must be a whole number from 1 to 100000');
+    await page.locator('#steps-input').fill('50');
+    await page.locator('#steps-input').dispatchEvent('change');
+    await runToEnd(page);
+    expect((await counters(page)).cSteps).toBe('50');
+
+    await page.locator('#btn-arena-pick').click();
+    await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
   });
 
   test('a damaged or newer project opens with a clear message and is left untouched', async () => {

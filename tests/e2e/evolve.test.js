@@ -1,0 +1,156 @@
+'use strict';
+// One-click evolve, end to end in Chromium against `npm run web`: a child picks a goal, presses
+// Evolve, watches the progress and the chart, stops early, picks a behaviour from the gallery,
+// opens it as blocks and runs it, and sees the score the gallery showed.
+const fs = require('fs');
+const path = require('path');
+const lang = require('../../lang');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, ROOT } = require('./support/browser');
+
+jest.setTimeout(150000);
+const SCREENSHOTS = path.join(ROOT, 'docs', 'screenshots');
+
+let projectsDir;
+let host;
+let browser;
+let page;
+const pageErrors = [];
+
+/** The app under a loaded machine: generous timeouts, errors collected. */
+async function openSlowApp(url) {
+  const p = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  p.on('pageerror', (err) => pageErrors.push(err.message));
+  p.on('console', (msg) => { if (msg.type() === 'error') pageErrors.push(msg.text()); });
+  p.setDefaultTimeout(60000);
+  await p.goto(url, { timeout: 60000 });
+  await p.waitForFunction(() => window.evobotStudio && window.evobotStudio.evolvePanel);
+  return p;
+}
+
+const panelState = () => page.evaluate(() => {
+  const { state } = window.evobotStudio.evolvePanel;
+  return { generations: state.history.length, running: Boolean(state.running), gallery: state.gallery && state.gallery.top.length };
+});
+
+async function setExpert(values) {
+  const details = page.locator('#ev-expert');
+  if (!(await details.evaluate((d) => d.open))) await details.locator('summary').click();
+  for (const [key, value] of Object.entries(values)) await page.locator(`#ev-${key}`).fill(String(value));
+}
+
+async function runToEnd() {
+  await page.locator('#speed-input').fill('6');
+  await page.getByRole('button', { name: 'Run', exact: true }).click();
+  await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+}
+
+const counter = (name) => page.locator(`#counters [data-counter="${name}"] dd`).textContent();
+
+describeInBrowser('Evolve panel in a browser', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+    page = await openSlowApp(host.url);
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('colour arena, "do something interesting": progress and chart grow, Stop keeps a gallery, a behaviour opens as blocks and runs with the gallery\'s score', async () => {
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+    await expect(page.locator('#evolve-panel').isVisible()).resolves.toBe(true);
+    await page.getByText('Do something interesting').click();
+    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['colour']);
+    await setExpert({ generations: 300, population: 40, seed: 3 });
+    await page.locator('#ev-go').click();
+
+    await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.history.length >= 2);
+    const early = { progress: await page.locator('#ev-progress').evaluate((p) => p.value), ...(await panelState()) };
+    await page.waitForFunction((n) => window.evobotStudio.evolvePanel.state.history.length >= n + 2, early.generations);
+    const later = { progress: await page.locator('#ev-progress').evaluate((p) => p.value), ...(await panelState()) };
+    expect(later.progress).toBeGreaterThan(early.progress);
+    expect(later.generations).toBeGreaterThan(early.generations);
+    expect(later.running).toBe(true);
+    await expect(page.locator('#ev-progress-text').textContent()).resolves.toMatch(/Generation \d+ of run 1 .* s left/);
+    fs.mkdirSync(SCREENSHOTS, { recursive: true });
+    await page.screenshot({ path: path.join(SCREENSHOTS, 'evolve-running.png') });
+
+    await page.getByRole('button', { name: 'Stop and keep' }).click();
+    await page.waitForFunction(() => !window.evobotStudio.evolvePanel.state.running);
+    const stopped = await panelState();
+    expect(stopped.generations).toBeLessThan(301); // stopped early
+    expect(stopped.gallery).toBeGreaterThan(0);
+    await expect(page.locator('#ev-progress-text').textContent()).resolves.toMatch(/^Stopped\./);
+    expect(await page.evaluate(() => window.evobotStudio.evolvePanel.state.result.cancelled)).toBe(true);
+    await expect(page.locator('#ev-top .ev-card').count()).resolves.toBe(stopped.gallery);
+    await expect(page.locator('#ev-bottom .ev-card').count()).resolves.toBeGreaterThan(0);
+    await page.locator('#ev-top .ev-card').first().scrollIntoViewIfNeeded();
+    await page.screenshot({ path: path.join(SCREENSHOTS, 'evolve-gallery.png'), fullPage: true });
+
+    // Open the second behaviour as blocks: it replaces the workspace in one undoable step.
+    const card = page.locator('#ev-top .ev-card').nth(Math.min(1, stopped.gallery - 1));
+    const shownScore = await card.locator('.ev-score-value').textContent();
+    const phenotype = await card.locator('canvas').getAttribute('aria-label');
+    const before = await page.locator('#code-text').inputValue();
+    await card.getByRole('button', { name: 'Open as blocks' }).click();
+    await expect(page.locator('#evolve-panel').isVisible()).resolves.toBe(false);
+    const codeText = await page.locator('#code-text').inputValue();
+    expect(codeText.trim()).toBe(lang.print(lang.parse(phenotype, { source: 'card' })).trim());
+    const comment = await page.evaluate(() => window.evobotStudio.editor.workspace.getTopBlocks(true)[0].getCommentText());
+    expect(comment).toMatch(/^Found by evolution: Do something interesting, grammar "colours-example2", run 1, generation \d+, codelength /);
+    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('colour');
+
+    // Edit → undo brings the child's old program back, redo the evolved one.
+    await page.evaluate(() => window.evobotStudio.editor.workspace.undo(false));
+    await page.waitForFunction((old) => document.getElementById('code-text').value === old, before);
+    await page.evaluate(() => window.evobotStudio.editor.workspace.undo(true));
+    await page.waitForFunction((text) => document.getElementById('code-text').value === text, codeText);
+
+    await runToEnd();
+    expect(await counter('cCodelength')).toBe(shownScore);
+    expect(pageErrors).toEqual([]);
+  });
+
+  test('Maze I, "reach the goal" with the toolbox grammar around locked blocks: evolution fills the empty branch and the program reaches the goal', async () => {
+    if (await page.locator('#evolve-panel').isVisible()) await page.getByRole('button', { name: 'Back to my blocks' }).click();
+    // The child's program: the thesis's Maze I solution with the first turn taken out.
+    const solution = fs.readFileSync(path.join(ROOT, 'examples', 'maze1-solution.txt'), 'utf8');
+    const text = page.locator('#code-text');
+    await text.fill(solution);
+    await text.blur();
+    await page.waitForFunction(() => window.evobotStudio.editor.workspace.getAllBlocks(false).length > 30);
+    // Lock everything (the program block locks what is inside it), then unlock one turn: its branch is the hole.
+    await page.evaluate(() => {
+      const { Blockly, editor } = window.evobotStudio;
+      const lock = Blockly.ContextMenuRegistry.registry.getItem('evobot_lock_for_evolution');
+      const program = editor.workspace.getTopBlocks(true)[0];
+      lock.callback({ block: program });
+      const firstIfElse = editor.workspace.getAllBlocks(true).find((b) => b.type === 'evobot_ifelse');
+      const turn = firstIfElse.getInputTargetBlock('DO');
+      lock.callback({ block: turn });
+      turn.dispose(true); // the child takes the unlocked turn out: evolution must find one
+    });
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+    await page.getByText('Reach the goal').click();
+    expect(await page.locator('#ev-grammar').inputValue()).toBe('toolbox');
+    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze1']);
+    await page.getByText('Keep my locked blocks, evolve the rest').click();
+    await setExpert({ generations: 4, population: 12, seed: 0 });
+    await page.locator('#ev-go').click();
+    await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running, null, { timeout: 120000 });
+    await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
+    const best = page.locator('#ev-top .ev-card').first();
+    await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
+    const shownScore = await best.locator('.ev-score-value').textContent();
+    await best.getByRole('button', { name: 'Open as blocks' }).click();
+    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze1');
+    await runToEnd();
+    await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
+    expect(await counter('cFitness')).toBe(shownScore);
+    expect(pageErrors).toEqual([]);
+  });
+});
