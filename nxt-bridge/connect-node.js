@@ -52,12 +52,14 @@ async function listBricks(options) {
 /**
  * Opens a link to a brick.
  * @param {{port?: string, name?: string, address?: string}} target
+ * @param {object} [linkOptions] createLink options
+ * @param {{probeTimeoutMs?: number}} [search] how long each port may take to say its name
  * @returns {Promise<{link, path}>}
  */
-async function connect(target, linkOptions = {}) {
+async function connect(target, linkOptions = {}, { probeTimeoutMs = 1500 } = {}) {
   if (target.port || target.address) return { link: await openLink(target, linkOptions), path: target.port || target.address };
   if (!target.name) throw new NxtLinkError('say which NXT: a port, a Bluetooth address or a brick name', 'NO_TARGET');
-  const bricks = await listBricks();
+  const bricks = await listBricks({ timeoutMs: probeTimeoutMs });
   const match = bricks.find((b) => b.info && b.info.name.toLowerCase() === target.name.toLowerCase());
   if (!match) {
     const seen = bricks.filter((b) => b.info).map((b) => `'${b.info.name}' on ${b.path}`);

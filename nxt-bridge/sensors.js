@@ -34,29 +34,41 @@ async function readTouch(link, port) {
   return (await link.call('getInputValues', { port })).scaled === 1;
 }
 
-/** Starts the ultrasonic sensor's continuous mode (after the port is LOWSPEED_9V and valid). */
+/** Powers the ultrasonic sensor's port (LOWSPEED_9V) and waits until the brick reports it valid. */
 async function startUltrasonic(link, port) {
   await configureInput(link, port, SensorType.LOWSPEED_9V, SensorMode.RAW);
-  await link.call('lsWrite', { port, txData: [US.ADDRESS, US.REG_COMMAND, US.CMD_CONTINUOUS], rxLength: 0 });
+}
+
+// Reply-less LSWRITE, then LSREAD until the transaction is done (§4 "optimisation"): the bytes read.
+async function lsTransaction(link, port, txData, rxLength, polls) {
+  await link.send('lsWrite', { port, txData, rxLength });
+  for (let i = 0; i < polls; i++) {
+    const reply = await link.request('lsRead', { port });
+    if (reply.ok && reply.values.bytesRead >= rxLength) return reply.values.data;
+    if (!reply.ok && reply.status !== Status.PENDING_COMMUNICATION) throw new NxtStatusError('ultrasonic read', reply.status);
+    await sleep(2);
+  }
+  throw new NxtStatusError('ultrasonic read', Status.PENDING_COMMUNICATION);
 }
 
 /**
- * Ultrasonic distance in cm (255 = no echo). One reply-less LSWRITE, then LSREAD until the bytes are
- * there (§4 "optimisation"): bus errors retry the whole read, as nxt-python does.
+ * Ultrasonic distance in cm (255 = no echo). A single-shot ping, then the first echo: continuous
+ * mode refreshes only every ~50 ms, so right after a move it may still answer from before the move
+ * ended. Bus errors retry the whole read, as nxt-python does.
  */
 async function readUltrasonic(link, port, { attempts = 3, polls = 30 } = {}) {
-  let lastStatus = null;
+  let lastError;
   for (let attempt = 0; attempt < attempts; attempt++) {
-    await link.send('lsWrite', { port, txData: [US.ADDRESS, US.REG_MEASUREMENT_0], rxLength: 1 });
-    for (let i = 0; i < polls; i++) {
-      const reply = await link.request('lsRead', { port });
-      if (reply.ok && reply.values.bytesRead > 0) return reply.values.data[reply.values.bytesRead - 1];
-      lastStatus = reply.status;
-      if (reply.status !== Status.PENDING_COMMUNICATION && !reply.ok) break;
-      await sleep(2);
+    try {
+      await lsTransaction(link, port, [US.ADDRESS, US.REG_COMMAND, US.CMD_SINGLE_SHOT], 0, polls);
+      const data = await lsTransaction(link, port, [US.ADDRESS, US.REG_MEASUREMENT_0], 1, polls);
+      return data[data.length - 1]; // stale bytes can pile up in the buffer: the newest is ours
+    } catch (err) {
+      if (!(err instanceof NxtStatusError)) throw err;
+      lastError = err;
     }
   }
-  throw new NxtStatusError('ultrasonic read', lastStatus === null ? Status.BUS_ERROR : lastStatus);
+  throw lastError;
 }
 
 /** Colour sensor in COLORFULL: RGB (0–255) from the Input IOMap, one round trip (§5). */

@@ -5,7 +5,10 @@ const { parseArgs, UsageError } = require('../args');
 
 const summary = 'LEGO NXT: list, info, run a program tethered, drive, emulate a brick on a pty';
 
-const TARGET = { port: { type: 'string' }, name: { type: 'string' }, address: { type: 'string' } };
+const TARGET = {
+  port: { type: 'string' }, name: { type: 'string' }, address: { type: 'string' },
+  timeout: { type: 'integer', default: 1000, min: 1 }, // ms to wait for each reply
+};
 const SUBCOMMANDS = { list, info, run: runProgram, drive, emulate };
 
 function userError(message) {
@@ -21,7 +24,7 @@ function targetOf(options) {
 async function openRobot(options, robotOptions = {}) {
   const { connect } = require('../../nxt-bridge/connect-node');
   const { createNxtRobot } = require('../../nxt-bridge/robot');
-  const { link, path } = await connect(targetOf(options), { sendSpacingMs: options['send-spacing'] });
+  const { link, path } = await connect(targetOf(options), { sendSpacingMs: options['send-spacing'], replyTimeoutMs: options.timeout });
   const robot = createNxtRobot(link, robotOptions);
   await robot.start();
   return { robot, link, path };
@@ -46,7 +49,7 @@ async function info(argv, io) {
   const { options } = parseArgs(argv, { ...TARGET, json: { type: 'boolean', default: false } });
   const { connect } = require('../../nxt-bridge/connect-node');
   const { brickInfo } = require('../../nxt-bridge/info');
-  const { link, path } = await connect(targetOf(options));
+  const { link, path } = await connect(targetOf(options), { replyTimeoutMs: options.timeout });
   try {
     const i = await brickInfo(link);
     io.stdout(options.json ? JSON.stringify({ path, ...i }) + '\n'

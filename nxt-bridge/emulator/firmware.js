@@ -45,12 +45,14 @@ const NOTHING_ATTACHED = Object.freeze({
  * @param {Object<number,string>} [options.devices] input port → 'touch'|'colour'|'ultrasonic'
  * @param {number} [options.overshootDeg] coasting past a tacho goal at power 100
  * @param {number} [options.sleepTimeoutMs] 0 = never sleep
+ * @param {number} [options.timeScale] brick ms per wall ms when a host runs the brick faster than real
+ *   time: the sleep timer then counts wall time, so a client's keep-alive rhythm still works
  * @param {function(Uint8Array)} [options.onReply] called with each reply telegram (unframed)
  */
 function createFirmware(options = {}) {
   const {
     address = DEFAULT_ADDRESS, batteryMv = 7800, twin = {}, overshootDeg = 0, lsDelayMs = 3,
-    devices = { 0: 'touch', 2: 'colour', 3: 'ultrasonic' }, onReply = () => {},
+    devices = { 0: 'touch', 2: 'colour', 3: 'ultrasonic' }, onReply = () => {}, timeScale = 1,
   } = options;
   let name = (options.name || 'NXT').slice(0, Limits.BRICK_NAME_FIELD);
   let sleepTimeoutMs = options.sleepTimeoutMs === undefined ? 600000 : options.sleepTimeoutMs;
@@ -305,7 +307,7 @@ function createFirmware(options = {}) {
 
   function tick() {
     now += 1;
-    if (!asleep && sleepTimeoutMs > 0 && now - lastKeepAlive >= sleepTimeoutMs) {
+    if (!asleep && sleepTimeoutMs > 0 && (now - lastKeepAlive) / timeScale >= sleepTimeoutMs) {
       asleep = true; // powered off: no motors, no answers
       resetDevices();
     }

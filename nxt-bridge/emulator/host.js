@@ -7,7 +7,9 @@
 const { frame, createDeframer } = require('../framing');
 const { createRng } = require('../../sim/rng');
 
-const STALE_PARTIAL_MS = 200; // a half frame that long unfinished is dropped (the client went away)
+// A half frame unfinished for this long is dropped (the client went away). Measured in wall ms
+// (brick ms / speed): a fast-running brick must not drop a frame the pty merely delivered in two reads.
+const STALE_PARTIAL_MS = 200;
 
 /**
  * @param {{createFirmware: function(object): object, firmwareOptions?: object, write: function(Uint8Array),
@@ -25,6 +27,7 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   let lastOutAt = 0;
 
   const firmware = createFirmware({
+    timeScale: speed,
     ...firmwareOptions,
     onReply(reply) {
       // Replies leave in order: a later one never overtakes an earlier one.
@@ -44,7 +47,7 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     while (inbound.length && inbound[0].at <= firmware.now) firmware.receive(inbound.shift().telegram);
     firmware.tick();
     while (outbound.length && outbound[0].at <= firmware.now) write(outbound.shift().bytes);
-    if (partialSince !== null && firmware.now - partialSince > STALE_PARTIAL_MS) {
+    if (partialSince !== null && (firmware.now - partialSince) / speed > STALE_PARTIAL_MS) {
       deframer.reset();
       partialSince = null;
     }

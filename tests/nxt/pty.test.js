@@ -1,0 +1,203 @@
+'use strict';
+// The bridge against the emulator over a real pseudo-terminal pair (socat) through `serialport`,
+// and the CLI end to end: `evobot nxt emulate` + `evobot nxt run` against `evobot run`.
+const { execFileSync, spawn } = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { SerialPort } = require('serialport');
+const lang = require('../../lang');
+const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
+const { connect } = require('../../nxt-bridge/connect-node');
+const { register } = require('../../nxt-bridge/emulator/registry-node');
+const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { createWorld } = require('../../sim/world');
+const { getArena } = require('../../sim/arenas');
+const { makeProfile } = require('../../sim/profile');
+const { createTwin } = require('../../nxt-bridge/emulator/twin');
+
+const ROOT = path.join(__dirname, '../..');
+const EVOBOT = path.join(ROOT, 'bin/evobot.js');
+const haveSocat = (() => {
+  try {
+    execFileSync('socat', ['-V'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    return false;
+  }
+})();
+
+if (!haveSocat && process.env.CI === 'true') {
+  test('socat is installed (CI must run the pty tests)', () => {
+    throw new Error('socat is missing: .ci/run installs it (apt-get install socat)');
+  });
+}
+const withPty = haveSocat ? describe : describe.skip;
+
+const registry = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-registry-'));
+process.env.EVOBOT_NXT_REGISTRY = registry;
+afterAll(() => fs.rmSync(registry, { recursive: true, force: true }));
+
+function rawPort(p) {
+  return new Promise((resolve, reject) => {
+    const port = new SerialPort({ path: p, baudRate: 115200 }, (err) => (err ? reject(err) : resolve(port)));
+  });
+}
+
+withPty('over a pty', () => {
+  let emulator;
+  afterEach(async () => {
+    if (emulator) await emulator.stop();
+    emulator = null;
+  });
+
+  test('GET DEVICE INFO through serialport; the client may close and reopen the device', async () => {
+    emulator = await startPtyEmulator({ firmwareOptions: { name: 'PTY' } });
+    for (let i = 0; i < 2; i++) {
+      const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0 });
+      expect((await link.call('getDeviceInfo')).name).toBe('PTY');
+      await link.close();
+    }
+  });
+
+  test('garbage and truncated frames do not crash the emulator; it answers the next good request', async () => {
+    emulator = await startPtyEmulator({ speed: 5 });
+    const port = await rawPort(emulator.path);
+    const replies = [];
+    port.on('data', (d) => replies.push(...d));
+    port.write(Buffer.from([0x03, 0x00, 0x07, 0x7f, 0x01, 0x00, 0x00])); // unknown type, then a bare zero-length frame
+    port.write(Buffer.from([0x09, 0x00, 0x00, 0x04])); // a frame cut short: dropped after 200 brick ms
+    // Bytes that arrive while the half frame is pending complete it (as on the brick), so the
+    // client retries until the emulator has resynchronised.
+    for (let i = 0; i < 20 && replies.length === 0; i++) {
+      await new Promise((r) => setTimeout(r, 150));
+      port.write(Buffer.from([0x02, 0x00, 0x00, 0x0b]));
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    expect(replies.slice(0, 7)).toEqual([0x05, 0x00, 0x02, 0x0b, 0x00, 0x78, 0x1e]);
+    await new Promise((r) => port.close(r));
+  });
+
+  test('a reply later than the timeout is a timeout error, not a hang', async () => {
+    emulator = await startPtyEmulator({ latencyMs: 400 });
+    const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0, replyTimeoutMs: 150 });
+    await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'TIMEOUT' });
+    await link.close();
+  });
+
+  test('connect by brick name asks every candidate for GET DEVICE INFO', async () => {
+    emulator = await startPtyEmulator({ firmwareOptions: { name: 'ROVER' } });
+    const unregister = register({ path: emulator.path, name: 'ROVER' });
+    try {
+      const { link, path: found } = await connect({ name: 'rover' }, { sendSpacingMs: 0 }, { probeTimeoutMs: 300 });
+      expect(found).toBe(emulator.path);
+      await link.close();
+      await expect(connect({ name: 'SPIRIT' }, {}, { probeTimeoutMs: 300 })).rejects.toThrow(/no NXT named 'SPIRIT' answered \(found 'ROVER' on /);
+    } finally {
+      unregister();
+    }
+  });
+
+  test('the emulator going away mid-run: the run fails with a clear error within seconds', async () => {
+    const profile = makeProfile();
+    const world = createWorld(getArena('maze1'), profile, { seed: 0 });
+    const twin = createTwin({ world, profile });
+    emulator = await startPtyEmulator({ speed: 5, firmwareOptions: { twin, devices: twin.devices } });
+    const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0 });
+    const robot = createNxtRobot(link, { profile, pollMs: 2 });
+    await robot.start();
+    const lost = [];
+    robot.on('disconnected', (e) => lost.push(e.reason));
+    const run = robot.run(lang.parse('forward left'), { steps: 300 });
+    setTimeout(() => emulator.stop(), 300);
+    await expect(run).rejects.toMatchObject({ code: 'CLOSED' });
+    expect(lost[0]).toMatch(/went away|closed/);
+  });
+});
+
+function evobot(args, { input } = {}) {
+  return new Promise((resolve) => {
+    const child = spawn(process.execPath, [EVOBOT, ...args], { cwd: ROOT, env: process.env });
+    let stdout = '';
+    let stderr = '';
+    child.stdout.on('data', (d) => { stdout += d; });
+    child.stderr.on('data', (d) => { stderr += d; });
+    child.on('close', (code) => resolve({ code, stdout, stderr }));
+    child.stdin.end(input || '');
+  });
+}
+
+function startEmulatorCli(args) {
+  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', ...args], { cwd: ROOT, env: process.env });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      if (out.includes('\n')) resolve({ child, info: JSON.parse(out.split('\n')[0]) });
+    });
+    child.on('exit', (code) => reject(new Error(`nxt emulate exited with ${code}`)));
+  });
+}
+
+function stopCli(child) {
+  return new Promise((resolve) => {
+    child.removeAllListeners('exit');
+    child.on('exit', (code) => resolve(code));
+    child.kill('SIGTERM');
+  });
+}
+
+withPty('the evobot nxt CLI', () => {
+  test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
+    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
+    expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
+    const program = path.join(ROOT, 'examples/maze3-solution.txt');
+    const [tethered, simulated] = await Promise.all([
+      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--json', '--send-spacing', '0', '--poll', '2', '--timeout', '5000']),
+      evobot(['run', '--arena', 'maze3', '--program', program, '--json']),
+    ]);
+    expect(tethered.stderr).toBe('');
+    const nxt = JSON.parse(tethered.stdout);
+    const sim = JSON.parse(simulated.stdout);
+    for (const key of ['goalReached', 'steps', 'moves', 'turns', 'obstaclesDetected', 'bumps']) expect([key, nxt[key]]).toEqual([key, sim[key]]);
+    expect(nxt.fitness.maze).toBe(sim.fitness.maze);
+    const [x, y] = sim.path[sim.path.length - 1];
+    expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(2);
+    expect(await stopCli(child)).toBe(0);
+    expect(fs.existsSync(info.path)).toBe(false);
+  }, 60000);
+
+  test('nxt info, nxt list and a nxt drive script of Table 3.1 commands', async () => {
+    const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--speed', '20', '--name', 'DRIVER']);
+    try {
+      const i = await evobot(['nxt', 'info', '--port', info.path, '--json']);
+      expect(JSON.parse(i.stdout)).toMatchObject({ name: 'DRIVER', firmware: '1.29', batteryMv: 7800, freeFlash: 122112 });
+      const l = await evobot(['nxt', 'list', '--json']);
+      expect(JSON.parse(l.stdout).find((b) => b.path === info.path)).toMatchObject({ kind: 'emulator', info: { name: 'DRIVER' } });
+      const script = ['forward', 'turn-left 90', 'turn-right 90', 'backward', 'bump-data', 'ultrasonic-data', 'colour-data',
+        'angle-data', 'tacho-data', 'moving', 'forward-until-bump', 'bump-data', 'stop', 'get-errors', 'fly', 'terminate'].join('\n');
+      const d = await evobot(['nxt', 'drive', '--port', info.path, '--json', '--timeout', '5000'], { input: script });
+      const lines = d.stdout.trim().split('\n').map((s) => JSON.parse(s));
+      expect(lines.map((r) => r.command)).toEqual(['forward', 'turn-left', 'turn-right', 'backward', 'bump-data',
+        'ultrasonic-data', 'colour-data', 'angle-data', 'tacho-data', 'moving', 'forward-until-bump', 'bump-data', 'stop',
+        'get-errors', 'terminate']);
+      const result = (name, n = 0) => lines.filter((r) => r.command === name)[n].result;
+      expect(result('bump-data')).toBe(false);
+      expect(result('bump-data', 1)).toBe(true);
+      expect(typeof result('ultrasonic-data')).toBe('number');
+      expect(result('colour-data')).toHaveProperty('name');
+      expect(result('moving')).toBe(false);
+      expect(d.stderr).toMatch(/line 15: unknown command 'fly'/);
+      expect(d.code).toBe(1);
+    } finally {
+      await stopCli(child);
+    }
+  }, 60000);
+
+  test('usage errors exit 2 with a clear message', async () => {
+    expect(await evobot(['nxt'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/a subcommand is needed/) });
+    expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });
+    expect(await evobot(['nxt', 'info', '--port', '/nonexistent/tty'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot open serial port \/nonexistent\/tty/) });
+    expect(await evobot(['nxt', 'info', '--address', '00:16:53:01:02:03'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/bluetooth-serial-port, which is not installed/) });
+  }, 30000);
+});
