@@ -282,6 +282,7 @@ function createEvolvePanel(deps) {
     open() {
       root.hidden = false;
       if (state.grammarName === 'toolbox') useGrammar('toolbox');
+      replayView.refit();
       drawChart();
     },
     close() { root.hidden = true; },

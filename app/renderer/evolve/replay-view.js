@@ -42,6 +42,10 @@ function createReplayView({ canvas, stage, devicePixelRatio = 1, raf = requestAn
       arena = getArena(arenaName);
       player.clear();
     },
+    /** Sizes the picture to its stage again (the panel was hidden when it was first drawn). */
+    refit() {
+      if (arena) view.refit();
+    },
   };
 }
 
