@@ -25,14 +25,22 @@ function resolveWorkers(workers) {
   return n;
 }
 
-/** The visit grids of the gallery entries, replayed on this thread (visits depend only on the program). */
-function withVisits(entries, spec) {
-  if (entries.length === 0) return entries;
+/**
+ * Adds the visit grids to gallery entries, replayed on this thread (visits depend only on the
+ * program, so the first arena's episode under any score gives them).
+ * @param {Object<string, Object[]>} galleries e.g. {top, bottom}
+ */
+function withVisits(galleries, spec) {
+  const entries = Object.values(galleries).flat();
+  if (entries.length === 0) return galleries;
   const replay = createFitness({ ...spec, kind: 'maze', module: null, score: undefined, seeds: 1 });
-  return entries.map((e) => {
-    const { width, height, counts } = replay(e.phenotype).visits;
-    return { ...e, visits: { width, height, counts: Array.from(counts) } }; // plain array: survives JSON
-  });
+  const grids = new Map();
+  for (const { phenotype } of entries) {
+    if (grids.has(phenotype)) continue;
+    const { width, height, counts } = replay(phenotype).visits;
+    grids.set(phenotype, { width, height, counts: Array.from(counts) }); // plain array: survives JSON
+  }
+  return Object.fromEntries(Object.entries(galleries).map(([name, list]) => [name, list.map((e) => ({ ...e, visits: grids.get(e.phenotype) }))]));
 }
 
 /** Genomes for the programs to start from (e.g. the child's own), so they join the first population. */
@@ -64,7 +72,7 @@ async function evolve(settings, { onProgress, signal, makePool = createPool } = 
   } finally {
     await pool.close();
   }
-  return { ...result, top: withVisits(result.top, spec), bottom: withVisits(result.bottom, spec) };
+  return { ...result, ...withVisits({ top: result.top, bottom: result.bottom }, spec) };
 }
 
 module.exports = { evolve, resolveGrammar, resolveWorkers, withVisits };

@@ -102,7 +102,7 @@ async function explore(settings, { onProgress = () => {}, signal, makePool = cre
   const list = (c, sign) => c.list().map(({ phenotype, fitness }) => ({ phenotype, fitness: sign * fitness }));
   return {
     samples: done, evaluations, invalid, cancelled, seconds: (clock() - started) / 1000,
-    top: withVisits(list(top, 1), spec), bottom: withVisits(list(bottom, -1), spec),
+    ...withVisits({ top: list(top, 1), bottom: list(bottom, -1) }, spec),
   };
 }
 

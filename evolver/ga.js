@@ -1,7 +1,7 @@
 'use strict';
 // The GA engine (jGE's semantics, docs/evolver.md): independent runs, steady-state replacement
 // with a generation gap, roulette or tournament selection, one-point crossover, point mutation,
-// a phenotype cache per run. Fitness comes from an injected async `evaluate(jobs)`, so the same
+// a phenotype cache. Fitness comes from an injected async `evaluate(jobs)`, so the same
 // engine runs with the simulator, a worker pool, or a stand-in in tests.
 const { mapGenome } = require('./mapper');
 const { createRandom, deriveSeed } = require('./random');
@@ -107,9 +107,12 @@ async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, 
   let evaluations = 0;
   let cancelled = false;
   let best = null;
+  // Fitness is a pure function of the program, so one cache serves every run: a program is
+  // simulated once per search, and runs still evolve independently.
+  const cache = s.cache ? new Map() : null;
   for (let run = 0; run < s.runs && !cancelled; run++) {
     const random = createRandom(deriveSeed(s.seed, run));
-    const ctx = { evaluate, run, seed: s.seed, top, bottom, cache: s.cache ? new Map() : null, evaluations: 0 };
+    const ctx = { evaluate, run, seed: s.seed, top, bottom, cache, evaluations: 0 };
     const mapOnly = (genome) => mapGenome(grammar, genome, s).phenotype;
     // Programs given to start from (reverse-mapped) take the first places of every run's population.
     const genomes = initialGenomes(grammar, random, s, s.population, mapOnly);

@@ -9,6 +9,9 @@ const { evolve } = require('../../evolver/evolve');
 
 const STEPS = 600;
 
+// CPU time of this process, not wall time: the machine is shared, so wall time measures the others.
+const cpuSeconds = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
+
 function distinctPrograms(count, seed) {
   const grammar = loadGrammar('santa-fe');
   const random = createRandom(seed);
@@ -25,10 +28,10 @@ async function run({ quick, log }) {
   const programs = distinctPrograms(quick ? 2000 : 20000, 1);
   const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS });
   for (const p of programs.slice(0, 200)) evaluate(p); // warm the JIT
-  const started = process.hrtime.bigint();
+  const started = cpuSeconds();
   let food = 0;
   for (const p of programs) food += evaluate(p).fitness;
-  const seconds = Number(process.hrtime.bigint() - started) / 1e9;
+  const seconds = cpuSeconds() - started;
   const evaluationsPerSecond = Math.round(programs.length / seconds);
   log(`santa fe: ${programs.length} distinct programs × ${STEPS} steps in ${seconds.toFixed(2)} s = ${evaluationsPerSecond} evaluations/s (mean food ${(food / programs.length).toFixed(1)}; target ≥ 10,000/s)`);
   const report = { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds };

@@ -4,6 +4,9 @@
 const { evolve } = require('../../evolver/evolve');
 const { loadGrammar } = require('../../evolver/files-node');
 
+// CPU time of this process, not wall time: the machine is shared, so wall time measures the others.
+const cpuSeconds = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
+
 const ROWS = [
   { runs: 5, generations: 10, population: 100, thesisSeconds: 24.63 },
   { runs: 5, generations: 20, population: 100, thesisSeconds: 42.37 },
@@ -15,13 +18,15 @@ const ROWS = [
 async function run({ quick, log }) {
   const grammar = loadGrammar('colours-example1'); // listing 5.4, Example 1
   const rows = [];
+  // One untimed search first, so the JIT has compiled the simulator and the engine.
+  await evolve({ grammar, runs: 2, generations: 5, population: 100, seed: 99, fitness: { kind: 'codelength', arenas: ['colour'], steps: 300 } });
   for (const row of quick ? ROWS.slice(0, 1) : ROWS) {
-    const started = process.hrtime.bigint();
+    const started = cpuSeconds();
     const result = await evolve({
       grammar, runs: row.runs, generations: row.generations, population: row.population, seed: 1,
       fitness: { kind: 'codelength', arenas: ['colour'], steps: 300 },
     });
-    const seconds = Number(process.hrtime.bigint() - started) / 1e9;
+    const seconds = cpuSeconds() - started;
     const ratio = Number((row.thesisSeconds / seconds).toFixed(1));
     rows.push({ ...row, seconds: Number(seconds.toFixed(3)), ratio, evaluations: result.evaluations });
     log(`table 5.2: ${row.runs} runs × ${row.generations} gens × ${row.population}: ${seconds.toFixed(2)} s vs thesis ${row.thesisSeconds} s = ${ratio}× (${result.evaluations} simulated, the rest cached; target ≥ 50×)`);

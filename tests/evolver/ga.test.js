@@ -32,10 +32,10 @@ describe('runSearch', () => {
     expect(strip(c).history).not.toEqual(strip(a).history);
   });
 
-  test('the phenotype cache evaluates each distinct program once per run', async () => {
+  test('the phenotype cache evaluates each distinct program once per search', async () => {
     const seen = [];
     const evaluate = async (jobs) => { seen.push(...jobs.map((j) => j.phenotype)); return closeness(jobs); };
-    const s = resolveSettings({ runs: 1, generations: 15, population: 50, seed: 2 });
+    const s = resolveSettings({ runs: 2, generations: 15, population: 50, seed: 2 });
     const result = await runSearch(INT, s, { evaluate });
     expect(new Set(seen).size).toBe(seen.length);
     expect(result.evaluations).toBe(seen.length);
