@@ -46,6 +46,12 @@ class Parser {
   }
 
   peek() { return this.tokens[this.pos]; }
+
+  // What a word token means, looked up once per token (the parser asks several times).
+  meaningOf(token) {
+    if (token.meaning === undefined) token.meaning = builtIn(token.word);
+    return token.meaning;
+  }
   advance() { return this.tokens[this.pos++]; }
   isWord(token, word) { return token.type === 'word' && token.word === word; }
   loc(token) { return { line: token.line, col: token.col }; }
@@ -56,7 +62,7 @@ class Parser {
 
   // A typo is the likeliest reason for an unexpected word, so say so when the word is unknown.
   expected(token, what) {
-    if (token.type === 'word' && !builtIn(token.word) && !this.procedures.has(token.word)) return this.unknownWord(token, what);
+    if (token.type === 'word' && !this.meaningOf(token) && !this.procedures.has(token.word)) return this.unknownWord(token, what);
     return this.fail(token, `expected ${what}, found ${describe(token)}`, what);
   }
 
@@ -166,7 +172,7 @@ class Parser {
       throw this.fail(token, `expected a command, found ${describe(token)}; to change a variable write 'set ${token.word} …'`, 'a command');
     }
     if (token.type !== 'word') throw this.expected(token, 'a command');
-    const meaning = builtIn(token.word);
+    const meaning = this.meaningOf(token);
     if (meaning && meaning.kind === 'keyword') return this.keywordStatement(token);
     if (meaning && meaning.kind === 'action') return this.parseAction(meaning.entry);
     if (this.procedures.has(token.word)) return this.parseCall(this.procedures.get(token.word));
@@ -296,7 +302,7 @@ class Parser {
     if (token.type === 'number' || token.type === 'var' || token.type === '(') return true;
     if (token.type === 'op') return token.text === '-';
     if (token.type !== 'word') return false;
-    const meaning = builtIn(token.word);
+    const meaning = this.meaningOf(token);
     if (!meaning) return false;
     if (meaning.kind === 'keyword') return ['not', 'random', 'true', 'false'].includes(token.word);
     return meaning.kind !== 'action';
@@ -390,7 +396,7 @@ class Parser {
   }
 
   wordValue(token, loc) {
-    const meaning = builtIn(token.word);
+    const meaning = this.meaningOf(token);
     if (!meaning) {
       if (this.procedures.has(token.word)) throw this.fail(token, `procedure '${token.word}' is a command and gives no value`, 'a value');
       throw this.unknownWord(token, 'a value');

@@ -38,8 +38,6 @@ function tokenize(text, source) {
 
   while (i < text.length) {
     const code = text.charCodeAt(i);
-    const ch = text[i];
-    const col = i - lineStart + 1;
     if (code === 10) {
       i++;
       line++;
@@ -50,6 +48,8 @@ function tokenize(text, source) {
       i++;
       continue;
     }
+    const ch = text[i];
+    const col = i - lineStart + 1;
     if (ch === ';') {
       while (i < text.length && text[i] !== '\n') i++;
       continue;
@@ -122,7 +122,7 @@ function startsNegativeNumber(text, i) {
 
 function wordToken(raw, line, col, fail) {
   const unsigned = raw[0] === '-' ? raw.slice(1) : raw;
-  if (/^[\d.]/.test(unsigned) && unsigned !== '.') {
+  if ((isDigit(unsigned, 0) || unsigned[0] === '.') && unsigned !== '.') {
     if (!NUMBER.test(unsigned)) {
       throw fail(`'${raw}' is not a number`, col, 'a number such as 90, 9.9 or -5');
     }
@@ -135,7 +135,7 @@ function wordToken(raw, line, col, fail) {
     }
     return { type: 'var', text: raw, word: name, line, col };
   }
-  return { type: 'word', text: raw, word: canonicalWord(raw), line, col };
+  return { type: 'word', text: raw, word: canonicalWord(raw), meaning: undefined, line, col }; // meaning: filled in by the parser
 }
 
 module.exports = { tokenize };
