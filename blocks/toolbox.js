@@ -1,8 +1,8 @@
 'use strict';
 // The toolbox: categories of blocks at two levels. Beginners see a handful of blocks,
 // experts see every block. Variables and procedures are dynamic categories filled by the
-// callbacks in blocks/workspace.js (Blockly's own ones would offer blocks the language
-// lacks, such as "change by" and procedures with results).
+// callbacks setupWorkspace (blocks/index.js) registers (Blockly's own ones would offer
+// blocks the language lacks, such as "change by" and procedures with results).
 const { shadowInputs } = require('./shadows');
 const { PRIMITIVE_BLOCKS, STRUCTURE_BLOCKS } = require('./words');
 const { searchBlockTypes } = require('./search');
@@ -36,7 +36,7 @@ function checkLevel(level) {
   if (!LEVELS.includes(level)) throw new Error(`unknown toolbox level '${level}' (expected ${LEVELS.join(' or ')})`);
 }
 
-/** The block types offered at a level, in toolbox order (without the dynamic categories' blocks). */
+/** The block types offered at a level, in toolbox order; experts' end with the variable and procedure blocks. */
 function toolboxBlockTypes(level = 'expert') {
   checkLevel(level);
   const types = STATIC_CATEGORIES.flatMap(categoryBlockTypes)
