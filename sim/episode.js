@@ -78,7 +78,8 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   let obstacles = 0;
   let bumps = 0;
   let goalReached = atGoal();
-  let used = 0;
+  let used = 0; // steps the episode took
+  let simulated = -1; // steps simulated one by one (the rest extrapolated); -1: all of them
   // Brent's cycle detection: compare each state with a saved one, re-saving at powers of two.
   let power = 1;
   let lambda = 0;
@@ -138,6 +139,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     if (!cycles) continue;
     readState(current);
     if (saved !== null && sameState(current, saved)) {
+      simulated = step;
       extrapolate(step, lambda + 1);
       used = steps;
       break;
@@ -152,26 +154,39 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     }
   }
 
-  /** The state after `at` equals the state `period` steps earlier: the rest repeats exactly. */
+  /**
+   * The state after `at` equals the state `period` steps earlier: the rest repeats the last
+   * period exactly. Each of its steps recurs `full` or `full + 1` times (the first `rest` of
+   * them once more), which the counters and visits take in one multiplication each.
+   */
   function extrapolate(at, period) {
     if (observe) observe.cycle = { at, period };
+    const remaining = steps - at;
+    const full = Math.floor(remaining / period);
+    const rest = remaining % period;
+    for (let k = 0; k < period; k += 1) {
+      const s = at - period + 1 + k;
+      const times = full + (k < rest ? 1 : 0);
+      counts[cells[s]] += times;
+      tally(events[s], times);
+    }
+    if (!poses && !frames) return;
     for (let s = at + 1; s <= steps; s += 1) {
       const from = s - period;
-      events[s] = events[from];
-      cells[s] = cells[from];
-      counts[cells[s]] += 1;
       if (poses) poses.push(poses[from]);
       if (frames) frames.push({ ...frames[from - 1], step: s });
     }
   }
 
-  for (let s = 1; s <= used; s += 1) {
-    const e = events[s];
-    if (e & MOVE) moves += 1;
-    if (e & TURN) turns += 1;
-    if (e & OBSTACLE) obstacles += 1;
-    if (e & BUMP) bumps += 1;
+  function tally(event, times) {
+    if (event & MOVE) moves += times;
+    if (event & TURN) turns += times;
+    if (event & OBSTACLE) obstacles += times;
+    if (event & BUMP) bumps += times;
   }
+
+  if (simulated < 0) simulated = used;
+  for (let s = 1; s <= simulated; s += 1) tally(events[s], 1);
   // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
   const nonZero = Array.from(visited.subarray(0, visitedCount).sort(), (c) => counts[c]);
   const result = {
