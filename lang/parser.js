@@ -46,15 +46,15 @@ class Parser {
   }
 
   peek() { return this.tokens[this.pos]; }
+  advance() { return this.tokens[this.pos++]; }
+  isWord(token, word) { return token.type === 'word' && token.word === word; }
+  loc(token) { return { line: token.line, col: token.col }; }
 
   // What a word token means, looked up once per token (the parser asks several times).
   meaningOf(token) {
     if (token.meaning === undefined) token.meaning = builtIn(token.word);
     return token.meaning;
   }
-  advance() { return this.tokens[this.pos++]; }
-  isWord(token, word) { return token.type === 'word' && token.word === word; }
-  loc(token) { return { line: token.line, col: token.col }; }
 
   fail(token, detail, expected) {
     return new LangError(detail, { line: token.line, col: token.col, expected, source: this.source });
@@ -422,7 +422,7 @@ class Parser {
     const node = { type: 'Sensor', name: meaning.entry.name, loc };
     if (meaning.entry.arg) {
       if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `${ARG_WORDS[meaning.entry.arg.kind]} after '${token.text}'`);
-      node.arg = this.parseUnary();
+      node.arg = this.nested(this.peek(), () => this.parseUnary());
     }
     return node;
   }

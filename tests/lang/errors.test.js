@@ -95,6 +95,8 @@ describe('absurd nesting is a LangError, not a JavaScript stack overflow', () =>
     ['nested parentheses', 'set x ' + '('.repeat(3000) + '1' + ')'.repeat(3000)],
     ['a chain of prefix operators', 'set x ' + 'not '.repeat(3000) + 'true'],
     ['a very long operator chain', 'set x ' + '1 + '.repeat(3000) + '1'],
+    ['sensors as each other\'s arguments', 'set x ' + 'colour-ahead? '.repeat(3000) + 'red'],
+    ['a chain of random', 'set x ' + 'random '.repeat(3000) + '5'],
   ])('%s', (_, text) => {
     const err = parseError(text);
     expect(err).toBeInstanceOf(LangError);
