@@ -267,7 +267,10 @@ function workspaceToAst(workspace) {
   }
 
   const body = (block, name) => statements(block.inputs && block.inputs[name]);
-  const node = (block, fields) => (block.id !== undefined ? { ...fields, id: block.id } : fields);
+  const node = (block, fields) => {
+    if (block.id !== undefined) fields.id = block.id;
+    return fields;
+  };
 
   // An action or reporter block: its word, and its argument when the block has a slot for one.
   function primitiveNode(block, entry, type) {
