@@ -25,9 +25,11 @@ function distinctPrograms(count, seed) {
 }
 
 async function run({ quick, log }) {
-  const programs = distinctPrograms(quick ? 2000 : 20000, 1);
+  const count = quick ? 2000 : 20000;
+  const all = distinctPrograms(2 * count, 1);
   const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS });
-  for (const p of programs.slice(0, 200)) evaluate(p); // warm the JIT
+  for (const p of all.slice(count)) evaluate(p); // an untimed pass over other programs warms the JIT
+  const programs = all.slice(0, count);
   const started = cpuSeconds();
   let food = 0;
   for (const p of programs) food += evaluate(p).fitness;
