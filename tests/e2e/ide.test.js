@@ -64,6 +64,15 @@ function pixelsOfLayer(page, checkboxId) {
 
 const programText = (page) => page.locator('#code-text').inputValue();
 
+/** Opens the Open dialog, leaving unsaved edits if asked first. */
+async function showOpenDialog(page) {
+  await page.getByRole('button', { name: 'Open…' }).click();
+  const discard = page.getByRole('button', { name: 'Continue without saving' });
+  await page.waitForSelector('dialog[open]');
+  if (await discard.count()) await discard.click();
+  await page.getByRole('dialog').getByText('All projects').waitFor();
+}
+
 /** New project (leaving unsaved edits if asked), then waits until the blank program shows. */
 async function startNewProject(page) {
   await page.getByRole('button', { name: 'New', exact: true }).click();
@@ -208,7 +217,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
 
     await startNewProject(page);
     expect(await programText(page)).toBe('');
-    await page.getByRole('button', { name: 'Open…' }).click();
+    await showOpenDialog(page);
     await page.getByRole('dialog').getByRole('button', { name: /^Roamer/ }).first().click();
     await page.waitForFunction((t) => document.getElementById('code-text').value === t, expectedText);
     expect(await page.locator('#arena-title').textContent()).toBe('Colour arena');
@@ -268,14 +277,15 @@ describeInBrowser('Evobot Studio in a browser', () => {
     fs.writeFileSync(damaged, '{"format": "evobot-project", "version": 1, "title": ');
     const newer = path.join(projectsDir, 'Future.evobot');
     fs.writeFileSync(newer, JSON.stringify({ format: 'evobot-project', version: 7, title: 'x' }));
+    const boundBefore = await page.evaluate(() => window.evobotStudio.session.state.fileName);
     for (const [name, message] of [['Broken', /Broken\.evobot is damaged: it is not valid JSON/], ['Future', /saved by a newer Evobot Studio/]]) {
-      await page.getByRole('button', { name: 'Open…' }).click();
+      await showOpenDialog(page);
       await page.getByRole('dialog').getByRole('button', { name: new RegExp(`^${name}`) }).first().click();
       await expect(page.getByRole('dialog').textContent()).resolves.toMatch(message);
       await page.getByRole('dialog').getByRole('button', { name: 'Cancel' }).click();
     }
     expect(fs.readFileSync(damaged, 'utf8')).toBe('{"format": "evobot-project", "version": 1, "title": ');
-    expect(await page.evaluate(() => window.evobotStudio.session.state.fileName)).toBe('Roamer.evobot');
+    expect(await page.evaluate(() => window.evobotStudio.session.state.fileName)).toBe(boundBefore);
   });
 
   test('after a crash, reopening brings back unsaved work', async () => {
