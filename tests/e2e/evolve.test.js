@@ -88,7 +88,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     expect(await page.evaluate(() => window.evobotStudio.evolvePanel.state.result.cancelled)).toBe(true);
     await expect(page.locator('#ev-top .ev-card').count()).resolves.toBe(stopped.gallery);
     await expect(page.locator('#ev-bottom .ev-card').count()).resolves.toBeGreaterThan(0);
-    await page.locator('#ev-top .ev-card').first().scrollIntoViewIfNeeded();
+    await page.locator('.ev-gallery').evaluate((el) => el.scrollIntoView());
     await page.screenshot({ path: path.join(SCREENSHOTS, 'evolve-gallery.png'), fullPage: true });
 
     // Open the second behaviour as blocks: it replaces the workspace in one undoable step.
