@@ -129,7 +129,7 @@ class Compiler {
       dynamicActions: this.dynamicActions,
       idles: this.idles,
       procedures,
-      globals: [...this.globals.keys()],
+      globals: Object.fromEntries(this.globals), // variable name → global slot
       globalSlots: this.globalSlots,
       globalMarks: this.globalMarks,
       frameSlots,

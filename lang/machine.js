@@ -255,7 +255,14 @@ function createMachine(compiled, { sense, random } = {}) {
     return key;
   }
 
-  return { next, stateKey, reset };
+  // Global variables by name, for the app's monitors (values as the machine holds them).
+  function variables() {
+    const values = {};
+    for (const [name, slot] of Object.entries(compiled.globals)) values[name] = mem[slot];
+    return values;
+  }
+
+  return { next, stateKey, reset, variables };
 }
 
 module.exports = { createMachine, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP };

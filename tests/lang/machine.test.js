@@ -131,6 +131,12 @@ describe('steps', () => {
     machine.reset();
     expect(run(machine, 1)).toEqual(['left 1']);
   });
+
+  test('variables() shows the global variables by name, not loop counters or parameters', () => {
+    const { machine } = machineFor('to f :p\n  set seen :p\nend\nset n :n + 1 set home colour repeat 2 [ f 7 forward ]', { colour: 'green' });
+    run(machine, 1);
+    expect(machine.variables()).toEqual({ n: 1, home: 55, seen: 7 });
+  });
 });
 
 describe('procedures', () => {
