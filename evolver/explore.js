@@ -8,6 +8,7 @@ const { resolveFitnessSpec } = require('./fitness');
 const { mapGenome } = require('./mapper');
 const { initialGenomes } = require('./init');
 const { createTopCollector } = require('./top');
+const { yieldToEventLoop } = require('./ga');
 const { createPool } = require('./pool');
 const { createRandom, deriveSeed } = require('./random');
 const { resolveGrammar, resolveWorkers, withVisits } = require('./evolve');
@@ -93,6 +94,7 @@ async function explore(settings, { onProgress = () => {}, signal, makePool = cre
       });
       evaluations += jobs.length;
       const best = top.list()[0];
+      await yieldToEventLoop();
       onProgress({ type: 'explore', done, samples, evaluations, invalid, elapsed: (clock() - started) / 1000, best: best ? best.fitness : null, bestPhenotype: best ? best.phenotype : null });
       if (signal && signal.aborted) { cancelled = true; break; }
     }

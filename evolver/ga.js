@@ -9,6 +9,12 @@ const { initialGenomes } = require('./init');
 const { createSelector, crossover, mutate, duplicateAndPrune } = require('./operators');
 const { createTopCollector } = require('./top');
 
+// Lets queued events (a Ctrl-C, a worker's 'cancel' message) in between generations: an
+// in-thread evaluation resolves at once, so without this the search would never let them run.
+const yieldToEventLoop = typeof setImmediate === 'function'
+  ? () => new Promise((resolve) => setImmediate(resolve))
+  : () => new Promise((resolve) => setTimeout(resolve, 0));
+
 const byFitness = (a, b) => (a.fitness === null ? (b.fitness === null ? 0 : 1) : b.fitness === null ? -1 : b.fitness - a.fitness);
 
 function makeIndividual(grammar, genome, s) {
@@ -139,6 +145,7 @@ async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, 
         type: 'generation', ...entry, evaluations: evaluations + ctx.evaluations,
         elapsed: (clock() - started) / 1000, bestPhenotype: runBest ? runBest.phenotype : null,
       });
+      await yieldToEventLoop();
       if (signal && signal.aborted) { cancelled = true; break; }
     }
     evaluations += ctx.evaluations;
@@ -154,4 +161,4 @@ async function runSearch(grammar, s, { evaluate, onProgress = () => {}, signal, 
   };
 }
 
-module.exports = { runSearch, offspringCount };
+module.exports = { runSearch, offspringCount, yieldToEventLoop };

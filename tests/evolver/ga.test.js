@@ -66,6 +66,15 @@ describe('runSearch', () => {
       elapsed: expect.any(Number), bestPhenotype: expect.any(String), invalid: expect.any(Number) }));
   });
 
+  test('an AbortSignal fired by a timer stops an in-thread search (the engine yields to the event loop)', async () => {
+    const controller = new AbortController();
+    setTimeout(() => controller.abort(), 0);
+    const s = resolveSettings({ runs: 1, generations: 100000, population: 10, seed: 1 });
+    const result = await runSearch(INT, s, { evaluate: closeness, signal: controller.signal });
+    expect(result.cancelled).toBe(true);
+    expect(result.history.length).toBeLessThan(100);
+  });
+
   test('a fitness function returning NaN is a clear error, not a NaN fitness', async () => {
     const s = resolveSettings({ runs: 1, generations: 1, population: 4 });
     await expect(runSearch(INT, s, { evaluate: async (jobs) => jobs.map(() => ({ fitness: NaN })) }))
