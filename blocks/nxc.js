@@ -5,7 +5,7 @@
 // program ends when the step budget is spent. Motors, sensor ports and calibration come
 // from the robot profile (sim/profile.js), so one calibration serves sim and robot.
 const { compile } = require('../lang');
-const { NETLOGO_NUMBERS, COLOUR_NAMES } = require('../lang/colours');
+const { NETLOGO_NUMBERS, COLOUR_NAMES, colourNameOfNumber } = require('../lang/colours');
 const { makeProfile } = require('../sim/profile');
 const { NxcError, header, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./nxc-runtime');
 
@@ -206,8 +206,10 @@ class NxcWriter {
       case 'moving?': return this.value('(MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE)', true, true);
       case 'colour-ahead?': {
         this.uses.add('colour');
-        const index = e.arg.type === 'Colour'
-          ? this.value(String(colourIndex(e.arg.name)))
+        // A colour known now (a name, or a NetLogo number such as the thesis's 55) is looked up now.
+        const known = e.arg.type === 'Colour' ? e.arg.name : e.arg.type === 'Number' ? colourNameOfNumber(e.arg.value) : null;
+        const index = known
+          ? this.value(String(colourIndex(known)))
           : this.call('colour_index_of_number', [this.expr(e.arg)]);
         return this.call('colour_matches', [index]);
       }
