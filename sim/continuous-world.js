@@ -136,14 +136,15 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     setHeading(hm + Math.round((deg + jitter(noise.turnDeg)) * MILLI));
   }
 
-  function distanceCm() {
+  /** The ultrasonic reading; `exact` leaves the noise out (and draws nothing from the generator). */
+  function distanceCm(exact = false) {
     if (distanceCache < 0) {
       const ox = xi / FIXED + dirX * profile.sensorOffsetCm;
       const oy = yi / FIXED + dirY * profile.sensorOffsetCm;
       const hit = segments.castRay(ox, oy, dirX, dirY, profile.ultrasonicMaxCm);
       distanceCache = hit === Infinity ? profile.ultrasonicMaxCm : Math.min(profile.ultrasonicMaxCm, Math.round(hit));
     }
-    if (noise.distanceCm <= 0) return distanceCache;
+    if (exact || noise.distanceCm <= 0) return distanceCache;
     return Math.max(0, Math.min(profile.ultrasonicMaxCm, Math.round(distanceCache + jitter(noise.distanceCm))));
   }
 
@@ -157,14 +158,14 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     return floor.colourAt(xi / FIXED + dirX * reach, yi / FIXED + dirY * reach);
   }
 
-  function noisyReading(index) {
+  function noisyReading(index, exact = false) {
     const rgb = readings[index];
-    if (noise.colourRgb <= 0) return rgb;
+    if (exact || noise.colourRgb <= 0) return rgb;
     return rgb.map((c) => Math.max(0, Math.min(255, Math.round(c + jitter(noise.colourRgb)))));
   }
 
-  function colourReading(lookAhead) {
-    const rgb = noisyReading(paletteIndexAt(lookAhead));
+  function colourReading(lookAhead, exact) {
+    const rgb = noisyReading(paletteIndexAt(lookAhead), exact);
     return { r: rgb[0], g: rgb[1], b: rgb[2], name: classifier.classify(rgb) };
   }
 
@@ -232,12 +233,16 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     foodLeft: () => 0,
     markVisit,
     randomDraws: () => rng.draws(),
-    /** A snapshot of every sensor, as the NXT twin and the app's monitors show them. */
-    sense() {
+    /**
+     * A snapshot of every sensor, as the NXT twin and the app's monitors show them. `exact`:
+     * the noise-free truth, drawing nothing from the generator (trace frames use it, so tracing
+     * an episode never changes it).
+     */
+    sense({ exact = false } = {}) {
       return {
-        distanceCm: distanceCm(),
-        colour: colourReading(0),
-        colourAhead: colourReading(profile.stepLengthCm),
+        distanceCm: distanceCm(exact),
+        colour: colourReading(0, exact),
+        colourAhead: colourReading(profile.stepLengthCm, exact),
         bump: bumped(),
         goalReached: goalReached(),
         foodAhead: false,

@@ -215,7 +215,7 @@ function poseEntry({ x, y, heading }) {
 
 function frameOf(world, action, step, event) {
   const pose = world.pose;
-  const snapshot = world.sense();
+  const snapshot = world.sense({ exact: true }); // ground truth: tracing must not draw noise
   return {
     x: pose.x,
     y: pose.y,

@@ -110,14 +110,14 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     return cells[index] === GOAL ? 'goal' : 'floor';
   }
 
-  function reading(index) {
+  function reading(index, exact = false) {
     const rgb = readingFor[cellKind(index)];
-    if (noise.colourRgb <= 0) return rgb;
+    if (exact || noise.colourRgb <= 0) return rgb;
     return rgb.map((c) => Math.max(0, Math.min(255, Math.round(c + (2 * rng.next() - 1) * noise.colourRgb))));
   }
 
   /** Free cells ahead before a wall or an open edge, in cm (cellSize each), capped at the sensor's range. */
-  function distanceCm() {
+  function distanceCm(exact = false) {
     let free = 0;
     let cx = x;
     let cy = y;
@@ -130,7 +130,7 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
       cy = (next - cx) / width;
     }
     const d = Math.min(maxRange, free * arena.cellSize);
-    if (noise.distanceCm <= 0) return d;
+    if (exact || noise.distanceCm <= 0) return d;
     return Math.max(0, Math.min(maxRange, Math.round(d + (2 * rng.next() - 1) * noise.distanceCm)));
   }
 
@@ -148,6 +148,10 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   reset({ seed });
 
   const ahead = () => neighbour(x, y, dir);
+  function foodAhead() {
+    const next = ahead();
+    return next >= 0 && food[next] === 1;
+  }
   return {
     arena,
     profile,
@@ -168,25 +172,23 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     colourAheadMatches: (target) => classifier.matches(reading(ahead()), target),
     colourName: () => classifier.classify(reading(y * width + x)),
     goalReached: () => cells[y * width + x] === GOAL,
-    foodAhead() {
-      const next = ahead();
-      return next >= 0 && food[next] === 1;
-    },
+    foodAhead,
     foodEaten: () => eaten,
     foodLeft: () => foodTotal - eaten,
     foodTotal,
     markVisit,
     randomDraws: () => rng.draws(),
-    sense() {
-      const here = reading(y * width + x);
-      const front = reading(ahead());
+    /** Every sensor at once; `exact`: without noise, drawing nothing (see continuous-world.js). */
+    sense({ exact = false } = {}) {
+      const here = reading(y * width + x, exact);
+      const front = reading(ahead(), exact);
       return {
-        distanceCm: distanceCm(),
+        distanceCm: distanceCm(exact),
         colour: { r: here[0], g: here[1], b: here[2], name: classifier.classify(here) },
         colourAhead: { r: front[0], g: front[1], b: front[2], name: classifier.classify(front) },
         bump: bumped(),
         goalReached: cells[y * width + x] === GOAL,
-        foodAhead: this.foodAhead(),
+        foodAhead: foodAhead(),
       };
     },
   };

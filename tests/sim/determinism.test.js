@@ -41,3 +41,17 @@ describe('determinism', () => {
     expect(JSON.stringify(a.path)).not.toBe(JSON.stringify(b.path));
   });
 });
+
+describe('tracing never changes an episode', () => {
+  test('with sensor and motion noise on, the traced result equals the untraced one', () => {
+    const { makeProfile } = require('../../sim/profile');
+    const profile = makeProfile({ noise: { distanceCm: 4, colourRgb: 20, moveFraction: 0.05, turnDeg: 3 } });
+    const run = (trace) => runEpisode({ program: example('subsumption-roamer'), arena: 'colour', seed: 2, steps: 200, profile, trace });
+    const traced = run(true);
+    expect(traced.frames).toHaveLength(200);
+    delete traced.frames;
+    expect(JSON.stringify(traced)).toBe(JSON.stringify(run(false)));
+    const quiet = runEpisode({ program: example('subsumption-roamer'), arena: 'colour', seed: 2, steps: 200 });
+    expect(JSON.stringify(quiet.path)).not.toBe(JSON.stringify(run(false).path)); // the noise does act
+  });
+});
