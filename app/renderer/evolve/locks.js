@@ -71,9 +71,18 @@ function lockedGrammarText(ast, workspaceJson, toolboxObject) {
 
 // ------------------------------------------------------------------ in the Blockly workspace
 
+/** A block and the blocks inside its inputs (not the blocks after it: those are separate statements). */
+function blockAndInside(block) {
+  const out = [block];
+  for (const input of block.inputList) {
+    for (let child = input.connection && input.connection.targetBlock(); child; child = child.getNextBlock()) out.push(...blockAndInside(child));
+  }
+  return out;
+}
+
 /** Marks (or unmarks) a block and every block inside it; locked blocks cannot be moved or deleted. */
 function setLocked(block, lock) {
-  for (const b of [block, ...block.getDescendants(false).slice(1)]) {
+  for (const b of blockAndInside(block)) {
     b.data = lock ? LOCK_MARK : null;
     b.setMovable(!lock);
     b.setDeletable(!lock);
