@@ -101,7 +101,9 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     moving = false;
     if (name === 'left' || name === 'right' || name === 'turn-around') {
       const angle = name === 'turn-around' ? 180 : action.arg === undefined ? turnDefault : Number(action.arg);
-      rotate(name === 'right' ? -angle : angle);
+      // A variable that holds no number (say a colour name) turns by nothing rather than poisoning the pose.
+      const turn = Number.isFinite(angle) ? angle : 0;
+      rotate(name === 'right' ? -turn : turn);
       return TURN;
     }
     return 0; // stop, wait, beep, idle: time passes, nothing moves
