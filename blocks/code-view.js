@@ -5,9 +5,12 @@
 const { parse, print } = require('../lang');
 const { astToWorkspace, workspaceToAst } = require('./convert');
 
-/** Workspace JSON for behaviour text; throws the parser's LangError (line, col, expected). */
-function textToWorkspace(text, { source } = {}) {
-  return astToWorkspace(parse(text, { source }));
+/**
+ * Workspace JSON for behaviour text; throws the parser's LangError (line, col, expected).
+ * `placeLike`: the workspace being replaced, whose stacks keep their places.
+ */
+function textToWorkspace(text, { source, placeLike } = {}) {
+  return astToWorkspace(parse(text, { source }), { placeLike });
 }
 
 /** The canonical behaviour text of a workspace; throws a BlocksError naming the block. */
@@ -19,9 +22,9 @@ function workspaceToText(workspace) {
  * For live typing: {workspace} when the text parses, else {error: {message, line, col}}
  * (never throws for the child's text, so the editor can keep the last good blocks).
  */
-function tryTextToWorkspace(text, { source } = {}) {
+function tryTextToWorkspace(text, { source, placeLike } = {}) {
   try {
-    return { workspace: textToWorkspace(text, { source }) };
+    return { workspace: textToWorkspace(text, { source, placeLike }) };
   } catch (err) {
     if (!err.userFacing) throw err;
     return { error: { message: err.message, line: err.line, col: err.col } };

@@ -5,7 +5,7 @@
 // the same AST, and every block's id travels as the AST node's `id`.
 const { ARITHMETIC_OPS, COMPARE_OPS, LOGIC_OPS, primitiveBlock, blockForWord, wordForBlockType } = require('./words');
 const { shadowFor } = require('./shadows');
-const { arrangeColumn } = require('./layout');
+const { arrangeColumn, keepPlacement } = require('./layout');
 const { COLOUR_NAMES } = require('../lang/colours');
 const { builtIn } = require('../lang/vocabulary');
 const { checkWorkspaceShape } = require('./workspace-shape');
@@ -59,8 +59,10 @@ function createIdSource() {
 /**
  * The workspace JSON (Blockly.serialization.workspaces format) for a Program AST: the
  * program block holding the body, then one definition block per procedure, in a column.
+ * With `placeLike` (the workspace JSON being replaced), stacks the child had placed keep
+ * their places.
  */
-function astToWorkspace(program) {
+function astToWorkspace(program, { placeLike } = {}) {
   if (!program || program.type !== 'Program') throw new TypeError('astToWorkspace expects a Program AST');
   const nextId = createIdSource();
   const variables = new Map();
@@ -183,7 +185,9 @@ function astToWorkspace(program) {
       extraState: { params: procedure.params.map((name) => ({ name, id: variableId(name) })) },
     })), 'STACK', procedure.body));
   }
-  arrangeColumn(top);
+  const previousTops = placeLike && placeLike.blocks && Array.isArray(placeLike.blocks.blocks) ? placeLike.blocks.blocks : null;
+  if (previousTops) keepPlacement(top, previousTops.filter((b) => b && typeof b === 'object'));
+  else arrangeColumn(top);
   const workspace = { blocks: { languageVersion: 0, blocks: top } };
   if (variables.size) workspace.variables = [...variables].map(([name, id]) => ({ name, id }));
   return workspace;

@@ -43,4 +43,44 @@ function arrangeColumn(topBlocks) {
   return topBlocks;
 }
 
-module.exports = { arrangeColumn };
+// Which stack of a previous workspace a new top-level block continues: the program block,
+// or the definition of the procedure with the same (canonical) name.
+function placementKey(block) {
+  if (block.type === 'evobot_program') return 'program';
+  if (block.type !== 'procedures_defnoreturn') return null;
+  return `to ${String(block.fields && block.fields.NAME).trim().toLowerCase().replace(/[\s_]+/g, '-')}`;
+}
+
+/**
+ * Keeps the places the child gave the stacks when the blocks are rebuilt (e.g. from the
+ * text view): a stack found in `previousTops` stays where it was; new ones go in a column
+ * below them all.
+ */
+function keepPlacement(topBlocks, previousTops) {
+  const before = new Map();
+  for (const block of previousTops) {
+    const key = placementKey(block);
+    if (key && Number.isFinite(block.x) && Number.isFinite(block.y)) before.set(key, block);
+  }
+  let bottom = -Infinity;
+  const fresh = [];
+  for (const block of topBlocks) {
+    const old = before.get(placementKey(block));
+    if (!old) {
+      fresh.push(block);
+      continue;
+    }
+    block.x = old.x;
+    block.y = old.y;
+    bottom = Math.max(bottom, old.y + stackHeight(block));
+  }
+  let y = Number.isFinite(bottom) ? bottom + GAP : MARGIN;
+  for (const block of fresh) {
+    block.x = MARGIN;
+    block.y = y;
+    y += stackHeight(block) + GAP;
+  }
+  return topBlocks;
+}
+
+module.exports = { arrangeColumn, keepPlacement };

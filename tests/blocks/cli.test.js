@@ -77,6 +77,20 @@ describe('the text view', () => {
     expect(workspaceToText(workspace)).toBe('repeat 2 [ forward ]\n');
   });
 
+  test('rebuilding from text keeps the stacks where the child put them; new ones go below', () => {
+    const before = textToWorkspace('forward\nto spin\n left\nend');
+    before.blocks.blocks[0].x = 300; // the child dragged the program block
+    before.blocks.blocks[0].y = 40;
+    before.blocks.blocks[1].x = 20;
+    before.blocks.blocks[1].y = 500;
+    const after = textToWorkspace('forward right\nto spin\n left left\nend\nto hop\n forward\nend', { placeLike: before });
+    const places = after.blocks.blocks.map((b) => [b.type, b.fields && b.fields.NAME, b.x, b.y]);
+    expect(places[0]).toEqual(['evobot_program', undefined, 300, 40]);
+    expect(places[1]).toEqual(['procedures_defnoreturn', 'spin', 20, 500]);
+    expect(places[2][1]).toBe('hop');
+    expect(places[2][3]).toBeGreaterThan(500 + 56 * 2);
+  });
+
   test('text with a mistake gives its position instead of blocks', () => {
     const result = tryTextToWorkspace('forward\nrepeat 2 [ forward');
     expect(result.workspace).toBeUndefined();
