@@ -148,13 +148,17 @@ function stopCli(child) {
 }
 
 withPty('the evobot nxt CLI', () => {
+  // 120 steps: at step 147 the simulated robot's ultrasonic ray runs exactly along a wall's edge
+  // (7 cm on the edge, 57 cm 0.03 cm beside it), so the real robot's sub-mm pose error flips
+  // `obstacle-ahead?` there (docs/nxt.md).
   test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
     expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
     const [tethered, simulated] = await Promise.all([
-      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--json', '--send-spacing', '0', '--poll', '2', '--timeout', '5000']),
-      evobot(['run', '--arena', 'maze3', '--program', program, '--json']),
+      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--steps', '120', '--json',
+        '--send-spacing', '0', '--poll', '2', '--timeout', '5000']),
+      evobot(['run', '--arena', 'maze3', '--program', program, '--steps', '120', '--json']),
     ]);
     expect(tethered.stderr).toBe('');
     const nxt = JSON.parse(tethered.stdout);
