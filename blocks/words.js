@@ -40,6 +40,10 @@ function primitiveBlocks(primitives) {
 
 const PRIMITIVE_BLOCKS = primitiveBlocks(PRIMITIVES);
 
+const ARITHMETIC_OPS = ['+', '-', '*', '/'];
+const COMPARE_OPS = ['<', '>', '=', '<=', '>=', '!='];
+const LOGIC_OPS = ['and', 'or'];
+
 // Blocks for the language's structure (control, operators, values). `word` is what the
 // block reads as in the behaviour text.
 const STRUCTURE_BLOCKS = [
@@ -49,9 +53,9 @@ const STRUCTURE_BLOCKS = [
   { type: 'evobot_repeat', word: 'repeat', category: 'control' },
   { type: 'evobot_forever', word: 'forever', category: 'control' },
   { type: 'evobot_while', word: 'while', category: 'control' },
-  { type: 'evobot_arithmetic', word: ['+', '-', '*', '/'], category: 'operators' },
-  { type: 'evobot_compare', word: ['<', '>', '=', '<=', '>=', '!='], category: 'operators' },
-  { type: 'evobot_logic', word: ['and', 'or'], category: 'operators' },
+  { type: 'evobot_arithmetic', word: ARITHMETIC_OPS, category: 'operators' },
+  { type: 'evobot_compare', word: COMPARE_OPS, category: 'operators' },
+  { type: 'evobot_logic', word: LOGIC_OPS, category: 'operators' },
   { type: 'evobot_not', word: 'not', category: 'operators' },
   { type: 'evobot_random', word: 'random', category: 'operators' },
   { type: 'math_number', word: '<number>', category: 'operators' },
@@ -63,10 +67,6 @@ const STRUCTURE_BLOCKS = [
   { type: 'procedures_defnoreturn', word: 'to', category: 'procedures', inToolbox: false },
   { type: 'procedures_callnoreturn', word: '<procedure name>', category: 'procedures', inToolbox: false },
 ];
-
-const ARITHMETIC_OPS = ['+', '-', '*', '/'];
-const COMPARE_OPS = ['<', '>', '=', '<=', '>=', '!='];
-const LOGIC_OPS = ['and', 'or'];
 
 const BY_TYPE = new Map([...PRIMITIVE_BLOCKS, ...STRUCTURE_BLOCKS].map((b) => [b.type, b]));
 
