@@ -66,7 +66,7 @@ function readable(phenotype) {
  * @param {{dir, result, arena, steps, omega, profile, galleries: {name: entries}}} what
  */
 function writeResults({ dir, result, arena, steps, omega, profile, galleries }) {
-  const { renderPng } = require('../sim/draw/png-node');
+  const { renderPng } = require('../sim/draw/png-node'); // loaded only here: the native canvas is slow to load
   fs.mkdirSync(dir, { recursive: true });
   fs.writeFileSync(path.join(dir, 'results.json'), JSON.stringify(result, null, 1) + '\n');
   if (result.best) fs.writeFileSync(path.join(dir, 'best.txt'), readable(result.best.phenotype) + '\n');
