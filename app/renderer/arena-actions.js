@@ -3,6 +3,7 @@
 // saving the arena view as a PNG picture.
 const { getArena, parseArenaText } = require('../../sim/arenas');
 const { downloadBlob, readPickedFile } = require('./download');
+const { editArena } = require('./arena-editor');
 
 function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, elements, renderThumbnail, onArenaChanged, arenaView, titleOf }) {
   function drawThumb(canvas, arena) {
@@ -57,6 +58,16 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
     elements.file.click();
   }
 
+  async function edit() {
+    const arena = currentArena();
+    if (arena.kind !== 'continuous') {
+      dialogs.tell(t('editArena'), t('editorGridOnly'));
+      return;
+    }
+    const edited = await editArena({ dialogs, t, arena });
+    if (edited) choose(edited.name, edited);
+  }
+
   function exportFile() {
     const arena = currentArena();
     const blob = new Blob([JSON.stringify(arena, null, 2) + '\n'], { type: 'application/json' });
@@ -70,7 +81,7 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
     toast(t('exported'));
   }
 
-  return { pick, showCurrent, importFile, exportFile, exportPng };
+  return { pick, showCurrent, importFile, exportFile, exportPng, edit };
 }
 
 module.exports = { createArenaActions };

@@ -19,7 +19,7 @@ function createDialogs(dialog, t) {
   const doc = dialog.ownerDocument;
 
   /** @returns {Promise<*>} the value of the button pressed, or null */
-  function open({ title, body, buttons = [], focus }) {
+  function open({ title, body, buttons = [], focus, wide = false }) {
     return new Promise((resolve) => {
       const finish = (value) => {
         dialog.removeEventListener('cancel', onCancel);
@@ -36,11 +36,19 @@ function createDialogs(dialog, t) {
         element(doc, 'footer', {}, [
           element(doc, 'button', { type: 'button', text: t('cancel'), onclick: () => finish(null) }),
           ...buttons.map((b) => element(doc, 'button', {
-            type: 'button', text: b.label, className: b.primary ? 'primary' : '', onclick: () => finish(b.value()),
+            type: 'button',
+            text: b.label,
+            className: b.primary ? 'primary' : '',
+            // A button whose value() gives undefined keeps the dialog open (it showed why).
+            onclick: () => {
+              const value = b.value();
+              if (value !== undefined) finish(value);
+            },
           })),
         ]),
       );
       dialog.setAttribute('aria-labelledby', 'dialog-title');
+      dialog.classList.toggle('wide', wide);
       dialog.addEventListener('cancel', onCancel);
       dialog.showModal();
       const target = focus ? dialog.querySelector(focus) : dialog.querySelector('.body button, .body input');
@@ -50,6 +58,8 @@ function createDialogs(dialog, t) {
 
   return {
     element: (...args) => element(doc, ...args),
+    /** Any dialog: body(finish) builds its content; buttons [{label, primary?, value()}]. */
+    open,
     /** A list of choices: [{label, detail?, value}] in sections [{heading?, items}]. */
     choose(title, sections, emptyText) {
       return open({

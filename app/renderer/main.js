@@ -274,6 +274,7 @@ function startApp() {
   $('btn-examples').addEventListener('click', commands.examples);
   $('btn-export-png').addEventListener('click', commands['export-png']);
   $('btn-arena-pick').addEventListener('click', arenaActions.pick);
+  $('btn-arena-edit').addEventListener('click', arenaActions.edit);
   $('btn-arena-import').addEventListener('click', arenaActions.importFile);
   $('btn-arena-export').addEventListener('click', arenaActions.exportFile);
   host.on('menu', (command) => commands[command] && commands[command]());

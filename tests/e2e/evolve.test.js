@@ -15,12 +15,14 @@ let host;
 let browser;
 let page;
 const pageErrors = [];
+const workerUrls = [];
 
 /** The app under a loaded machine: generous timeouts, errors collected. */
 async function openSlowApp(url) {
   const p = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   p.on('pageerror', (err) => pageErrors.push(err.message));
   p.on('console', (msg) => { if (msg.type() === 'error') pageErrors.push(msg.text()); });
+  p.on('worker', (worker) => workerUrls.push(worker.url()));
   p.setDefaultTimeout(60000);
   await p.goto(url, { timeout: 60000 });
   await p.waitForFunction(() => window.evobotStudio && window.evobotStudio.evolvePanel);
@@ -139,10 +141,11 @@ describeInBrowser('Evolve panel in a browser', () => {
     expect(await page.locator('#ev-grammar').inputValue()).toBe('toolbox');
     expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze1']);
     await page.getByText('Keep my locked blocks, evolve the rest').click();
-    await setExpert({ generations: 4, population: 12, seed: 0 });
+    await setExpert({ generations: 4, population: 12, seed: 0, workers: 2 }); // evaluation in two nested Web Workers
     await page.locator('#ev-go').click();
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running, null, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
+    console.log(workerUrls);
     const best = page.locator('#ev-top .ev-card').first();
     await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
     const shownScore = await best.locator('.ev-score-value').textContent();

@@ -272,6 +272,39 @@ describeInBrowser('Evobot Studio in a browser', () => {
     await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
   });
 
+  test('edits an arena: draws a wall, undoes it, draws it again, draws a new goal, and runs there', async () => {
+    await page.locator('#btn-arena-pick').click();
+    await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
+    await page.getByRole('button', { name: 'Edit arena' }).click();
+    const canvas = page.locator('.editor-canvas');
+    const box = await canvas.boundingBox();
+    const at = (fx, fy) => ({ x: box.x + box.width * fx, y: box.y + box.height * fy });
+    const dragOnCanvas = async (from, to) => {
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      await page.mouse.move(to.x, to.y, { steps: 6 });
+      await page.mouse.up();
+    };
+    const editorWalls = () => page.evaluate(() => window.evobotStudio.doc.project.arena.custom?.walls.length ?? 0);
+    await dragOnCanvas(at(0.6, 0.3), at(0.65, 0.7));
+    await page.getByRole('button', { name: 'Undo' }).click();
+    await dragOnCanvas(at(0.6, 0.3), at(0.65, 0.7));
+    await page.getByRole('button', { name: 'Goal', exact: true }).click();
+    await dragOnCanvas(at(0.85, 0.8), at(0.95, 0.95));
+    await screenshot(page, 'arena-editor');
+    await page.getByRole('button', { name: 'Use this arena' }).click();
+    expect(await page.locator('#arena-title').textContent()).toBe('Colour arena (mine)');
+    expect(await editorWalls()).toBe(1);
+    const custom = await page.evaluate(() => window.evobotStudio.doc.project.arena.custom);
+    expect(custom).toMatchObject({ name: 'colour-mine', goal: { shape: 'rect' } });
+    await page.locator('#code-text').fill('ifelse obstacle-ahead? [ left 30 ] [ forward ]');
+    await page.locator('#code-text').blur();
+    await runToEnd(page);
+    const file = path.join(projectsDir, 'colour-mine.json');
+    fs.writeFileSync(file, JSON.stringify(custom));
+    expectCountersToMatch(await counters(page), evobotRun(file, 'ifelse obstacle-ahead? [ left 30 ] [ forward ]\n'));
+  });
+
   test('a damaged or newer project opens with a clear message and is left untouched', async () => {
     const damaged = path.join(projectsDir, 'Broken.evobot');
     fs.writeFileSync(damaged, '{"format": "evobot-project", "version": 1, "title": ');
