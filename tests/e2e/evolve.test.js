@@ -145,7 +145,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     await page.locator('#ev-go').click();
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running, null, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
-    console.log(workerUrls);
+    expect(workerUrls.filter((url) => url.endsWith('/dist/evolve-eval-worker.js'))).toHaveLength(2);
     const best = page.locator('#ev-top .ev-card').first();
     await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
     const shownScore = await best.locator('.ev-score-value').textContent();

@@ -74,7 +74,7 @@ const PANEL_HTML = `
       <button type="button" id="ev-export-run" disabled data-ev-i18n="evExportRun">Save the whole run</button>
     </div>
     <ol id="ev-top" class="ev-cards"></ol>
-    <h4 class="ev-least-head" data-ev-i18n="evLeast">Least interesting</h4>
+    <h4 class="ev-least-head" data-ev-i18n="evLeast" hidden>Least interesting</h4>
     <ol id="ev-bottom" class="ev-cards"></ol>
     <canvas id="ev-histogram" class="ev-chart" width="420" height="120" hidden role="img" aria-label="Histogram of the scores"></canvas>
     <div id="ev-compare" class="ev-compare" hidden></div>

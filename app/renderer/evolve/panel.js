@@ -175,6 +175,7 @@ function createEvolvePanel(deps) {
     const actions = { t, scoreName: scoreName(), pixelRatio: deps.devicePixelRatio || 1, onWatch: watchEntry, onOpen: openEntry, onCompare: compareEntry };
     renderCards($('ev-top'), top, actions);
     renderCards($('ev-bottom'), bottom, { ...actions, least: true });
+    root.querySelector('.ev-least-head').hidden = bottom.length === 0;
     $('ev-gallery-count').textContent = t('evGalleryCount', { n: top.length });
     for (const id of ['ev-export-sheet', 'ev-export-json', 'ev-export-run']) $(id).disabled = top.length === 0;
     const histogram = $('ev-histogram');
