@@ -53,6 +53,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const noise = profile.noise;
   const moveNoise = noise.moveFraction;
   const cellSize = arena.cellSize;
+  const stepCm = profile.stepLengthCm;
   const noisy = noise.distanceCm > 0 || noise.colourRgb > 0 || noise.moveFraction > 0 || noise.turnDeg > 0;
   const visitCols = Math.ceil(arena.width / arena.cellSize);
   const visitRows = Math.ceil(arena.height / arena.cellSize);
@@ -66,6 +67,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let dirY;
   let distanceCache; // the ultrasonic reading for the current pose (noise-free), or -1
   let lastTravel = 0; // cm the last drive() covered (negative: backwards)
+  let stepMx; // fixed-point displacement of one free step forward at the current heading
+  let stepMy;
 
   function setHeading(milli) {
     hm = normaliseHeading(milli);
@@ -77,6 +80,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       dirX = Math.cos(rad);
       dirY = -Math.sin(rad);
     }
+    stepMx = roundSymmetric(stepCm * dirX * FIXED);
+    stepMy = roundSymmetric(stepCm * dirY * FIXED);
     distanceCache = -1;
   }
 
@@ -102,6 +107,15 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
    * Returns MOVED | BUMPED bits (no allocation: the runner calls this every step).
    */
   function drive(cm) {
+    // The common case, a plain step with nothing near: the precomputed displacement. It is the
+    // very number the general path below would compute (same operations, same order).
+    if ((cm === stepCm || cm === -stepCm) && moveNoise === 0 && segments.nothingNear(xi / FIXED, yi / FIXED)) {
+      xi += cm < 0 ? -stepMx : stepMx;
+      yi += cm < 0 ? -stepMy : stepMy;
+      lastTravel = cm;
+      distanceCache = -1;
+      return MOVED;
+    }
     const wanted = moveNoise > 0 ? cm * (1 + jitter(moveNoise)) : cm;
     const sign = wanted < 0 ? -1 : 1;
     const dx = dirX * sign;

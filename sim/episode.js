@@ -19,6 +19,18 @@ const BUMP = 8;
 const STATE_FIELDS = 7; // pose (3), machine key, moving, food eaten, random draws
 const PROGRAM_SEED_SALT = 0x5bd1e995; // the program's `random` draws from its own stream
 
+// Per-step buffers, kept per world so the evaluator's thousands of episodes do not reallocate them.
+const scratchByWorld = new WeakMap();
+
+function scratchFor(world, steps) {
+  let scratch = scratchByWorld.get(world);
+  if (!scratch || scratch.cells.length < steps + 1) {
+    scratch = { cells: new Int32Array(steps + 1), events: new Uint8Array(steps + 1), visited: new Int32Array(steps + 1) };
+    scratchByWorld.set(world, scratch);
+  }
+  return scratch;
+}
+
 function compiledOf(program) {
   return program && program.type === 'Program' ? lang.compile(program) : program;
 }
@@ -69,8 +81,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   }
   const machine = lang.createMachine(compiled, { sense, random: programRng.next });
 
-  const cells = new Int32Array(steps + 1);
-  const events = new Uint8Array(steps + 1);
+  const { cells, events, visited } = scratchFor(world, steps); // entries 1..steps are written before read
   const poses = wantPath || trace ? [poseEntry(world.pose)] : null;
   const frames = trace ? [] : null;
   let moves = 0;
@@ -86,8 +97,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   let current = new Array(STATE_FIELDS);
   let saved = null;
   const counts = world.visits.counts;
-  const visited = new Int32Array(steps + 1); // distinct cells, in first-visit order
-  let visitedCount = 0;
+  let visitedCount = 0; // visited[0 .. visitedCount): distinct cells, in first-visit order
 
   function perform(action) {
     const name = action.name;
@@ -190,7 +200,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   if (simulated < 0) simulated = used;
   for (let s = 1; s <= simulated; s += 1) tally(events[s], 1);
   // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
-  const nonZero = Array.from(visited.subarray(0, visitedCount).sort(), (c) => counts[c]);
+  const nonZero = Array.from(visited.subarray(0, visitedCount).sort(), (c) => counts[c]); // sorts in place: fine, done with it
   const result = {
     goalReached,
     steps: used,

@@ -193,7 +193,14 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     return best;
   }
 
-  return { castRay, sweepCircle, segmentCount: count };
+  /** True when no segment is within reach of any sweep (radius + travel <= sweepReach) from here. */
+  function nothingNear(px, py) {
+    const nc = Math.floor((px - minX) / NEAR_CELL_CM);
+    const nr = Math.floor((py - minY) / NEAR_CELL_CM);
+    return nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows && nearLists[nr * nearCols + nc].length === 0;
+  }
+
+  return { castRay, sweepCircle, nothingNear, segmentCount: count };
 }
 
 module.exports = { createSegmentGrid };
