@@ -37,6 +37,8 @@ function injectOptions({ locale = 'en', level = 'beginner', highContrast = false
     trashcan: true,
     zoom: { controls: true, wheel: true, startScale: 0.9, maxScale: 2.5, minScale: 0.4 },
     move: { scrollbars: true, drag: true, wheel: false },
+    // One program block: the toolbox greys it out while one is on the workspace.
+    maxInstances: { evobot_program: 1 },
   };
 }
 

@@ -93,6 +93,13 @@ describeInBrowser('blocks in Chromium', () => {
   });
 
   test('the variables and procedures categories list the workspace\'s own', async () => {
+    // the program block is already on the workspace, so the toolbox offers no second one
+    const control = await page.evaluate(() => {
+      window.flyoutOf(3);
+      const hat = window.workspace.getToolbox().getFlyout().getWorkspace().getTopBlocks(true).find((b) => b.type === 'evobot_program');
+      return hat.isEnabled();
+    });
+    expect(control).toBe(false);
     const names = await page.evaluate(() => window.categoryNames());
     expect(names).toEqual(['Bewegung', 'Fühlen', 'Klang', 'Steuerung', 'Zahlen und Logik', 'Variablen', 'Meine Blöcke']);
     // every static category's blocks render in its flyout

@@ -107,7 +107,7 @@ describe('themes', () => {
 describe('inject options', () => {
   test('offline: no sounds, local media, zelos, the chosen toolbox and theme', () => {
     const options = injectOptions({ locale: 'de', level: 'beginner', highContrast: true, media: 'dist/media/' });
-    expect(options).toMatchObject({ sounds: false, media: 'dist/media/', renderer: 'zelos' });
+    expect(options).toMatchObject({ sounds: false, media: 'dist/media/', renderer: 'zelos', maxInstances: { evobot_program: 1 } });
     expect(options.theme.name).toBe('evobot-high-contrast');
     expect(options.toolbox.contents.map((c) => c.categorystyle)).toEqual(['evobot_motion', 'evobot_sensing', 'evobot_control']);
     expect(() => injectOptions({ locale: 'xx' })).toThrow(/unsupported language 'xx'/);
