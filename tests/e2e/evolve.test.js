@@ -67,7 +67,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     await expect(page.locator('#evolve-panel').isVisible()).resolves.toBe(true);
     await page.getByText('Do something interesting').click();
     expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['colour']);
-    await setExpert({ generations: 300, population: 40, seed: 3 });
+    await setExpert({ generations: 300, population: 24, seed: 3 });
     await page.locator('#ev-go').click();
 
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.history.length >= 2);
@@ -77,6 +77,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     expect(later.progress).toBeGreaterThan(early.progress);
     expect(later.generations).toBeGreaterThan(early.generations);
     expect(later.running).toBe(true);
+    expect(await page.evaluate(() => window.evobotStudio.evolvePanel.usesWorker)).toBe(true); // not on the page's thread
     await expect(page.locator('#ev-progress-text').textContent()).resolves.toMatch(/Generation \d+ of run 1 .* s left/);
     fs.mkdirSync(SCREENSHOTS, { recursive: true });
     await page.screenshot({ path: path.join(SCREENSHOTS, 'evolve-running.png') });
@@ -154,6 +155,39 @@ describeInBrowser('Evolve panel in a browser', () => {
     await runToEnd();
     await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
     expect(await counter('cFitness')).toBe(shownScore);
+    expect(pageErrors).toEqual([]);
+  });
+
+  test('Explore: random turn angles of my program, ranked by codelength, with a histogram; watch, compare two, export the gallery', async () => {
+    if (await page.locator('#evolve-panel').isVisible()) await page.getByRole('button', { name: 'Back to my blocks' }).click();
+    const text = page.locator('#code-text');
+    await text.fill('ifelse colour-ahead? red [ left 30 ] [ forward ]\nright 10');
+    await text.blur();
+    await page.waitForFunction(() => document.getElementById('code-status').textContent === 'The blocks and the text agree.');
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+    await page.getByText('Do something interesting').click();
+    await page.getByRole('tab', { name: 'Explore' }).click();
+    await page.locator('#ev-samples').fill('30');
+    await page.getByText('Try random turn angles of my program').click();
+    await page.getByRole('button', { name: 'Explore!' }).click();
+    await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running);
+    await expect(page.locator('#ev-histogram').isVisible()).resolves.toBe(true);
+    const programs = await page.locator('#ev-top .ev-card canvas').evaluateAll((c) => c.map((x) => x.getAttribute('aria-label')));
+    expect(programs.length).toBeGreaterThan(3);
+    for (const program of programs) expect(program).toMatch(/^ifelse colour-ahead\? red \[ left \d+ \] \[ forward \]\nright \d+\n?$/);
+
+    await page.locator('#ev-top .ev-card').nth(2).getByRole('button', { name: 'Watch' }).click();
+    await page.waitForFunction(() => /^Watching: codelength /.test(document.getElementById('ev-watch-caption').textContent));
+    expect(await page.locator('#ev-watch-program').textContent()).toBe(programs[2]);
+
+    await page.locator('#ev-top .ev-card').nth(0).getByRole('button', { name: 'Compare' }).click();
+    await page.locator('#ev-top .ev-card').nth(1).getByRole('button', { name: 'Compare' }).click();
+    await expect(page.locator('#ev-compare figure').count()).resolves.toBe(2);
+
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save gallery (JSON)' }).click()]);
+    const saved = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+    expect(saved).toMatchObject({ kind: 'explore', goal: 'interesting', arenas: ['colour'] });
+    expect(saved.top.map((e) => e.phenotype)).toEqual(programs);
     expect(pageErrors).toEqual([]);
   });
 });

@@ -277,6 +277,8 @@ function createEvolvePanel(deps) {
 
   return {
     state,
+    /** True when evolution runs in a Web Worker (false only on a file:// page). */
+    get usesWorker() { return client.usesWorker; },
     start,
     stop,
     /** Shows the panel; the toolbox grammar follows the level the child has now. */
