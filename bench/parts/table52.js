@@ -18,8 +18,11 @@ const ROWS = [
 async function run({ quick, log }) {
   const grammar = loadGrammar('colours-example1'); // listing 5.4, Example 1
   const rows = [];
-  // One untimed search first, so the JIT has compiled the simulator and the engine.
-  await evolve({ grammar, runs: 2, generations: 5, population: 100, seed: 99, fitness: { kind: 'codelength', arenas: ['colour'], steps: 300 } });
+  // Untimed searches of the first row's size (other seeds) first, so the JIT has compiled the
+  // simulator, the language and the engine: the rows then measure steady-state speed.
+  for (const seed of [98, 99]) {
+    await evolve({ grammar, runs: 5, generations: 10, population: 100, seed, fitness: { kind: 'codelength', arenas: ['colour'], steps: 300 } });
+  }
   for (const row of quick ? ROWS.slice(0, 1) : ROWS) {
     const started = cpuSeconds();
     const result = await evolve({
