@@ -102,3 +102,16 @@ test('a bad job is an error message, not a crash; a second start while running i
   expect(replies.find((m) => m.type === 'error')).toMatchObject({ message: 'an evolution is already running' });
   await first;
 });
+
+test('"start from my program": the child\'s program is in the first generation, so the search starts at least that good', async () => {
+  const mine = 'ifelse colour-ahead? 15 [ left 60 ] [ forward ]\nforward\nleft 10';
+  const own = runEpisode({ program: lang.parse(mine, { source: 'mine' }), arena: getArena('colour'), profile: makeProfile({}), steps: 120, seed: 0 }).fitness.codelength;
+  const job = buildJob({
+    goal: 'interesting', arenas: ['colour'], grammarText: grammar('colours-example2'), startProgram: mine,
+    values: { ...defaultSettings('interesting', 0), generations: 0, population: 6, steps: 120, seed: 9 },
+  });
+  const messages = await run(job);
+  const done = messages[messages.length - 1];
+  expect(done.result.history[0].best).toBeGreaterThanOrEqual(own);
+  expect(done.gallery.top.some((e) => e.score === own)).toBe(true);
+});
