@@ -86,7 +86,17 @@ function createLink(transport, options = {}) {
     await pace();
     lastSend = Date.now();
     stats.sent += 1;
-    await transport.write(usb ? usbTransfer(telegram) : frame(telegram));
+    await writeOrClose(usb ? usbTransfer(telegram) : frame(telegram));
+  }
+
+  // A failed write means the device is gone: the link closes, as if the port had reported it.
+  async function writeOrClose(bytes) {
+    try {
+      await transport.write(bytes);
+    } catch (err) {
+      shutDown(err.message);
+      throw closedError(err.message);
+    }
   }
 
   /** Sends a command and resolves with its decoded reply {command, status, statusName, ok, values}. */
@@ -142,7 +152,7 @@ function createLink(transport, options = {}) {
       const burst = new Uint8Array(total);
       let at = 0;
       for (const f of frames) { burst.set(f, at); at += f.length; }
-      await transport.write(burst);
+      await writeOrClose(burst);
     }),
     on: events.on,
     stats,

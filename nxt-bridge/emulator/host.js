@@ -10,6 +10,7 @@ const { createRng } = require('../../sim/rng');
 // A half frame unfinished for this long is dropped (the client went away). Measured in wall ms
 // (brick ms / speed): a fast-running brick must not drop a frame the pty merely delivered in two reads.
 const STALE_PARTIAL_MS = 200;
+const MAX_LEAD_MS = 5;
 
 /**
  * @param {{createFirmware: function(object): object, firmwareOptions?: object, write: function(Uint8Array),
@@ -24,6 +25,7 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   let partialSince = null;
   let timer = null;
   let lastWall = 0;
+  let owed = 0; // brick ms the wall clock is owed (negative: the brick ran ahead)
   let lastOutAt = 0;
 
   const firmware = createFirmware({
@@ -36,11 +38,30 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     },
   });
 
+  // Runs the brick ms the wall clock owes (never more than a second at once: a stalled host skips).
+  // `eager` (bytes just arrived) runs up to MAX_LEAD_MS ahead, so an answer (and a short I²C
+  // transaction) need not wait for the next timer; the timer then waits until the wall clock caught up.
+  function pump(eager) {
+    const wall = Date.now();
+    owed = Math.min(owed + (wall - lastWall) * speed, 1000);
+    lastWall = wall;
+    const ticks = Math.floor(owed);
+    if (ticks > 0) {
+      owed -= ticks;
+      advance(ticks);
+    }
+    while (eager && owed > -MAX_LEAD_MS) {
+      owed -= 1;
+      tick();
+    }
+  }
+
   function input(chunk) {
     const telegrams = deframer.push(chunk instanceof Uint8Array ? chunk : Uint8Array.from(chunk));
     partialSince = deframer.buffered > 0 ? (partialSince === null ? firmware.now : partialSince) : null;
     const at = firmware.now + delay();
     for (const telegram of telegrams) inbound.push({ at, telegram });
+    if (timer && telegrams.length) queueMicrotask(() => { if (timer) pump(true); });
   }
 
   function tick() {
@@ -63,16 +84,8 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     advance,
     start({ intervalMs = 2 } = {}) {
       lastWall = Date.now();
-      let owed = 0;
-      timer = setInterval(() => {
-        const wall = Date.now();
-        owed += (wall - lastWall) * speed;
-        lastWall = wall;
-        // Catch up, but never more than a second of brick time in one go (a stalled host).
-        const ticks = Math.min(Math.floor(owed), 1000);
-        owed = Math.min(owed - ticks, 1000);
-        advance(ticks);
-      }, intervalMs);
+      owed = 0;
+      timer = setInterval(() => pump(false), intervalMs);
     },
     stop() {
       clearInterval(timer);

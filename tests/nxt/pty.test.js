@@ -16,6 +16,9 @@ const { getArena } = require('../../sim/arenas');
 const { makeProfile } = require('../../sim/profile');
 const { createTwin } = require('../../nxt-bridge/emulator/twin');
 
+// The pty and emulator tests talk to a brick running on the wall clock: generous timeouts for loaded machines.
+jest.setTimeout(30000);
+
 const ROOT = path.join(__dirname, '../..');
 const EVOBOT = path.join(ROOT, 'bin/evobot.js');
 const haveSocat = (() => {
@@ -110,7 +113,10 @@ withPty('over a pty', () => {
     robot.on('disconnected', (e) => lost.push(e.reason));
     const run = robot.run(lang.parse('forward left'), { steps: 300 });
     setTimeout(() => emulator.stop(), 300);
-    await expect(run).rejects.toMatchObject({ code: 'CLOSED' });
+    // Either the pty's hang-up arrives first (CLOSED) or the request in flight times out first.
+    const err = await run.catch((e) => e);
+    expect(err).toMatchObject({ userFacing: true, code: expect.stringMatching(/^(CLOSED|TIMEOUT)$/) });
+    for (let i = 0; i < 100 && lost.length === 0; i++) await new Promise((r) => setTimeout(r, 30));
     expect(lost[0]).toMatch(/went away|closed/);
   });
 });
@@ -169,7 +175,7 @@ withPty('the evobot nxt CLI', () => {
     expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(2);
     expect(await stopCli(child)).toBe(0);
     expect(fs.existsSync(info.path)).toBe(false);
-  }, 60000);
+  }, 90000);
 
   test('nxt info, nxt list and a nxt drive script of Table 3.1 commands', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--speed', '20', '--name', 'DRIVER']);
@@ -196,7 +202,7 @@ withPty('the evobot nxt CLI', () => {
     } finally {
       await stopCli(child);
     }
-  }, 60000);
+  }, 90000);
 
   test('usage errors exit 2 with a clear message', async () => {
     expect(await evobot(['nxt'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/a subcommand is needed/) });

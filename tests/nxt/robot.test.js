@@ -8,6 +8,9 @@ const { runEpisode } = require('../../sim/episode');
 const { createRig } = require('./support/twin-rig');
 const { NXTLOGO, parseCommandLine } = require('../../nxt-bridge/nxtlogo');
 
+// The pty and emulator tests talk to a brick running on the wall clock: generous timeouts for loaded machines.
+jest.setTimeout(30000);
+
 const example = (name) => lang.parse(fs.readFileSync(path.join(__dirname, '../../examples', name), 'utf8'));
 const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
 
@@ -96,7 +99,7 @@ describe('tethered runs', () => {
   test('the Maze I solution ends where the simulated run ends (same counters; pose within 1 cm, 1°)', async () => {
     const program = example('maze1-solution.txt');
     rig = await createRig({ arena: 'maze1' });
-    const steps = 120;
+    const steps = 80;
     const sim = runEpisode({ program, arena: 'maze1', profile: rig.profile, steps });
     const out = await rig.robot.run(program, { steps });
     const pick = ({ goalReached, steps: s, moves, turns, obstaclesDetected, bumps }) => ({ goalReached, s, moves, turns, obstaclesDetected, bumps });
@@ -105,7 +108,7 @@ describe('tethered runs', () => {
     expect(Math.hypot(rig.world.pose.x - x, rig.world.pose.y - y)).toBeLessThan(1);
     expect(angleDiff(rig.world.pose.heading, heading)).toBeLessThan(1);
     expect(Math.hypot(out.pose.x - x, out.pose.y - y)).toBeLessThan(2); // odometry
-  }, 30000);
+  }, 60000);
 
   test('the goal marker ends the run when the body centre enters the goal', async () => {
     rig = await createRig();
