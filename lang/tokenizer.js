@@ -74,11 +74,20 @@ function tokenize(text, source) {
       throw fail(`unexpected character '${ch}'`, col, 'a word, a number, an operator or a bracket');
     }
     const start = i;
-    i = startsNumber(text, i) ? numberEnd(text, i) : wordEnd(text, i);
+    i = startsNumber(text, i) ? numberEnd(text, i) : prefixedWordEnd(text, i, wordEnd(text, i));
     tokens.push(wordToken(text.slice(start, i), line, col, fail));
   }
   tokens.push({ type: 'eof', text: 'end of program', line, col: i - lineStart + 1 });
   return tokens;
+}
+
+// Terminals joined without a space (ROBOT::FORWARDROBOT::LEFT, from a grammar that leaves the
+// space out) are two words: a word ends where another ROBOT:: prefix begins.
+const INNER_PREFIX = /[^:]robot::/i;
+
+function prefixedWordEnd(text, start, end) {
+  const cut = text.slice(start, end).search(INNER_PREFIX);
+  return cut < 0 ? end : start + cut + 1;
 }
 
 const WORD_RUN = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]*/uy;

@@ -13,6 +13,10 @@ describe('words', () => {
     }
   });
 
+  test('terminals joined without a space split at the ROBOT:: prefix', () => {
+    expect(body('ROBOT::FORWARDROBOT::LEFT robot::rightROBOT::RIGHT').map((s) => s.name)).toEqual(['forward', 'left', 'right', 'right']);
+  });
+
   test('aliases and American spellings map to canonical names', () => {
     expect(body('fd bk lt rt move turn-left TURN_RIGHT').map((s) => s.name))
       .toEqual(['forward', 'backward', 'left', 'right', 'forward', 'left', 'right']);
