@@ -28,6 +28,7 @@ const PANEL_HTML = `
         <label class="ev-goal-card"><input type="radio" name="ev-goal" value="interesting" checked><span data-ev-i18n="evGoalInteresting">Do something interesting</span></label>
         <label class="ev-goal-card"><input type="radio" name="ev-goal" value="food"><span data-ev-i18n="evGoalFood">Eat the food</span></label>
       </fieldset>
+      <p id="ev-goal-tip" class="small ev-tip" hidden data-ev-i18n="evReachTip"></p>
       <fieldset class="ev-arenas"><legend data-ev-i18n="evArenas">Where?</legend><div id="ev-arena-list" class="ev-arena-list"></div></fieldset>
       <label class="field ev-wide"><span data-ev-i18n="evGrammar">Which blocks may evolution use?</span>
         <select id="ev-grammar"></select></label>

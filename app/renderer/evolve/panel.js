@@ -64,6 +64,7 @@ function createEvolvePanel(deps) {
     for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = g.arenas.includes(box.value);
     useGrammar(g.grammar);
     fillDefaults();
+    $('ev-goal-tip').hidden = goal() !== 'reach';
     replayView.showArena(g.arenas[0]);
   }
 

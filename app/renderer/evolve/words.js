@@ -26,6 +26,7 @@ const WORDS = {
     evComment: 'Found by evolution: {goal}, grammar "{grammar}"{found}, {name} {score}.',
     evLock: 'Lock for evolution', evUnlock: 'Unlock for evolution',
     evHint: 'Press Evolve to let evolution write programs for you. The robot connection is coming soon.',
+    evReachTip: 'Mazes are hard to solve by chance: build part of a way out, lock it (right-click a block), leave a branch empty and let evolution fill it in.',
   },
   de: {
     evolve: 'Evolution', evTitle: 'Lass die Evolution ein Programm schreiben', evModeEvolve: 'Evolution', evModeExplore: 'Erkunden',
@@ -50,6 +51,7 @@ const WORDS = {
     evComment: 'Von der Evolution gefunden: {goal}, Grammatik „{grammar}“{found}, {name} {score}.',
     evLock: 'Für die Evolution sperren', evUnlock: 'Für die Evolution freigeben',
     evHint: 'Drücke Evolution, dann schreibt die Evolution Programme für dich. Die Roboter-Verbindung kommt bald.',
+    evReachTip: 'Labyrinthe löst der Zufall kaum: Baue einen Teil des Wegs, sperre ihn (Rechtsklick auf einen Block), lass einen Zweig leer und die Evolution füllt ihn.',
   },
   fr: {
     evolve: 'Évoluer', evTitle: "Laisse l'évolution écrire un programme", evModeEvolve: 'Évoluer', evModeExplore: 'Explorer',
@@ -74,6 +76,7 @@ const WORDS = {
     evComment: "Trouvé par l'évolution : {goal}, grammaire « {grammar} »{found}, {name} {score}.",
     evLock: "Verrouiller pour l'évolution", evUnlock: "Déverrouiller pour l'évolution",
     evHint: "Appuie sur Évoluer : l'évolution écrit des programmes pour toi. La connexion au robot arrive bientôt.",
+    evReachTip: "Le hasard résout rarement un labyrinthe : construis une partie du chemin, verrouille-la (clic droit sur un bloc), laisse une branche vide et l'évolution la remplira.",
   },
 };
 
