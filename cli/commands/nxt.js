@@ -72,6 +72,8 @@ function readProgramFile(file) {
   return lang.parse(text, { source: file });
 }
 
+const degrees = (h) => ((Math.round(h) % 360) + 360) % 360;
+
 function outcomeText(o) {
   return [
     `steps      ${o.steps}${o.stopped ? ' (stopped)' : ''}`,
@@ -81,7 +83,7 @@ function outcomeText(o) {
     `obstacles  ${o.obstaclesDetected} steps with an obstacle detected`,
     `bumps      ${o.bumps}`,
     `fitness    maze ${o.fitness.maze}`,
-    `pose       x ${o.pose.x.toFixed(1)} cm, y ${o.pose.y.toFixed(1)} cm, heading ${o.pose.heading.toFixed(1)}° (odometry)`,
+    `pose       x ${o.pose.x.toFixed(1)} cm, y ${o.pose.y.toFixed(1)} cm, heading ${degrees(o.pose.heading)}° (odometry)`,
   ].join('\n') + '\n';
 }
 
@@ -118,7 +120,7 @@ async function runProgram(argv, io) {
       seed: options.seed,
       onStep: options.json ? undefined : (s) => io.stdout(
         `step ${String(s.step).padStart(4)}  ${(s.action + (s.arg !== undefined ? ` ${s.arg}` : '')).padEnd(20)} ` +
-        `x ${s.pose.x.toFixed(1).padStart(6)} y ${s.pose.y.toFixed(1).padStart(6)} h ${s.pose.heading.toFixed(0).padStart(3)}°` +
+        `x ${s.pose.x.toFixed(1).padStart(6)} y ${s.pose.y.toFixed(1).padStart(6)} h ${String(degrees(s.pose.heading)).padStart(3)}°` +
         `${s.sensors.distanceCm !== undefined ? `  distance ${s.sensors.distanceCm}` : ''}${s.bump ? '  BUMP' : ''}\n`),
     });
     await robot.terminate();
@@ -187,7 +189,7 @@ async function drive(argv, io) {
         await execute(robot, line);
         const s = await robot.sensors();
         const p = robot.pose;
-        io.stdout(`${line.padEnd(20)} x ${p.x.toFixed(1)} y ${p.y.toFixed(1)} h ${p.heading.toFixed(0)}°  distance ${s.distanceCm}  bump ${s.bumped}  colour ${s.colour.name}\n`);
+        io.stdout(`${line.padEnd(20)} x ${p.x.toFixed(1)} y ${p.y.toFixed(1)} h ${degrees(p.heading)}°  distance ${s.distanceCm}  bump ${s.bumped}  colour ${s.colour.name}\n`);
       } catch (err) {
         io.stderr(`${err.message}\n`);
       } finally {
