@@ -59,13 +59,19 @@ async function listBricks(options) {
 async function connect(target, linkOptions = {}, { probeTimeoutMs = 1500 } = {}) {
   if (target.port || target.address) return { link: await openLink(target, linkOptions), path: target.port || target.address };
   if (!target.name) throw new NxtLinkError('say which NXT: a port, a Bluetooth address or a brick name', 'NO_TARGET');
-  const bricks = await listBricks({ timeoutMs: probeTimeoutMs });
-  const match = bricks.find((b) => b.info && b.info.name.toLowerCase() === target.name.toLowerCase());
-  if (!match) {
-    const seen = bricks.filter((b) => b.info).map((b) => `'${b.info.name}' on ${b.path}`);
-    throw new NxtLinkError(`no NXT named '${target.name}' answered${seen.length ? ` (found ${seen.join(', ')})` : ' (no NXT answered on any port)'}`, 'NOT_FOUND');
-  }
-  return { link: await openLink({ port: match.path }, linkOptions), path: match.path };
+  const path = await findBrickPath(target.name, { probeTimeoutMs });
+  return { link: await openLink({ port: path }, linkOptions), path };
 }
 
-module.exports = { connect, listBricks, probe, candidatePorts };
+/** The port on which the brick with this name answers GET DEVICE INFO. */
+async function findBrickPath(name, { probeTimeoutMs = 1500 } = {}) {
+  const bricks = await listBricks({ timeoutMs: probeTimeoutMs });
+  const match = bricks.find((b) => b.info && b.info.name.toLowerCase() === name.toLowerCase());
+  if (!match) {
+    const seen = bricks.filter((b) => b.info).map((b) => `'${b.info.name}' on ${b.path}`);
+    throw new NxtLinkError(`no NXT named '${name}' answered${seen.length ? ` (found ${seen.join(', ')})` : ' (no NXT answered on any port)'}`, 'NOT_FOUND');
+  }
+  return match.path;
+}
+
+module.exports = { connect, findBrickPath, listBricks, probe, candidatePorts };
