@@ -12,7 +12,7 @@ const { OutputPort, OutputMode, RegulationMode, RunState, SensorType, SensorMode
 const sensors = require('./sensors');
 const { createOdometry } = require('./odometry');
 const { createEmitter } = require('./emitter');
-const { NxtLinkError } = require('./errors');
+const { NxtLinkError, closedError } = require('./errors');
 
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 const GOAL_MARKER_PORT = 1; // S2: the emulator's goal marker (docs/nxt.md)
@@ -66,9 +66,11 @@ function createNxtRobot(link, options = {}) {
   let straightDeg = 0; // cumulative intended wheel degrees, so rounding never accumulates
   let spinDeg = 0;
   let moving = false;
+  let running = false; // a program is playing
+  let monitorTimer = null;
   let stopRequested = false;
   let keepAliveTimer = null;
-  let closed = false;
+  let closed = null; // why the link closed, once it has
 
   function report(err) {
     errors.push(err.message);
@@ -76,8 +78,9 @@ function createNxtRobot(link, options = {}) {
   }
 
   link.on('closed', (why) => {
-    closed = true;
+    closed = why || 'closed';
     clearInterval(keepAliveTimer);
+    clearInterval(monitorTimer);
     moving = false;
     events.emit('disconnected', { reason: why });
   });
@@ -229,6 +232,7 @@ function createNxtRobot(link, options = {}) {
     const rng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
     const threshold = profile.obstacleThresholdCm;
     let snap = await snapshot(wanted);
+    let stopped = false;
     let obstacleSeen = false;
     let lastMoved = false;
     const machine = lang.createMachine(compiled, {
@@ -253,28 +257,16 @@ function createNxtRobot(link, options = {}) {
     });
     const counters = { steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0 };
     stopRequested = false;
-    let stopped = false;
-    for (let step = 1; step <= steps && !snap.goalReached; step++) {
-      if (stopRequested || closed) { stopped = true; break; }
-      obstacleSeen = false;
-      const action = machine.next();
-      const before = odometry.pose;
-      let bumped = false;
-      await perform(action);
-      if (MOVES.has(action.name)) {
-        counters.moves += 1;
-        bumped = action.name !== 'backward' && (await pressed());
-        const after = odometry.pose;
-        lastMoved = Math.hypot(after.x - before.x, after.y - before.y) > 0.05;
-      } else {
-        lastMoved = false;
-        if (TURNS.has(action.name)) counters.turns += 1;
-      }
-      if (bumped) counters.bumps += 1;
-      if (obstacleSeen) counters.obstaclesDetected += 1;
-      counters.steps = step;
-      snap = await snapshot(wanted);
-      onStep({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: bumped, sensors: snap });
+    running = true;
+    try {
+      await playSteps();
+    } catch (err) {
+      // Safety: whatever went wrong, the motors coast if the link still works, and the user is told.
+      report(err);
+      if (!closed) await coast().catch(() => {});
+      throw err;
+    } finally {
+      running = false;
     }
     return {
       goalReached: Boolean(snap.goalReached),
@@ -283,6 +275,32 @@ function createNxtRobot(link, options = {}) {
       fitness: { maze: mazeFitness({ maxSteps: steps, ...counters, goalReached: Boolean(snap.goalReached) }) },
       pose: odometry.pose,
     };
+
+    async function playSteps() {
+      for (let step = 1; step <= steps && !snap.goalReached; step++) {
+        if (closed) throw closedError(closed);
+        if (stopRequested) { stopped = true; break; }
+        obstacleSeen = false;
+        const action = machine.next();
+        const before = odometry.pose;
+        let bumped = false;
+        await perform(action);
+        if (MOVES.has(action.name)) {
+          counters.moves += 1;
+          bumped = action.name !== 'backward' && (await pressed());
+          const after = odometry.pose;
+          lastMoved = Math.hypot(after.x - before.x, after.y - before.y) > 0.05;
+        } else {
+          lastMoved = false;
+          if (TURNS.has(action.name)) counters.turns += 1;
+        }
+        if (bumped) counters.bumps += 1;
+        if (obstacleSeen) counters.obstaclesDetected += 1;
+        counters.steps = step;
+        snap = await snapshot(wanted);
+        onStep({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: bumped, sensors: snap });
+      }
+    }
   }
 
   async function perform(action) {
@@ -329,6 +347,28 @@ function createNxtRobot(link, options = {}) {
       const { wheels } = await updatePose();
       return wheels.left.running || wheels.right.running;
     },
+    /**
+     * Live monitors while idle: a 'sensors' event ({bumped, distanceCm, colour, goalReached, pose}) every
+     * intervalMs, skipped while a move or a program runs (they refresh the sensors themselves).
+     */
+    startMonitoring(intervalMs = 250) {
+      clearInterval(monitorTimer);
+      let busy = false;
+      monitorTimer = setInterval(async () => {
+        if (busy || moving || running || closed) return;
+        busy = true;
+        try {
+          const s = await snapshot(null);
+          events.emit('sensors', { ...s, pose: odometry.pose });
+        } catch (err) {
+          report(err);
+        } finally {
+          busy = false;
+        }
+      }, intervalMs);
+      if (monitorTimer.unref) monitorTimer.unref();
+    },
+    stopMonitoring: () => clearInterval(monitorTimer),
     /** Pops the most recent error message (thesis `get-errors`), or null. */
     getErrors: () => (errors.length ? errors.pop() : null),
     battery,
@@ -337,6 +377,7 @@ function createNxtRobot(link, options = {}) {
     /** Thesis `terminate`: motors coast if the link still works, then the connection closes. */
     async terminate() {
       clearInterval(keepAliveTimer);
+      clearInterval(monitorTimer);
       stopRequested = true;
       if (!closed) {
         try {

@@ -88,6 +88,17 @@ describe('Table 3.1 commands', () => {
     rig = null;
   });
 
+  test('live monitors: sensor snapshots with the pose while idle', async () => {
+    rig = await createRig();
+    const seen = [];
+    rig.robot.on('sensors', (s) => seen.push(s));
+    rig.robot.startMonitoring(20);
+    for (let i = 0; i < 200 && seen.length < 2; i++) await new Promise((r) => setTimeout(r, 10));
+    rig.robot.stopMonitoring();
+    expect(seen[0]).toMatchObject({ bumped: false, distanceCm: rig.world.sense().distanceCm, goalReached: false });
+    expect(seen[0].pose).toMatchObject({ x: 50, y: 50 });
+  });
+
   test('battery level is reported and warned about below the threshold', async () => {
     rig = await createRig({ firmware: { batteryMv: 6200 } });
     const b = await rig.robot.battery();
