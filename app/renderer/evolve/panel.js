@@ -193,7 +193,9 @@ function createEvolvePanel(deps) {
     root.classList.remove('running');
     if (message.type === 'error') {
       $('ev-progress-text').textContent = '';
-      showFieldError(new FieldError(message.field, message.message));
+      // The worker names evolver settings; the child's program is the "start from my program" box.
+      const field = String(message.field || '').startsWith('startPrograms') ? 'start-mine' : message.field;
+      showFieldError(new FieldError(field, message.message));
       return;
     }
     state.result = message.result;

@@ -6,13 +6,11 @@ const { createEvolveWords } = require('../../../app/renderer/evolve/words');
 
 // A Canvas2D stand-in: every method does nothing and returns something callable.
 function recorder() {
-  const calls = [];
   const ctx = new Proxy(function () {}, {
-    get: (target, key) => (key in target ? target[key] : () => { calls.push(key); return ctx; }),
+    get: (target, key) => (key in target ? target[key] : () => ctx),
     set: (target, key, value) => { target[key] = value; return true; },
     apply: () => ctx,
   });
-  ctx.calls = calls;
   return ctx;
 }
 
@@ -100,4 +98,5 @@ test('an error from the worker ends the run and is shown', () => {
   expect($('ev-go').disabled).toBe(false);
   expect($('ev-stop').disabled).toBe(true);
   expect($('ev-form-error').textContent).toBe('startPrograms[0]: no derivation');
+  expect($('ev-start-mine').getAttribute('aria-invalid')).toBe('true');
 });
