@@ -302,7 +302,8 @@ describeInBrowser('Evobot Studio in a browser', () => {
     await runToEnd(page);
     const file = path.join(projectsDir, 'colour-mine.json');
     fs.writeFileSync(file, JSON.stringify(custom));
-    expectCountersToMatch(await counters(page), evobotRun(file, 'ifelse obstacle-ahead? [ left 30 ] [ forward ]\n'));
+    const steps = await page.evaluate(() => window.evobotStudio.doc.project.run.steps);
+    expectCountersToMatch(await counters(page), evobotRun(file, 'ifelse obstacle-ahead? [ left 30 ] [ forward ]\n', steps));
   });
 
   test('a damaged or newer project opens with a clear message and is left untouched', async () => {
