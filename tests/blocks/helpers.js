@@ -13,9 +13,12 @@ function examplePrograms() {
   });
 }
 
-/** A deep copy without `loc` and `id`: what the program says, not where it came from. */
+// Where a node came from (text position, file name, block id), not what the program says.
+const ORIGIN_KEYS = new Set(['loc', 'source', 'id']);
+
+/** A deep copy without `loc`, `source` and `id`: what the program says. */
 function bare(ast) {
-  return JSON.parse(JSON.stringify(ast, (key, value) => (key === 'loc' || key === 'id' ? undefined : value)));
+  return JSON.parse(JSON.stringify(ast, (key, value) => (ORIGIN_KEYS.has(key) ? undefined : value)));
 }
 
 module.exports = { examplePrograms, bare };
