@@ -2,7 +2,7 @@
 // Program AST → flat instruction list with jumps (see opcodes.js). The AST may come from the
 // parser or from blocks, so the compiler also checks it and reports bad nodes as LangErrors.
 const { OP } = require('./opcodes');
-const { errorAt } = require('./errors');
+const { errorAt, sourceOf } = require('./errors');
 const { primitive } = require('./primitives');
 const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
 
@@ -121,6 +121,7 @@ class Compiler {
     }
     return {
       program: this.program,
+      source: sourceOf(this.program),
       code: Int32Array.from(this.code),
       numbers: Float64Array.from(this.numbers),
       strings: this.strings,

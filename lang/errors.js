@@ -30,4 +30,16 @@ function errorAt(node, detail, extra = {}) {
   return new LangError(detail, { line: loc.line, col: loc.col, nodeId: node && node.id, ...extra });
 }
 
-module.exports = { LangError, errorAt };
+// The file a parsed Program came from, kept beside the AST (not in it: the AST is plain data
+// that other parts compare and copy), so runtime errors can name the file too.
+const sources = new WeakMap();
+
+function rememberSource(program, source) {
+  sources.set(program, source);
+}
+
+function sourceOf(program) {
+  return sources.get(program);
+}
+
+module.exports = { LangError, errorAt, rememberSource, sourceOf };

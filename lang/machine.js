@@ -28,7 +28,7 @@ function colourValue(reported) {
  */
 function createMachine(compiled, { sense, random } = {}) {
   if (typeof sense !== 'function') throw new TypeError('createMachine: sense(name, arg) must be a function');
-  const rng = random || (() => { throw errorAt(compiled.program, "this program uses 'random' but the machine was given no random()"); });
+  const rng = random || (() => { throw errorAt(compiled.program, "this program uses 'random' but the machine was given no random()", { source: compiled.source }); });
   const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
   const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, arg: 0, node: a.node }));
   const budgetIdle = idles[0]; // the whole program's idle
@@ -58,7 +58,7 @@ function createMachine(compiled, { sense, random } = {}) {
   }
 
   function tooDeep(proc, nodeIndex) {
-    return errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`);
+    return errorAt(nodes[nodeIndex], `procedure '${proc.name}' called more than ${MAX_CALL_DEPTH} levels deep (does it keep calling itself?)`, { source: compiled.source });
   }
 
   // The registers live in locals while next() runs and are parked here when it returns.

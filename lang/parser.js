@@ -2,7 +2,7 @@
 // Text → Program AST (docs/language.md). A recursive-descent parser in the Logo style:
 // a procedure call takes as many inputs as its definition has parameters, so definitions
 // are collected first and may appear anywhere at top level.
-const { LangError } = require('./errors');
+const { LangError, rememberSource } = require('./errors');
 const { tokenize } = require('./tokenizer');
 const { builtIn, builtInWords } = require('./vocabulary');
 const { closestWord } = require('./words');
@@ -107,7 +107,9 @@ class Parser {
       else if (token.type === ']') throw this.fail(token, "']' without a matching '['", 'a command');
       else body.push(this.parseStatement());
     }
-    return { type: 'Program', body, procedures };
+    const program = { type: 'Program', body, procedures };
+    if (this.source) rememberSource(program, this.source); // runtime errors name the file too
+    return program;
   }
 
   parseProcedure() {

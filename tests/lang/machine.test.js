@@ -159,6 +159,11 @@ describe('procedures', () => {
     expect(err.message).toMatch(new RegExp(`procedure 'down' called more than ${MAX_CALL_DEPTH} levels deep`));
   });
 
+  test('a runtime error names the source file given to parse', () => {
+    const machine = createMachine(compile(parse('to spin\n  spin\nend\nspin', { source: 'spin.txt' })), { sense: () => false });
+    expect(() => machine.next()).toThrow(/^spin\.txt: line 2, col 3: procedure 'spin' called more than/);
+  });
+
   test('recursion within the limit works', () => {
     const text = 'to down :n\n  if :n > 0 [ left :n down :n - 1 ]\nend\ndown 3 beep';
     expect(run(machineFor(text).machine, 5)).toEqual(['left 3', 'left 2', 'left 1', 'beep', 'left 3']);
