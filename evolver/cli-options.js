@@ -66,7 +66,8 @@ function fitnessFrom(options, loadArena, defaults) {
 /** Settings errors become usage errors in the CLI's words: `--generation-gap must be ...`. */
 function asUsageError(err) {
   if (err instanceof SettingsError) {
-    const flag = Object.keys(SETTING_OF).find((f) => SETTING_OF[f] === err.parameter) || flagOf(err.parameter);
+    const key = err.parameter.replace(/\[\d+\]$/, ''); // startPrograms[0] → startPrograms
+    const flag = key === 'startPrograms' ? 'start' : Object.keys(SETTING_OF).find((f) => SETTING_OF[f] === key) || flagOf(key);
     return new UsageError(`--${flag} ${err.message.slice(err.parameter.length + 2)}`);
   }
   return err;

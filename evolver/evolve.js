@@ -50,7 +50,7 @@ function startGenomes(grammar, programs, s) {
     try {
       return reverseMap(grammar, text, { ...s, random, ignoreParens: true });
     } catch (err) {
-      throw new SettingsError(`startPrograms[${i}]`, err.reason || err.message);
+      throw new SettingsError(`startPrograms[${i}]`, `cannot be used: ${err.reason || err.message}`);
     }
   });
 }

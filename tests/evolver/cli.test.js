@@ -137,6 +137,18 @@ describe('evobot evolve', () => {
     expect(r.stderr).toMatch(message);
   });
 
+  test('--start begins from a program; one the grammar cannot derive is refused', async () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evostart-'));
+    fs.writeFileSync(path.join(dir, 'mine.txt'), 'ifelse obstacle-ahead? [ left ] [ forward ] ; my robot\n');
+    fs.writeFileSync(path.join(dir, 'beep.txt'), 'beep\n');
+    const ok = await cli([...base, '--generations', '0', '--start', path.join(dir, 'mine.txt'), '--json']);
+    expect(ok.code).toBe(0);
+    expect(JSON.parse(ok.stdout).top.map((t) => t.phenotype)).toContain('ifelse (robot::obstacle-ahead?) [ robot::left ] [ robot::forward ]');
+    const bad = await cli([...base, '--start', path.join(dir, 'beep.txt')]);
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/--start cannot be used: the grammar maze\.bnf cannot derive this program/);
+  });
+
   test('a grammar that cannot derive anything and a missing arena are clear errors', async () => {
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobad-'));
     fs.writeFileSync(path.join(dir, 'loop.bnf'), '<a> ::= <a> forward\n');
