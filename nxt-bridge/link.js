@@ -89,13 +89,20 @@ function createLink(transport, options = {}) {
     await writeOrClose(usb ? usbTransfer(telegram) : frame(telegram));
   }
 
-  // A failed write means the device is gone: the link closes, as if the port had reported it.
+  // A failed write means the device is gone: the link closes, as if the port had reported it. So
+  // does a write that never completes (a device that stopped reading): no send may hang.
   async function writeOrClose(bytes) {
+    let timer;
+    const stuck = new Promise((_, reject) => {
+      timer = setTimeout(() => reject(new Error(`a write did not complete within ${replyTimeoutMs} ms`)), replyTimeoutMs);
+    });
     try {
-      await transport.write(bytes);
+      await Promise.race([transport.write(bytes), stuck]);
     } catch (err) {
       shutDown(err.message);
       throw closedError(err.message);
+    } finally {
+      clearTimeout(timer);
     }
   }
 
@@ -116,6 +123,7 @@ function createLink(transport, options = {}) {
           }, timeoutMs),
         };
       });
+      reply.catch(() => {}); // it may fail while the write is still going; the caller gets it below
       try {
         await write(telegram);
       } catch (err) {

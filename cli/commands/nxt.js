@@ -242,8 +242,22 @@ async function emulate(argv, io) {
   });
 }
 
+const USAGE = `usage: evobot nxt <subcommand> [options]   (docs/nxt.md)
+  list [--json]                                   serial ports and emulators, with the names of the bricks that answer
+  info --port P|--name N|--address A [--json]      name, firmware, battery, free flash
+  run  --port P|--name N --program F [--steps 300] [--arena A] [--goal marker|colour|none] [--json]
+                                                  play a program tethered, with a live log
+  drive --port P|--name N                          keyboard driving (or Table 3.1 commands on stdin)
+  emulate [--arena maze1] [--name NXT] [--speed 1] [--latency ms] [--jitter ms] [--overshoot deg] [--json]
+                                                  an emulated NXT on a pty, until Ctrl-C
+`;
+
 async function run(argv, io) {
   const [sub, ...rest] = argv;
+  if (sub === 'help' || sub === '--help') {
+    io.stdout(USAGE);
+    return 0;
+  }
   if (!SUBCOMMANDS[sub]) {
     throw new UsageError(`${sub ? `unknown subcommand '${sub}'` : 'a subcommand is needed'}: list, info, run, drive or emulate`);
   }

@@ -117,7 +117,7 @@ withPty('over a pty', () => {
     const err = await run.catch((e) => e);
     expect(err).toMatchObject({ userFacing: true, code: expect.stringMatching(/^(CLOSED|TIMEOUT)$/) });
     for (let i = 0; i < 100 && lost.length === 0; i++) await new Promise((r) => setTimeout(r, 30));
-    expect(lost[0]).toMatch(/went away|closed/);
+    expect(lost[0]).toMatch(/went away|closed|failed|did not complete/);
   });
 });
 
@@ -206,6 +206,9 @@ withPty('the evobot nxt CLI', () => {
 
   test('usage errors exit 2 with a clear message', async () => {
     expect(await evobot(['nxt'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/a subcommand is needed/) });
+    expect(await evobot(['nxt', 'help'])).toMatchObject({ code: 0, stdout: expect.stringMatching(/^usage: evobot nxt/) });
+    expect(await evobot(['nxt', 'run', '--port', '/dev/null', '--program', 'missing.txt']))
+      .toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file 'missing.txt': no such file/) });
     expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });
     expect(await evobot(['nxt', 'info', '--port', '/nonexistent/tty'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot open serial port \/nonexistent\/tty/) });
     expect(await evobot(['nxt', 'info', '--address', '00:16:53:01:02:03'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/bluetooth-serial-port, which is not installed/) });
