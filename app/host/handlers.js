@@ -3,12 +3,14 @@
 // preload/IPC, the browser through the web host's WebSocket). Every call is checked here.
 const { HostError, checkParams } = require('./validate');
 const { listExamples } = require('./examples');
+const { createRobotService } = require('./robot-service');
 
 /**
  * @param {{store: ReturnType<import('./project-store').createProjectStore>, examplesDir: string,
- *          shell: 'electron'|'web', version: string}} deps
+ *          shell: 'electron'|'web', version: string, robot?: ReturnType<typeof createRobotService>}} deps
+ *   robot: the robot panel's service; the shell attaches its clients to it for the robot.* events
  */
-function createHandlers({ store, examplesDir, shell, version }) {
+function createHandlers({ store, examplesDir, shell, version, robot = createRobotService() }) {
   return {
     'app.info': {
       params: {},
@@ -25,6 +27,22 @@ function createHandlers({ store, examplesDir, shell, version }) {
     'autosave.load': { params: {}, run: () => store.loadAutosave() },
     'autosave.clear': { params: {}, run: () => store.clearAutosave() },
     'examples.list': { params: {}, run: () => listExamples(examplesDir) },
+    // The robot panel (docs/robot-panel.md); events robot.* are pushed to attached clients.
+    'robot.ports': { params: {}, run: () => robot.ports() },
+    'robot.connect': {
+      params: {
+        port: 'string?', name: 'string?', emulate: 'boolean?', arena: 'text?', profile: 'text?', seed: 'seed?', goal: 'goalMode?',
+        speed: 'speed?', pollMs: 'milliseconds?', sendSpacingMs: 'milliseconds?', timeoutMs: 'milliseconds?',
+      },
+      run: (p) => robot.connect(p),
+    },
+    'robot.disconnect': { params: {}, run: () => robot.disconnect() },
+    'robot.status': { params: {}, run: () => robot.status() },
+    'robot.sensors': { params: {}, run: () => robot.sensors() },
+    'robot.drive': { params: { command: 'driveCommand', amount: 'amount?' }, run: (p) => robot.drive(p) },
+    'robot.stop': { params: {}, run: () => robot.stop() },
+    'robot.play': { params: { program: 'text', steps: 'steps', seed: 'seed?' }, run: (p) => robot.play(p) },
+    'robot.errors': { params: {}, run: () => robot.errors() },
   };
 }
 

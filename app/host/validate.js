@@ -25,6 +25,14 @@ const CHECKS = {
   boolean: (v) => typeof v === 'boolean',
   projectName: isProjectName,
   hash: (v) => v === null || (typeof v === 'string' && /^[0-9a-f]{40}$/.test(v)),
+  // The robot panel (app/host/robot-service.js).
+  steps: (v) => Number.isInteger(v) && v >= 1 && v <= 100000,
+  seed: (v) => Number.isInteger(v) && v >= 0 && v <= 2147483647,
+  milliseconds: (v) => Number.isInteger(v) && v >= 0 && v <= 60000,
+  speed: (v) => typeof v === 'number' && v >= 0.1 && v <= 1000,
+  amount: (v) => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= 10000,
+  driveCommand: (v) => ['forward', 'backward', 'left', 'right', 'forward-until-bump'].includes(v),
+  goalMode: (v) => ['marker', 'colour', 'none'].includes(v),
 };
 
 const EXPECTED = {
@@ -33,6 +41,13 @@ const EXPECTED = {
   boolean: 'true or false',
   projectName: 'a file name ending in .evobot, without folders',
   hash: 'a content hash from an earlier read, or null',
+  steps: 'a whole number from 1 to 100000',
+  seed: 'a whole number from 0 to 2147483647',
+  milliseconds: 'a whole number of milliseconds from 0 to 60000',
+  speed: 'a number from 0.1 to 1000',
+  amount: 'a number of cm or degrees, at most 10000',
+  driveCommand: "one of 'forward', 'backward', 'left', 'right', 'forward-until-bump'",
+  goalMode: "one of 'marker', 'colour', 'none'",
 };
 
 /**

@@ -9,6 +9,7 @@ const { WebSocketServer } = require('ws');
 const { parseArgs, UsageError } = require('../../cli/args');
 const { createProjectStore } = require('../host/project-store');
 const { createHandlers, dispatch, errorPayload } = require('../host/handlers');
+const { createRobotService } = require('../host/robot-service');
 const { buildRenderer, RENDERER_DIR } = require('./build-renderer');
 const { serveStatic } = require('./static-files');
 
@@ -29,14 +30,19 @@ function ownHosts(port) {
   return [`127.0.0.1:${port}`, `localhost:${port}`];
 }
 
-function attachHostSocket(server, handlers, isOwn) {
+function attachHostSocket(server, handlers, isOwn, robot) {
   const wss = new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 * 1024 });
   server.on('upgrade', (req, socket, head) => {
     if (req.url !== '/host' || !isOwn(req, true)) {
       socket.end('HTTP/1.1 403 Forbidden\r\nConnection: close\r\n\r\n');
       return;
     }
-    wss.handleUpgrade(req, socket, head, (ws) => serveConnection(ws, handlers));
+    wss.handleUpgrade(req, socket, head, (ws) => {
+      serveConnection(ws, handlers);
+      // Robot events go to every page; when the last page closes the robot's motors coast.
+      const detach = robot.attach((event, data) => ws.readyState === ws.OPEN && ws.send(JSON.stringify({ event, data })));
+      ws.on('close', detach);
+    });
   });
   return wss;
 }
@@ -67,7 +73,8 @@ function serveConnection(ws, handlers) {
 async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), build = true } = {}) {
   if (build) await buildRenderer();
   const store = createProjectStore(projectsDir);
-  const handlers = createHandlers({ store, examplesDir: EXAMPLES_DIR, shell: 'web', version: VERSION });
+  const robot = createRobotService();
+  const handlers = createHandlers({ store, examplesDir: EXAMPLES_DIR, shell: 'web', version: VERSION, robot });
   let allowed = [];
   const isOwn = (req, requireOrigin) => {
     if (!allowed.includes(req.headers.host)) return false;
@@ -83,7 +90,7 @@ async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), b
     }
     serveStatic(RENDERER_DIR, req, res, SECURITY_HEADERS);
   });
-  const wss = attachHostSocket(server, handlers, isOwn);
+  const wss = attachHostSocket(server, handlers, isOwn, robot);
   await new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, '127.0.0.1', resolve);
@@ -94,6 +101,7 @@ async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), b
     url: `http://127.0.0.1:${actualPort}/`,
     port: actualPort,
     close: () => new Promise((resolve) => {
+      robot.close();
       for (const client of wss.clients) client.terminate();
       server.close(() => resolve());
     }),

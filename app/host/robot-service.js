@@ -1,0 +1,250 @@
+'use strict';
+// The robot panel's host side (Node, both shells): one tethered NXT at a time, reached through
+// nxt-bridge (a serial port, a brick found by name, or an emulated brick in this process for
+// "try without a robot"). Calls come through the host handler table; what the robot reports
+// (battery, sensors, each step of a run, errors, a lost link) is pushed to every attached client.
+// When the last client goes away (the browser tab closed), the motors coast and the link closes.
+const { connect, listBricks } = require('../../nxt-bridge/connect-node');
+const { createLink } = require('../../nxt-bridge/link');
+const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { createEmulatedTransport } = require('../../nxt-bridge/transports/emulated');
+const { createTwin } = require('../../nxt-bridge/emulator/twin');
+const { createWorld } = require('../../sim/world');
+const { makeProfile } = require('../../sim/profile');
+const { parseArenaText } = require('../../sim/arenas');
+const { parse } = require('../../lang');
+const { HostError } = require('./validate');
+
+const MONITOR_MS = 250;
+const EMULATED_NAME = 'Emulated NXT';
+
+/** What each drive command does on the robot (thesis Table 3.1 names). */
+const DRIVE = {
+  forward: (robot, amount) => robot.forward(amount),
+  backward: (robot, amount) => robot.backward(amount),
+  left: (robot, amount) => robot.turnLeft(amount),
+  right: (robot, amount) => robot.turnRight(amount),
+  'forward-until-bump': (robot) => robot.forwardUntilBump(),
+};
+
+function parseJsonField(method, field, text) {
+  try {
+    return JSON.parse(text);
+  } catch (err) {
+    throw new HostError(`${method}: '${field}' is not JSON (${err.message})`);
+  }
+}
+
+/** An arena from the renderer (the project's current arena, as JSON text); errors name the field. */
+function arenaFrom(method, text) {
+  try {
+    return parseArenaText(text, 'the project\'s arena');
+  } catch (err) {
+    throw new HostError(`${method}: ${err.message}`, 'bad-arena');
+  }
+}
+
+function profileFrom(method, text) {
+  if (text === undefined) return makeProfile();
+  try {
+    return makeProfile(parseJsonField(method, 'profile', text));
+  } catch (err) {
+    if (err instanceof HostError) throw err;
+    throw new HostError(`${method}: the robot profile is not valid (${err.message})`, 'bad-profile');
+  }
+}
+
+/** The start pose of a run: the arena's start (chosen by seed, as the simulator does). */
+function startPoseOf(arena, seed) {
+  return arena.start[Math.abs(seed) % arena.start.length];
+}
+
+/**
+ * @param {{connectBrick?: typeof connect, listPorts?: typeof listBricks}} [deps] for tests
+ */
+function createRobotService({ connectBrick = connect, listPorts = listBricks } = {}) {
+  const clients = new Set();
+  let session = null; // {robot, link, path, name, kind, profile, emulator}
+  let playing = null; // the outcome promise of a running program
+
+  function emit(event, data) {
+    for (const send of clients) send(event, data);
+  }
+
+  function requireSession(method) {
+    if (!session) throw new HostError(`${method}: no robot is connected; connect first`, 'not-connected');
+    return session;
+  }
+
+  function requireIdle(method) {
+    const s = requireSession(method);
+    if (playing) throw new HostError(`${method}: a program is playing on the robot; stop it first`, 'busy');
+    return s;
+  }
+
+  function emulatedLink(arena, profile, { speed, seed }) {
+    const world = createWorld(arena, profile, { seed });
+    const twin = createTwin({ world, profile, seed });
+    const { transport } = createEmulatedTransport({ speed, firmwareOptions: { name: EMULATED_NAME, twin, devices: twin.devices } });
+    return { link: createLink(transport, { sendSpacingMs: 0 }) };
+  }
+
+  async function openLink(p, profile, arena) {
+    if (p.emulate) {
+      if (!arena) throw new HostError('robot.connect: an emulated robot needs the arena it drives in', 'bad-request');
+      const { link } = emulatedLink(arena, profile, { speed: p.speed || 1, seed: p.seed || 0 });
+      return { link, path: 'emulated', kind: 'emulated' };
+    }
+    const target = p.port ? { port: p.port } : p.name ? { name: p.name } : null;
+    if (!target) throw new HostError('robot.connect: give a port, a brick name, or emulate: true', 'bad-request');
+    const linkOptions = { replyTimeoutMs: p.timeoutMs || 1000 };
+    if (p.sendSpacingMs !== undefined) linkOptions.sendSpacingMs = p.sendSpacingMs;
+    try {
+      const { link, path } = await connectBrick(target, linkOptions);
+      return { link, path, kind: 'serial' };
+    } catch (err) {
+      throw new HostError(`could not connect to ${p.port ? `port ${p.port}` : `the NXT named '${p.name}'`}: ${err.message}`, 'connect-failed');
+    }
+  }
+
+  function wire(robot, ownSession) {
+    const current = () => session === ownSession;
+    robot.on('battery', (b) => current() && emit('robot.battery', b));
+    robot.on('sensors', (s) => current() && emit('robot.sensors', s));
+    robot.on('error', (err) => current() && emit('robot.error', { message: err.message, code: err.code || null }));
+    robot.on('disconnected', ({ reason }) => {
+      if (!current()) return;
+      session = null;
+      emit('robot.disconnected', { reason: reason || 'closed', expected: reason === 'terminated' });
+    });
+  }
+
+  async function startRobot(p) {
+    const profile = profileFrom('robot.connect', p.profile);
+    const arena = p.arena === undefined ? null : arenaFrom('robot.connect', p.arena);
+    const opened = await openLink(p, profile, arena);
+    // Odometry starts where the simulator's robot starts, so the ghost and the simulated path share a frame.
+    const robot = createNxtRobot(opened.link, {
+      profile, pollMs: p.pollMs || 10, goal: p.goal || 'marker',
+      goalColour: (arena && arena.goal && arena.goal.colour) || 'yellow',
+      startPose: arena ? startPoseOf(arena, p.seed || 0) : undefined,
+    });
+    const own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile };
+    session = own;
+    wire(robot, own);
+    try {
+      await robot.start();
+    } catch (err) {
+      session = null;
+      await opened.link.close('start failed').catch(() => {});
+      throw new HostError(`connected to ${opened.path}, but the NXT did not answer as expected: ${err.message}`, 'start-failed');
+    }
+    robot.startMonitoring(MONITOR_MS);
+    return own;
+  }
+
+  async function disconnect() {
+    const s = session;
+    if (!s) return { disconnected: false };
+    s.robot.stopMonitoring();
+    await s.robot.terminate();
+    if (session === s) {
+      session = null;
+      emit('robot.disconnected', { reason: 'terminated', expected: true });
+    }
+    return { disconnected: true };
+  }
+
+  return {
+    /** Adds a client's event sink; returns detach. The last detach stops and releases the robot. */
+    attach(send) {
+      clients.add(send);
+      return () => {
+        clients.delete(send);
+        if (clients.size === 0 && session) {
+          session.robot.stop().catch(() => {}).finally(() => disconnect().catch(() => {}));
+        }
+      };
+    },
+
+    async ports() {
+      const found = await listPorts({ timeoutMs: 1500 });
+      return found.map((p) => ({ path: p.path, kind: p.kind, name: p.info ? p.info.name : null, error: p.error || null }));
+    },
+
+    async connect(p) {
+      if (session) await disconnect();
+      const s = await startRobot(p);
+      const battery = await s.robot.battery();
+      const status = { path: s.path, kind: s.kind, battery, pose: s.robot.pose };
+      emit('robot.connected', status);
+      return status;
+    },
+
+    disconnect,
+
+    async status() {
+      if (!session) return { connected: false };
+      return { connected: true, path: session.path, kind: session.kind, playing: Boolean(playing), pose: session.robot.pose };
+    },
+
+    async sensors() {
+      const s = requireIdle('robot.sensors');
+      return { ...(await s.robot.sensors()), pose: s.robot.pose };
+    },
+
+    async drive({ command, amount }) {
+      const s = requireIdle('robot.drive');
+      const result = await DRIVE[command](s.robot, amount);
+      const pose = s.robot.pose;
+      emit('robot.pose', pose);
+      return { interrupted: Boolean(result && result.interrupted), pose };
+    },
+
+    /** Both motors coast; a running move or program stops after its current step. */
+    async stop() {
+      const s = requireSession('robot.stop');
+      await s.robot.stop();
+      return { stopped: true };
+    },
+
+    async play(p) {
+      const s = requireIdle('robot.play');
+      let program;
+      try {
+        program = parse(p.program, { source: 'the workspace program' });
+      } catch (err) {
+        throw new HostError(`robot.play: ${err.message}`, 'bad-program');
+      }
+      const run = s.robot.run(program, {
+        steps: p.steps,
+        seed: p.seed || 0,
+        onStep: (step) => emit('robot.step', { step: step.step, action: step.action, arg: step.arg, pose: step.pose, bump: step.bump, sensors: step.sensors }),
+      });
+      playing = run;
+      try {
+        const outcome = await run;
+        emit('robot.done', outcome);
+        return outcome;
+      } catch (err) {
+        throw new HostError(`the run on the robot stopped: ${err.message}`, err.code === 'CLOSED' ? 'disconnected' : 'run-failed');
+      } finally {
+        playing = null;
+      }
+    },
+
+    async errors() {
+      const s = requireSession('robot.errors');
+      const list = [];
+      for (let e = s.robot.getErrors(); e !== null; e = s.robot.getErrors()) list.push(e);
+      return list;
+    },
+
+    /** Drops the robot without waiting for it (the host is closing). */
+    async close() {
+      if (session) await disconnect().catch(() => {});
+    },
+  };
+}
+
+module.exports = { createRobotService, DRIVE_COMMANDS: Object.keys(DRIVE), startPoseOf };
