@@ -178,8 +178,10 @@ describeInBrowser('Evolve panel in a browser', () => {
     for (const program of programs) expect(program).toMatch(/^ifelse colour-ahead\? red \[ left \d+ \] \[ forward \]\nright \d+\n?$/);
 
     await page.locator('#ev-top .ev-card').nth(2).getByRole('button', { name: 'Watch' }).click();
-    await page.waitForFunction(() => /^Watching: codelength /.test(document.getElementById('ev-watch-caption').textContent));
+    await page.waitForFunction((text) => document.getElementById('ev-watch-program').textContent === text, programs[2]);
+    await page.waitForTimeout(300); // a replay asked for earlier (the best, shown on finishing) must not come back over it
     expect(await page.locator('#ev-watch-program').textContent()).toBe(programs[2]);
+    expect(await page.locator('#ev-watch-caption').textContent()).toMatch(/^Watching: codelength /);
 
     await page.locator('#ev-top .ev-card').nth(0).getByRole('button', { name: 'Compare' }).click();
     await page.locator('#ev-top .ev-card').nth(1).getByRole('button', { name: 'Compare' }).click();

@@ -144,9 +144,12 @@ function createEvolvePanel(deps) {
     $('ev-watch-program').textContent = print(parse(phenotype, { source: 'behaviour' }));
   }
 
+  let lastWatch = 0; // replays finish out of order: only the latest one asked for is shown
   async function watchEntry(entry) {
+    const ticket = ++lastWatch;
     const { replay } = state.job;
     const episode = await sim.run({ program: parse(entry.phenotype, { source: 'behaviour' }), arena: entry.episodes[0].arena, profile: {}, seed: replay.seed, steps: replay.steps });
+    if (ticket !== lastWatch) return;
     watch(episode, entry.phenotype, t('evWatching', { score: formatScore(entry.score), name: scoreName() }));
   }
 
