@@ -2,6 +2,7 @@
 // The serial-port transport (Node): a paired NXT appears as a serial port on every OS
 // (/dev/rfcomm0, COMn, /dev/tty.NXT-DevB); the emulator's pty is one too.
 const { NxtLinkError } = require('../errors');
+const { createCloseSignal } = require('./close-signal');
 
 function serialport() {
   return require('serialport');
@@ -17,13 +18,8 @@ function openSerialTransport(path, { baudRate = 115200 } = {}) {
         reject(new NxtLinkError(`cannot open serial port ${path}: ${err.message}`, 'OPEN_FAILED'));
         return;
       }
-      const closeListeners = [];
-      let closed = false;
-      const notifyClosed = (why) => {
-        if (closed) return;
-        closed = true;
-        closeListeners.forEach((fn) => fn(why));
-      };
+      const signal = createCloseSignal();
+      const notifyClosed = signal.notify;
       port.on('close', (e) => notifyClosed(e && e.disconnected ? `${path} went away` : `${path} closed`));
       port.on('error', (e) => notifyClosed(`${path}: ${e.message}`));
       resolve({
@@ -32,7 +28,7 @@ function openSerialTransport(path, { baudRate = 115200 } = {}) {
           port.write(Buffer.from(bytes), (e) => (e ? rej(new NxtLinkError(`write to ${path} failed: ${e.message}`, 'WRITE_FAILED')) : res()));
         }),
         onData: (fn) => port.on('data', (chunk) => fn(new Uint8Array(chunk))),
-        onClose: (fn) => closeListeners.push(fn),
+        onClose: signal.onClose,
         close: () => new Promise((res) => {
           if (!port.isOpen) { notifyClosed(`${path} closed`); res(); return; }
           port.close(() => { notifyClosed(`${path} closed`); res(); });

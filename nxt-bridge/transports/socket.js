@@ -2,6 +2,7 @@
 // A transport over a WebSocket (the browser's, or `ws` in Node) whose far end pipes bytes to a
 // brick: how the app's renderer reaches a serial port through the Node web host
 // (nxt-bridge/socket-bridge-node.js is that far end). Pure: no Node built-ins.
+const { createCloseSignal } = require('./close-signal');
 
 /**
  * Waits for the bridge's status line, then resolves with a transport for createLink.
@@ -40,13 +41,8 @@ function openSocketTransport(socket) {
 function createSocketTransport(socket) {
   socket.binaryType = 'arraybuffer';
   const dataListeners = [];
-  const closeListeners = [];
-  let closed = false;
-  const notifyClosed = (why) => {
-    if (closed) return;
-    closed = true;
-    closeListeners.forEach((fn) => fn(why));
-  };
+  const signal = createCloseSignal();
+  const notifyClosed = signal.notify;
   socket.onmessage = (event) => {
     const d = event.data;
     if (typeof d === 'string') return; // text frames are the bridge's status lines, not brick bytes
@@ -60,7 +56,7 @@ function createSocketTransport(socket) {
       socket.send(bytes);
     },
     onData: (fn) => dataListeners.push(fn),
-    onClose: (fn) => closeListeners.push(fn),
+    onClose: signal.onClose,
     close() {
       notifyClosed('closed');
       socket.close();

@@ -1,7 +1,8 @@
 'use strict';
 // The bridge against the emulator over a real pseudo-terminal pair (socat) through `serialport`,
 // and the CLI end to end: `evobot nxt emulate` + `evobot nxt run` against `evobot run`.
-const { execFileSync, spawn } = require('child_process');
+const { spawn } = require('child_process');
+const { haveSocat: socatInstalled } = require('./support/socat');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -21,14 +22,7 @@ jest.setTimeout(30000);
 
 const ROOT = path.join(__dirname, '../..');
 const EVOBOT = path.join(ROOT, 'bin/evobot.js');
-const haveSocat = (() => {
-  try {
-    execFileSync('socat', ['-V'], { stdio: 'ignore' });
-    return true;
-  } catch {
-    return false;
-  }
-})();
+const haveSocat = socatInstalled();
 
 if (!haveSocat && process.env.CI === 'true') {
   test('socat is installed (CI must run the pty tests)', () => {

@@ -1,6 +1,6 @@
 'use strict';
 // The renderer's way to a brick: a WebSocket to the Node host, piped to the serial device.
-const { execFileSync } = require('child_process');
+const { haveSocat: socatInstalled } = require('./support/socat');
 const { WebSocketServer, WebSocket } = require('ws');
 const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
 const { pipeSocketToBrick } = require('../../nxt-bridge/socket-bridge-node');
@@ -8,14 +8,7 @@ const { openSocketTransport } = require('../../nxt-bridge/transports/socket');
 const { createLink } = require('../../nxt-bridge/link');
 
 jest.setTimeout(30000);
-const haveSocat = (() => {
-  try {
-    execFileSync('socat', ['-V'], { stdio: 'ignore' });
-    return true;
-  } catch {
-    return false;
-  }
-})();
+const haveSocat = socatInstalled();
 // pty.test.js fails loudly in CI when socat is missing; here the pty is only a means.
 const withPty = haveSocat ? describe : describe.skip;
 
