@@ -153,6 +153,17 @@ withPty('the evobot nxt CLI', () => {
   // `obstacle-ahead?` there (docs/nxt.md).
   test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
+    let exitCode;
+    try {
+      await playMazeIII(info);
+    } finally {
+      exitCode = await stopCli(child);
+    }
+    expect(exitCode).toBe(0);
+    expect(fs.existsSync(info.path)).toBe(false); // the emulator removed its links
+  }, 90000);
+
+  async function playMazeIII(info) {
     expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
     const [tethered, simulated] = await Promise.all([
@@ -167,9 +178,7 @@ withPty('the evobot nxt CLI', () => {
     expect(nxt.fitness.maze).toBe(sim.fitness.maze);
     const [x, y] = sim.path[sim.path.length - 1];
     expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(2);
-    expect(await stopCli(child)).toBe(0);
-    expect(fs.existsSync(info.path)).toBe(false);
-  }, 90000);
+  }
 
   test('nxt info, nxt list and a nxt drive script of Table 3.1 commands', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--speed', '20', '--name', 'DRIVER']);
