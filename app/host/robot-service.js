@@ -7,6 +7,7 @@
 const { connect, listBricks } = require('../../nxt-bridge/connect-node');
 const { createLink } = require('../../nxt-bridge/link');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { listRegistered } = require('../../nxt-bridge/emulator/registry-node');
 const { createEmulatedTransport } = require('../../nxt-bridge/transports/emulated');
 const { createTwin } = require('../../nxt-bridge/emulator/twin');
 const { createWorld } = require('../../sim/world');
@@ -57,6 +58,15 @@ function profileFrom(method, text) {
 /** The start pose of a run: the arena's start (chosen by seed, as the simulator does). */
 function startPoseOf(arena, seed) {
   return arena.start[Math.abs(seed) % arena.start.length];
+}
+
+/**
+ * How `goal-reached?` is sensed unless the caller says: an emulated brick has the goal marker
+ * on S2 (docs/nxt.md); a real robot sees the goal's colour.
+ */
+function defaultGoal(kind, path) {
+  if (kind === 'emulated' || listRegistered().some((e) => e.path === path)) return 'marker';
+  return 'colour';
 }
 
 /**
@@ -123,13 +133,14 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     const profile = profileFrom('robot.connect', p.profile);
     const arena = p.arena === undefined ? null : arenaFrom('robot.connect', p.arena);
     const opened = await openLink(p, profile, arena);
+    const goal = p.goal || defaultGoal(opened.kind, opened.path);
     // Odometry starts where the simulator's robot starts, so the ghost and the simulated path share a frame.
     const robot = createNxtRobot(opened.link, {
-      profile, pollMs: p.pollMs || 10, goal: p.goal || 'marker',
+      profile, pollMs: p.pollMs || 10, goal,
       goalColour: (arena && arena.goal && arena.goal.colour) || 'yellow',
       startPose: arena ? startPoseOf(arena, p.seed || 0) : undefined,
     });
-    const own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile };
+    const own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile, goal };
     session = own;
     wire(robot, own);
     try {
@@ -176,7 +187,7 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
       if (session) await disconnect();
       const s = await startRobot(p);
       const battery = await s.robot.battery();
-      const status = { path: s.path, kind: s.kind, battery, pose: s.robot.pose };
+      const status = { path: s.path, kind: s.kind, goal: s.goal, battery, pose: s.robot.pose };
       emit('robot.connected', status);
       return status;
     },
@@ -190,7 +201,9 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
 
     async sensors() {
       const s = requireIdle('robot.sensors');
-      return { ...(await s.robot.sensors()), pose: s.robot.pose };
+      const readings = await s.robot.sensors();
+      const tacho = await s.robot.tachoData();
+      return { ...readings, tacho, pose: s.robot.pose };
     },
 
     async drive({ command, amount }) {

@@ -23,6 +23,7 @@ const { newProject } = require('./project-format');
 const { createFileActions } = require('./file-actions');
 const { createArenaActions } = require('./arena-actions');
 const { mountEvolvePanel } = require('./evolve/mount');
+const { mountRobotPanel } = require('./robot/mount');
 
 const $ = (id) => document.getElementById(id);
 const PREFERENCES_KEY = 'evobot.preferences';
@@ -311,8 +312,16 @@ function startApp() {
   });
   $('language-select').addEventListener('change', () => evolve.relabel());
 
+  // The robot panel (app/renderer/robot/, docs/robot-panel.md): Connect opens it; Play on robot runs the workspace's program.
+  const robot = mountRobotPanel({
+    host, i18n, button: $('btn-connect'), container: document.querySelector('.workbench'), arenaCanvas: $('arena-canvas'),
+    program: () => completeProgram({ quiet: true }),
+    setting: () => ({ arena: currentArena(), profile: doc.project.profile, steps: doc.project.run.steps, seed: doc.project.run.seed }),
+  });
+  $('language-select').addEventListener('change', () => robot.relabel());
+
   // A handle for tests and for curious teachers in the developer console.
-  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel };
+  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel, robotPanel: robot.panel };
 }
 
 startApp();

@@ -1,0 +1,69 @@
+'use strict';
+// Plugs the robot panel into the IDE: the gallery's Connect button opens it over the blocks
+// column (the arena stays in view, with the ghost canvas laid over the arena canvas), the
+// simulator outcome comes from the app's simulator worker, and the words follow the app's language.
+const { print } = require('../../../lang');
+const { createSimChannel } = require('../sim-channel');
+const { PANEL_HTML } = require('./markup');
+const { createRobotWords } = require('./words');
+const { createGhostLayer } = require('./ghost-layer');
+const { createRobotPanel } = require('./panel');
+
+/**
+ * @param {{host, i18n, button: HTMLElement, container: HTMLElement, arenaCanvas: HTMLCanvasElement,
+ *   program: () => object|null, setting: () => {arena, profile, steps, seed}}} deps
+ * @returns {{panel, relabel()}}
+ */
+function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting }) {
+  const doc = container.ownerDocument;
+  const words = createRobotWords(i18n);
+  const root = doc.createElement('section');
+  root.id = 'robot-panel';
+  root.className = 'robot-panel';
+  root.setAttribute('role', 'region');
+  root.hidden = true;
+  root.innerHTML = PANEL_HTML; // fixed markup; every user-visible value is set as text later
+  container.append(root);
+
+  const overlay = doc.createElement('canvas');
+  overlay.className = 'rb-ghost';
+  overlay.setAttribute('aria-hidden', 'true');
+  arenaCanvas.insertAdjacentElement('afterend', overlay);
+  const ghost = createGhostLayer({ overlay, arenaCanvas, pixelRatio: doc.defaultView.devicePixelRatio || 1 });
+
+  const canUseWorkers = typeof Worker === 'function' && location.protocol !== 'file:';
+  const panel = createRobotPanel({
+    root, host, t: words.t, ghost, program, print, setting,
+    sim: createSimChannel({ createWorker: () => (canUseWorkers ? new Worker('dist/sim-worker.js') : null) }),
+  });
+
+  const open = () => {
+    root.hidden = false;
+    button.setAttribute('aria-expanded', 'true');
+    panel.redrawGhost();
+    root.querySelector('input[name="rb-how"]:checked').focus();
+  };
+  const close = () => {
+    root.hidden = true;
+    button.setAttribute('aria-expanded', 'false');
+  };
+  root.querySelector('#rb-close').addEventListener('click', close);
+  button.disabled = false;
+  button.removeAttribute('aria-disabled');
+  button.removeAttribute('title');
+  button.removeAttribute('data-i18n-title');
+  button.setAttribute('aria-controls', root.id);
+  button.setAttribute('aria-expanded', 'false');
+  button.addEventListener('click', () => (root.hidden ? open() : close()));
+  doc.defaultView.addEventListener('resize', () => panel.redrawGhost());
+
+  const relabel = () => {
+    words.apply(root);
+    root.setAttribute('aria-label', words.t('rbTitle'));
+    panel.relabel();
+  };
+  relabel();
+  return { panel, relabel };
+}
+
+module.exports = { mountRobotPanel };

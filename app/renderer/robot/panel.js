@@ -1,0 +1,375 @@
+'use strict';
+// The robot panel's behaviour: connect (port, brick name, or an emulated brick), monitors and
+// the live graph from the host's robot.* events, manual driving (buttons and arrow keys), the
+// log and the error list, and "Play on robot" with the ghost of the robot's odometry drawn over
+// the arena next to the simulator's path, and both outcomes side by side.
+const { compareOutcomes } = require('./outcome');
+const { createSeries, drawSeries } = require('./graph');
+
+const KEY_COMMANDS = { ArrowUp: 'forward', ArrowDown: 'backward', ArrowLeft: 'left', ArrowRight: 'right', ' ': 'stop' };
+const MOVE_ACTIONS = new Set(['forward', 'backward', 'forward-until-bump']);
+const TURN_ACTIONS = new Set(['left', 'right', 'turn-around']);
+
+const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
+
+/**
+ * @param {object} deps
+ * @param {HTMLElement} deps.root the panel's element, filled with markup.js's PANEL_HTML
+ * @param {{call: Function, on: Function}} deps.host
+ * @param {Function} deps.t the panel's words
+ * @param {{run: Function}} deps.sim the simulator channel (the outcome to compare with)
+ * @param {{draw: Function, clear: Function}} deps.ghost
+ * @param {() => object|null} deps.program the workspace's AST, or null while a block is unfinished
+ * @param {(ast: object) => string} deps.print AST → program text
+ * @param {() => {arena, profile, steps, seed}} deps.setting the project's arena, profile overrides and run settings
+ */
+function createRobotPanel({ root, host, t, sim, ghost, program, print, setting }) {
+  const $ = (id) => root.querySelector(`#${id}`);
+  const doc = root.ownerDocument;
+  const series = createSeries(120);
+  const state = {
+    connected: null, // the status robot.connect returned
+    lastRequest: null, // what Reset reconnects with
+    playing: false,
+    driving: false,
+    robotPath: [],
+    simPath: [],
+    counts: { turns: 0, bumps: 0 },
+  };
+
+  function setStatus(text, kind = '') {
+    const status = $('rb-status');
+    status.textContent = text;
+    status.className = `rb-status ${kind}`;
+  }
+
+  function monitor(key, value) {
+    const dd = root.querySelector(`[data-monitor="${key}"] dd`);
+    if (typeof value === 'string') dd.textContent = value;
+    else dd.replaceChildren(value);
+  }
+
+  const yesNo = (v) => (v ? t('rbYes') : t('rbNo'));
+
+  function colourValue(colour) {
+    const swatch = doc.createElement('span');
+    swatch.className = 'rb-swatch';
+    swatch.style.background = `rgb(${colour.r}, ${colour.g}, ${colour.b})`;
+    const wrap = doc.createElement('span');
+    wrap.append(swatch, ` ${colour.name} (${colour.r}, ${colour.g}, ${colour.b})`);
+    return wrap;
+  }
+
+  function showSensors(s) {
+    if (s.bumped !== undefined) monitor('bumped', yesNo(s.bumped));
+    if (s.distanceCm !== undefined) {
+      monitor('distance', `${s.distanceCm} cm`);
+      series.push(s.distanceCm);
+      redrawGraph();
+    }
+    if (s.colour) monitor('colour', colourValue(s.colour));
+    if (s.goalReached !== undefined) monitor('goal', yesNo(s.goalReached));
+    if (s.tacho) monitor('tacho', `${s.tacho.left}° / ${s.tacho.right}°`);
+    if (s.pose) showPose(s.pose);
+  }
+
+  function showPose(pose) {
+    monitor('angle', `${wholeDegrees(pose.heading)}°`);
+    const last = state.robotPath[state.robotPath.length - 1];
+    if (!last || last.x !== pose.x || last.y !== pose.y || last.heading !== pose.heading) state.robotPath.push(pose);
+    redrawGhost();
+  }
+
+  function redrawGraph() {
+    const canvas = $('rb-graph');
+    drawSeries(canvas.getContext('2d'), series.values, { width: canvas.width, height: canvas.height, capacity: series.capacity });
+  }
+
+  function redrawGhost() {
+    ghost.draw({ arena: setting().arena, simPath: state.simPath, robotPath: state.robotPath });
+  }
+
+  function log(text) {
+    const item = doc.createElement('li');
+    item.textContent = text;
+    const list = $('rb-log');
+    list.append(item);
+    while (list.children.length > 200) list.firstElementChild.remove();
+    list.scrollTop = list.scrollHeight;
+  }
+
+  function addError(message) {
+    const item = doc.createElement('li');
+    item.textContent = message;
+    $('rb-errors').append(item);
+  }
+
+  function showDiagnostics(message) {
+    $('rb-diagnostic-message').textContent = message;
+    $('rb-hints').replaceChildren(...t('rbHints').map((hint) => Object.assign(doc.createElement('li'), { textContent: hint })));
+    $('rb-diagnostics').hidden = false;
+  }
+
+  function refreshButtons() {
+    const on = Boolean(state.connected);
+    $('rb-connect').disabled = state.playing;
+    $('rb-disconnect').disabled = !on;
+    $('rb-reset').disabled = !on || state.playing || !state.lastRequest;
+    $('rb-play').disabled = !on || state.playing || state.driving;
+    $('rb-stop').disabled = !on;
+    $('rb-print').disabled = !on || state.playing || state.driving;
+    for (const button of root.querySelectorAll('[data-drive]')) {
+      button.disabled = !on || (button.dataset.drive !== 'stop' && (state.playing || state.driving));
+    }
+  }
+
+  function how() {
+    return root.querySelector('input[name="rb-how"]:checked').value;
+  }
+
+  function showTargetFields() {
+    for (const box of root.querySelectorAll('.rb-target')) box.hidden = box.dataset.how !== how();
+  }
+
+  /** The robot.connect params for the form, or null (with a message) when a field is empty. */
+  function connectRequest() {
+    const { arena, profile, seed } = setting();
+    const common = { arena: JSON.stringify(arena), profile: JSON.stringify(profile || {}), seed };
+    if (how() === 'emulated') return { request: { ...common, emulate: true, speed: Number($('rb-speed').value) }, target: t('rbEmulated') };
+    if (how() === 'name') {
+      const name = $('rb-name').value.trim();
+      return name ? { request: { ...common, name }, target: name } : { problem: t('rbNameEmpty') };
+    }
+    const port = $('rb-port').value.trim();
+    return port ? { request: { ...common, port }, target: port } : { problem: t('rbPortEmpty') };
+  }
+
+  async function connect(request, target) {
+    $('rb-diagnostics').hidden = true;
+    if (setting().arena.kind === 'grid') {
+      showDiagnostics(t('rbGridArena'));
+      return;
+    }
+    setStatus(t('rbConnecting', { target }));
+    $('rb-connect').disabled = true;
+    try {
+      const status = await host.call('robot.connect', request);
+      state.connected = { ...status, target };
+      state.lastRequest = { request, target };
+      state.robotPath = [status.pose];
+      state.simPath = [];
+      state.counts = { turns: 0, bumps: 0 };
+      series.clear();
+      setStatus(t('rbConnected', { target: status.kind === 'emulated' ? t('rbEmulated') : status.path }), 'ok');
+      showBattery(status.battery);
+      showPose(status.pose);
+      log(t('rbConnected', { target: status.path }));
+    } catch (err) {
+      state.connected = null;
+      setStatus(t('rbFailed', { message: err.message }), 'error');
+      showDiagnostics(err.message);
+      addError(err.message);
+    } finally {
+      refreshButtons();
+    }
+  }
+
+  function showBattery(b) {
+    monitor('battery', `${(b.millivolts / 1000).toFixed(2)} V${b.low ? ` ${t('rbLow')}` : ''}`);
+  }
+
+  async function disconnect() {
+    try {
+      await host.call('robot.disconnect');
+    } catch (err) {
+      addError(err.message);
+    }
+    state.connected = null;
+    setStatus(t('rbNotConnected'));
+    refreshButtons();
+  }
+
+  async function findPorts() {
+    setStatus(t('rbSearching'));
+    try {
+      const ports = await host.call('robot.ports');
+      $('rb-port-list').replaceChildren(...ports.map((p) => Object.assign(doc.createElement('option'), {
+        value: p.path, label: p.name ? `${p.name} (${p.kind})` : `${p.kind}${p.error ? ': no NXT answered' : ''}`,
+      })));
+      const answering = ports.find((p) => p.name);
+      if (answering && !$('rb-port').value) $('rb-port').value = answering.path;
+      setStatus(ports.length ? ports.map((p) => `${p.path}${p.name ? ` (${p.name})` : ''}`).join(', ') : t('rbNoPorts'));
+    } catch (err) {
+      setStatus(err.message, 'error');
+      addError(err.message);
+    }
+  }
+
+  async function drive(command) {
+    if (!state.connected) return;
+    if (command === 'stop') {
+      await host.call('robot.stop').catch((err) => addError(err.message));
+      log(t('rbStop'));
+      return;
+    }
+    if (state.driving || state.playing) return;
+    state.driving = true;
+    monitor('moving', yesNo(true));
+    refreshButtons();
+    try {
+      const { pose } = await host.call('robot.drive', { command });
+      showPose(pose);
+      log(`${command} → x ${pose.x.toFixed(1)} y ${pose.y.toFixed(1)} ${wholeDegrees(pose.heading)}°`);
+    } catch (err) {
+      addError(err.message);
+    } finally {
+      state.driving = false;
+      monitor('moving', yesNo(false));
+      refreshButtons();
+    }
+  }
+
+  async function printState() {
+    try {
+      const s = await host.call('robot.sensors');
+      showSensors(s);
+      log(`${t('rbBumped')} ${yesNo(s.bumped)} · ${t('rbDistance')} ${s.distanceCm} cm · ${t('rbColour')} ${s.colour.name} (${s.colour.r}, ${s.colour.g}, ${s.colour.b}) · ` +
+        `${t('rbTacho')} ${s.tacho.left}° / ${s.tacho.right}° · ${t('rbAngle')} ${wholeDegrees(s.pose.heading)}° · ${t('rbGoal')} ${yesNo(s.goalReached)}`);
+    } catch (err) {
+      addError(err.message);
+    }
+  }
+
+  function onStep(step) {
+    if (MOVE_ACTIONS.has(step.action)) monitor('moving', yesNo(true));
+    else monitor('moving', yesNo(false));
+    if (TURN_ACTIONS.has(step.action)) state.counts.turns += 1;
+    if (step.bump) state.counts.bumps += 1;
+    monitor('turns', String(state.counts.turns));
+    monitor('bumps', String(state.counts.bumps));
+    monitor('step', String(step.step));
+    showSensors({ ...step.sensors, pose: step.pose });
+    $('rb-play-message').textContent = t('rbPlaying', { step: step.step });
+  }
+
+  function showOutcome(outcome, simResult) {
+    const rows = compareOutcomes(outcome, simResult);
+    const cell = (value) => Object.assign(doc.createElement('td'), { textContent: typeof value === 'boolean' ? yesNo(value) : String(value ?? '–') });
+    $('rb-outcome-rows').replaceChildren(...rows.map((row) => {
+      const tr = doc.createElement('tr');
+      tr.dataset.outcome = row.key;
+      if (row.same === false) tr.className = 'rb-differs';
+      tr.append(Object.assign(doc.createElement('th'), { scope: 'row', textContent: t(row.word) }), cell(row.robot), cell(row.sim));
+      return tr;
+    }));
+    $('rb-outcome').hidden = false;
+    const differing = rows.filter((r) => r.same === false).map((r) => t(r.word));
+    const summary = outcome.stopped ? t('rbStopped', { steps: outcome.steps })
+      : differing.length ? t('rbDiffers', { fields: differing.join(', ') }) : t('rbSame');
+    $('rb-play-message').textContent = `${outcome.goalReached ? t('rbGoalReached') : t('rbGoalNot')}. ${summary}`;
+  }
+
+  async function play() {
+    const ast = program();
+    if (!ast || (ast.body.length === 0 && ast.procedures.length === 0)) {
+      $('rb-play-message').textContent = t('rbNoProgram');
+      return;
+    }
+    const { arena, profile, steps, seed } = setting();
+    state.playing = true;
+    state.counts = { turns: 0, bumps: 0 };
+    state.robotPath = state.robotPath.slice(-1);
+    state.simPath = [];
+    $('rb-outcome').hidden = true;
+    refreshButtons();
+    // The simulator's run of the same program and setting: its path is drawn beside the ghost.
+    const simulated = sim.run({ program: ast, arena, profile, seed, steps }).then(({ result }) => {
+      state.simPath = result.path.map(([x, y]) => ({ x, y }));
+      redrawGhost();
+      return result;
+    }, () => null);
+    try {
+      const outcome = await host.call('robot.play', { program: print(ast), steps, seed });
+      showOutcome(outcome, await simulated);
+      log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
+    } catch (err) {
+      $('rb-play-message').textContent = t('rbRunFailed', { message: err.message });
+      addError(err.message);
+    } finally {
+      state.playing = false;
+      monitor('moving', yesNo(false));
+      refreshButtons();
+    }
+  }
+
+  function onDisconnected({ reason, expected }) {
+    if (!state.connected) return;
+    state.connected = null;
+    if (!expected) {
+      const message = t('rbLost', { reason });
+      setStatus(message, 'error');
+      showDiagnostics(message);
+      addError(message);
+    } else {
+      setStatus(t('rbNotConnected'));
+    }
+    refreshButtons();
+  }
+
+  host.on('robot.sensors', (s) => state.connected && showSensors(s));
+  host.on('robot.pose', (pose) => state.connected && showPose(pose));
+  host.on('robot.battery', (b) => state.connected && showBattery(b));
+  host.on('robot.step', (step) => state.connected && onStep(step));
+  host.on('robot.error', ({ message }) => addError(message));
+  host.on('robot.disconnected', onDisconnected);
+  host.on('disconnected', () => onDisconnected({ reason: 'the Evobot Studio host went away', expected: false }));
+
+  for (const radio of root.querySelectorAll('input[name="rb-how"]')) radio.addEventListener('change', showTargetFields);
+  $('rb-connect-form').addEventListener('submit', (event) => {
+    event.preventDefault();
+    const { request, target, problem } = connectRequest();
+    if (problem) {
+      showDiagnostics(problem);
+      return;
+    }
+    connect(request, target);
+  });
+  $('rb-refresh').addEventListener('click', findPorts);
+  $('rb-disconnect').addEventListener('click', disconnect);
+  // Reset: connect again with the same target, so the pose (and an emulated arena) starts over.
+  $('rb-reset').addEventListener('click', () => state.lastRequest && connect(state.lastRequest.request, state.lastRequest.target));
+  $('rb-play').addEventListener('click', play);
+  $('rb-stop').addEventListener('click', () => drive('stop'));
+  $('rb-print').addEventListener('click', printState);
+  $('rb-clear-log').addEventListener('click', () => $('rb-log').replaceChildren());
+  $('rb-clear-errors').addEventListener('click', () => $('rb-errors').replaceChildren());
+  for (const button of root.querySelectorAll('[data-drive]')) button.addEventListener('click', () => drive(button.dataset.drive));
+  root.addEventListener('keydown', (event) => {
+    const command = KEY_COMMANDS[event.key];
+    const tag = event.target.tagName;
+    // Keys typed into a field stay there; space on a focused button presses that button.
+    if (!command || !state.connected || /^(INPUT|SELECT|TEXTAREA)$/.test(tag) || (tag === 'BUTTON' && event.key === ' ')) return;
+    event.preventDefault();
+    drive(command);
+  });
+
+  setStatus(t('rbNotConnected'));
+  refreshButtons();
+  redrawGraph();
+
+  return {
+    get state() { return state; },
+    relabel() {
+      if (!state.connected) setStatus(t('rbNotConnected'));
+    },
+    redrawGhost,
+    /** Hides the ghost when the panel closes or the arena changes. */
+    clearGhost() {
+      state.robotPath = state.robotPath.slice(-1);
+      state.simPath = [];
+      ghost.clear();
+    },
+  };
+}
+
+module.exports = { createRobotPanel, KEY_COMMANDS };
