@@ -177,3 +177,17 @@ describe('the evaluator (evolver fast path)', () => {
     expect(evaluate(kozaAnt()).foodEaten).toBe(89);
   });
 });
+
+describe('the line track', () => {
+  test('the example line follower goes round the loop and stays near the line', () => {
+    const r = runEpisode({ program: example('line-follower'), arena: 'line', steps: 600 });
+    const xs = r.path.map((p) => p[0]);
+    const ys = r.path.map((p) => p[1]);
+    expect(Math.max(...xs) - Math.min(...xs)).toBeGreaterThan(180); // the loop is 200 × 120 cm
+    expect(Math.max(...ys) - Math.min(...ys)).toBeGreaterThan(100);
+    // The line runs 30..230 × 30..150; the body centre stays within a body length of it.
+    const offLine = (x, y) => Math.min(Math.abs(x - 30), Math.abs(x - 230), Math.abs(y - 30), Math.abs(y - 150));
+    expect(Math.max(...r.path.map(([x, y]) => offLine(x, y)))).toBeLessThan(16);
+    expect(r.bumps).toBe(0);
+  });
+});
