@@ -240,7 +240,7 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
         emit('robot.done', outcome);
         return outcome;
       } catch (err) {
-        throw new HostError(`the run on the robot stopped: ${err.message}`, err.code === 'CLOSED' ? 'disconnected' : 'run-failed');
+        throw new HostError(err.message, err.code === 'CLOSED' ? 'disconnected' : 'run-failed');
       } finally {
         playing = null;
       }

@@ -37,8 +37,18 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     sim: createSimChannel({ createWorker: () => (canUseWorkers ? new Worker('dist/sim-worker.js') : null) }),
   });
 
+  // Over the blocks column, so the arena (and the ghost in it) stays in view.
+  const blocksColumn = doc.getElementById('blocks-region');
+  const place = () => {
+    if (!blocksColumn) return;
+    Object.assign(root.style, {
+      left: `${blocksColumn.offsetLeft}px`, top: `${blocksColumn.offsetTop}px`,
+      width: `${blocksColumn.offsetWidth}px`, height: `${blocksColumn.offsetHeight}px`,
+    });
+  };
   const open = () => {
     root.hidden = false;
+    place();
     button.setAttribute('aria-expanded', 'true');
     panel.redrawGhost();
     root.querySelector('input[name="rb-how"]:checked').focus();
@@ -55,7 +65,10 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
   button.setAttribute('aria-controls', root.id);
   button.setAttribute('aria-expanded', 'false');
   button.addEventListener('click', () => (root.hidden ? open() : close()));
-  doc.defaultView.addEventListener('resize', () => panel.redrawGhost());
+  doc.defaultView.addEventListener('resize', () => {
+    place();
+    panel.redrawGhost();
+  });
 
   const relabel = () => {
     words.apply(root);

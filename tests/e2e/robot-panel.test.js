@@ -1,0 +1,158 @@
+'use strict';
+// The robot panel end to end: Chromium against `npm run web`, a brick emulated by
+// `evobot nxt emulate` over a real pty, connected by port through the panel. Playing the
+// Maze III solution on it shows the outcome `evobot run` computes; killing the emulator mid-run
+// shows a clear message and leaves the panel usable.
+const fs = require('fs');
+const path = require('path');
+const { spawn, execFileSync } = require('child_process');
+const {
+  describeInBrowser, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT,
+} = require('./support/browser');
+
+jest.setTimeout(90000);
+
+const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
+// 120 steps: the Maze III run passes a geometric tie at step 147 (docs/nxt.md, "same outcome").
+const STEPS = 120;
+const SOLUTION = fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8');
+
+function startEmulator(args) {
+  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      if (out.includes('\n')) resolve({ child, info: JSON.parse(out.split('\n')[0]) });
+    });
+    child.stderr.on('data', (d) => { out += d; });
+    child.on('exit', (code) => reject(new Error(`nxt emulate exited (${code}):\n${out}`)));
+  });
+}
+
+function evobotRun(arena, programText, steps) {
+  const file = path.join(projectsDir, 'program.txt');
+  fs.writeFileSync(file, programText);
+  return JSON.parse(execFileSync(process.execPath, [EVOBOT, 'run', '--arena', arena, '--program', file, '--steps', String(steps), '--json'], { encoding: 'utf8' }));
+}
+
+const panel = () => page.getByRole('region', { name: 'Robot', exact: true });
+
+async function setMaxSteps(steps) {
+  await page.locator('#steps-input').fill(String(steps));
+  await page.locator('#steps-input').dispatchEvent('change');
+}
+
+async function connectByPort(devicePath) {
+  await panel().locator('input[name="rb-how"][value="port"]').check();
+  await panel().locator('#rb-port').fill(devicePath);
+  await panel().getByRole('button', { name: 'Connect', exact: true }).click();
+  await page.waitForFunction(() => /^Connected to/.test(document.getElementById('rb-status').textContent));
+}
+
+async function shownOutcome() {
+  return page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#rb-outcome-rows tr')]
+    .map((tr) => [tr.dataset.outcome, [...tr.querySelectorAll('td')].map((td) => td.textContent)])));
+}
+
+let projectsDir;
+let host;
+let browser;
+let page;
+let pageErrors;
+const emulators = [];
+
+describeInBrowser('the robot panel', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+    ({ page, errors: pageErrors } = await openApp(browser, host.url));
+    await page.getByRole('button', { name: 'Examples' }).click();
+    await page.getByRole('dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
+    await setMaxSteps(STEPS);
+    await page.locator('#btn-connect').click();
+    await panel().waitFor();
+  });
+
+  afterAll(async () => {
+    for (const child of emulators) await stopChild(child);
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('a wrong port is named, with what to check, and no connection is pretended', async () => {
+    await panel().locator('#rb-port').fill('/dev/evobot-no-such-port');
+    await panel().getByRole('button', { name: 'Connect', exact: true }).click();
+    await page.waitForFunction(() => !document.getElementById('rb-diagnostics').hidden);
+    await expect(panel().getByRole('alert').textContent()).resolves.toMatch(/could not connect to port \/dev\/evobot-no-such-port/);
+    await expect(panel().locator('#rb-hints li').count()).resolves.toBeGreaterThan(3);
+    await expect(panel().getByRole('button', { name: 'Play on robot' }).isDisabled()).resolves.toBe(true);
+    await panel().getByText('How to pair').click();
+    await expect(panel().getByText(/PIN 1234/).first().isVisible()).resolves.toBe(true);
+  });
+
+  test('plays the Maze III solution on the emulated NXT over a pty with the outcome of evobot run', async () => {
+    const { child, info } = await startEmulator(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
+    emulators.push(child);
+    await connectByPort(info.path);
+    await expect(page.locator('[data-monitor="battery"] dd').textContent()).resolves.toMatch(/\d\.\d\d V/);
+    await panel().getByRole('button', { name: 'Play on robot' }).click();
+    await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden, null, { timeout: 60000 });
+    const expected = evobotRun('maze3', SOLUTION, STEPS);
+    const shown = await shownOutcome();
+    const yesNo = (v) => (v ? 'yes' : 'no');
+    expect(shown).toEqual({
+      goalReached: [yesNo(expected.goalReached), yesNo(expected.goalReached)],
+      steps: [String(expected.steps), String(expected.steps)],
+      moves: [String(expected.moves), String(expected.moves)],
+      turns: [String(expected.turns), String(expected.turns)],
+      obstaclesDetected: [String(expected.obstaclesDetected), String(expected.obstaclesDetected)],
+      bumps: [String(expected.bumps), String(expected.bumps)],
+      fitness: [String(expected.fitness.maze), String(expected.fitness.maze)],
+    });
+    await expect(panel().locator('#rb-play-message').textContent()).resolves.toMatch(/same as the simulator/);
+    // The ghost: one odometry pose per step (plus the start) drawn over the arena, ending where the simulator's robot ends.
+    const ghost = await page.evaluate(() => {
+      const { state } = window.evobotStudio.robotPanel;
+      const overlay = document.querySelector('.rb-ghost');
+      const pixels = overlay.getContext('2d').getImageData(0, 0, overlay.width, overlay.height).data;
+      let drawn = 0;
+      for (let i = 3; i < pixels.length; i += 4) if (pixels[i] > 0) drawn += 1;
+      return { poses: state.robotPath.length, last: state.robotPath[state.robotPath.length - 1], drawn, simPoses: state.simPath.length };
+    });
+    expect(ghost.simPoses).toBe(expected.steps + 1);
+    expect(ghost.poses).toBeGreaterThan(expected.moves / 2);
+    expect(ghost.drawn).toBeGreaterThan(500);
+    const [x, y] = expected.path[expected.path.length - 1];
+    expect(Math.hypot(ghost.last.x - x, ghost.last.y - y)).toBeLessThan(2);
+    if (process.env.UPDATE_SCREENSHOTS === '1') await page.screenshot({ path: path.join(ROOT, 'docs', 'screenshots', 'robot-maze3-played.png') });
+    else await screenshot(page, 'robot-maze3-played');
+  });
+
+  test('drives with the arrow keys, prints the state to the log', async () => {
+    const before = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath.length);
+    await panel().locator('#rb-drive-pad').focus();
+    await page.keyboard.press('ArrowLeft');
+    await page.waitForFunction((n) => window.evobotStudio.robotPanel.state.robotPath.length > n && !window.evobotStudio.robotPanel.state.driving, before);
+    await panel().getByRole('button', { name: 'Print state' }).click();
+    await page.waitForFunction(() => /tacho/.test(document.getElementById('rb-log').lastElementChild.textContent));
+    await expect(page.locator('[data-monitor="colour"] .rb-swatch').count()).resolves.toBe(1);
+  });
+
+  test('killing the emulator mid-run shows a clear message, and the panel does not hang', async () => {
+    await setMaxSteps(300);
+    await panel().getByRole('button', { name: 'Reset' }).click();
+    await page.waitForFunction(() => /^Connected to/.test(document.getElementById('rb-status').textContent));
+    await panel().getByRole('button', { name: 'Play on robot' }).click();
+    await page.waitForFunction(() => Number(document.querySelector('[data-monitor="step"] dd').textContent) >= 10, null, { timeout: 30000 });
+    await stopChild(emulators[0]); // SIGTERM: the emulator removes its pty, as a brick switched off
+    await page.waitForFunction(() => /run on the robot stopped: the connection to the NXT is closed/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 });
+    await expect(panel().locator('#rb-status').textContent()).resolves.toMatch(/connection was lost|not connected/i);
+    await expect(panel().getByRole('button', { name: 'Play on robot' }).isDisabled()).resolves.toBe(true);
+    await expect(panel().getByRole('button', { name: 'Connect', exact: true }).isEnabled()).resolves.toBe(true);
+    await expect(panel().locator('#rb-errors li').count()).resolves.toBeGreaterThan(0);
+    expect(pageErrors).toEqual([]);
+  });
+});
