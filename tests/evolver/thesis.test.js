@@ -1,13 +1,17 @@
 'use strict';
 // Reproductions of the thesis's evolution results at test-sized settings (fixed seeds). The
-// documented full-size runs are in docs/evolver.md and docs/santa-fe.md.
+// documented full-size runs are in docs/table-4-1.md, docs/evolver.md and docs/santa-fe.md.
 const fs = require('fs');
 const path = require('path');
 const lang = require('../../lang');
-const { runEpisode } = require('../../sim/episode');
+const { runEpisode, createEvaluator } = require('../../sim/episode');
 const { evolve } = require('../../evolver/evolve');
 const { explore } = require('../../evolver/explore');
 const { loadGrammar } = require('../../evolver/files-node');
+const { resolveSettings } = require('../../evolver/settings');
+const { initialGenomes } = require('../../evolver/init');
+const { mapGenome } = require('../../evolver/mapper');
+const { createRandom } = require('../../evolver/random');
 
 jest.setTimeout(120000);
 
@@ -15,31 +19,58 @@ const visited = (visits) => visits.counts.filter((c) => c > 0).length;
 
 describe('Table 4.1: evolving maze solvers (eq. 4.2 fitness, listing 4.1 grammar)', () => {
   const MAZE = loadGrammar('maze');
-  const reachesGoal = (phenotype, arena) => runEpisode({ program: lang.parse(phenotype), arena, steps: 1000 }).goalReached;
+  const STEPS = 1000;
+  const goalEpisode = (phenotype, arena) => runEpisode({ program: lang.parse(phenotype), arena, steps: STEPS });
 
-  // Table 4.2's Maze III row (gap 0.89, crossover 0.90, mutation 0.97), scaled down for the test.
-  // Maze I and II of sim/arenas are far harder for random programs than Maze III (docs/evolver.md),
-  // so at test scale only Maze III is expected to be solved in every run.
-  test.each([1, 2, 3, 4])('Maze III, seed %i: the best program reaches the goal', async (seed) => {
-    const result = await evolve({
-      grammar: MAZE, fitness: { kind: 'maze', arenas: ['maze3'], steps: 1000 },
-      runs: 2, generations: 5, population: 100, seed, generationGap: 0.89, crossover: 0.9, mutation: 0.97,
-    });
-    expect(reachesGoal(result.best.phenotype, 'maze3')).toBe(true);
-    const episode = runEpisode({ program: lang.parse(result.best.phenotype), arena: 'maze3', steps: 1000 });
+  // Distinct random listing-4.1 programs, drawn as the evolver draws its first population.
+  function randomPrograms(count, seed) {
+    const s = resolveSettings({ seed });
+    const random = createRandom(seed);
+    const phenotypes = new Set();
+    while (phenotypes.size < count) {
+      for (const genome of initialGenomes(MAZE, random, s, 50, (g) => mapGenome(MAZE, g, s).phenotype)) {
+        const { phenotype } = mapGenome(MAZE, genome, s);
+        if (phenotype !== null && phenotypes.size < count) phenotypes.add(phenotype);
+      }
+    }
+    return [...phenotypes].map((text) => lang.compile(lang.parse(text)));
+  }
+
+  test('the mazes rise in difficulty: fewer random programs reach the goal in Maze I, then II, then III', () => {
+    const programs = randomPrograms(400, 5);
+    const share = (arena) => {
+      const run = createEvaluator({ arena, steps: STEPS });
+      return programs.filter((p) => run(p).goalReached).length / programs.length;
+    };
+    const [one, two, three] = ['maze1', 'maze2', 'maze3'].map(share);
+    expect(one).toBeGreaterThan(two);
+    expect(two).toBeGreaterThan(three);
+    // Enough goal-reachers that eq. 4.2 (no signal before the goal) leaves GE something to select.
+    expect(three).toBeGreaterThan(0.005);
+  });
+
+  // 12 runs as in Table 4.1, 4 per maze with fixed seeds. Each maze uses its Table 4.2 row's
+  // gap/crossover/mutation; Maze I also its size (3 runs × 5 generations × 100), Maze II and III a
+  // scaled-down one (docs/table-4-1.md has the full-size run).
+  const ROWS = {
+    maze1: { runs: 3, generations: 5, population: 100, generationGap: 0.87, crossover: 0.94, mutation: 0.92 },
+    maze2: { runs: 2, generations: 5, population: 100, generationGap: 0.87, crossover: 0.14, mutation: 0.11 },
+    maze3: { runs: 2, generations: 5, population: 100, generationGap: 0.89, crossover: 0.9, mutation: 0.97 },
+  };
+  const RUNS = Object.keys(ROWS).flatMap((arena) => [1, 2, 3, 4].map((seed) => [arena, seed]));
+
+  test.each(RUNS)('%s, seed %i: the best program reaches the goal', async (arena, seed) => {
+    const result = await evolve({ grammar: MAZE, fitness: { kind: 'maze', arenas: [arena], steps: STEPS }, seed, ...ROWS[arena] });
+    const episode = goalEpisode(result.best.phenotype, arena);
+    expect(episode.goalReached).toBe(true);
     expect(result.best.fitness).toBe(episode.fitness.maze); // eq. 4.2, goal bonus included
     // Without the goal, Ms − Cs = 0 and the penalties make eq. 4.2 ≤ 0: > 0 means the bonus was earned.
     expect(result.best.fitness).toBeGreaterThan(0);
   });
 
-  test.each(['maze1', 'maze2'])('%s: evolution started from the thesis solution (examples/) keeps a goal-reaching program', async (arena) => {
-    const solution = fs.readFileSync(path.join(__dirname, `../../examples/${arena}-solution.txt`), 'utf8');
-    const result = await evolve({
-      grammar: MAZE, fitness: { kind: 'maze', arenas: [arena], steps: 1000 }, startPrograms: [solution],
-      runs: 1, generations: 3, population: 30, seed: 1, generationGap: 0.87, crossover: 0.94, mutation: 0.92,
-    });
-    expect(result.history[0].best).toBeGreaterThan(5000);
-    expect(reachesGoal(result.best.phenotype, arena)).toBe(true);
+  test.each([1, 2, 3])('the thesis\'s Maze %i solution (examples/) reaches its own maze\'s goal', (n) => {
+    const solution = fs.readFileSync(path.join(__dirname, `../../examples/maze${n}-solution.txt`), 'utf8');
+    expect(goalEpisode(solution, `maze${n}`).goalReached).toBe(true);
   });
 });
 
