@@ -317,6 +317,10 @@ function startApp() {
     host, i18n, button: $('btn-connect'), container: document.querySelector('.workbench'), arenaCanvas: $('arena-canvas'),
     program: () => completeProgram({ quiet: true }),
     setting: () => ({ arena: currentArena(), profile: doc.project.profile, steps: doc.project.run.steps, seed: doc.project.run.seed }),
+    saveProfile: (profile) => {
+      doc.project = { ...doc.project, profile };
+      programChanged();
+    },
   });
   $('language-select').addEventListener('change', () => robot.relabel());
 

@@ -1,4 +1,5 @@
 'use strict';
+const { CALIBRATION_HTML } = require('./calibration');
 // The robot panel's elements (words from words.js via data-rb-i18n; no user text goes through
 // innerHTML: messages, port names and log lines are set as text by panel.js).
 
@@ -82,6 +83,8 @@ const PANEL_HTML = `
       <thead><tr><th></th><th scope="col" data-rb-i18n="rbOnRobot"></th><th scope="col" data-rb-i18n="rbInSim"></th></tr></thead>
       <tbody id="rb-outcome-rows"></tbody>
     </table>
+  </section>
+  <section class="rb-calibration">${CALIBRATION_HTML}
   </section>
   <section class="rb-log-box">
     <h3 data-rb-i18n="rbLog"></h3>

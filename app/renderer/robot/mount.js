@@ -8,13 +8,15 @@ const { PANEL_HTML } = require('./markup');
 const { createRobotWords } = require('./words');
 const { createGhostLayer } = require('./ghost-layer');
 const { createRobotPanel } = require('./panel');
+const { createCalibration } = require('./calibration');
 
 /**
  * @param {{host, i18n, button: HTMLElement, container: HTMLElement, arenaCanvas: HTMLCanvasElement,
- *   program: () => object|null, setting: () => {arena, profile, steps, seed}}} deps
- * @returns {{panel, relabel()}}
+ *   program: () => object|null, setting: () => {arena, profile, steps, seed},
+ *   saveProfile: (overrides: object) => void}} deps  saveProfile: the project's new robot profile overrides
+ * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened
  */
-function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting }) {
+function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting, saveProfile }) {
   const doc = container.ownerDocument;
   const words = createRobotWords(i18n);
   const root = doc.createElement('section');
@@ -32,8 +34,21 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
   const ghost = createGhostLayer({ overlay, arenaCanvas, pixelRatio: doc.defaultView.devicePixelRatio || 1 });
 
   const canUseWorkers = typeof Worker === 'function' && location.protocol !== 'file:';
+  let connected = false;
+  const calibration = createCalibration({
+    root, host, t: words.t, connected: () => connected,
+    overrides: () => setting().profile || {},
+    saveOverrides: (overrides) => {
+      saveProfile(overrides);
+      calibration.showProfile();
+    },
+  });
   const panel = createRobotPanel({
     root, host, t: words.t, ghost, program, print, setting,
+    onButtons: (s) => {
+      connected = s.connected;
+      calibration.refresh(s.busy);
+    },
     sim: createSimChannel({ createWorker: () => (canUseWorkers ? new Worker('dist/sim-worker.js') : null) }),
   });
 
@@ -49,6 +64,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
   const open = () => {
     root.hidden = false;
     place();
+    calibration.showProfile(); // another project may have opened since
     button.setAttribute('aria-expanded', 'true');
     panel.redrawGhost();
     root.querySelector('input[name="rb-how"]:checked').focus();
@@ -76,7 +92,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     panel.relabel();
   };
   relabel();
-  return { panel, relabel };
+  return { panel, relabel, showProfile: () => calibration.showProfile() };
 }
 
 module.exports = { mountRobotPanel };

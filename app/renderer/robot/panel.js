@@ -22,8 +22,9 @@ const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
  * @param {() => object|null} deps.program the workspace's AST, or null while a block is unfinished
  * @param {(ast: object) => string} deps.print AST → program text
  * @param {() => {arena, profile, steps, seed}} deps.setting the project's arena, profile overrides and run settings
+ * @param {(s: {busy: boolean, connected: boolean}) => void} [deps.onButtons] after the buttons were enabled or disabled (the calibration's follow)
  */
-function createRobotPanel({ root, host, t, sim, ghost, program, print, setting }) {
+function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, onButtons = () => {} }) {
   const $ = (id) => root.querySelector(`#${id}`);
   const doc = root.ownerDocument;
   const series = createSeries(120);
@@ -121,6 +122,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting }
     for (const button of root.querySelectorAll('[data-drive]')) {
       button.disabled = !on || (button.dataset.drive !== 'stop' && (state.playing || state.driving));
     }
+    onButtons({ busy: state.playing || state.driving, connected: on });
   }
 
   function how() {
@@ -336,8 +338,12 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting }
   });
   $('rb-refresh').addEventListener('click', findPorts);
   $('rb-disconnect').addEventListener('click', disconnect);
-  // Reset: connect again with the same target, so the pose (and an emulated arena) starts over.
-  $('rb-reset').addEventListener('click', () => state.lastRequest && connect(state.lastRequest.request, state.lastRequest.target));
+  // Reset: connect again with the same target, so the pose (and an emulated arena) starts over,
+  // with the profile as calibrated meanwhile.
+  $('rb-reset').addEventListener('click', () => {
+    if (!state.lastRequest) return;
+    connect({ ...state.lastRequest.request, profile: JSON.stringify(setting().profile || {}) }, state.lastRequest.target);
+  });
   $('rb-play').addEventListener('click', play);
   $('rb-stop').addEventListener('click', () => drive('stop'));
   $('rb-print').addEventListener('click', printState);

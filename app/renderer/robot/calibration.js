@@ -1,0 +1,142 @@
+'use strict';
+// Calibration wizards (thesis: Colour-Sensing and Turn-Angles apps). Colour: put the sensor on
+// each arena colour, record its RGB into the profile's colour table, pick the tolerance, check a
+// reading. Turns: turn 90° or 360° (or drive 50 cm), measure what the robot really did, and the
+// wheel/track values are corrected. Results become the project's profile overrides, which the
+// simulator uses as well.
+const { makeProfile } = require('../../../sim/profile');
+const { createColourClassifier } = require('../../../sim/colour-sensor');
+
+/** The track width that turns `commandedDeg` when the robot turned `measuredDeg` (N = θ·W/D, §7.2). */
+function correctedTrackWidth(trackWidthMm, commandedDeg, measuredDeg) {
+  return Math.round(trackWidthMm * (commandedDeg / measuredDeg) * 10) / 10;
+}
+
+/** The wheel diameter that drives `measuredCm` for `commandedCm` (degrees = cm·360/(π·D)). */
+function correctedWheelDiameter(wheelDiameterMm, commandedCm, measuredCm) {
+  return Math.round(wheelDiameterMm * (measuredCm / commandedCm) * 10) / 10;
+}
+
+/** Overrides with one colour recorded (whole RGB numbers). */
+function withColour(overrides, name, { r, g, b }) {
+  return { ...overrides, colourTable: { ...(overrides.colourTable || {}), [name]: [r, g, b].map(Math.round) } };
+}
+
+const CALIBRATION_HTML = `
+    <h3 data-rb-i18n="rbCalibrate"></h3>
+    <fieldset class="rb-cal"><legend data-rb-i18n="rbCalColour"></legend>
+      <label class="field"><span data-rb-i18n="rbColour"></span><select id="rb-cal-colour"></select></label>
+      <button type="button" id="rb-cal-record" data-rb-i18n="rbCalRecord" disabled></button>
+      <label class="field"><span data-rb-i18n="rbCalTolerance"></span><input id="rb-cal-tolerance" type="number" min="1" max="128" step="1"></label>
+      <button type="button" id="rb-cal-check" data-rb-i18n="rbCalCheck" disabled></button>
+    </fieldset>
+    <fieldset class="rb-cal"><legend data-rb-i18n="rbCalTurns"></legend>
+      <button type="button" id="rb-cal-turn90" data-cal-turn="90" disabled>90°</button>
+      <button type="button" id="rb-cal-turn360" data-cal-turn="360" disabled>360°</button>
+      <button type="button" id="rb-cal-drive50" data-cal-drive="50" disabled>50 cm</button>
+      <label class="field"><span data-rb-i18n="rbCalMeasured"></span><input id="rb-cal-measured" type="number" min="1" step="any"></label>
+      <button type="button" id="rb-cal-adjust" data-rb-i18n="rbCalAdjust"></button>
+    </fieldset>
+    <p id="rb-cal-message" class="rb-cal-message" role="status"></p>`;
+
+/**
+ * @param {{root, host, t, overrides: () => object, saveOverrides: (o: object) => void, connected: () => boolean}} deps
+ */
+function createCalibration({ root, host, t, overrides, saveOverrides, connected }) {
+  const $ = (id) => root.querySelector(`#${id}`);
+  let lastTrial = null; // {kind: 'turn'|'drive', amount}
+  const say = (text) => { $('rb-cal-message').textContent = text; };
+
+  function showProfile() {
+    const profile = makeProfile(overrides());
+    const select = $('rb-cal-colour');
+    const chosen = select.value;
+    select.replaceChildren(...Object.keys(profile.colourTable).map((name) => Object.assign(root.ownerDocument.createElement('option'), { value: name, textContent: name })));
+    if (chosen) select.value = chosen;
+    $('rb-cal-tolerance').value = String(profile.colourToleranceRgb);
+  }
+
+  async function reading() {
+    return (await host.call('robot.sensors')).colour;
+  }
+
+  async function record() {
+    const name = $('rb-cal-colour').value;
+    try {
+      const c = await reading();
+      saveOverrides(withColour(overrides(), name, c));
+      say(t('rbCalRecorded', { name, r: c.r, g: c.g, b: c.b }));
+    } catch (err) {
+      say(err.message);
+    }
+  }
+
+  async function check() {
+    try {
+      const c = await reading();
+      const name = createColourClassifier(makeProfile(overrides())).classify([c.r, c.g, c.b]);
+      say(t('rbCalSees', { name, r: c.r, g: c.g, b: c.b }));
+    } catch (err) {
+      say(err.message);
+    }
+  }
+
+  function setTolerance() {
+    const value = Number($('rb-cal-tolerance').value);
+    const ok = Number.isInteger(value) && value >= 1 && value <= 128;
+    $('rb-cal-tolerance').setAttribute('aria-invalid', String(!ok));
+    if (!ok) {
+      say(t('rbCalBadTolerance'));
+      return;
+    }
+    saveOverrides({ ...overrides(), colourToleranceRgb: value });
+  }
+
+  async function trial(kind, amount) {
+    try {
+      await host.call('robot.drive', kind === 'turn' ? { command: 'left', amount } : { command: 'forward', amount });
+      lastTrial = { kind, amount };
+      say(t(kind === 'turn' ? 'rbCalMeasureTurn' : 'rbCalMeasureDrive', { amount }));
+    } catch (err) {
+      say(err.message);
+    }
+  }
+
+  function adjust() {
+    const measured = Number($('rb-cal-measured').value);
+    if (!lastTrial || !(measured > 0)) {
+      $('rb-cal-measured').setAttribute('aria-invalid', 'true');
+      say(t('rbCalBadMeasured'));
+      return;
+    }
+    $('rb-cal-measured').setAttribute('aria-invalid', 'false');
+    const profile = makeProfile(overrides());
+    if (lastTrial.kind === 'turn') {
+      const trackWidthMm = correctedTrackWidth(profile.trackWidthMm, lastTrial.amount, measured);
+      saveOverrides({ ...overrides(), trackWidthMm });
+      say(t('rbCalTrack', { value: trackWidthMm }));
+    } else {
+      const wheelDiameterMm = correctedWheelDiameter(profile.wheelDiameterMm, lastTrial.amount, measured);
+      saveOverrides({ ...overrides(), wheelDiameterMm });
+      say(t('rbCalWheel', { value: wheelDiameterMm }));
+    }
+  }
+
+  $('rb-cal-record').addEventListener('click', record);
+  $('rb-cal-check').addEventListener('click', check);
+  $('rb-cal-tolerance').addEventListener('change', setTolerance);
+  for (const b of root.querySelectorAll('[data-cal-turn]')) b.addEventListener('click', () => trial('turn', Number(b.dataset.calTurn)));
+  for (const b of root.querySelectorAll('[data-cal-drive]')) b.addEventListener('click', () => trial('drive', Number(b.dataset.calDrive)));
+  $('rb-cal-adjust').addEventListener('click', adjust);
+  showProfile();
+
+  return {
+    showProfile,
+    /** Enables the buttons that need the robot. */
+    refresh(busy) {
+      for (const id of ['rb-cal-record', 'rb-cal-check', 'rb-cal-turn90', 'rb-cal-turn360', 'rb-cal-drive50']) $(id).disabled = !connected() || busy;
+    },
+  };
+}
+
+module.exports = { createCalibration, correctedTrackWidth, correctedWheelDiameter, withColour, CALIBRATION_HTML };

@@ -1,0 +1,170 @@
+'use strict';
+// The robot panel's wiring in jsdom with a scripted host: diagnostics, monitors from events,
+// the outcome beside the simulator's, a lost link, and the calibration wizards' arithmetic.
+const { createRobotPanel } = require('../../../app/renderer/robot/panel');
+const { PANEL_HTML } = require('../../../app/renderer/robot/markup');
+const { createRobotWords, WORDS } = require('../../../app/renderer/robot/words');
+const { createCalibration, correctedTrackWidth, correctedWheelDiameter } = require('../../../app/renderer/robot/calibration');
+const { compareOutcomes } = require('../../../app/renderer/robot/outcome');
+const { getArena } = require('../../../sim/arenas');
+const { createEmitter } = require('../../../nxt-bridge/emitter');
+const lang = require('../../../lang');
+
+// jsdom has no canvas: the graph draws on a context that records nothing.
+HTMLCanvasElement.prototype.getContext = () => new Proxy({}, { get: () => () => {} });
+
+const OUTCOME = { goalReached: true, steps: 12, moves: 8, turns: 4, obstaclesDetected: 2, bumps: 0, stopped: false, fitness: { maze: 290 }, pose: { x: 1, y: 2, heading: 90 } };
+const flush = () => new Promise((r) => setTimeout(r, 0));
+
+function setup({ answers = {} } = {}) {
+  document.body.innerHTML = '<section id="root"></section>';
+  const root = document.getElementById('root');
+  root.innerHTML = PANEL_HTML;
+  const hub = createEmitter();
+  const calls = [];
+  const host = {
+    on: hub.on,
+    call: jest.fn(async (method, params) => {
+      calls.push({ method, params });
+      const answer = answers[method];
+      if (answer instanceof Error) throw answer;
+      return typeof answer === 'function' ? answer(params) : answer;
+    }),
+  };
+  const ghost = { draw: jest.fn(), clear: jest.fn() };
+  const sim = { run: jest.fn(async () => ({ result: { ...OUTCOME, path: [[0, 0, 0], [5, 0, 0]] } })) };
+  const words = createRobotWords({ language: 'en' });
+  words.apply(root);
+  const project = { arena: getArena('maze1'), profile: {}, steps: 12, seed: 0 };
+  const panel = createRobotPanel({
+    root, host, t: words.t, sim, ghost, program: () => lang.parse('forward left'), print: lang.print, setting: () => project,
+  });
+  return { root, hub, host, calls, ghost, sim, panel, project, words, $: (id) => root.querySelector(`#${id}`) };
+}
+
+const CONNECTED = { path: '/dev/rfcomm0', kind: 'serial', goal: 'colour', battery: { millivolts: 7200, low: false }, pose: { x: 10, y: 20, heading: 0 } };
+
+async function connectByPort(s, port = '/dev/rfcomm0') {
+  s.$('rb-port').value = port;
+  s.$('rb-connect-form').dispatchEvent(new Event('submit', { cancelable: true }));
+  await flush();
+}
+
+describe('robot panel', () => {
+  test('an empty port asks for one; a failed connection shows the message and what to check', async () => {
+    const err = Object.assign(new Error('could not connect to port /dev/rfcomm9: no such file'), { code: 'connect-failed' });
+    const s = setup({ answers: { 'robot.connect': err } });
+    s.$('rb-connect-form').dispatchEvent(new Event('submit', { cancelable: true }));
+    expect(s.$('rb-diagnostic-message').textContent).toMatch(/Type or pick a port first/);
+    expect(s.calls).toEqual([]);
+    await connectByPort(s, '/dev/rfcomm9');
+    expect(s.$('rb-diagnostics').hidden).toBe(false);
+    expect(s.$('rb-diagnostic-message').textContent).toBe(err.message);
+    expect(s.root.querySelectorAll('#rb-hints li').length).toBe(WORDS.en.rbHints.length);
+    expect(s.$('rb-status').textContent).toMatch(/^Could not connect/);
+    expect(s.$('rb-play').disabled).toBe(true);
+    expect(s.calls[0].params).toMatchObject({ port: '/dev/rfcomm9', seed: 0 });
+    expect(JSON.parse(s.calls[0].params.arena).name).toBe('maze1');
+  });
+
+  test('connected: monitors follow the events, play shows the steps and both outcomes', async () => {
+    const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.play': async () => {
+      s.hub.emit('robot.step', { step: 1, action: 'forward', pose: { x: 15, y: 20, heading: 0 }, bump: false, sensors: { distanceCm: 42, goalReached: false } });
+      s.hub.emit('robot.step', { step: 2, action: 'left', pose: { x: 15, y: 20, heading: 90 }, bump: false, sensors: { distanceCm: 30, goalReached: false, colour: { r: 237, g: 237, b: 49, name: 'yellow' } } });
+      return OUTCOME;
+    } } });
+    await connectByPort(s);
+    expect(s.$('rb-status').textContent).toBe('Connected to /dev/rfcomm0.');
+    expect(s.root.querySelector('[data-monitor="battery"] dd').textContent).toBe('7.20 V');
+    s.hub.emit('robot.sensors', { bumped: true, distanceCm: 12, colour: { r: 1, g: 2, b: 3, name: 'black' }, goalReached: false, pose: CONNECTED.pose });
+    expect(s.root.querySelector('[data-monitor="bumped"] dd').textContent).toBe('yes');
+    expect(s.root.querySelector('[data-monitor="colour"] dd').textContent).toBe(' black (1, 2, 3)');
+    s.$('rb-play').click();
+    expect(s.$('rb-play').disabled).toBe(true);
+    for (let i = 0; i < 5; i++) await flush();
+    const play = s.calls.find((c) => c.method === 'robot.play');
+    expect(play.params).toEqual({ program: 'forward\nleft\n', steps: 12, seed: 0 });
+    expect(s.root.querySelector('[data-monitor="step"] dd').textContent).toBe('2');
+    expect(s.root.querySelector('[data-monitor="turns"] dd').textContent).toBe('1');
+    expect(s.root.querySelector('[data-monitor="angle"] dd').textContent).toBe('90°');
+    expect(s.panel.state.robotPath.map((p) => [p.x, p.heading])).toEqual([[10, 0], [15, 0], [15, 90]]);
+    expect(s.panel.state.simPath).toEqual([{ x: 0, y: 0 }, { x: 5, y: 0 }]);
+    expect(s.$('rb-outcome').hidden).toBe(false);
+    expect(s.root.querySelector('[data-outcome="moves"]').textContent).toBe('moves88');
+    expect(s.$('rb-play-message').textContent).toBe('goal reached. The robot did the same as the simulator.');
+    expect(s.$('rb-play').disabled).toBe(false);
+    const lastGhost = s.ghost.draw.mock.calls[s.ghost.draw.mock.calls.length - 1][0];
+    expect(lastGhost.robotPath.length).toBe(3);
+  });
+
+  test('an unexpected disconnect says so, lists the error and disables the robot buttons', async () => {
+    const s = setup({ answers: { 'robot.connect': CONNECTED } });
+    await connectByPort(s);
+    expect(s.root.querySelector('[data-drive="forward"]').disabled).toBe(false);
+    s.hub.emit('robot.disconnected', { reason: '/dev/rfcomm0 went away', expected: false });
+    expect(s.$('rb-status').textContent).toBe('The robot connection was lost: /dev/rfcomm0 went away');
+    expect(s.$('rb-errors').textContent).toMatch(/went away/);
+    expect(s.root.querySelector('[data-drive="forward"]').disabled).toBe(true);
+    expect(s.$('rb-play').disabled).toBe(true);
+  });
+
+  test('arrow keys drive while the panel has the focus, not while typing in a field', async () => {
+    const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.drive': { interrupted: false, pose: { x: 10, y: 20, heading: 90 } } } });
+    await connectByPort(s);
+    s.$('rb-drive-pad').dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
+    s.$('rb-port').dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowUp', bubbles: true }));
+    await flush();
+    expect(s.calls.filter((c) => c.method === 'robot.drive').map((c) => c.params)).toEqual([{ command: 'left' }]);
+  });
+
+  test('outcomes are compared field by field', () => {
+    const rows = compareOutcomes(OUTCOME, { ...OUTCOME, moves: 9 });
+    expect(rows.filter((r) => !r.same).map((r) => r.key)).toEqual(['moves']);
+    expect(compareOutcomes(OUTCOME, null).every((r) => r.same === null)).toBe(true);
+  });
+});
+
+describe('calibration wizards', () => {
+  test('turn and distance corrections follow N = θ·W/D', () => {
+    expect(correctedTrackWidth(155, 360, 340)).toBeCloseTo(164.1, 1); // turned too little: a wider track turns further
+    expect(correctedTrackWidth(155, 90, 90)).toBe(155);
+    expect(correctedWheelDiameter(40, 50, 52)).toBeCloseTo(41.6, 1); // went too far: the wheels are bigger
+  });
+
+  test('records a colour and corrects the track width into the profile overrides', async () => {
+    document.body.innerHTML = `<section id="cal">${require('../../../app/renderer/robot/calibration').CALIBRATION_HTML}</section>`;
+    const root = document.getElementById('cal');
+    let overrides = { motorPower: 60 };
+    const calls = [];
+    const host = { call: async (method, params) => {
+      calls.push({ method, params });
+      return method === 'robot.sensors' ? { colour: { r: 200, g: 40, b: 30, name: 'red' } } : { pose: { x: 0, y: 0, heading: 0 } };
+    } };
+    const t = createRobotWords({ language: 'en' }).t;
+    const cal = createCalibration({ root, host, t, connected: () => true, overrides: () => overrides, saveOverrides: (o) => { overrides = o; } });
+    cal.refresh(false);
+    root.querySelector('#rb-cal-colour').value = 'red';
+    root.querySelector('#rb-cal-record').click();
+    await flush();
+    expect(overrides).toEqual({ motorPower: 60, colourTable: { red: [200, 40, 30] } });
+    root.querySelector('#rb-cal-adjust').click();
+    expect(root.querySelector('#rb-cal-message').textContent).toMatch(/First turn or drive/);
+    root.querySelector('#rb-cal-turn360').click();
+    await flush();
+    expect(calls[calls.length - 1]).toEqual({ method: 'robot.drive', params: { command: 'left', amount: 360 } });
+    root.querySelector('#rb-cal-measured').value = '340';
+    root.querySelector('#rb-cal-adjust').click();
+    expect(overrides.trackWidthMm).toBeCloseTo(164.1, 1);
+    expect(root.querySelector('#rb-cal-message').textContent).toBe('Track width is now 164.1 mm.');
+    root.querySelector('#rb-cal-tolerance').value = '500';
+    root.querySelector('#rb-cal-tolerance').dispatchEvent(new Event('change'));
+    expect(overrides.colourToleranceRgb).toBeUndefined();
+    expect(root.querySelector('#rb-cal-tolerance').getAttribute('aria-invalid')).toBe('true');
+  });
+
+  test('the words exist in English, German and French', () => {
+    const keys = Object.keys(WORDS.en).sort();
+    expect(Object.keys(WORDS.de).sort()).toEqual(keys);
+    expect(Object.keys(WORDS.fr).sort()).toEqual(keys);
+  });
+});
