@@ -155,4 +155,19 @@ describeInBrowser('the robot panel', () => {
     await expect(panel().locator('#rb-errors li').count()).resolves.toBeGreaterThan(0);
     expect(pageErrors).toEqual([]);
   });
+
+  test('tries without a robot: a brick emulated in the host drives in the project\'s arena', async () => {
+    await panel().locator('input[name="rb-how"][value="emulated"]').check();
+    await panel().locator('#rb-speed').selectOption('20');
+    await panel().getByRole('button', { name: 'Connect', exact: true }).click();
+    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to Try without a robot.');
+    const start = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath[0]);
+    await panel().getByRole('button', { name: 'Forward', exact: true }).click();
+    await page.waitForFunction(() => /^forward →/.test(document.getElementById('rb-log').lastElementChild.textContent));
+    const moved = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath.at(-1));
+    expect(Math.hypot(moved.x - start.x, moved.y - start.y)).toBeCloseTo(5, 0);
+    await panel().getByRole('button', { name: 'Disconnect' }).click();
+    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Not connected.');
+    expect(pageErrors).toEqual([]);
+  });
 });
