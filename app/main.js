@@ -5,6 +5,7 @@ const path = require('path');
 const { app, BrowserWindow, Menu, ipcMain, session } = require('electron');
 const { createProjectStore } = require('./host/project-store');
 const { createHandlers, dispatch, errorPayload } = require('./host/handlers');
+const { createRobotService } = require('./host/robot-service');
 const { buildRenderer, RENDERER_DIR } = require('./web/build-renderer');
 const { menuTemplate } = require('./menu-template');
 
@@ -49,7 +50,12 @@ app.whenReady().then(async () => {
 
   await buildRenderer();
   const store = createProjectStore(path.join(app.getPath('documents'), 'Evobot Projects'));
-  const handlers = createHandlers({ store, examplesDir: path.join(__dirname, '..', 'examples'), shell: 'electron', version: app.getVersion() });
+  const robot = createRobotService();
+  const handlers = createHandlers({ store, examplesDir: path.join(__dirname, '..', 'examples'), shell: 'electron', version: app.getVersion(), robot });
+  // Robot events (battery, sensors, steps, disconnects) reach the window on the same channel as menu commands.
+  robot.attach((event, data) => mainWindow && mainWindow.webContents.send('host:event', { event, data }));
+  // Quitting stops the motors and closes the link.
+  app.on('before-quit', () => { robot.close(); });
 
   ipcMain.handle('host:call', async (event, method, params) => {
     if (!fromOwnPage(event)) return { error: { message: 'host: call refused (not from the app window)', code: 'forbidden', userFacing: true } };

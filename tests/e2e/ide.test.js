@@ -109,12 +109,13 @@ describeInBrowser('Evobot Studio in a browser', () => {
     fs.rmSync(projectsDir, { recursive: true, force: true });
   });
 
-  test('names its regions and controls for screen readers; the robot connection says it is coming', async () => {
+  test('names its regions and controls for screen readers', async () => {
     for (const name of ['Blocks', 'Arena', 'Gallery']) await expect(page.getByRole('region', { name, exact: true }).count()).resolves.toBe(1);
-    for (const name of ['Run', 'Step', 'Reset', 'Stop', 'Evolve']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
+    for (const name of ['Run', 'Step', 'Reset', 'Stop', 'Evolve', 'Connect']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
+    // The robot panel is live: Connect opens it rather than saying "coming soon".
     const connect = page.getByRole('button', { name: 'Connect', exact: true });
-    await expect(connect.isDisabled()).resolves.toBe(true);
-    await expect(connect.getAttribute('title')).resolves.toMatch(/^Coming soon/);
+    await expect(connect.isDisabled()).resolves.toBe(false);
+    await expect(connect.getAttribute('aria-expanded')).resolves.toBe('false');
   });
 
   test('loads an example, runs it, and shows the numbers `evobot run` prints', async () => {

@@ -25,7 +25,7 @@ const WORDS = {
     evNeedProgram: 'Build a program with blocks first.', evFoundAt: ', run {run}, generation {generation}',
     evComment: 'Found by evolution: {goal}, grammar "{grammar}"{found}, {name} {score}.',
     evLock: 'Lock for evolution', evUnlock: 'Unlock for evolution',
-    evHint: 'Press Evolve to let evolution write programs for you. The robot connection is coming soon.',
+    evHint: 'Press Evolve to let evolution write programs for you, or Connect to play them on a LEGO NXT.',
     evReachTip: 'Mazes are hard to solve by chance: build part of a way out, lock it (right-click a block), leave a branch empty and let evolution fill it in.',
   },
   de: {
@@ -50,7 +50,7 @@ const WORDS = {
     evNeedProgram: 'Baue zuerst ein Programm aus Blöcken.', evFoundAt: ', Lauf {run}, Generation {generation}',
     evComment: 'Von der Evolution gefunden: {goal}, Grammatik „{grammar}“{found}, {name} {score}.',
     evLock: 'Für die Evolution sperren', evUnlock: 'Für die Evolution freigeben',
-    evHint: 'Drücke Evolution, dann schreibt die Evolution Programme für dich. Die Roboter-Verbindung kommt bald.',
+    evHint: 'Drücke Evolution, dann schreibt die Evolution Programme für dich, oder Verbinden, um sie auf einem LEGO-NXT zu spielen.',
     evReachTip: 'Labyrinthe löst der Zufall kaum: Baue einen Teil des Wegs, sperre ihn (Rechtsklick auf einen Block), lass einen Zweig leer und die Evolution füllt ihn.',
   },
   fr: {
@@ -75,7 +75,7 @@ const WORDS = {
     evNeedProgram: "Construis d'abord un programme avec des blocs.", evFoundAt: ', tour {run}, génération {generation}',
     evComment: "Trouvé par l'évolution : {goal}, grammaire « {grammar} »{found}, {name} {score}.",
     evLock: "Verrouiller pour l'évolution", evUnlock: "Déverrouiller pour l'évolution",
-    evHint: "Appuie sur Évoluer : l'évolution écrit des programmes pour toi. La connexion au robot arrive bientôt.",
+    evHint: "Appuie sur Évoluer : l'évolution écrit des programmes pour toi, ou sur Connecter pour les jouer sur un LEGO NXT.",
     evReachTip: "Le hasard résout rarement un labyrinthe : construis une partie du chemin, verrouille-la (clic droit sur un bloc), laisse une branche vide et l'évolution la remplira.",
   },
 };

@@ -9,14 +9,14 @@ describe('UI languages', () => {
   });
 
   test('relabels text, accessible names and tooltips', () => {
-    document.body.innerHTML = '<button data-i18n-aria="run" aria-label="Run"><span data-i18n="run">Run</span></button><button data-i18n-title="comingSoonEvolve"></button>';
+    document.body.innerHTML = '<button data-i18n-aria="run" aria-label="Run"><span data-i18n="run">Run</span></button><button data-i18n-title="seed"></button>';
     const i18n = createI18n('en');
     i18n.setLanguage('de');
     i18n.apply(document);
-    const [run, evolve] = document.querySelectorAll('button');
+    const [run, seed] = document.querySelectorAll('button');
     expect(run.getAttribute('aria-label')).toBe('Start');
     expect(run.textContent).toBe('Start');
-    expect(evolve.title).toBe(CATALOGUES.de.comingSoonEvolve);
+    expect(seed.title).toBe('Startwert');
     expect(document.documentElement.lang).toBe('de');
   });
 
