@@ -159,6 +159,35 @@ describeInBrowser('Evolve panel in a browser', () => {
     expect(pageErrors).toEqual([]);
   });
 
+  test('Maze I, "reach the goal" from scratch with the toolbox grammar: the best program reaches the goal', async () => {
+    if (await page.locator('#evolve-panel').isVisible()) await page.getByRole('button', { name: 'Back to my blocks' }).click();
+    const text = page.locator('#code-text');
+    await text.fill('forward');
+    await text.blur();
+    await page.waitForFunction(() => document.getElementById('code-status').textContent === 'The blocks and the text agree.');
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+    await page.getByText('Reach the goal').click();
+    expect(await page.locator('#ev-grammar').inputValue()).toBe('toolbox');
+    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze1']);
+    await page.getByLabel('Keep my locked blocks, evolve the rest').uncheck(); // the previous test left it on
+    await setExpert({ generations: 10, population: 100, seed: 1, workers: 0 });
+    const previousGallery = await page.evaluateHandle(() => window.evobotStudio.evolvePanel.state.gallery);
+    await page.locator('#ev-go').click();
+    await page.waitForFunction((previous) => {
+      const { state } = window.evobotStudio.evolvePanel;
+      return state.gallery && state.gallery !== previous && !state.running;
+    }, previousGallery, { timeout: 120000 });
+    await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
+    const best = page.locator('#ev-top .ev-card').first();
+    await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
+    const shownScore = await best.locator('.ev-score-value').textContent();
+    await best.getByRole('button', { name: 'Open as blocks' }).click();
+    await runToEnd();
+    await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
+    expect(await counter('cFitness')).toBe(shownScore);
+    expect(pageErrors).toEqual([]);
+  });
+
   test('Explore: random turn angles of my program, ranked by codelength, with a histogram; watch, compare two, export the gallery', async () => {
     if (await page.locator('#evolve-panel').isVisible()) await page.getByRole('button', { name: 'Back to my blocks' }).click();
     const text = page.locator('#code-text');
