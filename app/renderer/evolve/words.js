@@ -2,6 +2,7 @@
 // The evolve panel's words in the app's three languages, kept here (not in app/renderer/msg)
 // so the panel's words travel with the panel. Elements name them with data-ev-i18n (text) and
 // data-ev-i18n-aria (aria-label); the language is the app's (i18n.language).
+const { createPanelWords } = require('../panel-words');
 const WORDS = {
   en: {
     evolve: 'Evolve', evTitle: 'Let evolution write a program', evModeEvolve: 'Evolve', evModeExplore: 'Explore',
@@ -82,17 +83,7 @@ const WORDS = {
 
 /** @param {{language: string}} i18n the app's i18n (its language is followed live) */
 function createEvolveWords(i18n) {
-  const t = (key, vars = {}) => {
-    const text = (WORDS[i18n.language] || WORDS.en)[key] ?? WORDS.en[key] ?? key;
-    return typeof text === 'string' ? text.replace(/\{(\w+)\}/g, (_, name) => String(vars[name] ?? '')) : text;
-  };
-  return {
-    t,
-    apply(root) {
-      for (const el of root.querySelectorAll('[data-ev-i18n]')) el.textContent = t(el.dataset.evI18n);
-      for (const el of root.querySelectorAll('[data-ev-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.evI18nAria));
-    },
-  };
+  return createPanelWords(WORDS, i18n, 'ev');
 }
 
 module.exports = { createEvolveWords, WORDS };

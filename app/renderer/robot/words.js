@@ -1,6 +1,7 @@
 'use strict';
 // The robot panel's words in the app's three languages, kept with the panel. Elements name them
 // with data-rb-i18n (text), data-rb-i18n-aria (aria-label); the language is the app's.
+const { createPanelWords } = require('../panel-words');
 const WORDS = {
   en: {
     rbTitle: 'Robot', rbClose: 'Close', rbHow: 'How is the robot connected?', rbByPort: 'Port', rbByName: 'Brick name',
@@ -103,20 +104,9 @@ const WORDS = {
   },
 };
 
-/** @param {{language: string}} i18n the app's */
+/** @param {{language: string}} i18n the app's i18n (its language is followed live) */
 function createRobotWords(i18n) {
-  const t = (key, vars = {}) => {
-    const text = (WORDS[i18n.language] || WORDS.en)[key] ?? WORDS.en[key] ?? key;
-    return typeof text === 'string' ? text.replace(/\{(\w+)\}/g, (_, name) => String(vars[name] ?? '')) : text;
-  };
-  return {
-    t,
-    /** Relabels every element of the panel marked with data-rb-i18n / data-rb-i18n-aria. */
-    apply(root) {
-      for (const el of root.querySelectorAll('[data-rb-i18n]')) el.textContent = t(el.dataset.rbI18n);
-      for (const el of root.querySelectorAll('[data-rb-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.rbI18nAria));
-    },
-  };
+  return createPanelWords(WORDS, i18n, 'rb');
 }
 
 module.exports = { createRobotWords, WORDS };
