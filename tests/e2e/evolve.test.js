@@ -49,6 +49,19 @@ async function runToEnd() {
 
 const counter = (name) => page.locator(`#counters [data-counter="${name}"] dd`).textContent();
 
+/** The best gallery card is marked as reaching the goal, and running it in Maze I shows the same score. */
+async function expectBestReachesMaze1Goal() {
+  const best = page.locator('#ev-top .ev-card').first();
+  await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
+  const shownScore = await best.locator('.ev-score-value').textContent();
+  await best.getByRole('button', { name: 'Open as blocks' }).click();
+  expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze1');
+  await runToEnd();
+  await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
+  expect(await counter('cFitness')).toBe(shownScore);
+  expect(pageErrors).toEqual([]);
+}
+
 describeInBrowser('Evolve panel in a browser', () => {
   beforeAll(async () => {
     projectsDir = tempProjectsDir();
@@ -148,15 +161,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running, null, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
     expect(workerUrls.filter((url) => url.endsWith('/dist/evolve-eval-worker.js'))).toHaveLength(2);
-    const best = page.locator('#ev-top .ev-card').first();
-    await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
-    const shownScore = await best.locator('.ev-score-value').textContent();
-    await best.getByRole('button', { name: 'Open as blocks' }).click();
-    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze1');
-    await runToEnd();
-    await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
-    expect(await counter('cFitness')).toBe(shownScore);
-    expect(pageErrors).toEqual([]);
+    await expectBestReachesMaze1Goal();
   });
 
   test('Maze I, "reach the goal" from scratch with the toolbox grammar: the best program reaches the goal', async () => {
@@ -178,14 +183,7 @@ describeInBrowser('Evolve panel in a browser', () => {
       return state.gallery && state.gallery !== previous && !state.running;
     }, previousGallery, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
-    const best = page.locator('#ev-top .ev-card').first();
-    await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
-    const shownScore = await best.locator('.ev-score-value').textContent();
-    await best.getByRole('button', { name: 'Open as blocks' }).click();
-    await runToEnd();
-    await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
-    expect(await counter('cFitness')).toBe(shownScore);
-    expect(pageErrors).toEqual([]);
+    await expectBestReachesMaze1Goal();
   });
 
   test('Explore: random turn angles of my program, ranked by codelength, with a histogram; watch, compare two, export the gallery', async () => {
