@@ -153,6 +153,7 @@ function createNxtRobot(link, options = {}) {
       if (!wheels.left.running && !wheels.right.running) break;
       if (until && (await until())) {
         await coast();
+        await updatePose(); // the wheels turned on between the last sample and the coast: count that too
         return { interrupted: true };
       }
       if (Date.now() - started > expectedMs) {
