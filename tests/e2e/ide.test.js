@@ -134,13 +134,20 @@ describeInBrowser('Evobot Studio in a browser', () => {
     await page.getByRole('button', { name: 'Reset', exact: true }).click();
     await page.getByRole('button', { name: 'Step', exact: true }).click();
     await page.getByRole('button', { name: 'Step', exact: true }).click();
-    const state = await page.evaluate(() => {
+    const readState = () => {
       const { runControls, editor } = window.evobotStudio;
       const frame = runControls.player.frame;
-      const selected = editor.workspace.getBlockById(frame.nodeId);
-      return { index: runControls.player.index, step: frame.step, highlighted: selected.getSvgRoot().classList.contains('blocklyHighlighted') };
-    });
-    expect(state).toMatchObject({ index: 1, step: 2, highlighted: true });
+      const selected = frame && editor.workspace.getBlockById(frame.nodeId);
+      return { index: runControls.player.index, step: frame && frame.step, highlighted: Boolean(selected && selected.getSvgRoot().classList.contains('blocklyHighlighted')) };
+    };
+    // The step and its highlight land asynchronously (the sim answers by message, Blockly repaints): wait for them.
+    await page.waitForFunction(() => {
+      const { runControls, editor } = window.evobotStudio;
+      const frame = runControls.player.frame;
+      const selected = frame && editor.workspace.getBlockById(frame.nodeId);
+      return runControls.player.index === 1 && selected && selected.getSvgRoot().classList.contains('blocklyHighlighted');
+    }, null, { timeout: 10000 }).catch(() => {});
+    expect(await page.evaluate(readState)).toMatchObject({ index: 1, step: 2, highlighted: true });
     expect((await counters(page)).cSteps).toBe('2');
   });
 
