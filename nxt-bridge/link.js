@@ -4,6 +4,8 @@
 // the brick takes one telegram per ms and wants a pause after answering). Pure: no Node built-ins.
 //
 // A transport is {write(Uint8Array) → Promise|void, onData(fn), onClose(fn), close() → Promise|void}.
+// A reply that never comes is a TIMEOUT error; when the brick then ignores a keep-alive as well,
+// the link closes ('closed' event) and the request fails as CLOSED.
 const { encodeRequest, decodeReply, replyKeyOf, expectOk } = require('./codec');
 const { frame, createDeframer, usbTransfer } = require('./framing');
 const { timeoutError, closedError } = require('./errors');
@@ -69,6 +71,12 @@ function createLink(transport, options = {}) {
     events.emit('closed', why);
   }
 
+  // The brick is gone: close, and let go of the port so that a reconnect can open it again.
+  function lose(why) {
+    shutDown(why);
+    Promise.resolve().then(() => transport.close()).catch(() => {});
+  }
+
   async function pace() {
     const now = Date.now();
     const wait = Math.max(lastSend + sendSpacingMs, lastReply + turnaroundMs) - now;
@@ -99,39 +107,62 @@ function createLink(transport, options = {}) {
     try {
       await Promise.race([transport.write(bytes), stuck]);
     } catch (err) {
-      shutDown(err.message);
+      lose(err.message);
       throw closedError(err.message);
     } finally {
       clearTimeout(timer);
     }
   }
 
-  /** Sends a command and resolves with its decoded reply {command, status, statusName, ok, values}. */
-  function request(name, values = {}, { timeoutMs = replyTimeoutMs } = {}) {
+  // One request and its reply; runs inside the send chain, so nothing else is in flight.
+  async function exchange(name, values, timeoutMs) {
     const telegram = encodeRequest(name, values);
     const { op, system } = replyKeyOf(name);
+    if (closed) throw closedError(closed);
+    const reply = new Promise((resolve, reject) => {
+      waiting = {
+        op, system, resolve, reject,
+        timer: setTimeout(() => {
+          waiting = null;
+          stats.timeouts += 1;
+          deframer.reset(); // whatever half frame is buffered can only be garbage now
+          reject(timeoutError(name, timeoutMs));
+        }, timeoutMs),
+      };
+    });
+    reply.catch(() => {}); // it may fail while the write is still going; the caller gets it below
+    try {
+      await write(telegram);
+    } catch (err) {
+      clearTimeout(waiting && waiting.timer);
+      waiting = null;
+      throw err;
+    }
+    return reply;
+  }
+
+  // A missed reply may be one lost telegram, or a brick switched off or out of range. A keep-alive
+  // tells them apart: if that goes unanswered too, the link is lost and closes (the serial port
+  // itself may take many seconds to notice, or never, as with a pty whose far end stopped).
+  async function stillAnswers() {
+    try {
+      await exchange('keepAlive', {}, replyTimeoutMs);
+      return true;
+    } catch (err) {
+      return false;
+    }
+  }
+
+  /** Sends a command and resolves with its decoded reply {command, status, statusName, ok, values}. */
+  function request(name, values = {}, { timeoutMs = replyTimeoutMs } = {}) {
     return enqueue(async () => {
-      if (closed) throw closedError(closed);
-      const reply = new Promise((resolve, reject) => {
-        waiting = {
-          op, system, resolve, reject,
-          timer: setTimeout(() => {
-            waiting = null;
-            stats.timeouts += 1;
-            deframer.reset(); // whatever half frame is buffered can only be garbage now
-            reject(timeoutError(name, timeoutMs));
-          }, timeoutMs),
-        };
-      });
-      reply.catch(() => {}); // it may fail while the write is still going; the caller gets it below
       try {
-        await write(telegram);
+        return await exchange(name, values, timeoutMs);
       } catch (err) {
-        clearTimeout(waiting && waiting.timer);
-        waiting = null;
-        throw err;
+        if (err.code !== 'TIMEOUT' || closed || (await stillAnswers())) throw err;
+        lose(`the NXT stopped answering: no reply to ${name} within ${timeoutMs} ms, nor to a keep-alive (is it switched on and in range?)`);
+        throw closedError(closed);
       }
-      return reply;
     });
   }
 

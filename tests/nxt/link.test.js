@@ -7,6 +7,7 @@ const { createFakeTransport } = require('./support/fake-transport');
 const { bytes, hex } = require('./support/hex');
 
 const BATTERY_REPLY = bytes('05 00 02 0B 00 78 1E');
+const KEEPALIVE_REPLY = bytes('07 00 02 0D 00 C0 27 09 00');
 
 test('a request resolves with its decoded reply; a bad status rejects with a named error', async () => {
   const fake = createFakeTransport();
@@ -18,16 +19,45 @@ test('a request resolves with its decoded reply; a bad status rejects with a nam
   expect(err.statusName).toBe('NO_ACTIVE_PROGRAM');
 });
 
-test('a reply that never comes is a timeout error, and the link keeps working', async () => {
+/** The far end answers keep-alives (and, once `battery` is set, battery requests); it ignores the rest. */
+function answerKeepAlives(fake, { battery = false } = {}) {
+  fake.answer((w) => setTimeout(() => {
+    if (hex(w) === '02 00 00 0D') fake.inject(KEEPALIVE_REPLY);
+    else if (battery && hex(w) === '02 00 00 0B') fake.inject(BATTERY_REPLY);
+  }, 1));
+}
+
+test('a reply that never comes, from a brick that still answers a keep-alive, is a timeout error and the link keeps working', async () => {
   const fake = createFakeTransport();
   const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30 });
+  answerKeepAlives(fake);
   const err = await link.call('getBatteryLevel').catch((e) => e);
   expect(err).toBeInstanceOf(NxtLinkError);
   expect(err).toMatchObject({ code: 'TIMEOUT', userFacing: true });
   expect(err.message).toMatch(/no reply from the NXT to getBatteryLevel within 30 ms/);
-  fake.answer(() => setTimeout(() => fake.inject(BATTERY_REPLY), 1));
+  expect(link.closed).toBeNull();
+  answerKeepAlives(fake, { battery: true });
   await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
   expect(link.stats.timeouts).toBe(1);
+});
+
+test('a brick that stops answering altogether (switched off, out of range): the link closes, says why, and lets go of the port', async () => {
+  const fake = createFakeTransport();
+  let portClosed = 0;
+  const close = fake.transport.close;
+  fake.transport.close = () => { portClosed += 1; close(); };
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30 });
+  const closed = [];
+  link.on('closed', (why) => closed.push(why));
+  const err = await link.call('getOutputState', { port: 1 }).catch((e) => e);
+  expect(err).toMatchObject({ code: 'CLOSED', userFacing: true });
+  expect(err.message).toBe('the connection to the NXT is closed: the NXT stopped answering: no reply to getOutputState '
+    + 'within 30 ms, nor to a keep-alive (is it switched on and in range?)');
+  expect(closed).toEqual([link.closed]);
+  expect(hex(fake.writes[1])).toBe('02 00 00 0D'); // the probe
+  await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'CLOSED' });
+  await new Promise((r) => setTimeout(r, 0));
+  expect(portClosed).toBe(1);
 });
 
 test('a late reply to a timed-out request is discarded, not taken for the next one', async () => {
@@ -35,13 +65,14 @@ test('a late reply to a timed-out request is discarded, not taken for the next o
   const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 20 });
   const garbage = [];
   link.on('garbage', (g) => garbage.push(g.reason));
-  await link.call('keepAlive').catch(() => {});
+  answerKeepAlives(fake); // the output-state request goes unanswered; the probe is answered
+  await expect(link.call('getOutputState', { port: 1 })).rejects.toMatchObject({ code: 'TIMEOUT' });
   fake.answer(() => setTimeout(() => {
-    fake.inject(bytes('07 00 02 0D 00 C0 27 09 00')); // the keep-alive answer, too late
+    fake.inject(bytes(`19 00 02 06 00 01 ${'00 '.repeat(21)}`)); // the output-state answer, too late
     fake.inject(BATTERY_REPLY);
   }, 1));
   await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 7800 });
-  expect(garbage).toEqual(['unexpected reply to opcode 0xd']);
+  expect(garbage).toEqual(['unexpected reply to opcode 0x6']);
 });
 
 test('garbage and truncated frames never crash the link; a timeout resynchronises the framing', async () => {
@@ -49,7 +80,10 @@ test('garbage and truncated frames never crash the link; a timeout resynchronise
   const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30 });
   const garbage = [];
   link.on('garbage', (g) => garbage.push(g.reason));
-  fake.answer(() => setTimeout(() => fake.inject(bytes('03 00 99 98 97 04 00 02 0B')), 1)); // junk, then half a reply
+  fake.answer((w) => setTimeout(() => {
+    if (hex(w) === '02 00 00 0D') fake.inject(KEEPALIVE_REPLY);
+    else fake.inject(bytes('03 00 99 98 97 04 00 02 0B')); // junk, then half a reply
+  }, 1));
   await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'TIMEOUT' });
   expect(garbage[0]).toMatch(/not a reply telegram/);
   fake.answer(() => setTimeout(() => fake.inject(BATTERY_REPLY), 1));

@@ -75,10 +75,12 @@ withPty('over a pty', () => {
     await new Promise((r) => port.close(r));
   });
 
-  test('a reply later than the timeout is a timeout error, not a hang', async () => {
+  test('replies later than the timeout, even to the keep-alive probe: an error naming the request, the link closed, no hang', async () => {
     emulator = await startPtyEmulator({ latencyMs: 400 });
     const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0, replyTimeoutMs: 150 });
-    await expect(link.call('getBatteryLevel')).rejects.toMatchObject({ code: 'TIMEOUT' });
+    const err = await link.call('getBatteryLevel').catch((e) => e);
+    expect(err).toMatchObject({ code: 'CLOSED', message: expect.stringMatching(/stopped answering: no reply to getBatteryLevel within 150 ms/) });
+    expect(link.closed).toMatch(/stopped answering/);
     await link.close();
   });
 
@@ -107,11 +109,12 @@ withPty('over a pty', () => {
     robot.on('disconnected', (e) => lost.push(e.reason));
     const run = robot.run(lang.parse('forward left'), { steps: 300 });
     setTimeout(() => emulator.stop(), 300);
-    // Either the pty's hang-up arrives first (CLOSED) or the request in flight times out first.
+    // Either the pty's hang-up arrives first, or the request in flight and the keep-alive probe go
+    // unanswered first: both close the link.
     const err = await run.catch((e) => e);
-    expect(err).toMatchObject({ userFacing: true, code: expect.stringMatching(/^(CLOSED|TIMEOUT)$/) });
-    for (let i = 0; i < 100 && lost.length === 0; i++) await new Promise((r) => setTimeout(r, 30));
-    expect(lost[0]).toMatch(/went away|closed|failed|did not complete/);
+    expect(err).toMatchObject({ userFacing: true, code: 'CLOSED' });
+    expect(lost).toHaveLength(1);
+    expect(lost[0]).toMatch(/went away|closed|failed|did not complete|stopped answering/);
   });
 });
 
