@@ -187,6 +187,7 @@ function startApp() {
     $('seed-input').value = String(project.run.seed);
     for (const [key, value] of Object.entries(project.view)) $(`show-${key}`).checked = value;
     arenaActions.showCurrent();
+    evolve.panel.showEvolution(project.evolution);
     runControls.invalidate();
   }
 
@@ -295,8 +296,6 @@ function startApp() {
 
   i18n.apply(document);
   editor.start({ language: preferences.language, level: preferences.level });
-  loadProject(doc.project);
-  fileActions.recover();
 
   // The evolve panel (app/renderer/evolve/): a program it opens as blocks runs with its arena and settings.
   const evolve = mountEvolvePanel({
@@ -311,6 +310,14 @@ function startApp() {
     },
   });
   $('language-select').addEventListener('change', () => evolve.relabel());
+  // Its settings are part of the project: a change is an edit like any other (unsaved, autosaved).
+  evolve.panel.onEvolutionChange((evolution) => {
+    doc.project = { ...doc.project, evolution };
+    session.edited(snapshot());
+  });
+
+  loadProject(doc.project);
+  fileActions.recover();
 
   // The robot panel (app/renderer/robot/, docs/robot-panel.md): Connect opens it; Play on robot runs the workspace's program.
   const robot = mountRobotPanel({

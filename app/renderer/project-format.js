@@ -2,6 +2,8 @@
 // The .evobot project file: workspace + arena + robot profile + run and evolution settings,
 // one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
 
+const { defaultEvolution, evolutionFieldProblem, EVOLUTION_RULES } = require('./evolve/settings');
+
 const PROJECT_FORMAT = 'evobot-project';
 const PROJECT_VERSION = 1;
 
@@ -13,11 +15,15 @@ class ProjectError extends Error {
   }
 }
 
-// The thesis's Table 4.2 first example, a quick run for a classroom.
-const DEFAULT_EVOLUTION = Object.freeze({
-  grammar: 'maze', fitness: 'maze', runs: 3, generations: 5, population: 100,
-  generationGap: 0.87, crossover: 0.94, mutation: 0.92, maxWraps: 3,
-});
+// The evolve panel as it first opens (docs/evolve.md): what a new project starts with.
+const DEFAULT_EVOLUTION = Object.freeze({ ...defaultEvolution(), arenas: Object.freeze(defaultEvolution().arenas) });
+
+// Until the evolve panel kept its settings in the project, every file carried this fixed
+// placeholder (nobody chose it: the panel never read or wrote it). Such a file opens with the
+// panel's defaults rather than as a maze search with a mutation rate of 0.92 per codon.
+const OLD_PLACEHOLDER = { grammar: 'maze', fitness: 'maze', runs: 3, generations: 5, population: 100, generationGap: 0.87, crossover: 0.94, mutation: 0.92, maxWraps: 3 };
+const isOldPlaceholder = (section) => Object.keys(section).length === Object.keys(OLD_PLACEHOLDER).length
+  && Object.entries(OLD_PLACEHOLDER).every(([key, value]) => section[key] === value);
 
 function newProject({ title = 'Untitled', arena = 'maze1', text = '' } = {}) {
   return {
@@ -28,7 +34,7 @@ function newProject({ title = 'Untitled', arena = 'maze1', text = '' } = {}) {
     arena: { name: arena, custom: null },
     profile: {},
     run: { steps: 300, seed: 0 },
-    evolution: { ...DEFAULT_EVOLUTION },
+    evolution: { ...DEFAULT_EVOLUTION, arenas: [...DEFAULT_EVOLUTION.arenas] },
     view: { trail: true, heatmap: true, sensors: true, legend: true },
   };
 }
@@ -58,6 +64,22 @@ function expect(ok, fileName, field, what, value) {
     const got = value === undefined ? 'nothing' : JSON.stringify(value).slice(0, 40);
     throw new ProjectError(`${fileName}: ${field}: expected ${what}, got ${got}`);
   }
+}
+
+/**
+ * The evolve panel's settings of a file: missing fields get the panel's defaults, fields this
+ * version does not know are kept as they are (a later version may add some).
+ */
+function readEvolution(section, fileName) {
+  if (section === undefined) return newProject().evolution;
+  expect(isObject(section), fileName, 'evolution', 'an object of evolution settings', section);
+  if (isOldPlaceholder(section)) return newProject().evolution;
+  const evolution = { ...newProject().evolution, ...section };
+  for (const key of Object.keys(EVOLUTION_RULES)) {
+    const problem = evolutionFieldProblem(key, evolution[key]);
+    expect(!problem, fileName, `evolution.${key}`, problem, evolution[key]);
+  }
+  return evolution;
 }
 
 /**
@@ -93,8 +115,7 @@ function parseProjectText(text, fileName = 'project') {
   expect(Number.isInteger(run.seed) && run.seed >= 0, fileName, 'run.seed', 'a whole number ≥ 0', run.seed);
   const profile = data.profile === undefined ? {} : data.profile;
   expect(isObject(profile), fileName, 'profile', 'an object of robot profile settings', profile);
-  const evolution = data.evolution === undefined ? {} : data.evolution;
-  expect(isObject(evolution), fileName, 'evolution', 'an object of evolution settings', evolution);
+  const evolution = readEvolution(data.evolution, fileName);
   const view = { ...base.view, ...(isObject(data.view) ? data.view : {}) };
   for (const key of Object.keys(base.view)) {
     expect(typeof view[key] === 'boolean', fileName, `view.${key}`, 'true or false', view[key]);
@@ -107,7 +128,7 @@ function parseProjectText(text, fileName = 'project') {
     arena: { name: data.arena.name, custom },
     profile,
     run,
-    evolution: { ...DEFAULT_EVOLUTION, ...evolution },
+    evolution,
     view,
   };
 }

@@ -5,7 +5,7 @@
 const { parse, print } = require('../../../lang');
 const { listArenas } = require('../../../sim/arenas');
 const { PANEL_HTML } = require('./panel-markup');
-const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft } = require('./settings');
+const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, goalOfFitness, readEvolutionForm } = require('./settings');
 const { toolboxGrammar } = require('./toolbox-grammar');
 const { lockedGrammarText } = require('./locks');
 const { drawFitnessChart, drawHistogram } = require('./chart');
@@ -29,7 +29,8 @@ function createEvolvePanel(deps) {
   const $ = (id) => root.querySelector(`#${id}`);
   const form = $('ev-form');
   const replayView = createReplayView({ canvas: $('ev-arena'), stage: root.querySelector('.ev-stage'), devicePixelRatio: deps.devicePixelRatio || 1, raf: deps.raf });
-  const state = { mode: 'evolve', running: null, job: null, history: [], gallery: null, result: null, compare: [], grammarName: 'toolbox' };
+  const state = { mode: 'evolve', running: null, job: null, history: [], gallery: null, result: null, compare: [], grammarName: 'toolbox', grammarEdited: false, evolution: null };
+  const evolutionListeners = [];
 
   // Arenas: one checkbox each; the goal picks a sensible one.
   for (const arena of listArenas()) {
@@ -49,14 +50,18 @@ function createEvolvePanel(deps) {
 
   function useGrammar(name) {
     state.grammarName = name;
+    state.grammarEdited = false;
     grammarSelect.value = name;
     $('ev-grammar-text').value = name === 'toolbox' ? toolboxGrammar(deps.level()).text : shippedGrammars[name];
   }
 
+  const showDurationLabel = () => { $('ev-duration-label').textContent = t('evDurations')[Number($('ev-duration').value)]; };
+  const showGoalTip = () => { $('ev-goal-tip').hidden = goal() !== 'reach'; };
+
   function fillDefaults() {
     const values = defaultSettings(goal(), Number($('ev-duration').value));
     for (const key of Object.keys(EXPERT_FIELDS)) $(`ev-${key}`).value = String(values[key]);
-    $('ev-duration-label').textContent = t('evDurations')[Number($('ev-duration').value)];
+    showDurationLabel();
   }
 
   function chooseGoal() {
@@ -64,8 +69,54 @@ function createEvolvePanel(deps) {
     for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = g.arenas.includes(box.value);
     useGrammar(g.grammar);
     fillDefaults();
-    $('ev-goal-tip').hidden = goal() !== 'reach';
+    showGoalTip();
     replayView.showArena(g.arenas[0]);
+  }
+
+  // ---- the panel ⇄ the project's evolution section (settings.js says what each field may be)
+
+  /** Shows a project's evolution settings (checked by project-format.js) in the form. */
+  function showEvolution(evolution) {
+    form.querySelector(`input[name="ev-goal"][value="${goalOfFitness(evolution.fitness)}"]`).checked = true;
+    for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = evolution.arenas.includes(box.value);
+    useGrammar(evolution.grammar);
+    if (evolution.grammarText !== null) {
+      $('ev-grammar-text').value = evolution.grammarText;
+      state.grammarEdited = true;
+    }
+    $('ev-duration').value = String(evolution.duration);
+    showDurationLabel();
+    for (const key of Object.keys(EXPERT_FIELDS)) $(`ev-${key}`).value = String(evolution[key]);
+    $('ev-samples').value = String(evolution.samples);
+    $('ev-start-mine').checked = evolution.startFromProgram;
+    $('ev-use-locks').checked = evolution.useLocks;
+    $('ev-angles').checked = evolution.exploreAngles;
+    showGoalTip();
+    setMode(evolution.mode);
+    showFieldError(null);
+    replayView.showArena(evolution.arenas[0]);
+    state.evolution = { ...evolution };
+  }
+
+  /** The form's fields that are fine, and the first one that is not. */
+  function readForm() {
+    return readEvolutionForm({
+      mode: state.mode, goal: goal(), arenas: chosenArenas(), grammar: state.grammarName,
+      grammarText: state.grammarEdited ? $('ev-grammar-text').value : null,
+      useLocks: $('ev-use-locks').checked, startFromProgram: $('ev-start-mine').checked, duration: $('ev-duration').value,
+      values: Object.fromEntries(Object.keys(EXPERT_FIELDS).map((key) => [key, $(`ev-${key}`).value])),
+      samples: $('ev-samples').value, exploreAngles: $('ev-angles').checked,
+    });
+  }
+
+  /** After the child changed something: tells the listeners what the project should now hold. */
+  function settingsEdited() {
+    const { fields, error } = readForm();
+    showFieldError(error);
+    const next = { ...state.evolution, ...fields };
+    if (JSON.stringify(next) === JSON.stringify(state.evolution)) return;
+    state.evolution = next;
+    for (const listener of evolutionListeners) listener({ ...next });
   }
 
   function setMode(mode) {
@@ -254,8 +305,10 @@ function createEvolvePanel(deps) {
   $('ev-stop').addEventListener('click', stop);
   for (const radio of form.querySelectorAll('input[name="ev-goal"]')) radio.addEventListener('change', chooseGoal);
   $('ev-duration').addEventListener('input', fillDefaults);
-  $('ev-mode-evolve').addEventListener('click', () => setMode('evolve'));
-  $('ev-mode-explore').addEventListener('click', () => setMode('explore'));
+  $('ev-mode-evolve').addEventListener('click', () => { setMode('evolve'); settingsEdited(); });
+  $('ev-mode-explore').addEventListener('click', () => { setMode('explore'); settingsEdited(); });
+  form.addEventListener('change', (event) => { if (event.target.id !== 'ev-grammar-file') settingsEdited(); });
+  $('ev-grammar-text').addEventListener('input', () => { state.grammarEdited = true; });
   grammarSelect.addEventListener('change', () => {
     if (grammarSelect.value === 'file') {
       grammarSelect.value = state.grammarName;
@@ -268,7 +321,9 @@ function createEvolvePanel(deps) {
     const file = $('ev-grammar-file').files[0];
     if (!file) return;
     $('ev-grammar-text').value = await file.text();
+    state.grammarEdited = true;
     root.querySelector('.ev-teacher').open = true;
+    settingsEdited();
   });
   const download = (build, kind) => async () => {
     const blob = await build();
@@ -280,6 +335,7 @@ function createEvolvePanel(deps) {
 
   chooseGoal();
   setMode('evolve');
+  state.evolution = readForm().fields;
 
   return {
     state,
@@ -287,17 +343,20 @@ function createEvolvePanel(deps) {
     get usesWorker() { return client.usesWorker; },
     start,
     stop,
+    showEvolution,
+    /** listener(evolution) after the child changed a setting: the whole section, as the project should keep it. */
+    onEvolutionChange(listener) { evolutionListeners.push(listener); },
     /** Shows the panel; the toolbox grammar follows the level the child has now. */
     open() {
       root.hidden = false;
-      if (state.grammarName === 'toolbox') useGrammar('toolbox');
+      if (state.grammarName === 'toolbox' && !state.grammarEdited) useGrammar('toolbox');
       replayView.refit();
       drawChart();
     },
     close() { root.hidden = true; },
     /** Words changed language: labels that JS wrote. */
     relabel() {
-      fillDefaults();
+      showDurationLabel();
       setMode(state.mode);
       grammarSelect.options[0].textContent = t('evGrammarToolbox');
       grammarSelect.options[grammarSelect.options.length - 1].textContent = t('evGrammarFile');

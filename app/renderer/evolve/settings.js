@@ -3,6 +3,8 @@
 // a goal (→ fitness), arenas, a grammar, and the GA parameters under the thesis's names. Every
 // bad value becomes a FieldError naming the form field, so the panel can point at it.
 const { resolveSettings, resolveFitnessSpec, parseGrammar } = require('../../../evolver');
+const { PARAMETERS } = require('../../../evolver/settings');
+const { builtInNames } = require('../../../sim/arenas');
 
 // Each goal in plain words, with the fitness it means and where it makes sense by default.
 const GOALS = {
@@ -27,6 +29,8 @@ const EXPERT_FIELDS = {
   maxWraps: 'integer', steps: 'integer', seed: 'integer', workers: 'integer',
 };
 const MAX_WORKERS = 8;
+const MAX_SAMPLES = 100000;
+const MAX_STEPS = 100000;
 
 class FieldError extends Error {
   constructor(field, message) {
@@ -94,7 +98,7 @@ function buildJob(form) {
 
   if (form.mode === 'explore') {
     const samples = readNumber('samples', 'integer', form.samples);
-    if (samples < 1 || samples > 100000) throw new FieldError('samples', `samples must be a whole number in [1, 100000], got ${samples}`);
+    if (samples < 1 || samples > MAX_SAMPLES) throw new FieldError('samples', `samples must be a whole number in [1, ${MAX_SAMPLES}], got ${samples}`);
     const settings = { samples, fitness, workers, seed: ga.seed, maxWraps: ga.maxWraps, codonSize: ga.codonSize, minCodon: ga.minCodon, maxCodon: ga.maxCodon };
     if (form.angleProgram) Object.assign(settings, { program: form.angleProgram, angleRange: [1, 360] });
     else settings.grammar = form.grammarText;
@@ -123,4 +127,101 @@ function timeLeft({ elapsed, run, generation }, { runs, generations }) {
   return Math.max(0, (elapsed / done) * (total - done));
 }
 
-module.exports = { GOALS, DURATIONS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft };
+// ------------------------------------------------------------------ the panel in a project
+// A project's `evolution` section is the panel's choices as they are (not the job built from
+// them), so reopening the project shows the panel as the teacher left it. project-format.js
+// checks a file against these rules; the panel checks an edited field against the same ones.
+
+// 'toolbox' and the grammars shipped in grammars/ (shipped-grammars.js bundles their text; a
+// test keeps the two lists equal). A project needs the names without the text.
+const GRAMMAR_NAMES = ['toolbox', 'maze', 'colours-initial', 'colours-example1', 'colours-example2', 'santa-fe', 'grid-maze', 'all-blocks'];
+const DEFAULT_GOAL = 'interesting';
+const DEFAULT_DURATION = 1;
+
+/** The goal (panel word) whose fitness this is, or undefined. */
+const goalOfFitness = (fitness) => Object.keys(GOALS).find((goal) => GOALS[goal].fitness === fitness);
+
+/** The panel's choices when a goal and slider position are all that was picked. */
+function defaultEvolution(goal = DEFAULT_GOAL, duration = DEFAULT_DURATION) {
+  const g = GOALS[goal];
+  return {
+    mode: 'evolve', fitness: g.fitness, arenas: [...g.arenas], grammar: g.grammar, grammarText: null,
+    useLocks: false, startFromProgram: false, duration, ...defaultSettings(goal, duration), samples: 200, exploreAngles: false,
+  };
+}
+
+function wholeNumber(lo, hi) {
+  return { what: `a whole number from ${lo} to ${hi}`, ok: (v) => Number.isInteger(v) && v >= lo && v <= hi };
+}
+
+/** An evolver parameter's range as the evolver itself checks it (evolver/settings.js). */
+function parameter(key) {
+  const p = PARAMETERS[key];
+  if (p.kind === 'integer') return wholeNumber(p.lo, p.hi);
+  return { what: p.loOpen ? `a number above ${p.lo}, up to ${p.hi}` : `a number from ${p.lo} to ${p.hi}`, ok: (v) => typeof v === 'number' && Number.isFinite(v) && (p.loOpen ? v > p.lo : v >= p.lo) && v <= p.hi };
+}
+
+const oneOf = (choices) => ({ what: `one of ${choices.join(', ')}`, ok: (v) => choices.includes(v) });
+const trueOrFalse = { what: 'true or false', ok: (v) => typeof v === 'boolean' };
+
+// Field of the evolution section → what it must be (the words follow "expected").
+const EVOLUTION_RULES = {
+  mode: oneOf(['evolve', 'explore']),
+  fitness: oneOf(Object.values(GOALS).map((g) => g.fitness)),
+  arenas: { what: 'a list of one or more built-in arena names', ok: (v) => Array.isArray(v) && v.length > 0 && v.every((name) => builtInNames().includes(name)) },
+  grammar: oneOf(GRAMMAR_NAMES),
+  grammarText: { what: 'the grammar as text, or null', ok: (v) => v === null || typeof v === 'string' },
+  useLocks: trueOrFalse,
+  startFromProgram: trueOrFalse,
+  duration: wholeNumber(0, DURATIONS.length - 1),
+  ...Object.fromEntries(['runs', 'generations', 'population', 'generationGap', 'crossover', 'mutation', 'codonSize', 'minCodon', 'maxCodon', 'maxWraps', 'seed'].map((key) => [key, parameter(key)])),
+  steps: wholeNumber(1, MAX_STEPS),
+  workers: wholeNumber(0, MAX_WORKERS),
+  samples: wholeNumber(1, MAX_SAMPLES),
+  exploreAngles: trueOrFalse,
+};
+
+/** What an evolution field must be when `value` is not that, else null. */
+function evolutionFieldProblem(key, value) {
+  const rule = EVOLUTION_RULES[key];
+  return rule && !rule.ok(value) ? rule.what : null;
+}
+
+/**
+ * The panel's fields as the child left them → the evolution section's fields that are fine,
+ * and a FieldError for the first one that is not (the project keeps its last good value of it).
+ * @param {{mode, goal, arenas: string[], grammar, grammarText: string|null, useLocks, startFromProgram,
+ *   duration, values: Object, samples, exploreAngles}} form  values and samples: texts as typed
+ * @returns {{fields: Object, error: FieldError|null}}
+ */
+function readEvolutionForm(form) {
+  const fields = {};
+  let error = null;
+  const keep = (key, read) => {
+    try {
+      const value = read();
+      const problem = evolutionFieldProblem(key, value);
+      if (problem) throw new FieldError(key, `${key} must be ${problem}, got ${JSON.stringify(value)}`);
+      fields[key] = value;
+    } catch (err) {
+      if (!(err instanceof FieldError)) throw err;
+      error = error || err;
+    }
+  };
+  keep('mode', () => form.mode);
+  keep('fitness', () => (GOALS[form.goal] || {}).fitness);
+  keep('arenas', () => {
+    if (form.arenas.length === 0) throw new FieldError('arenas', 'pick at least one arena');
+    return form.arenas;
+  });
+  for (const key of ['grammar', 'grammarText', 'useLocks', 'startFromProgram', 'exploreAngles']) keep(key, () => form[key]);
+  keep('duration', () => Number(form.duration));
+  for (const [key, kind] of Object.entries(EXPERT_FIELDS)) keep(key, () => readNumber(key, kind, form.values[key]));
+  keep('samples', () => readNumber('samples', 'integer', form.samples));
+  return { fields, error };
+}
+
+module.exports = {
+  GOALS, DURATIONS, EXPERT_FIELDS, GRAMMAR_NAMES, FieldError, defaultSettings, buildJob, timeLeft,
+  goalOfFitness, defaultEvolution, evolutionFieldProblem, readEvolutionForm, EVOLUTION_RULES,
+};
