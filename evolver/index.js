@@ -2,7 +2,7 @@
 // The evolver's public interface (docs/evolver.md). Shared by Node, the renderer and workers:
 // no Node built-ins here; Node's worker_threads glue is pool-node.js.
 const { parseGrammar, analyseGrammarText, grammarFromObject, grammarToBnf } = require('./grammar');
-const { toolboxGrammar } = require('./toolbox-grammar');
+const { toolboxGrammar, toolboxGrammarObject } = require('./toolbox-grammar');
 const { mapGenome, bitsToCodons } = require('./mapper');
 const { reverseMap } = require('./reverse');
 const { resolveSettings } = require('./settings');
@@ -14,7 +14,7 @@ const { explore } = require('./explore');
 const { GrammarError, SettingsError } = require('./errors');
 
 module.exports = {
-  parseGrammar, analyseGrammarText, grammarFromObject, grammarToBnf, toolboxGrammar,
+  parseGrammar, analyseGrammarText, grammarFromObject, grammarToBnf, toolboxGrammar, toolboxGrammarObject,
   mapGenome, bitsToCodons, reverseMap,
   resolveSettings, createFitness, resolveFitnessSpec, createPool, runSearch, evolve, explore,
   GrammarError, SettingsError,

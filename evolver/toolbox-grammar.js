@@ -1,64 +1,141 @@
 'use strict';
-// A grammar built from the blocks a child has in the toolbox: the chosen primitives (names from
-// lang/primitives.js) and control statements, so evolution only writes programs made of those
-// blocks. Argument kinds come from the primitives table, so a new primitive needs no change here.
-const { primitiveNamed } = require('../lang/primitives');
+// The grammar of "use the blocks in my toolbox": given what a toolbox offers, in the language's
+// own words, a GE grammar that derives only programs made of those words. Argument kinds come
+// from the primitives table, so a new primitive needs no change here. The app turns its toolbox
+// blocks into these words (app/renderer/evolve/toolbox-grammar.js); this module knows no blocks.
+const { primitive } = require('../lang/primitives');
 const { grammarFromObject } = require('./grammar');
 const { GrammarError } = require('./errors');
 
 const CONTROL = {
   if: 'if <condition> [ <statements> ]',
   ifelse: 'ifelse <condition> [ <statements> ] [ <statements> ]',
-  repeat: 'repeat <count> [ <statements> ]',
   while: 'while <condition> [ <statements> ]',
+  repeat: 'repeat <count> [ <statements> ]',
+  forever: 'forever [ <statements> ]',
 };
+const CONTROL_WORDS = Object.freeze(Object.keys(CONTROL));
 
-const DEFAULT_VALUES = {
-  degrees: ['15', '30', '45', '60', '90', '120', '180'],
+// A handful of sensible values per rule, as the thesis's grammars have (angles every 15°).
+const VALUE_CHOICES = Object.freeze({
+  angle: ['15', '30', '45', '60', '75', '90', '105', '120', '135', '150', '165', '180'],
+  count: ['2', '3', '4', '5', '10'],
   ms: ['100', '250', '500'],
-  colour: ['white', 'black', 'red', 'yellow', 'green', 'blue', 'grey'],
-  count: ['2', '3', '4', '5'],
-};
+  cm: ['5', '10', '20', '40', '80'],
+  colour: ['black', 'white', 'red', 'orange', 'yellow', 'green', 'cyan', 'blue', 'magenta', 'grey'],
+});
+const VALUE_RULE = { degrees: 'angle', ms: 'ms', colour: 'colour' }; // argument kind → value rule
+
+// Actions are this many times as likely as each control statement, so random programs stay short.
+const ACTION_WEIGHT = 3;
+
+const OPTIONS = ['primitives', 'control', 'comparisons', 'not', 'andOr', 'values'];
 
 /**
- * @param {{primitives: string[], control?: string[], values?: {degrees?, ms?, colour?, count?}}} toolbox
- *   primitives: canonical names (actions and reporters); control: any of if, ifelse, repeat, while
- * @returns {import('./grammar').Grammar}
+ * The grammar object (for grammarFromObject) of what a toolbox offers.
+ * @param {Object} offered
+ * @param {Array<string|{name: string, argument: boolean}>} offered.primitives canonical names of
+ *   actions and reporters; a name alone offers every form the language has (`left` and
+ *   `left <angle>`), `{name, argument}` only the form with or without its argument
+ * @param {string[]} [offered.control] any of if, ifelse, while, repeat, forever
+ * @param {boolean} [offered.comparisons] `( distance < <cm> )` and `>` when `distance` is offered
+ * @param {boolean} [offered.not] `not <test>`
+ * @param {boolean} [offered.andOr] `( <test> and <test> )` and `or`
+ * @param {Object<string, Array<string|number>>} [offered.values] replaces VALUE_CHOICES tables
+ * @returns {{start: string, rules: Object<string, string[]>}}
  */
-function toolboxGrammar({ primitives, control = ['ifelse'], values = {} }) {
-  const vals = { ...DEFAULT_VALUES, ...values };
-  const entries = primitives.map((name) => {
-    try {
-      return primitiveNamed(name);
-    } catch (err) {
-      throw new GrammarError(`toolbox: '${name}' is not a primitive of the behaviour language`);
-    }
-  });
-  const unknown = control.filter((c) => !CONTROL[c]);
-  if (unknown.length) throw new GrammarError(`toolbox: unknown control statement '${unknown[0]}' (expected ${Object.keys(CONTROL).join(', ')})`);
-  const actions = entries.filter((e) => e.action);
-  const reporters = entries.filter((e) => !e.action && e.returns === 'boolean');
-  if (actions.length === 0) throw new GrammarError('toolbox: needs at least one action block to build programs from');
-  // A condition needs a sensing block: without one, only `repeat` of the control blocks applies.
-  const statement = ['<action>', ...control.filter((c) => c === 'repeat' || reporters.length > 0).map((c) => CONTROL[c])];
+function toolboxGrammarObject(offered) {
+  const unknownOption = Object.keys(offered).find((key) => !OPTIONS.includes(key));
+  if (unknownOption) fail(`unknown option '${unknownOption}' (expected ${OPTIONS.join(', ')})`);
+  const { primitives = [], control = ['ifelse'], comparisons = false, not = false, andOr = false, values = {} } = offered;
+  const choices = valueChoices(values);
+  const unknownControl = control.find((word) => !CONTROL[word]);
+  if (unknownControl) fail(`unknown control statement '${unknownControl}' (expected ${CONTROL_WORDS.join(', ')})`);
+
+  const actions = [];
+  const tests = [];
+  const names = new Set();
+  for (const item of primitives) {
+    const { entry, forms } = primitiveForms(item);
+    if (entry.action) actions.push(...forms);
+    else if (entry.returns === 'boolean') tests.push(...forms);
+    names.add(entry.name);
+  }
+  if (actions.length === 0) fail('needs at least one action block to build programs from');
+  // distance is the one number sensor; it is only useful compared with a distance.
+  if (comparisons && names.has('distance')) tests.push('( distance < <cm> )', '( distance > <cm> )');
+
+  // A condition needs a sensing block: without one, only repeat and forever of the control apply.
+  const statements = CONTROL_WORDS
+    .filter((word) => control.includes(word) && (tests.length > 0 || !CONTROL[word].includes('<condition>')))
+    .map((word) => CONTROL[word]);
   const rules = {
     program: ['<statements>'],
     statements: ['<statement>', '<statement> <statements>'],
-    statement,
-    action: actions.flatMap((e) => withArgument(e)),
+    statement: statements.length ? [...Array(ACTION_WEIGHT).fill('<action>'), ...statements] : ['<action>'],
+    action: unique(actions),
   };
-  if (reporters.length) rules.condition = reporters.flatMap((e) => withArgument(e));
-  const kinds = new Set(entries.filter((e) => e.arg).map((e) => e.arg.kind));
-  if (control.includes('repeat')) kinds.add('count');
-  for (const kind of kinds) rules[kind] = vals[kind];
-  return grammarFromObject({ start: 'program', rules }, { source: 'toolbox grammar' });
+  if (statements.some((s) => s.includes('<condition>'))) {
+    rules.condition = ['<test>'];
+    if (not) rules.condition.push('not <test>');
+    if (andOr) rules.condition.push('( <test> and <test> )', '( <test> or <test> )');
+    rules.test = unique(tests);
+  }
+  // Only the value rules some alternative names, so every rule of the grammar is reachable.
+  const named = referencedRules(rules);
+  for (const [name, list] of Object.entries(choices)) if (named.has(name)) rules[name] = list;
+  return { start: 'program', rules };
 }
 
-/** One primitive's alternatives: bare when its argument is optional, and with `<kind>` when it has one. */
-function withArgument(entry) {
-  if (!entry.arg) return [entry.name];
-  const withArg = `${entry.name} <${entry.arg.kind}>`;
-  return entry.arg.optional ? [entry.name, withArg] : [withArg];
+/** The parsed toolbox grammar (see toolboxGrammarObject). */
+function toolboxGrammar(offered, { source = 'toolbox grammar' } = {}) {
+  return grammarFromObject(toolboxGrammarObject(offered), { source });
 }
 
-module.exports = { toolboxGrammar };
+function fail(message) {
+  throw new GrammarError(`toolbox: ${message}`);
+}
+
+function valueChoices(values) {
+  const out = { ...VALUE_CHOICES };
+  for (const [name, list] of Object.entries(values)) {
+    if (!VALUE_CHOICES[name]) fail(`values.${name}: no such value rule (expected ${Object.keys(VALUE_CHOICES).join(', ')})`);
+    if (!Array.isArray(list) || list.length === 0 || !list.every((v) => typeof v === 'number' || (typeof v === 'string' && /^\S+$/.test(v)))) {
+      fail(`values.${name}: expected a non-empty list of numbers or single words`);
+    }
+    out[name] = list.map(String);
+  }
+  return out;
+}
+
+/** A primitive's entry and the alternatives it offers (`left`, `left <angle>`). */
+function primitiveForms(item) {
+  const { name, argument } = typeof item === 'string' ? { name: item } : item;
+  const entry = primitive(name);
+  if (!entry) fail(`'${name}' is not a primitive of the behaviour language`);
+  if (entry.name !== name) fail(`'${name}' is another spelling of '${entry.name}': name the primitive '${entry.name}'`);
+  if (argument !== undefined && typeof argument !== 'boolean') fail(`'${name}': argument must be true or false`);
+  if (!entry.arg) {
+    if (argument) fail(`'${name}' takes no argument`);
+    return { entry, forms: [name] };
+  }
+  if (argument === false && !entry.arg.optional) fail(`'${name}' needs its argument (${entry.arg.kind})`);
+  const bare = name;
+  const withArg = `${name} <${VALUE_RULE[entry.arg.kind]}>`;
+  if (argument === undefined) return { entry, forms: entry.arg.optional ? [bare, withArg] : [withArg] };
+  return { entry, forms: [argument ? withArg : bare] };
+}
+
+function unique(list) {
+  return [...new Set(list)];
+}
+
+function referencedRules(rules) {
+  const named = new Set();
+  for (const alternative of Object.values(rules).flat()) {
+    for (const [, name] of alternative.matchAll(/<([a-z]+)>/g)) named.add(name);
+  }
+  return named;
+}
+
+module.exports = { toolboxGrammar, toolboxGrammarObject, CONTROL_WORDS, VALUE_CHOICES };

@@ -80,32 +80,3 @@ describe('grammarFromObject', () => {
     expect(() => grammarFromObject({ rules: { a: ['<zz>'] } })).toThrow(/undefined non-terminal <zz>/);
   });
 });
-
-describe('toolboxGrammar: a grammar from the blocks in the toolbox', () => {
-  const lang = require('../../lang');
-  const { toolboxGrammar } = require('../../evolver/toolbox-grammar');
-  const { primitivesUsed } = require('../../evolver/grammar-primitives');
-  const { createRandom } = require('../../evolver/random');
-
-  test('derives only programs made of those blocks, all of which parse', () => {
-    const grammar = toolboxGrammar({ primitives: ['forward', 'left', 'wait', 'colour-ahead?', 'bumped?'], control: ['ifelse', 'repeat'] });
-    expect(primitivesUsed(grammar)).toEqual(['bumped?', 'colour-ahead?', 'forward', 'left', 'wait', 'ifelse', 'repeat']);
-    const random = createRandom(3);
-    let valid = 0;
-    for (let i = 0; i < 200; i++) {
-      const { phenotype } = mapGenome(grammar, Array.from({ length: 30 }, () => random.int(256)), { maxWraps: 5 });
-      if (phenotype === null) continue;
-      valid++;
-      expect(() => lang.parse(phenotype)).not.toThrow();
-    }
-    expect(valid).toBeGreaterThan(50);
-  });
-
-  test('without a sensing block, conditions are left out; bad names are refused', () => {
-    const grammar = toolboxGrammar({ primitives: ['forward', 'right'], control: ['ifelse', 'repeat'] });
-    expect(primitivesUsed(grammar)).toEqual(['forward', 'right', 'repeat']);
-    expect(() => toolboxGrammar({ primitives: ['fly'] })).toThrow(/'fly' is not a primitive/);
-    expect(() => toolboxGrammar({ primitives: ['obstacle-ahead?'] })).toThrow(/at least one action/);
-    expect(() => toolboxGrammar({ primitives: ['forward'], control: ['loop'] })).toThrow(/unknown control statement 'loop'/);
-  });
-});

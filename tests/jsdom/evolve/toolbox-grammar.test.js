@@ -5,7 +5,7 @@ const lang = require('../../../lang');
 const { mapGenome } = require('../../../evolver');
 const { createRandom } = require('../../../evolver/random');
 const { astToWorkspace, workspaceToAst } = require('../../../blocks');
-const { toolboxGrammar, offeredBlockTypes } = require('../../../app/renderer/evolve/toolbox-grammar');
+const { toolboxGrammar, offeredWords, offeredBlockTypes } = require('../../../app/renderer/evolve/toolbox-grammar');
 
 function blockTypesOf(workspaceJson) {
   const blocks = [];
@@ -74,4 +74,17 @@ test('the beginner grammar leaves out what beginners cannot see; the expert one 
     expect(expert).toContain(word);
   }
   expect(beginner).toContain("'colour-ahead? '<colour>");
+});
+
+test('the toolbox blocks become language words: a turn-by block is the turn with its argument', () => {
+  expect(offeredWords('beginner')).toEqual({
+    primitives: [
+      { name: 'forward', argument: false }, { name: 'backward', argument: false }, { name: 'left', argument: false },
+      { name: 'right', argument: false }, { name: 'obstacle-ahead?', argument: false }, { name: 'colour-ahead?', argument: true },
+    ],
+    control: ['ifelse', 'repeat'], comparisons: false, not: false, andOr: false,
+  });
+  const expert = offeredWords('expert');
+  expect(expert).toMatchObject({ control: ['if', 'ifelse', 'while', 'repeat', 'forever'], comparisons: true, not: true, andOr: true });
+  expect(expert.primitives.filter((p) => p.name === 'left')).toEqual([{ name: 'left', argument: false }, { name: 'left', argument: true }]);
 });
