@@ -1,49 +1,16 @@
 'use strict';
 // The panel's wiring without a browser: what it sends to the worker, how it shows progress,
 // where it puts an error, and that Stop asks the worker to stop. Canvases draw into a recorder.
-const { createEvolvePanel } = require('../../../app/renderer/evolve/panel');
-const { createEvolveWords } = require('../../../app/renderer/evolve/words');
-
-// A Canvas2D stand-in: every method does nothing and returns something callable.
-function recorder() {
-  const ctx = new Proxy(function () {}, {
-    get: (target, key) => (key in target ? target[key] : () => ctx),
-    set: (target, key, value) => { target[key] = value; return true; },
-    apply: () => ctx,
-  });
-  return ctx;
-}
-
-function fakeClient() {
-  const client = { started: [], stops: 0, handlers: null, usesWorker: true };
-  client.start = (job, handlers) => {
-    client.started.push(job);
-    client.handlers = handlers;
-    return { stop: () => { client.stops += 1; } };
-  };
-  return client;
-}
+const { mountTestPanel, setField, shippedGrammarsOnDisk } = require('./panel-fixture');
+const { newProject } = require('../../../app/renderer/project-format');
 
 let client;
 let panel;
 let root;
-const $ = (id) => root.querySelector(`#${id}`);
+let $;
 
 beforeEach(() => {
-  HTMLCanvasElement.prototype.getContext = () => recorder();
-  document.body.innerHTML = '<main></main>';
-  root = document.createElement('section');
-  document.body.firstChild.append(root);
-  client = fakeClient();
-  const words = createEvolveWords({ language: 'en' });
-  panel = createEvolvePanel({
-    root, t: words.t, client, sim: { run: async () => ({ frames: [], result: {} }) },
-    shippedGrammars: { 'colours-example2': '<expr> ::= forward | left <a>\n<a> ::= 10 | 20\n' },
-    program: () => ({ type: 'Program', body: [], procedures: [] }),
-    workspaceJson: () => ({ blocks: { blocks: [] } }), level: () => 'beginner',
-    openProgram: jest.fn(), download: jest.fn(), raf: () => {},
-  });
-  words.apply(root);
+  ({ panel, root, client, $ } = mountTestPanel());
 });
 
 test('a goal picks its arena and grammar; Evolve sends the job and shows progress as generations arrive', () => {
@@ -99,4 +66,83 @@ test('an error from the worker ends the run and is shown', () => {
   expect($('ev-stop').disabled).toBe(true);
   expect($('ev-form-error').textContent).toBe('startPrograms[0]: no derivation');
   expect($('ev-start-mine').getAttribute('aria-invalid')).toBe('true');
+});
+
+describe('the panel and the project\'s evolution section', () => {
+  const checkedArenas = () => [...root.querySelectorAll('input[name="ev-arena"]:checked')].map((b) => b.value);
+  const chosen = {
+    ...newProject().evolution, mode: 'explore', fitness: 'food', arenas: ['maze2', 'santa-fe'], grammar: 'santa-fe',
+    useLocks: true, startFromProgram: true, duration: 3, runs: 2, generations: 12, population: 77, mutation: 0.05,
+    maxWraps: 4, steps: 450, seed: 9, workers: 2, samples: 55, exploreAngles: true,
+  };
+
+  test('a project\'s settings show in every field, and showing them is not an edit', () => {
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    panel.showEvolution(chosen);
+    expect(root.querySelector('input[name="ev-goal"]:checked').value).toBe('food');
+    expect(checkedArenas()).toEqual(['maze2', 'santa-fe']);
+    expect($('ev-grammar').value).toBe('santa-fe');
+    expect($('ev-grammar-text').value).toBe(shippedGrammarsOnDisk()['santa-fe']);
+    expect($('ev-duration').value).toBe('3');
+    expect($('ev-duration-label').textContent).toBe('a long time');
+    expect(['runs', 'generations', 'population', 'mutation', 'maxWraps', 'steps', 'seed', 'workers'].map((k) => $(`ev-${k}`).value))
+      .toEqual(['2', '12', '77', '0.05', '4', '450', '9', '2']);
+    expect([$('ev-use-locks').checked, $('ev-start-mine').checked, $('ev-angles').checked, $('ev-samples').value]).toEqual([true, true, true, '55']);
+    expect($('ev-mode-explore').getAttribute('aria-selected')).toBe('true');
+    expect(root.querySelector('.ev-explore-only').hidden).toBe(false);
+    // A change event that changes nothing (e.g. leaving a field as it was) is not an edit either.
+    setField($('ev-population'), '77');
+    expect(edits).not.toHaveBeenCalled();
+    // Switching the language relabels; it does not reset the values.
+    panel.relabel();
+    expect($('ev-population').value).toBe('77');
+  });
+
+  test('a change reports the whole section; a bad value is said, marked, and the last good one kept', () => {
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    panel.showEvolution(chosen);
+    setField($('ev-population'), '64');
+    expect(edits).toHaveBeenLastCalledWith({ ...chosen, population: 64 });
+    setField($('ev-population'), 'lots');
+    expect(edits).toHaveBeenCalledTimes(1);
+    expect($('ev-form-error').textContent).toBe("population must be a whole number, got 'lots'");
+    expect($('ev-population').getAttribute('aria-invalid')).toBe('true');
+    setField($('ev-crossover'), '0.5');
+    expect(edits).toHaveBeenLastCalledWith({ ...chosen, population: 64, crossover: 0.5 });
+    setField($('ev-population'), '3000000');
+    expect($('ev-form-error').textContent).toBe('population must be a whole number from 2 to 1000000, got 3000000');
+    setField(root.querySelector('input[name="ev-arena"][value="maze2"]'), false);
+    setField(root.querySelector('input[name="ev-arena"][value="santa-fe"]'), false);
+    expect($('ev-form-error').textContent).toBe('pick at least one arena');
+    expect(edits.mock.calls.at(-1)[0].arenas).toEqual(['santa-fe']);
+    $('ev-mode-evolve').click();
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ mode: 'evolve', population: 64, arenas: ['santa-fe'] });
+  });
+
+  test('a goal brings its arena, grammar and values; the slider its size', () => {
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    panel.showEvolution(chosen);
+    root.querySelector('input[value="reach"]').click();
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ fitness: 'maze', arenas: ['maze1'], grammar: 'toolbox', grammarText: null, steps: 1000, population: 300, useLocks: true });
+    setField($('ev-duration'), '0');
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ duration: 0, generations: 5, population: 20 });
+  });
+
+  test('an edited grammar is kept as the teacher\'s own text until another grammar is chosen', () => {
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    panel.showEvolution({ ...chosen, mode: 'evolve', grammar: 'toolbox' });
+    const own = '<program> ::= forward | left 90 <program>\n';
+    setField($('ev-grammar-text'), own);
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ grammar: 'toolbox', grammarText: own });
+    panel.showEvolution(edits.mock.calls.at(-1)[0]);
+    panel.open(); // the toolbox grammar follows the level, but not over the teacher's text
+    expect($('ev-grammar-text').value).toBe(own);
+    setField($('ev-grammar'), 'maze');
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ grammar: 'maze', grammarText: null });
+    expect($('ev-grammar-text').value).toBe(shippedGrammarsOnDisk().maze);
+  });
 });

@@ -63,3 +63,20 @@ test('time left comes from the generations done so far', () => {
   expect(timeLeft({ elapsed: 2, run: 0, generation: 0 }, { runs: 1, generations: 9 })).toBeCloseTo(18);
   expect(timeLeft({ elapsed: 10, run: 1, generation: 4 }, { runs: 2, generations: 4 })).toBe(0);
 });
+
+test('the form as typed becomes the project\'s evolution fields; a bad one is named and left out', () => {
+  const { readEvolutionForm, defaultEvolution, EXPERT_FIELDS } = require('../../../app/renderer/evolve/settings');
+  const start = defaultEvolution('food', 2);
+  const typed = {
+    mode: 'evolve', goal: 'food', arenas: ['santa-fe'], grammar: 'santa-fe', grammarText: null, useLocks: false,
+    startFromProgram: true, duration: '2', samples: '200', exploreAngles: false,
+    values: Object.fromEntries(Object.keys(EXPERT_FIELDS).map((key) => [key, String(start[key])])),
+  };
+  expect(readEvolutionForm(typed)).toEqual({ fields: { ...start, startFromProgram: true }, error: null });
+  const { fields, error } = readEvolutionForm({ ...typed, values: { ...typed.values, mutation: '2', seed: ' 5 ' } });
+  expect(error).toBeInstanceOf(FieldError);
+  expect(error).toMatchObject({ field: 'mutation', message: 'mutation must be a number from 0 to 1, got 2' });
+  expect(fields).not.toHaveProperty('mutation');
+  expect(fields.seed).toBe(5);
+  expect(readEvolutionForm({ ...typed, goal: 'dance' }).error.field).toBe('fitness');
+});

@@ -1,0 +1,64 @@
+'use strict';
+// The evolve panel in jsdom, as the tests use it: real words and the real shipped grammars (read
+// from grammars/), a worker client that records its jobs, canvases that draw into nothing.
+const fs = require('fs');
+const path = require('path');
+const { createEvolvePanel } = require('../../../app/renderer/evolve/panel');
+const { createEvolveWords } = require('../../../app/renderer/evolve/words');
+
+const GRAMMARS_DIR = path.join(__dirname, '..', '..', '..', 'grammars');
+
+/** name → BNF text of every grammars/*.bnf (what shipped-grammars.js bundles). */
+function shippedGrammarsOnDisk() {
+  const names = fs.readdirSync(GRAMMARS_DIR).filter((f) => f.endsWith('.bnf')).sort();
+  return Object.fromEntries(names.map((f) => [f.replace(/\.bnf$/, ''), fs.readFileSync(path.join(GRAMMARS_DIR, f), 'utf8')]));
+}
+
+// A Canvas2D stand-in: every method does nothing and returns something callable.
+function recorder() {
+  const ctx = new Proxy(function () {}, {
+    get: (target, key) => (key in target ? target[key] : () => ctx),
+    set: (target, key, value) => { target[key] = value; return true; },
+    apply: () => ctx,
+  });
+  return ctx;
+}
+
+function fakeClient() {
+  const client = { started: [], stops: 0, handlers: null, usesWorker: true };
+  client.start = (job, handlers) => {
+    client.started.push(job);
+    client.handlers = handlers;
+    return { stop: () => { client.stops += 1; } };
+  };
+  return client;
+}
+
+/** A fresh document with the panel in it: {panel, root, client, $}. */
+function mountTestPanel({ level = 'beginner' } = {}) {
+  HTMLCanvasElement.prototype.getContext = () => recorder();
+  document.body.innerHTML = '<main></main>';
+  const root = document.createElement('section');
+  document.body.firstChild.append(root);
+  const client = fakeClient();
+  const words = createEvolveWords({ language: 'en' });
+  const panel = createEvolvePanel({
+    root, t: words.t, client, sim: { run: async () => ({ frames: [], result: {} }) },
+    shippedGrammars: shippedGrammarsOnDisk(),
+    program: () => ({ type: 'Program', body: [], procedures: [] }),
+    workspaceJson: () => ({ blocks: { blocks: [] } }), level: () => level,
+    openProgram: jest.fn(), download: jest.fn(), raf: () => {},
+  });
+  words.apply(root);
+  return { panel, root, client, $: (id) => root.querySelector(`#${id}`) };
+}
+
+/** Sets a form control as a person would, so the panel hears a change. */
+function setField(control, value) {
+  if (control.type === 'checkbox' || control.type === 'radio') control.checked = value;
+  else control.value = value;
+  control.dispatchEvent(new Event('input', { bubbles: true }));
+  control.dispatchEvent(new Event('change', { bubbles: true }));
+}
+
+module.exports = { mountTestPanel, shippedGrammarsOnDisk, setField };
