@@ -1,5 +1,5 @@
 'use strict';
-// `evobot evolve --grammar <file|name> --arena <name|file>[,...] --fitness maze|codelength|food|custom
+// `evobot evolve (--grammar <file|name> | --toolbox beginner|expert) --arena <name|file>[,...] --fitness maze|codelength|food|custom
 //  [GA options] [--json] [--out dir]`: Grammatical Evolution of behaviour programs.
 // Without --json: a live progress line on stderr, then the best program in readable form.
 // Ctrl-C stops after the current generation and still reports what was found.
@@ -9,6 +9,9 @@ const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
 const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
+const { LEVELS } = require('../../blocks/toolbox');
+// The app's "use the blocks in my toolbox" grammar, so a run exported from the app can be redone here.
+const { toolboxGrammar } = require('../../app/renderer/evolve/toolbox-grammar');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 
@@ -27,6 +30,7 @@ const OPTIONS = {
   'tournament-size': { type: 'number' },
   elitism: { type: 'number' },
   start: { type: 'string' },
+  toolbox: { type: 'string', choices: LEVELS },
 };
 
 function progressLine(e) {
@@ -50,9 +54,10 @@ function contractView(result) {
 async function run(argv, io) {
   const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
-  if (!options.grammar) throw new UsageError('--grammar <file|name> is required');
+  if (Boolean(options.grammar) === Boolean(options.toolbox)) throw new UsageError(`give one of --grammar <file|name> or --toolbox ${LEVELS.join('|')}`);
   const fitness = fitnessFrom(options, loadArena, {});
-  const settings = { ...settingsFrom(options), grammar: loadGrammar(options.grammar), fitness };
+  const grammar = options.toolbox ? toolboxGrammar(options.toolbox).grammar : loadGrammar(options.grammar);
+  const settings = { ...settingsFrom(options), grammar, fitness };
   if (options.start) {
     if (!fs.existsSync(options.start)) throw new UsageError(`--start: no such program file '${options.start}'`);
     settings.startPrograms = [fs.readFileSync(options.start, 'utf8')];
@@ -64,7 +69,7 @@ async function run(argv, io) {
   };
   const result = await runInterruptible((signal) => evolve(settings, { onProgress, signal, makePool: createNodePool }));
   if (options.out) {
-    writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
+    writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar || `${options.toolbox} toolbox`, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
   }
   if (options.json) {

@@ -129,3 +129,34 @@ test.each([
   expect(() => toolboxGrammar(offered)).toThrow(message);
   expect(() => toolboxGrammar(offered)).toThrow(expect.objectContaining({ name: 'GrammarError', userFacing: true }));
 });
+
+describe('evobot evolve --toolbox', () => {
+  const { toolboxGrammar: levelGrammar } = require('../../app/renderer/evolve/toolbox-grammar');
+
+  async function cli(argv) {
+    let stdout = '';
+    let stderr = '';
+    const code = await main(argv, { stdout: (s) => { stdout += s; }, stderr: (s) => { stderr += s; }, readStdin: async () => '' });
+    return { code, stdout, stderr };
+  }
+
+  test('evolves with the level\'s toolbox grammar: every program found uses only that toolbox\'s words', async () => {
+    const r = await cli(['evolve', '--toolbox', 'beginner', '--arena', 'maze2', '--fitness', 'maze', '--generations', '2',
+      '--population', '20', '--seed', '4', '--steps', '200', '--json']);
+    expect(r).toMatchObject({ code: 0, stderr: '' });
+    const { top } = JSON.parse(r.stdout);
+    expect(top.length).toBeGreaterThan(3);
+    const words = new Set(levelGrammar('beginner').grammar.terminals.flatMap((t) => t.split(/\s+/)));
+    for (const { phenotype } of top) {
+      lang.parse(phenotype, { source: phenotype });
+      for (const token of phenotype.split(/\s+/)) if (!words.has(token)) throw new Error(`'${token}' of '${phenotype}' is not a beginner toolbox word`);
+    }
+  });
+
+  test('needs exactly one of --grammar and --toolbox, and a known level', async () => {
+    const base = ['evolve', '--arena', 'maze1', '--fitness', 'maze'];
+    expect(await cli([...base, '--toolbox', 'novice'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/--toolbox must be one of beginner, expert; got 'novice'/) });
+    expect(await cli([...base, '--toolbox', 'expert', '--grammar', 'maze'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/give one of --grammar <file\|name> or --toolbox beginner\|expert/) });
+    expect((await cli(base)).code).toBe(2);
+  });
+});
