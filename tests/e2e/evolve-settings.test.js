@@ -1,0 +1,95 @@
+'use strict';
+// The evolve panel's settings are part of the project, end to end in Chromium: set them, Save,
+// reload the page, start a new project (the panel shows its defaults), Open the saved one, and
+// the panel shows the settings again.
+const fs = require('fs');
+const path = require('path');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir } = require('./support/browser');
+
+jest.setTimeout(120000);
+
+let projectsDir;
+let host;
+let browser;
+let page;
+const pageErrors = [];
+
+/** The app on a loaded machine (CI runs the suites side by side): generous timeouts, errors collected. */
+async function openPatientApp(url) {
+  const p = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  p.on('pageerror', (err) => pageErrors.push(err.message));
+  p.on('console', (msg) => { if (msg.type() === 'error') pageErrors.push(msg.text()); });
+  p.setDefaultTimeout(60000);
+  await p.goto(url, { timeout: 60000 });
+  await p.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName !== undefined);
+  return p;
+}
+
+const sessionState = () => page.evaluate(() => window.evobotStudio.session.state);
+const panelFields = () => page.evaluate(() => ['ev-population', 'ev-generations', 'ev-grammar'].map((id) => document.getElementById(id).value));
+
+async function openEvolvePanel() {
+  await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+  await page.locator('#evolve-panel').waitFor({ state: 'visible' });
+  const expert = page.locator('#ev-expert');
+  if (!(await expert.evaluate((d) => d.open))) await expert.locator('summary').click();
+}
+
+/** Leaves the current document, answering "Continue without saving" if it is asked. */
+async function leaveDocument(button) {
+  await page.getByRole('button', { name: button, exact: true }).click();
+  const discard = page.getByRole('button', { name: 'Continue without saving' });
+  await page.waitForFunction(() => document.querySelector('dialog[open]') || window.evobotStudio.session.state.fileName === null);
+  if (await discard.count()) await discard.click();
+}
+
+describeInBrowser('Evolve settings saved with the project', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+    page = await openPatientApp(host.url);
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('population, generations and grammar set in the panel come back after Save, reload and Open', async () => {
+    const defaults = await panelFields();
+    await openEvolvePanel();
+    await page.locator('#ev-population').fill('64');
+    await page.locator('#ev-generations').fill('17');
+    await page.locator('#ev-generations').press('Tab'); // a text field reports its change when it is left
+    await page.locator('#ev-grammar').selectOption('santa-fe');
+    await page.waitForFunction(() => window.evobotStudio.session.state.dirty);
+    expect(await page.locator('#dirty-mark').isVisible()).toBe(true);
+    await page.getByRole('button', { name: 'Back to my blocks' }).click();
+
+    await page.getByRole('button', { name: 'Save as…' }).click();
+    await page.getByRole('textbox', { name: 'Project name' }).fill('Lesson');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Lesson.evobot' && !window.evobotStudio.session.state.dirty);
+    const saved = JSON.parse(fs.readFileSync(path.join(projectsDir, 'Lesson.evobot'), 'utf8'));
+    expect(saved.evolution).toMatchObject({ population: 64, generations: 17, grammar: 'santa-fe', grammarText: null });
+
+    await page.evaluate(() => window.evobotStudio.session.flushAutosave()); // else the reload may beat the 0.8 s autosave
+    await page.reload({ timeout: 60000 });
+    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName === 'Lesson.evobot');
+    await leaveDocument('New');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null && !window.evobotStudio.session.state.dirty);
+    expect(await panelFields()).toEqual(defaults);
+
+    await leaveDocument('Open…');
+    await page.getByRole('dialog').getByText('All projects').waitFor();
+    await page.getByRole('dialog').getByRole('button', { name: /^Lesson/ }).first().click();
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Lesson.evobot');
+    expect(await panelFields()).toEqual(['64', '17', 'santa-fe']);
+    expect(await sessionState()).toMatchObject({ dirty: false });
+    await openEvolvePanel();
+    await expect(page.locator('#ev-population').inputValue()).resolves.toBe('64');
+    expect(pageErrors).toEqual([]);
+  });
+});
