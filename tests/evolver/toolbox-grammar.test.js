@@ -23,12 +23,18 @@ function derivations(grammar, count, seed) {
   return out;
 }
 
+async function cli(argv) {
+  let stdout = '';
+  let stderr = '';
+  const code = await main(argv, { stdout: (s) => { stdout += s; }, stderr: (s) => { stderr += s; }, readStdin: async () => '' });
+  return { code, stdout, stderr };
+}
+
 /** `evobot grammar check <file> --json` of the grammar's BNF text. */
 async function grammarCheck(grammar) {
   const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'evotoolbox-')), 'toolbox.bnf');
   fs.writeFileSync(file, grammarToBnf(grammar));
-  let stdout = '';
-  const code = await main(['grammar', 'check', file, '--json'], { stdout: (s) => { stdout += s; }, stderr: () => {}, readStdin: async () => '' });
+  const { code, stdout } = await cli(['grammar', 'check', file, '--json']);
   return { code, report: JSON.parse(stdout) };
 }
 
@@ -132,13 +138,6 @@ test.each([
 
 describe('evobot evolve --toolbox', () => {
   const { toolboxGrammar: levelGrammar } = require('../../app/renderer/evolve/toolbox-grammar');
-
-  async function cli(argv) {
-    let stdout = '';
-    let stderr = '';
-    const code = await main(argv, { stdout: (s) => { stdout += s; }, stderr: (s) => { stderr += s; }, readStdin: async () => '' });
-    return { code, stdout, stderr };
-  }
 
   test('evolves with the level\'s toolbox grammar: every program found uses only that toolbox\'s words', async () => {
     const r = await cli(['evolve', '--toolbox', 'beginner', '--arena', 'maze2', '--fitness', 'maze', '--generations', '2',
