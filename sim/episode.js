@@ -183,6 +183,8 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       tally(events[s], times);
     }
     if (!poses && !frames) return;
+    // A copy carries the bits of the step it repeats (their events are equal), and the food
+    // eaten is part of the repeating state, so tallying copied frames matches the counters.
     for (let s = at + 1; s <= steps; s += 1) {
       const from = s - period;
       if (poses) poses.push(poses[from]);
@@ -225,10 +227,15 @@ function poseEntry({ x, y, heading }) {
   return [x, y, heading];
 }
 
+/**
+ * What the replay shows after one step. Together the frames carry every counter of the result:
+ * moves and turns by action name, and the step's own bits (obstacle, bump), so a replay can
+ * count them live; grid worlds add the food eaten so far (continuous worlds have none).
+ */
 function frameOf(world, action, step, event) {
   const pose = world.pose;
   const snapshot = world.sense({ exact: true }); // ground truth: tracing must not draw noise
-  return {
+  const frame = {
     x: pose.x,
     y: pose.y,
     heading: pose.heading,
@@ -237,10 +244,13 @@ function frameOf(world, action, step, event) {
     loc: action.node && action.node.loc ? action.node.loc : null,
     distanceCm: snapshot.distanceCm,
     colour: snapshot.colour,
+    obstacle: (event & OBSTACLE) !== 0,
     bump: (event & BUMP) !== 0,
     goalReached: snapshot.goalReached,
     step,
   };
+  if (world.kind === 'grid') frame.foodEaten = world.foodEaten();
+  return frame;
 }
 
 function normaliseOptions({ steps = 300, seed = 0, omega = 1 }) {

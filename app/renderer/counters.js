@@ -1,22 +1,40 @@
 'use strict';
-// The counters under the arena. While a replay runs they count the frames shown so far;
-// once it has finished they show the episode result itself, the numbers `evobot run` prints.
+// The counters under the arena. While a replay runs they count the frames shown so far, the
+// fitness included; once it has finished they show the episode result itself, the numbers
+// `evobot run` prints. At the last frame the two agree (the frames carry every counter).
+const { mazeFitness } = require('../../sim/metrics');
 
 const MOVE_ACTIONS = new Set(['forward', 'backward', 'forward-until-bump']);
 const TURN_ACTIONS = new Set(['left', 'right', 'turn-around']);
 
-/** Counts over frames[0..index]. */
+/** The result's counters over frames[0..index] (all zero before the first frame). */
 function tallyFrames(frames, index) {
-  const tally = { steps: 0, moves: 0, turns: 0, bumps: 0, goalReached: false };
+  const tally = { steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0, foodEaten: 0, goalReached: false };
   for (let i = 0; i <= index && i < frames.length; i++) {
     const frame = frames[i];
     tally.steps = frame.step;
     if (MOVE_ACTIONS.has(frame.action)) tally.moves += 1;
     if (TURN_ACTIONS.has(frame.action)) tally.turns += 1;
+    if (frame.obstacle) tally.obstaclesDetected += 1;
     if (frame.bump) tally.bumps += 1;
+    if (frame.foodEaten !== undefined) tally.foodEaten = frame.foodEaten; // grid worlds: eaten so far
     tally.goalReached = tally.goalReached || Boolean(frame.goalReached);
   }
   return tally;
+}
+
+/**
+ * The step budget (M_s) the episode ran with, which the result does not list: the maze
+ * fitness is the budget plus terms of the counters alone, so the same function with a zero
+ * budget leaves exactly the budget as the difference.
+ */
+function budgetOf(result) {
+  return result.fitness.maze - mazeFitness({ ...result, maxSteps: 0 });
+}
+
+/** The maze fitness of the counters so far, by the function the result's fitness comes from. */
+function liveFitness(tally, result) {
+  return mazeFitness({ ...tally, maxSteps: budgetOf(result) });
 }
 
 const hasFood = (arena) => arena.kind === 'grid' && arena.grid.some((row) => row.includes('F'));
@@ -32,22 +50,22 @@ function counterRows(arena, { episode, index, finished }, t) {
   const rows = [];
   const add = (key, value, good) => rows.push({ key, label: t(key), value, good });
   if (!episode) {
-    for (const key of ['cSteps', 'cMoves', 'cTurns', 'cObstacles', 'cBumps', 'cGoal', 'cFitness', 'cCodelength']) add(key, '–');
+    const keys = ['cSteps', 'cMoves', 'cTurns', 'cObstacles', 'cBumps', 'cGoal', ...(hasFood(arena) ? ['cFood'] : []), 'cFitness', 'cCodelength'];
+    for (const key of keys) add(key, '–');
     return rows;
   }
   const { result } = episode;
-  const live = finished ? null : tallyFrames(episode.frames, index);
-  const pick = (field) => String(live ? live[field] : result[field]);
-  add('cSteps', pick('steps'));
-  add('cMoves', pick('moves'));
-  add('cTurns', pick('turns'));
-  add('cObstacles', finished ? String(result.obstaclesDetected) : '…');
-  add('cBumps', pick('bumps'));
-  const goal = live ? live.goalReached : result.goalReached;
-  add('cGoal', goal ? t('yes') : t('no'), goal);
-  if (hasFood(arena)) add('cFood', finished ? String(result.foodEaten) : '…');
-  add('cFitness', finished ? formatNumber(result.fitness.maze) : '…');
-  add('cCodelength', finished ? formatNumber(result.fitness.codelength) : '…');
+  const counts = finished ? result : tallyFrames(episode.frames, index);
+  add('cSteps', String(counts.steps));
+  add('cMoves', String(counts.moves));
+  add('cTurns', String(counts.turns));
+  add('cObstacles', String(counts.obstaclesDetected));
+  add('cBumps', String(counts.bumps));
+  add('cGoal', counts.goalReached ? t('yes') : t('no'), counts.goalReached);
+  if (hasFood(arena)) add('cFood', String(counts.foodEaten));
+  add('cFitness', formatNumber(finished ? result.fitness.maze : liveFitness(counts, result)));
+  // The codelength scores the whole episode's visits: a property of the program, shown from the start.
+  add('cCodelength', formatNumber(result.fitness.codelength));
   return rows;
 }
 

@@ -1,46 +1,132 @@
 'use strict';
+const fs = require('fs');
+const path = require('path');
 const { counterRows, renderCounters, tallyFrames } = require('../../../app/renderer/counters');
 const { runEpisode } = require('../../../sim/episode');
 const { getArena } = require('../../../sim/arenas');
+const { mazeFitness } = require('../../../sim/metrics');
 const { parse } = require('../../../lang');
 
 const t = (key) => key;
 const value = (rows, key) => rows.find((r) => r.key === key).value;
+const example = (name) => parse(fs.readFileSync(path.join(__dirname, '..', '..', '..', 'examples', `${name}.txt`), 'utf8'));
 
-describe('counters', () => {
-  const arena = getArena('maze1');
-  const program = parse('ifelse (obstacle-ahead?) [right] [forward] left forward');
-  const traced = runEpisode({ program, arena, steps: 120, trace: true });
-  const { frames, ...result } = traced;
-  const episode = { frames, result };
+/** A traced episode as the simulator service hands it to the player. */
+function episodeOf(program, arenaName, steps) {
+  const { frames, ...result } = runEpisode({ program, arena: getArena(arenaName), steps, trace: true });
+  return { frames, result };
+}
 
-  test('counting the frames of the whole replay gives the episode result', () => {
+/** The rows as numbers (goal as a boolean) at every index of a replay still running. */
+function liveReplay(arena, episode) {
+  return episode.frames.map((_, index) => {
+    const rows = counterRows(arena, { episode, index, finished: false }, t);
+    const numbers = Object.fromEntries(rows.filter((r) => r.key !== 'cGoal').map((r) => [r.key, Number(r.value)]));
+    return { ...numbers, cGoal: value(rows, 'cGoal') === 'yes' };
+  });
+}
+
+/** The same rows at the end of the replay, where they are the result itself. */
+function finishedRows(arena, episode) {
+  const rows = counterRows(arena, { episode, index: episode.frames.length - 1, finished: true }, t);
+  return Object.fromEntries(rows.map((r) => [r.key, r.value]));
+}
+
+function expectNonDecreasing(series, key) {
+  for (let i = 1; i < series.length; i++) expect(series[i][key]).toBeGreaterThanOrEqual(series[i - 1][key]);
+}
+
+// A left-hand wall follower: it reaches the Hampton Court maze's centre in about 1,000 steps,
+// seeing walls and turning all the way (a grid maze: whole cells, the same on every machine).
+const WALL_FOLLOWER = 'left ifelse obstacle-ahead? [ right ifelse obstacle-ahead? [ right ] [ forward ] ] [ forward ]';
+
+describe('counters during a maze replay', () => {
+  const BUDGET = 1200;
+  const arena = getArena('hampton-court');
+  const episode = episodeOf(parse(WALL_FOLLOWER), 'hampton-court', BUDGET);
+  const { result } = episode;
+  const live = liveReplay(arena, episode);
+
+  test('the run exercises every counter (so the checks below test something)', () => {
+    expect(result.goalReached).toBe(true);
+    expect(result.steps).toBeLessThan(BUDGET);
+    for (const field of ['moves', 'turns', 'obstaclesDetected']) expect(result[field]).toBeGreaterThan(0);
+  });
+
+  test('at the last frame every live counter shows what the finished replay shows', () => {
+    const last = counterRows(arena, { episode, index: episode.frames.length - 1, finished: false }, t);
+    const done = finishedRows(arena, episode);
+    for (const row of last) expect([row.key, row.value]).toEqual([row.key, done[row.key]]);
+    expect(done).toMatchObject({
+      cSteps: String(result.steps), cObstacles: String(result.obstaclesDetected), cFitness: String(result.fitness.maze),
+    });
+  });
+
+  test('steps count one per frame; moves, turns, obstacles and bumps never go down', () => {
+    live.forEach((row, i) => expect(row.cSteps).toBe(i + 1));
+    for (const key of ['cMoves', 'cTurns', 'cObstacles', 'cBumps']) expectNonDecreasing(live, key);
+    expect(live[0].cObstacles).toBe(0); // it turns first, without looking
+    expect(live.filter((row, i) => i > 0 && row.cObstacles > live[i - 1].cObstacles).length).toBeGreaterThan(0);
+  });
+
+  test('the live fitness is the maze fitness of the counts so far, with the run\'s budget', () => {
+    live.forEach((row) => {
+      const expected = mazeFitness({ maxSteps: BUDGET, steps: row.cSteps, obstaclesDetected: row.cObstacles, goalReached: row.cGoal, turns: row.cTurns });
+      expect(row.cFitness).toBe(expected);
+    });
+    // It only falls until the goal, which adds its bonus on the last frame.
+    const beforeGoal = live.slice(0, -1);
+    for (let i = 1; i < beforeGoal.length; i++) expect(beforeGoal[i].cFitness).toBeLessThan(beforeGoal[i - 1].cFitness);
+    expect(live[live.length - 1].cGoal).toBe(true);
+    expect(live.slice(0, -1).some((row) => row.cGoal)).toBe(false);
+  });
+
+  test('the codelength is the program\'s result from the first frame on', () => {
+    const shown = finishedRows(arena, episode).cCodelength;
+    expect(Number(shown)).toBeCloseTo(result.fitness.codelength, 0);
+    const ready = counterRows(arena, { episode, index: -1, finished: false }, t);
+    expect(value(ready, 'cCodelength')).toBe(shown);
+    expect(value(ready, 'cSteps')).toBe('0');
+    expect(value(ready, 'cFitness')).toBe(String(BUDGET)); // nothing spent yet
+    for (const row of live) expect(row.cCodelength).toBe(Number(shown));
+  });
+});
+
+describe('counters during a Santa Fe replay', () => {
+  const arena = getArena('santa-fe');
+  const episode = episodeOf(example('santa-fe-ant'), 'santa-fe', 600);
+  const live = liveReplay(arena, episode);
+
+  test('food eaten counts up frame by frame, one pellet at a time, to the result', () => {
+    expect(episode.result.foodEaten).toBe(89);
+    const eatenOn = live.map((row, i) => row.cFood - (i === 0 ? 0 : live[i - 1].cFood));
+    expect(eatenOn.every((n) => n === 0 || n === 1)).toBe(true);
+    expect(eatenOn.filter((n) => n === 1)).toHaveLength(89);
+    expect(live[live.length - 1].cFood).toBe(episode.result.foodEaten);
+  });
+
+  test('at the last frame the live rows equal the finished rows', () => {
+    const last = counterRows(arena, { episode, index: episode.frames.length - 1, finished: false }, t);
+    const done = finishedRows(arena, episode);
+    for (const row of last) expect([row.key, row.value]).toEqual([row.key, done[row.key]]);
+    expect(done.cFood).toBe('89');
+  });
+});
+
+describe('counter rows', () => {
+  test('tallying the whole replay gives the result counters', () => {
+    const { frames, result } = episodeOf(parse('ifelse (obstacle-ahead?) [right] [forward] left forward'), 'maze1', 120);
     const tally = tallyFrames(frames, frames.length - 1);
-    expect(tally.steps).toBe(result.steps);
-    expect(tally.moves).toBe(result.moves);
-    expect(tally.turns).toBe(result.turns);
-    expect(tally.bumps).toBe(result.bumps);
-    expect(tally.goalReached).toBe(result.goalReached);
+    for (const field of ['steps', 'moves', 'turns', 'obstaclesDetected', 'bumps', 'foodEaten', 'goalReached']) {
+      expect([field, tally[field]]).toEqual([field, result[field]]);
+    }
   });
 
-  test('while replaying the rows count frames; once finished they are the result', () => {
-    const live = counterRows(arena, { episode, index: 9, finished: false }, t);
-    expect(value(live, 'cSteps')).toBe('10');
-    expect(value(live, 'cFitness')).toBe('…');
-    const done = counterRows(arena, { episode, index: frames.length - 1, finished: true }, t);
-    expect(value(done, 'cSteps')).toBe(String(result.steps));
-    expect(value(done, 'cObstacles')).toBe(String(result.obstaclesDetected));
-    expect(value(done, 'cFitness')).toBe(String(result.fitness.maze));
-    expect(Number(value(done, 'cCodelength'))).toBeCloseTo(result.fitness.codelength, 1);
-  });
-
-  test('food is counted only in arenas with food', () => {
-    expect(counterRows(arena, { episode: null, index: -1, finished: false }, t).some((r) => r.key === 'cFood')).toBe(false);
-    const santaFe = getArena('santa-fe');
-    const ant = runEpisode({ program: parse('forward'), arena: santaFe, steps: 10, trace: true });
-    const { frames: antFrames, ...antResult } = ant;
-    const rows = counterRows(santaFe, { episode: { frames: antFrames, result: antResult }, index: antFrames.length - 1, finished: true }, t);
-    expect(value(rows, 'cFood')).toBe(String(antResult.foodEaten));
+  test('food is counted only in arenas with food, before a run as well', () => {
+    const keys = (arenaName) => counterRows(getArena(arenaName), { episode: null, index: -1, finished: false }, t).map((r) => r.key);
+    expect(keys('maze1')).not.toContain('cFood');
+    expect(keys('santa-fe')).toContain('cFood');
+    expect(counterRows(getArena('santa-fe'), { episode: null, index: -1, finished: false }, t).every((r) => r.value === '–')).toBe(true);
   });
 
   test('renders rows into a definition list and reuses its items', () => {
