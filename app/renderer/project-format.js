@@ -2,7 +2,7 @@
 // The .evobot project file: workspace + arena + robot profile + run and evolution settings,
 // one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
 
-const { defaultEvolution, evolutionFieldProblem, EVOLUTION_RULES } = require('./evolve/settings');
+const { defaultEvolution, evolutionFieldProblem, savedGalleryProblem, EVOLUTION_RULES } = require('./evolve/settings');
 
 const PROJECT_FORMAT = 'evobot-project';
 const PROJECT_VERSION = 1;
@@ -79,6 +79,8 @@ function readEvolution(section, fileName) {
     const problem = evolutionFieldProblem(key, evolution[key]);
     expect(!problem, fileName, `evolution.${key}`, problem, evolution[key]);
   }
+  const galleryProblem = savedGalleryProblem(evolution.gallery);
+  if (galleryProblem) expect(false, fileName, `evolution.gallery${galleryProblem.path}`, galleryProblem.what, galleryProblem.value);
   return evolution;
 }
 

@@ -1,9 +1,12 @@
 'use strict';
 // The gallery: one card per distinct behaviour (thumbnail with trail and heatmap, its score,
 // Watch / Open as blocks / Compare), the most interesting first and the least interesting at
-// the other end for contrast (thesis fig. 5.5). It only renders; the panel gives the actions.
+// the other end for contrast (thesis fig. 5.5). It renders, and keeps a gallery in a project
+// (programs and scores only: the pictures are replayed); the panel gives the actions.
+const { parse } = require('../../../lang');
 const { drawScene, fitTransform } = require('../../../sim/draw');
 const { getArena } = require('../../../sim/arenas');
+const { SAVED_GALLERY_LIMIT } = require('./settings');
 
 const THUMB = 132;
 
@@ -69,4 +72,36 @@ function renderCards(list, entries, { t, scoreName, pixelRatio = 1, onWatch, onO
   });
 }
 
-module.exports = { renderCards, drawBehaviour, formatScore, THUMB };
+/** What a project keeps of a finished search's gallery (checked by settings.savedGalleryProblem). */
+function savedGallery(job, gallery) {
+  const keep = (entries) => entries.slice(0, SAVED_GALLERY_LIMIT).map(({ phenotype, score, found }) => ({ phenotype, score, found: found || null }));
+  return {
+    kind: job.kind, goal: job.goal, grammarLabel: job.grammarLabel, seed: job.settings.seed || 0,
+    replay: { ...job.replay }, top: keep(gallery.top), bottom: keep(gallery.bottom),
+  };
+}
+
+/**
+ * A saved gallery as the panel shows one: each card replayed in the simulator worker with the
+ * arena, steps and seed its score came from (the simulation is deterministic, so the pictures
+ * are the ones the class saw). The score shown is the saved one.
+ * @param {Object} saved a checked saved gallery
+ * @param {{run: function(Object): Promise<{result}>}} sim
+ * @returns {Promise<{job, gallery: {top, bottom}}>}
+ */
+async function replaySavedGallery(saved, sim) {
+  const { replay } = saved;
+  const replayCard = async (card, rank) => {
+    const program = parse(card.phenotype, { source: 'gallery' });
+    const episodes = await Promise.all(replay.arenas.map(async (arena) => {
+      const { result } = await sim.run({ program, arena, profile: {}, seed: replay.seed, steps: replay.steps });
+      return { ...result, arena };
+    }));
+    return { rank, phenotype: card.phenotype, score: card.score, found: card.found, episodes };
+  };
+  const [top, bottom] = await Promise.all([saved.top, saved.bottom].map((cards) => Promise.all(cards.map(replayCard))));
+  const job = { kind: saved.kind, goal: saved.goal, grammarLabel: saved.grammarLabel, replay, settings: { seed: saved.seed } };
+  return { job, gallery: { top, bottom } };
+}
+
+module.exports = { renderCards, drawBehaviour, formatScore, savedGallery, replaySavedGallery, THUMB };

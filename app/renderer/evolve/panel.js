@@ -9,7 +9,7 @@ const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, g
 const { toolboxGrammar } = require('./toolbox-grammar');
 const { lockedGrammarText } = require('./locks');
 const { drawFitnessChart, drawHistogram } = require('./chart');
-const { renderCards, formatScore } = require('./gallery');
+const { renderCards, formatScore, savedGallery, replaySavedGallery } = require('./gallery');
 const { createReplayView } = require('./replay-view');
 const { renderCompare } = require('./compare');
 const { galleryFileName, gallerySheet, galleryJson, runJson } = require('./export');
@@ -75,7 +75,10 @@ function createEvolvePanel(deps) {
 
   // ---- the panel ⇄ the project's evolution section (settings.js says what each field may be)
 
-  /** Shows a project's evolution settings (checked by project-format.js) in the form. */
+  /**
+   * Shows a project's evolution settings (checked by project-format.js) in the form.
+   * @returns {Promise} settled when its saved gallery (if any) is replayed into the cards
+   */
   function showEvolution(evolution) {
     form.querySelector(`input[name="ev-goal"][value="${goalOfFitness(evolution.fitness)}"]`).checked = true;
     for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = evolution.arenas.includes(box.value);
@@ -96,6 +99,22 @@ function createEvolvePanel(deps) {
     showFieldError(null);
     replayView.showArena(evolution.arenas[0]);
     state.evolution = { ...evolution };
+    return showSavedGallery(evolution.gallery);
+  }
+
+  let lastRestore = 0; // opening another project while cards replay: only the latest is shown
+  /** The project's saved gallery replayed into the cards (or none); a running search keeps its own. */
+  async function showSavedGallery(saved) {
+    const ticket = ++lastRestore;
+    if (state.running) return;
+    const restored = saved ? await replaySavedGallery(saved, sim) : { job: null, gallery: null };
+    if (ticket !== lastRestore || state.running) return;
+    Object.assign(state, { job: restored.job, gallery: restored.gallery, result: null, compare: [], history: [] });
+    $('ev-compare').hidden = true;
+    $('ev-progress').value = 0;
+    $('ev-progress-text').textContent = t(saved ? 'evGalleryRestored' : 'evIdle');
+    drawChart();
+    showGallery();
   }
 
   /** The form's fields that are fine, and the first one that is not. */
@@ -113,7 +132,11 @@ function createEvolvePanel(deps) {
   function settingsEdited() {
     const { fields, error } = readForm();
     showFieldError(error);
-    const next = { ...state.evolution, ...fields };
+    report({ ...state.evolution, ...fields });
+  }
+
+  /** The project's evolution section is now `next` (when that changes anything). */
+  function report(next) {
     if (JSON.stringify(next) === JSON.stringify(state.evolution)) return;
     state.evolution = next;
     for (const listener of evolutionListeners) listener({ ...next });
@@ -226,17 +249,18 @@ function createEvolvePanel(deps) {
   }
 
   function showGallery() {
-    const { top, bottom } = state.gallery;
-    const actions = { t, scoreName: scoreName(), pixelRatio: deps.devicePixelRatio || 1, onWatch: watchEntry, onOpen: openEntry, onCompare: compareEntry };
+    const { top, bottom } = state.gallery || { top: [], bottom: [] };
+    const actions = { t, scoreName: state.job ? scoreName() : '', pixelRatio: deps.devicePixelRatio || 1, onWatch: watchEntry, onOpen: openEntry, onCompare: compareEntry };
     renderCards($('ev-top'), top, actions);
     renderCards($('ev-bottom'), bottom, { ...actions, least: true });
     root.querySelector('.ev-least-head').hidden = bottom.length === 0;
-    $('ev-gallery-count').textContent = t('evGalleryCount', { n: top.length });
-    for (const id of ['ev-export-sheet', 'ev-export-json', 'ev-export-run']) $(id).disabled = top.length === 0;
+    $('ev-gallery-count').textContent = state.gallery ? t('evGalleryCount', { n: top.length }) : '';
+    for (const id of ['ev-export-sheet', 'ev-export-json']) $(id).disabled = top.length === 0;
+    $('ev-export-run').disabled = top.length === 0 || !state.result; // a gallery reopened from a project has no run
     const histogram = $('ev-histogram');
-    histogram.hidden = state.job.kind !== 'explore';
+    histogram.hidden = !state.job || state.job.kind !== 'explore';
     if (!histogram.hidden) {
-      drawHistogram(histogram.getContext('2d'), state.result.scores || top.concat(bottom).map((e) => e.score), { width: histogram.width, height: histogram.height, label: scoreName() });
+      drawHistogram(histogram.getContext('2d'), (state.result && state.result.scores) || top.concat(bottom).map((e) => e.score), { width: histogram.width, height: histogram.height, label: scoreName() });
     }
   }
 
@@ -257,6 +281,7 @@ function createEvolvePanel(deps) {
     $('ev-progress').value = 1;
     $('ev-progress-text').textContent = t(message.result.cancelled ? 'evStopped' : 'evFinished', { n: message.gallery.top.length });
     showGallery();
+    report({ ...state.evolution, gallery: savedGallery(state.job, message.gallery) });
     const best = message.gallery.top[0];
     if (best) watchEntry(best);
   }

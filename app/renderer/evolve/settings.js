@@ -2,6 +2,7 @@
 // What the evolve panel asks for, in the child's words, turned into the evolver's settings:
 // a goal (→ fitness), arenas, a grammar, and the GA parameters under the thesis's names. Every
 // bad value becomes a FieldError naming the form field, so the panel can point at it.
+const { parse } = require('../../../lang');
 const { resolveSettings, resolveFitnessSpec, parseGrammar } = require('../../../evolver');
 const { PARAMETERS } = require('../../../evolver/settings');
 const { builtInNames } = require('../../../sim/arenas');
@@ -147,6 +148,7 @@ function defaultEvolution(goal = DEFAULT_GOAL, duration = DEFAULT_DURATION) {
   return {
     mode: 'evolve', fitness: g.fitness, arenas: [...g.arenas], grammar: g.grammar, grammarText: null,
     useLocks: false, startFromProgram: false, duration, ...defaultSettings(goal, duration), samples: 200, exploreAngles: false,
+    gallery: null,
   };
 }
 
@@ -187,6 +189,58 @@ function evolutionFieldProblem(key, value) {
   return rule && !rule.ok(value) ? rule.what : null;
 }
 
+// The last search's gallery, kept so a class finds its behaviours again next lesson: each card's
+// program and score and what replays them (gallery.js savedGallery). At most this many cards a list.
+const SAVED_GALLERY_LIMIT = 24;
+
+const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+const behaviourText = { what: 'a behaviour program as text', ok: (v) => typeof v === 'string' && parses(v) };
+function parses(text) {
+  try {
+    parse(text, { source: 'gallery' });
+    return true;
+  } catch {
+    return false;
+  }
+}
+const foundAt = { what: 'null or {run, generation} (whole numbers ≥ 0)', ok: (v) => v === null || (isPlainObject(v) && [v.run, v.generation].every((n) => Number.isInteger(n) && n >= 0)) };
+const finite = { what: 'a number', ok: (v) => typeof v === 'number' && Number.isFinite(v) };
+
+const objectRule = (what) => ({ what, ok: isPlainObject });
+const cardList = { what: `a list of at most ${SAVED_GALLERY_LIMIT} cards`, ok: (v) => Array.isArray(v) && v.length <= SAVED_GALLERY_LIMIT };
+
+/** The first of [path, rule, value] checks that fails, as {path, what, value}, or null. */
+function firstFailing(checks) {
+  const bad = checks.find(([, rule, value]) => !rule.ok(value));
+  return bad ? { path: bad[0], what: bad[1].what, value: bad[2] } : null;
+}
+
+/**
+ * Where a saved gallery is wrong, as {path (after "gallery"), what, value}, or null when it is
+ * fine. Each stage checks only what the one before made sure is there.
+ * @param {Object|null} saved
+ */
+function savedGalleryProblem(saved) {
+  if (saved === null) return null;
+  const lists = ['top', 'bottom'];
+  const cards = () => lists.flatMap((list) => saved[list].map((card, i) => [`.${list}[${i}]`, card]));
+  return firstFailing([['', objectRule('a saved gallery (an object) or null'), saved]])
+    || firstFailing([
+      ['.kind', EVOLUTION_RULES.mode, saved.kind], ['.goal', oneOf(Object.keys(GOALS)), saved.goal],
+      ['.grammarLabel', { what: 'a string', ok: (v) => typeof v === 'string' }, saved.grammarLabel], ['.seed', EVOLUTION_RULES.seed, saved.seed],
+      ['.replay', objectRule('an object {arenas, steps, seed, fitness}'), saved.replay],
+      ...lists.map((list) => [`.${list}`, cardList, saved[list]]),
+    ])
+    || firstFailing([
+      ['.replay.arenas', EVOLUTION_RULES.arenas, saved.replay.arenas], ['.replay.steps', EVOLUTION_RULES.steps, saved.replay.steps],
+      ['.replay.seed', EVOLUTION_RULES.seed, saved.replay.seed], ['.replay.fitness', EVOLUTION_RULES.fitness, saved.replay.fitness],
+      ...cards().map(([path, card]) => [path, objectRule('a card {phenotype, score, found}'), card]),
+    ])
+    || firstFailing(cards().flatMap(([path, card]) => [
+      [`${path}.phenotype`, behaviourText, card.phenotype], [`${path}.score`, finite, card.score], [`${path}.found`, foundAt, card.found],
+    ]));
+}
+
 /**
  * The panel's fields as the child left them → the evolution section's fields that are fine,
  * and a FieldError for the first one that is not (the project keeps its last good value of it).
@@ -224,4 +278,5 @@ function readEvolutionForm(form) {
 module.exports = {
   GOALS, DURATIONS, EXPERT_FIELDS, GRAMMAR_NAMES, FieldError, defaultSettings, buildJob, timeLeft,
   goalOfFitness, defaultEvolution, evolutionFieldProblem, readEvolutionForm, EVOLUTION_RULES,
+  savedGalleryProblem, SAVED_GALLERY_LIMIT,
 };

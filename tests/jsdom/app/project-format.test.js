@@ -84,6 +84,22 @@ describe('.evobot project files', () => {
       expect(parseProjectText(withEvolution({ ...placeholder, runs: 4 }), 'old.evobot').evolution).toMatchObject({ ...placeholder, runs: 4 });
     });
 
+    test('the last search\'s gallery reads back; a bad card is named by its place', () => {
+      const gallery = {
+        kind: 'explore', goal: 'food', grammarLabel: 'santa-fe', seed: 3, replay: { arenas: ['santa-fe'], steps: 600, seed: 3, fitness: 'food' },
+        top: [{ phenotype: 'if food-ahead? [ forward ] left 90', score: 11, found: { run: 0, generation: 4 } }], bottom: [],
+      };
+      expect(parseProjectText(withEvolution({ ...newProject().evolution, gallery }), 'g.evobot').evolution.gallery).toEqual(gallery);
+      const bad = (over) => () => parseProjectText(withEvolution({ ...newProject().evolution, gallery: { ...gallery, ...over } }), 'g.evobot');
+      expect(bad({ top: [gallery.top[0], { ...gallery.top[0], phenotype: 'forward [' }] })).toThrow('g.evobot: evolution.gallery.top[1].phenotype: expected a behaviour program as text, got "forward ["');
+      expect(bad({ bottom: [{ ...gallery.top[0], score: 'high' }] })).toThrow('g.evobot: evolution.gallery.bottom[0].score: expected a number, got "high"');
+      expect(bad({ top: Array(25).fill(gallery.top[0]) })).toThrow(/^g\.evobot: evolution\.gallery\.top: expected a list of at most 24 cards/);
+      expect(bad({ replay: { ...gallery.replay, arenas: ['moon'] } })).toThrow('g.evobot: evolution.gallery.replay.arenas: expected a list of one or more built-in arena names, got ["moon"]');
+      expect(bad({ replay: undefined })).toThrow('g.evobot: evolution.gallery.replay: expected an object {arenas, steps, seed, fitness}, got nothing');
+      expect(bad({ goal: 'maze' })).toThrow('g.evobot: evolution.gallery.goal: expected one of reach, interesting, food, got "maze"');
+      expect(() => parseProjectText(withEvolution({ ...newProject().evolution, gallery: 'cards' }), 'g.evobot')).toThrow('g.evobot: evolution.gallery: expected a saved gallery (an object) or null, got "cards"');
+    });
+
     test('the grammar names are the toolbox and exactly the grammars the app ships', () => {
       const root = path.join(__dirname, '..', '..', '..');
       const onDisk = fs.readdirSync(path.join(root, 'grammars')).filter((f) => f.endsWith('.bnf')).map((f) => f.replace(/\.bnf$/, ''));

@@ -34,23 +34,26 @@ function fakeClient() {
   return client;
 }
 
-/** A fresh document with the panel in it: {panel, root, client, $}. */
-function mountTestPanel({ level = 'beginner' } = {}) {
+const idleSim = { run: async () => ({ frames: [], result: {} }) };
+
+/** A fresh document with the panel in it: {panel, root, client, openProgram, $}. */
+function mountTestPanel({ level = 'beginner', sim = idleSim } = {}) {
   HTMLCanvasElement.prototype.getContext = () => recorder();
   document.body.innerHTML = '<main></main>';
   const root = document.createElement('section');
   document.body.firstChild.append(root);
   const client = fakeClient();
   const words = createEvolveWords({ language: 'en' });
+  const openProgram = jest.fn();
   const panel = createEvolvePanel({
-    root, t: words.t, client, sim: { run: async () => ({ frames: [], result: {} }) },
+    root, t: words.t, client, sim,
     shippedGrammars: shippedGrammarsOnDisk(),
     program: () => ({ type: 'Program', body: [], procedures: [] }),
     workspaceJson: () => ({ blocks: { blocks: [] } }), level: () => level,
-    openProgram: jest.fn(), download: jest.fn(), raf: () => {},
+    openProgram, download: jest.fn(), raf: () => {},
   });
   words.apply(root);
-  return { panel, root, client, $: (id) => root.querySelector(`#${id}`) };
+  return { panel, root, client, openProgram, $: (id) => root.querySelector(`#${id}`) };
 }
 
 /** Sets a form control as a person would, so the panel hears a change. */

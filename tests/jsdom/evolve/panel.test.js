@@ -146,3 +146,62 @@ describe('the panel and the project\'s evolution section', () => {
     expect($('ev-grammar-text').value).toBe(shippedGrammarsOnDisk().maze);
   });
 });
+
+describe('the last search\'s gallery in the project', () => {
+  const { galleryEntries } = require('../../../app/renderer/evolve/evolve-service');
+  const { handleSimMessage } = require('../../../app/renderer/sim-service');
+  const { savedGalleryProblem } = require('../../../app/renderer/evolve/settings');
+  const scores = (list) => [...root.querySelectorAll(`#${list} .ev-score-value`)].map((el) => el.textContent);
+
+  test('a finished search keeps its cards in the project: programs, scores and where they were found, 24 at most', () => {
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    $('ev-go').click();
+    const job = client.started[0];
+    const phenotypes = Array.from({ length: 26 }, (_, i) => `left ${i + 5} forward`);
+    const top = galleryEntries(phenotypes.map((phenotype) => ({ phenotype, fitness: 1 })), job.replay, new Map([[phenotypes[1], { run: 0, generation: 3 }]]));
+    client.handlers.onDone({ type: 'done', result: { history: [], cancelled: false }, gallery: { top, bottom: top.slice(-2) } });
+    const saved = edits.mock.calls.at(-1)[0].gallery;
+    expect(saved).toMatchObject({ kind: 'evolve', goal: 'interesting', grammarLabel: 'colours-example2', seed: 0, replay: job.replay });
+    expect(saved.top).toHaveLength(24);
+    expect(saved.top[1]).toEqual({ phenotype: phenotypes[1], score: top[1].score, found: { run: 0, generation: 3 } });
+    expect(saved.bottom.map((c) => c.phenotype)).toEqual(phenotypes.slice(-2));
+    expect(JSON.stringify(saved)).not.toMatch(/visits|path/); // the pictures are replayed, not stored
+    expect(savedGalleryProblem(saved)).toBeNull();
+  });
+
+  test('opening a project with a saved gallery replays its cards as they were scored; one without clears them', async () => {
+    const runs = [];
+    const sim = { run: async (message) => { runs.push(message); return handleSimMessage({ type: 'run', id: 1, ...message }); } };
+    let openProgram;
+    ({ panel, root, client, $, openProgram } = mountTestPanel({ sim }));
+    const edits = jest.fn();
+    panel.onEvolutionChange(edits);
+    const saved = {
+      kind: 'evolve', goal: 'reach', grammarLabel: 'maze', seed: 5, replay: { arenas: ['maze1', 'maze2'], steps: 200, seed: 7, fitness: 'maze' },
+      top: [{ phenotype: 'forward', score: 12.5, found: null }, { phenotype: 'left 90 forward', score: 3, found: { run: 1, generation: 2 } }],
+      bottom: [{ phenotype: 'right 90', score: 0, found: null }],
+    };
+    await panel.showEvolution({ ...newProject().evolution, fitness: 'maze', arenas: ['maze1'], gallery: saved });
+    expect(runs).toHaveLength(6);
+    expect(runs.map((r) => [r.arena, r.steps, r.seed])).toEqual(expect.arrayContaining([['maze1', 200, 7], ['maze2', 200, 7]]));
+    expect(scores('ev-top')).toEqual(['12.5', '3']);
+    expect(scores('ev-bottom')).toEqual(['0']);
+    expect($('ev-gallery-count').textContent).toBe('2 behaviours, best first');
+    expect($('ev-progress-text').textContent).toBe('The gallery of the last search, saved with the project.');
+    expect([$('ev-export-sheet').disabled, $('ev-export-run').disabled]).toEqual([false, true]);
+    expect(edits).not.toHaveBeenCalled();
+    root.querySelector('#ev-top .ev-card .ev-open').click();
+    expect(openProgram).toHaveBeenCalledWith(expect.objectContaining({ type: 'Program' }), expect.objectContaining({
+      arena: 'maze1', steps: 200, seed: 7, comment: 'Found by evolution: Reach the goal, grammar "maze", fitness 12.5.',
+    }));
+
+    // Another project opened before the replays finish wins, and has no gallery.
+    const slow = panel.showEvolution({ ...newProject().evolution, gallery: saved });
+    await panel.showEvolution(newProject().evolution);
+    await slow;
+    expect(scores('ev-top')).toEqual([]);
+    expect($('ev-gallery-count').textContent).toBe('');
+    expect($('ev-export-sheet').disabled).toBe(true);
+  });
+});

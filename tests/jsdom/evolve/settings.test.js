@@ -66,7 +66,8 @@ test('time left comes from the generations done so far', () => {
 
 test('the form as typed becomes the project\'s evolution fields; a bad one is named and left out', () => {
   const { readEvolutionForm, defaultEvolution, EXPERT_FIELDS } = require('../../../app/renderer/evolve/settings');
-  const start = defaultEvolution('food', 2);
+  const { gallery, ...start } = defaultEvolution('food', 2);
+  expect(gallery).toBeNull(); // the form has no gallery: the panel keeps that itself
   const typed = {
     mode: 'evolve', goal: 'food', arenas: ['santa-fe'], grammar: 'santa-fe', grammarText: null, useLocks: false,
     startFromProgram: true, duration: '2', samples: '200', exploreAngles: false,
