@@ -29,7 +29,7 @@ const sessionState = () => page.evaluate(() => window.evobotStudio.session.state
 const panelFields = () => page.evaluate(() => ['ev-population', 'ev-generations', 'ev-grammar'].map((id) => document.getElementById(id).value));
 
 async function openEvolvePanel() {
-  await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+  if (!(await page.locator('#evolve-panel').isVisible())) await page.getByRole('button', { name: 'Evolve', exact: true }).click();
   await page.locator('#evolve-panel').waitFor({ state: 'visible' });
   const expert = page.locator('#ev-expert');
   if (!(await expert.evaluate((d) => d.open))) await expert.locator('summary').click();
@@ -90,6 +90,46 @@ describeInBrowser('Evolve settings saved with the project', () => {
     expect(await sessionState()).toMatchObject({ dirty: false });
     await openEvolvePanel();
     await expect(page.locator('#ev-population').inputValue()).resolves.toBe('64');
+    expect(pageErrors).toEqual([]);
+  });
+
+  test('the gallery of the last search is saved with the project and comes back with it', async () => {
+    await leaveDocument('New');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null);
+    await openEvolvePanel();
+    await page.getByText('Do something interesting').click();
+    await page.locator('#ev-population').fill('12');
+    await page.locator('#ev-generations').fill('1');
+    await page.locator('#ev-generations').press('Tab');
+    await page.locator('#ev-go').click();
+    await page.waitForFunction(() => {
+      const { state } = window.evobotStudio.evolvePanel;
+      return !state.running && state.gallery && state.evolution.gallery;
+    }, null, { timeout: 90000 });
+    const scores = () => page.locator('#ev-top .ev-score-value').allTextContents();
+    const programs = () => page.locator('#ev-top canvas').evaluateAll((cs) => cs.map((c) => c.getAttribute('aria-label')));
+    const shown = { scores: await scores(), programs: await programs() };
+    expect(shown.scores.length).toBeGreaterThan(0);
+    await page.getByRole('button', { name: 'Back to my blocks' }).click();
+    await page.getByRole('button', { name: 'Save as…' }).click();
+    await page.getByRole('textbox', { name: 'Project name' }).fill('Gallery lesson');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Gallery lesson.evobot' && !window.evobotStudio.session.state.dirty);
+    const saved = JSON.parse(fs.readFileSync(path.join(projectsDir, 'Gallery lesson.evobot'), 'utf8'));
+    expect(saved.evolution.gallery.top.map((card) => card.phenotype)).toEqual(shown.programs);
+
+    await page.evaluate(() => window.evobotStudio.session.flushAutosave());
+    await page.reload({ timeout: 60000 });
+    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName === 'Gallery lesson.evobot');
+    await leaveDocument('New');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null);
+    await expect(page.locator('#ev-top .ev-card').count()).resolves.toBe(0);
+    await leaveDocument('Open…');
+    await page.getByRole('dialog').getByText('All projects').waitFor();
+    await page.getByRole('dialog').getByRole('button', { name: /^Gallery lesson/ }).first().click();
+    await page.waitForFunction((n) => document.querySelectorAll('#ev-top .ev-card').length === n, shown.scores.length);
+    expect(await scores()).toEqual(shown.scores);
+    expect(await programs()).toEqual(shown.programs);
     expect(pageErrors).toEqual([]);
   });
 });
