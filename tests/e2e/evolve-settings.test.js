@@ -43,6 +43,33 @@ async function leaveDocument(button) {
   if (await discard.count()) await discard.click();
 }
 
+/** Save as `title` (from the blocks, the panel closed); resolves to the file as written. */
+async function saveAs(title) {
+  await page.getByRole('button', { name: 'Back to my blocks' }).click();
+  await page.getByRole('button', { name: 'Save as…' }).click();
+  await page.getByRole('textbox', { name: 'Project name' }).fill(title);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((name) => window.evobotStudio.session.state.fileName === name && !window.evobotStudio.session.state.dirty, `${title}.evobot`);
+  return JSON.parse(fs.readFileSync(path.join(projectsDir, `${title}.evobot`), 'utf8'));
+}
+
+/** Reloads the page (autosave brings the saved project back), then starts a New project. */
+async function reloadThenNew(fileName) {
+  await page.evaluate(() => window.evobotStudio.session.flushAutosave()); // else the reload may beat the 0.8 s autosave
+  await page.reload({ timeout: 60000 });
+  await page.waitForFunction((name) => window.evobotStudio && window.evobotStudio.session.state.fileName === name, fileName);
+  await leaveDocument('New');
+  await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null && !window.evobotStudio.session.state.dirty);
+}
+
+/** Open… → the project saved as `title`. */
+async function openProject(title) {
+  await leaveDocument('Open…');
+  await page.getByRole('dialog').getByText('All projects').waitFor();
+  await page.getByRole('dialog').getByRole('button', { name: new RegExp(`^${title}`) }).first().click();
+  await page.waitForFunction((name) => window.evobotStudio.session.state.fileName === name, `${title}.evobot`);
+}
+
 describeInBrowser('Evolve settings saved with the project', () => {
   beforeAll(async () => {
     projectsDir = tempProjectsDir();
@@ -66,26 +93,12 @@ describeInBrowser('Evolve settings saved with the project', () => {
     await page.locator('#ev-grammar').selectOption('santa-fe');
     await page.waitForFunction(() => window.evobotStudio.session.state.dirty);
     expect(await page.locator('#dirty-mark').isVisible()).toBe(true);
-    await page.getByRole('button', { name: 'Back to my blocks' }).click();
-
-    await page.getByRole('button', { name: 'Save as…' }).click();
-    await page.getByRole('textbox', { name: 'Project name' }).fill('Lesson');
-    await page.keyboard.press('Enter');
-    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Lesson.evobot' && !window.evobotStudio.session.state.dirty);
-    const saved = JSON.parse(fs.readFileSync(path.join(projectsDir, 'Lesson.evobot'), 'utf8'));
+    const saved = await saveAs('Lesson');
     expect(saved.evolution).toMatchObject({ population: 64, generations: 17, grammar: 'santa-fe', grammarText: null });
 
-    await page.evaluate(() => window.evobotStudio.session.flushAutosave()); // else the reload may beat the 0.8 s autosave
-    await page.reload({ timeout: 60000 });
-    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName === 'Lesson.evobot');
-    await leaveDocument('New');
-    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null && !window.evobotStudio.session.state.dirty);
+    await reloadThenNew('Lesson.evobot');
     expect(await panelFields()).toEqual(defaults);
-
-    await leaveDocument('Open…');
-    await page.getByRole('dialog').getByText('All projects').waitFor();
-    await page.getByRole('dialog').getByRole('button', { name: /^Lesson/ }).first().click();
-    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Lesson.evobot');
+    await openProject('Lesson');
     expect(await panelFields()).toEqual(['64', '17', 'santa-fe']);
     expect(await sessionState()).toMatchObject({ dirty: false });
     await openEvolvePanel();
@@ -110,23 +123,12 @@ describeInBrowser('Evolve settings saved with the project', () => {
     const programs = () => page.locator('#ev-top canvas').evaluateAll((cs) => cs.map((c) => c.getAttribute('aria-label')));
     const shown = { scores: await scores(), programs: await programs() };
     expect(shown.scores.length).toBeGreaterThan(0);
-    await page.getByRole('button', { name: 'Back to my blocks' }).click();
-    await page.getByRole('button', { name: 'Save as…' }).click();
-    await page.getByRole('textbox', { name: 'Project name' }).fill('Gallery lesson');
-    await page.keyboard.press('Enter');
-    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Gallery lesson.evobot' && !window.evobotStudio.session.state.dirty);
-    const saved = JSON.parse(fs.readFileSync(path.join(projectsDir, 'Gallery lesson.evobot'), 'utf8'));
+    const saved = await saveAs('Gallery lesson');
     expect(saved.evolution.gallery.top.map((card) => card.phenotype)).toEqual(shown.programs);
 
-    await page.evaluate(() => window.evobotStudio.session.flushAutosave());
-    await page.reload({ timeout: 60000 });
-    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName === 'Gallery lesson.evobot');
-    await leaveDocument('New');
-    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null);
+    await reloadThenNew('Gallery lesson.evobot');
     await expect(page.locator('#ev-top .ev-card').count()).resolves.toBe(0);
-    await leaveDocument('Open…');
-    await page.getByRole('dialog').getByText('All projects').waitFor();
-    await page.getByRole('dialog').getByRole('button', { name: /^Gallery lesson/ }).first().click();
+    await openProject('Gallery lesson');
     await page.waitForFunction((n) => document.querySelectorAll('#ev-top .ev-card').length === n, shown.scores.length);
     expect(await scores()).toEqual(shown.scores);
     expect(await programs()).toEqual(shown.programs);
