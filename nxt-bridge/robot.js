@@ -8,6 +8,7 @@ const { makeProfile } = require('../sim/profile');
 const { createColourClassifier } = require('../sim/colour-sensor');
 const { mazeFitness } = require('../sim/metrics');
 const { createRng } = require('../sim/rng');
+const { createDriveTrain, MILLI } = require('../sim/drive-train');
 const { OutputPort, OutputMode, RegulationMode, RunState, SensorType, SensorMode, Property } = require('./constants');
 const sensors = require('./sensors');
 const { createOdometry } = require('./odometry');
@@ -57,14 +58,13 @@ function createNxtRobot(link, options = {}) {
   const touch = sensors.inputPort(profile.ports.touch);
   const colour = sensors.inputPort(profile.ports.colour);
   const sonar = sensors.inputPort(profile.ports.ultrasonic);
-  const degPerCm = 360 / (Math.PI * (profile.wheelDiameterMm / 10));
-  const wheelDegPerTurnDeg = profile.trackWidthMm / profile.wheelDiameterMm; // §7.2: N = θ·W/D
+  // Whole wheel degrees per move and turn, as the simulator moves (sim/drive-train.js, §7.2: N = θ·W/D).
+  const driveTrain = createDriveTrain(profile);
   // Positive turn ratio slows MotorOne (the lower port): with the left wheel as MotorOne, +100 spins left.
   const leftSpinRatio = left < right ? 100 : -100;
   const odometry = createOdometry(profile, options.startPose);
   const errors = [];
-  let straightDeg = 0; // cumulative intended wheel degrees, so rounding never accumulates
-  let spinDeg = 0;
+  let turnMilli = 0; // the cumulative intended turn since the start (milli-degrees, as the simulator's heading)
   let moving = false;
   let running = false; // a program is playing
   let monitorTimer = null;
@@ -123,8 +123,11 @@ function createNxtRobot(link, options = {}) {
   }
 
   async function coast() {
-    const idle = (p) => ['setOutputState', { port: p, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0 }];
-    await link.sendBurst([idle(left), idle(right)]);
+    // One telegram for all outputs (port 0xFF): both wheels stop in the same firmware tick, so a
+    // straight move stopped by the bumper stays straight.
+    await link.send('setOutputState', {
+      port: OutputPort.ALL, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0,
+    });
     moving = false;
   }
 
@@ -172,23 +175,21 @@ function createNxtRobot(link, options = {}) {
   };
 
   async function drive(cm) {
-    const target = straightDeg + cm * degPerCm;
-    const limit = Math.abs(Math.round(target) - Math.round(straightDeg));
-    straightDeg = target;
+    const wheelDeg = driveTrain.straightWheelDeg(cm);
     // Driving forward, the bumper stops the robot (the wheels would stall at the wall).
-    return syncMove({ power: Math.sign(cm) * profile.motorPower, limit, turnRatio: 0, until: cm > 0 ? pressed : null });
+    return syncMove({ power: Math.sign(wheelDeg) * profile.motorPower, limit: Math.abs(wheelDeg), turnRatio: 0, until: wheelDeg > 0 ? pressed : null });
   }
 
+  /** Spins to the whole wheel degrees of the cumulative intended turn (rounding never accumulates). */
   async function turn(degreesLeft) {
-    const target = spinDeg + degreesLeft * wheelDegPerTurnDeg;
-    const limit = Math.abs(Math.round(target) - Math.round(spinDeg));
-    spinDeg = target;
-    return syncMove({ power: profile.motorPower, limit, turnRatio: degreesLeft >= 0 ? leftSpinRatio : -leftSpinRatio });
+    const before = driveTrain.spinWheelDeg(turnMilli);
+    turnMilli += Math.round(degreesLeft * MILLI);
+    const spin = driveTrain.spinWheelDeg(turnMilli) - before;
+    return syncMove({ power: profile.motorPower, limit: Math.abs(spin), turnRatio: spin >= 0 ? leftSpinRatio : -leftSpinRatio });
   }
 
   async function forwardUntilBump() {
-    const limit = Math.round(profile.forwardUntilBumpMaxCm * degPerCm);
-    return syncMove({ power: profile.motorPower, limit, turnRatio: 0, until: pressed });
+    return syncMove({ power: profile.motorPower, limit: driveTrain.straightWheelDeg(profile.forwardUntilBumpMaxCm), turnRatio: 0, until: pressed });
   }
 
   /** Every sensor at once (what the panel's monitors show). */
@@ -283,14 +284,14 @@ function createNxtRobot(link, options = {}) {
         if (stopRequested) { stopped = true; break; }
         obstacleSeen = false;
         const action = machine.next();
-        const before = odometry.pose;
         let bumped = false;
         await perform(action);
         if (MOVES.has(action.name)) {
           counters.moves += 1;
+          // As the simulator counts (sim/episode.js): what the front bumper feels after the move is
+          // the bump, and ends `moving?` (the wheels slip against a wall, so odometry cannot tell).
           bumped = action.name !== 'backward' && (await pressed());
-          const after = odometry.pose;
-          lastMoved = Math.hypot(after.x - before.x, after.y - before.y) > 0.05;
+          lastMoved = !bumped;
         } else {
           lastMoved = false;
           if (TURNS.has(action.name)) counters.turns += 1;
@@ -304,14 +305,20 @@ function createNxtRobot(link, options = {}) {
     }
   }
 
+  /** A turn's angle as the simulator takes it: a variable holding no number turns by nothing. */
+  function angleOf(action) {
+    const angle = action.arg === undefined ? profile.turnAngleDeg : Number(action.arg);
+    return Number.isFinite(angle) ? angle : 0;
+  }
+
   async function perform(action) {
     const stepCm = profile.stepLengthCm;
     switch (action.name) {
       case 'forward': return drive(stepCm);
       case 'backward': return drive(-stepCm);
       case 'forward-until-bump': return forwardUntilBump();
-      case 'left': return turn(action.arg === undefined ? profile.turnAngleDeg : Number(action.arg));
-      case 'right': return turn(-(action.arg === undefined ? profile.turnAngleDeg : Number(action.arg)));
+      case 'left': return turn(angleOf(action));
+      case 'right': return turn(-angleOf(action));
       case 'turn-around': return turn(180);
       case 'stop': return coast();
       case 'beep': return link.send('playTone', { frequencyHz: 880, durationMs: 100 });

@@ -1,8 +1,11 @@
 'use strict';
 // A continuous arena with one robot: pose, motion with collision, sensors, visit counts.
-// Poses are fixed-point (x, y in 1/1024 cm, heading in 1/1000 degree, all integers), so a move
-// and its reverse return exactly to the same pose on every engine, and the cycle detector can
-// compare poses for equality. Motion is resolved analytically (a swept circle against the static
+// Poses are fixed-point (x, y in 1/1024 cm, intended heading in 1/1000 degree, all integers), so a
+// move and its reverse return exactly to the same pose on every engine, and the cycle detector can
+// compare poses for equality. The robot moves as its wheels can, by whole wheel degrees
+// (drive-train.js): a step covers round(step·degPerCm) wheel degrees and the body faces the
+// physical heading those whole spin degrees give, a pure function of the intended heading (which
+// is what the pose key holds). Motion is resolved analytically (a swept circle against the static
 // segments) rather than by stepping the physics engine; see docs/sim.md.
 const { createMatterArena, segmentsOf, placeRobot } = require('./matter-bodies');
 const { createSegmentGrid } = require('./segment-grid');
@@ -10,13 +13,17 @@ const { createFloorMap } = require('./floor-map');
 const { readingOf, createColourClassifier } = require('./colour-sensor');
 const { insideShape } = require('./shapes');
 const { createRng } = require('./rng');
-const { MOVED, BUMPED } = require('./motion-codes');
+const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
+const { createDriveTrain, roundSymmetric } = require('./drive-train');
 
 const FIXED = 1024; // fixed-point units per cm (a power of two: conversions to cm are exact)
 const MILLI = 1000; // heading units per degree
 const FULL_TURN = 360 * MILLI;
 const SKIN_CM = 1 / 64; // a blocked robot stops this far short of the wall
 const BUMP_RANGE_CM = 2 * SKIN_CM; // the bumper is pressed when the wall is this close ahead
+// A forward sweep looks this much further, to tell whether the bumper ends up pressed (the
+// extra SKIN_CM covers the end pose's rounding to fixed point).
+const PRESS_LOOKAHEAD_CM = BUMP_RANGE_CM + SKIN_CM;
 
 // Unit vectors for whole degrees, exact on the axes so axis-aligned motion stays exact.
 const COS = new Float64Array(360);
@@ -24,11 +31,6 @@ const SIN = new Float64Array(360);
 for (let d = 0; d < 360; d += 1) {
   COS[d] = d % 90 === 0 ? [1, 0, -1, 0][d / 90] : Math.cos((d * Math.PI) / 180);
   SIN[d] = d % 90 === 0 ? [0, 1, 0, -1][d / 90] : Math.sin((d * Math.PI) / 180);
-}
-
-/** Rounds half away from zero, so +v and −v round to exact opposites (reversible moves). */
-function roundSymmetric(v) {
-  return v < 0 ? -Math.round(-v) : Math.round(v);
 }
 
 function normaliseHeading(milli) {
@@ -40,7 +42,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const matter = createMatterArena(arena, profile, arena.start[0]);
   const bounds = { minX: 0, minY: 0, maxX: arena.width, maxY: arena.height };
   // One step (plus the noise's stretch) is the sweep the runner makes nearly every step.
-  const stepReach = profile.bodyRadiusCm + profile.stepLengthCm * (1 + profile.noise.moveFraction);
+  const stepReach = profile.bodyRadiusCm + profile.stepLengthCm * (1 + profile.noise.moveFraction) + PRESS_LOOKAHEAD_CM;
   const segments = createSegmentGrid(segmentsOf(matter.statics), bounds, stepReach);
   const floor = createFloorMap(arena);
   const classifier = createColourClassifier(profile);
@@ -53,7 +55,9 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const noise = profile.noise;
   const moveNoise = noise.moveFraction;
   const cellSize = arena.cellSize;
+  const driveTrain = createDriveTrain(profile);
   const stepCm = profile.stepLengthCm;
+  const stepTravel = driveTrain.straightCm(stepCm); // what one step's whole wheel degrees cover
   const noisy = noise.distanceCm > 0 || noise.colourRgb > 0 || noise.moveFraction > 0 || noise.turnDeg > 0;
   const visitCols = Math.ceil(arena.width / arena.cellSize);
   const visitRows = Math.ceil(arena.height / arena.cellSize);
@@ -62,7 +66,9 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let rng;
   let xi;
   let yi;
-  let hm;
+  let hm; // intended heading (milli-degrees): what the program asked for, the state the pose key holds
+  let startMilli; // the heading at the last setPose: spins are counted from it
+  let spin; // spin degrees of each wheel since then (the physical heading), reduced to one turn when exact
   let dirX;
   let dirY;
   let distanceCache; // the ultrasonic reading for the current pose (noise-free), or -1
@@ -70,25 +76,38 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
 
-  function setHeading(milli) {
-    hm = normaliseHeading(milli);
-    if (hm % MILLI === 0) {
-      dirX = COS[hm / MILLI];
-      dirY = -SIN[hm / MILLI]; // y grows downwards; heading 90 points up the screen
+  /** The physical heading in degrees: the start heading turned by the whole spin degrees. */
+  function physicalHeading() {
+    const deg = startMilli / MILLI + driveTrain.turnDegOfSpin(spin);
+    return deg >= 360 ? deg - 360 : deg < 0 ? deg + 360 : deg;
+  }
+
+  /** Points the body along the physical heading (exact unit vectors on whole degrees). */
+  function faceSpin(newSpin) {
+    spin = driveTrain.reduceSpin(newSpin);
+    if (spin === 0 && startMilli % MILLI === 0) {
+      dirX = COS[startMilli / MILLI];
+      dirY = -SIN[startMilli / MILLI]; // y grows downwards; heading 90 points up the screen
     } else {
-      const rad = (hm / MILLI) * (Math.PI / 180);
+      const rad = physicalHeading() * (Math.PI / 180);
       dirX = Math.cos(rad);
       dirY = -Math.sin(rad);
     }
-    stepMx = roundSymmetric(stepCm * dirX * FIXED);
-    stepMy = roundSymmetric(stepCm * dirY * FIXED);
+    stepMx = roundSymmetric(stepTravel * dirX * FIXED);
+    stepMy = roundSymmetric(stepTravel * dirY * FIXED);
     distanceCache = -1;
+  }
+
+  function setHeading(milli) {
+    hm = normaliseHeading(milli);
+    faceSpin(driveTrain.spinWheelDeg(normaliseHeading(hm - startMilli)));
   }
 
   function setPose({ x, y, heading }) {
     xi = Math.round(x * FIXED);
     yi = Math.round(y * FIXED);
-    setHeading(Math.round(heading * MILLI));
+    startMilli = normaliseHeading(Math.round(heading * MILLI));
+    setHeading(startMilli);
   }
 
   function reset({ seed: newSeed = seed } = {}) {
@@ -103,37 +122,45 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   /**
-   * Drives the body cm along the heading (negative: backwards); stops at the first wall.
-   * Returns MOVED | BUMPED bits (no allocation: the runner calls this every step).
+   * Moves the body `wanted` cm along the physical heading (negative: backwards); stops at the first
+   * wall. Returns MOVED | BUMPED | PRESSED bits (no allocation: the runner calls this every step):
+   * BUMPED = a wall stopped it short; PRESSED = moving forwards, the front bumper is pressed at the end.
    */
-  function drive(cm) {
+  function travel(wanted) {
     // The common case, a plain step with nothing near: the precomputed displacement. It is the
     // very number the general path below would compute (same operations, same order).
-    if ((cm === stepCm || cm === -stepCm) && moveNoise === 0 && segments.nothingNear(xi / FIXED, yi / FIXED)) {
-      xi += cm < 0 ? -stepMx : stepMx;
-      yi += cm < 0 ? -stepMy : stepMy;
-      lastTravel = cm;
+    if ((wanted === stepTravel || wanted === -stepTravel) && segments.nothingNear(xi / FIXED, yi / FIXED)) {
+      xi += wanted < 0 ? -stepMx : stepMx;
+      yi += wanted < 0 ? -stepMy : stepMy;
+      lastTravel = wanted;
       distanceCache = -1;
       return MOVED;
     }
-    const wanted = moveNoise > 0 ? cm * (1 + jitter(moveNoise)) : cm;
     const sign = wanted < 0 ? -1 : 1;
     const dx = dirX * sign;
     const dy = dirY * sign;
     const px = xi / FIXED;
     const py = yi / FIXED;
     const distance = Math.abs(wanted);
-    const free = segments.sweepCircle(px, py, dx, dy, radius, distance);
-    const bumped = free < distance;
-    const travel = bumped ? Math.max(0, free - SKIN_CM) : distance;
-    const mx = roundSymmetric(travel * dx * FIXED);
-    const my = roundSymmetric(travel * dy * FIXED);
+    const reach = sign > 0 ? distance + PRESS_LOOKAHEAD_CM : distance;
+    const free = segments.sweepCircle(px, py, dx, dy, radius, reach);
+    const blocked = free < distance;
+    const covered = blocked ? Math.max(0, free - SKIN_CM) : distance;
+    const mx = roundSymmetric(covered * dx * FIXED);
+    const my = roundSymmetric(covered * dy * FIXED);
     xi += mx;
     yi += my;
-    lastTravel = travel * sign;
-    if (mx === 0 && my === 0) return bumped ? BUMPED : 0;
-    distanceCache = -1;
-    return MOVED | (bumped ? BUMPED : 0);
+    lastTravel = covered * sign;
+    if (mx !== 0 || my !== 0) distanceCache = -1;
+    // Blocked going forwards, the body rests SKIN_CM from the wall: inside the bumper's range.
+    const pressed = sign > 0 && (blocked || (free < reach && bumped())) ? PRESSED : 0;
+    return (mx !== 0 || my !== 0 ? MOVED : 0) | (blocked ? BUMPED : 0) | pressed;
+  }
+
+  /** A commanded move of cm: the whole wheel degrees it becomes (drive-train.js), with the profile's noise. */
+  function drive(cm) {
+    const wanted = cm === stepCm ? stepTravel : cm === -stepCm ? -stepTravel : driveTrain.straightCm(cm);
+    return travel(moveNoise > 0 ? wanted * (1 + jitter(moveNoise)) : wanted);
   }
 
   function advance(cm) {
@@ -148,6 +175,33 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   function rotate(deg) {
     setHeading(hm + Math.round((deg + jitter(noise.turnDeg)) * MILLI));
+  }
+
+  /**
+   * The digital twin's motion (nxt-bridge/emulator/twin.js): the body turns by `spinDeg` spin
+   * degrees of each wheel (right wheel forwards = positive = left turn), or drives by `wheelDeg`
+   * degrees of both wheels, exactly (no rounding, no noise). The intended heading follows the
+   * physical one to the nearest milli-degree.
+   */
+  function spinWheels(spinDeg) {
+    faceSpin(spin + spinDeg);
+    hm = normaliseHeading(Math.round(physicalHeading() * MILLI));
+  }
+
+  function driveWheels(wheelDeg) {
+    return travel(driveTrain.cmOfWheelDeg(wheelDeg));
+  }
+
+  /** The motion state (position, intended heading, spin), to restore a motion segment's start. */
+  function saveMotion() {
+    return { xi, yi, hm, spin };
+  }
+
+  function restoreMotion(saved) {
+    xi = saved.xi;
+    yi = saved.yi;
+    hm = saved.hm;
+    faceSpin(saved.spin);
   }
 
   /** The ultrasonic reading; `exact` leaves the noise out (and draws nothing from the generator). */
@@ -226,9 +280,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     noisy,
     visits,
     matter,
-    get pose() { return { x: xi / FIXED, y: yi / FIXED, heading: hm / MILLI }; },
+    /** Where the robot is and faces (the physical heading, whole spin degrees from the start heading). */
+    get pose() { return { x: xi / FIXED, y: yi / FIXED, heading: physicalHeading() }; },
     set pose(pose) { setPose(pose); },
-    /** The pose as exact integers (fixed-point), for equality tests. */
+    /** The pose as exact integers (fixed-point, intended heading), for equality tests. */
     poseKey: () => [xi, yi, hm],
     /** The same, written into out[0..2] (no allocation, for the cycle detector). */
     readPoseKey(out) { out[0] = xi; out[1] = yi; out[2] = hm; },
@@ -236,6 +291,11 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     drive,
     driveUntilBump,
     rotate,
+    spinWheels,
+    driveWheels,
+    saveMotion,
+    restoreMotion,
+    driveTrain,
     reset,
     distanceCm,
     bumped,
@@ -263,7 +323,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       };
     },
     /** Moves the matter-js robot body to the current pose (for engine-based views and tests). */
-    syncBody() { placeRobot(matter.robot, xi / FIXED, yi / FIXED, hm / MILLI); return matter.robot; },
+    syncBody() { placeRobot(matter.robot, xi / FIXED, yi / FIXED, physicalHeading()); return matter.robot; },
   };
 }
 

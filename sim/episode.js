@@ -8,7 +8,7 @@ const { createWorld } = require('./world');
 const { makeProfile } = require('./profile');
 const { createRng } = require('./rng');
 const { mazeFitness, codelengthOfNonZero } = require('./metrics');
-const { MOVED, BUMPED } = require('./motion-codes');
+const { PRESSED } = require('./motion-codes');
 const { getArena } = require('./arenas');
 
 // Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
@@ -105,8 +105,11 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       const code = name === 'forward-until-bump'
         ? driveUntilBump(profile.forwardUntilBumpMaxCm)
         : drive(name === 'forward' ? profile.stepLengthCm : -profile.stepLengthCm);
-      moving = (code & MOVED) !== 0;
-      return MOVE | (code & BUMPED ? BUMP : 0);
+      // What the robot's front bumper feels (its touch sensor, the thesis's bump-data) is both the
+      // bump and the end of `moving?`: a robot cannot tell a blocked backward move from a free one.
+      const pressed = (code & PRESSED) !== 0;
+      moving = !pressed;
+      return MOVE | (pressed ? BUMP : 0);
     }
     moving = false;
     if (name === 'left' || name === 'right' || name === 'turn-around') {

@@ -6,7 +6,7 @@
 // one cell ahead. Pure integer state: the evolver's fast path.
 const { readingOf, createColourClassifier } = require('./colour-sensor');
 const { createRng } = require('./rng');
-const { MOVED, BUMPED } = require('./motion-codes');
+const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
 
 const WALL = 1;
 const FOOD = 2;
@@ -75,7 +75,8 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     if (cm === 0) return 0;
     const d = cm < 0 ? (dir + 2) % 4 : dir;
     const next = neighbour(x, y, d);
-    if (next < 0 || cells[next] === WALL) return BUMPED;
+    // Blocked going forwards, the front bumper meets the wall; going backwards nothing feels it.
+    if (next < 0 || cells[next] === WALL) return cm > 0 ? BUMPED | PRESSED : BUMPED;
     x = next % width;
     y = (next - x) / width;
     if (food[next] === 1) {
@@ -94,7 +95,8 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   function driveUntilBump(maxCm) {
     let moved = 0;
     for (let n = Math.floor(maxCm / arena.cellSize); n > 0; n -= 1) {
-      if (drive(1) & BUMPED) return moved | BUMPED;
+      const code = drive(1);
+      if (code & BUMPED) return moved | code;
       moved = MOVED;
     }
     return moved;

@@ -6,6 +6,7 @@
 const BUCKET_CM = 20;
 const NEAR_CELL_CM = 5; // cells of the near-segment lists that answer short sweeps
 const NO_HIT = Infinity;
+const BEAM_HALF_WIDTH_CM = 0.5; // the ultrasonic beam's half-width where it meets a wall's end (see rayHit)
 
 function pointSegmentDistance(px, py, ax, ay, bx, by) {
   const ex = bx - ax;
@@ -55,15 +56,20 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const bx = new Float64Array(count);
   const by = new Float64Array(count);
   const visible = new Uint8Array(count);
+  const beamMargin = new Float64Array(count); // BEAM_HALF_WIDTH_CM as a fraction of the segment's length
   const buckets = Array.from({ length: cols * rows }, () => []);
   const colOf = (x) => Math.min(cols - 1, Math.max(0, Math.floor((x - minX) / BUCKET_CM)));
   const rowOf = (y) => Math.min(rows - 1, Math.max(0, Math.floor((y - minY) / BUCKET_CM)));
 
   segments.forEach((s, i) => {
     ax[i] = s.ax; ay[i] = s.ay; bx[i] = s.bx; by[i] = s.by; visible[i] = s.visible ? 1 : 0;
-    // A segment goes into every bucket its bounding box touches (conservative, never misses).
-    for (let r = rowOf(Math.min(s.ay, s.by)); r <= rowOf(Math.max(s.ay, s.by)); r += 1) {
-      for (let c = colOf(Math.min(s.ax, s.bx)); c <= colOf(Math.max(s.ax, s.bx)); c += 1) buckets[r * cols + c].push(i);
+    const length = Math.hypot(s.bx - s.ax, s.by - s.ay);
+    beamMargin[i] = length > 0 ? BEAM_HALF_WIDTH_CM / length : 0;
+    // A segment goes into every bucket its bounding box (grown by the beam's margin) touches:
+    // conservative, never misses.
+    const m = BEAM_HALF_WIDTH_CM;
+    for (let r = rowOf(Math.min(s.ay, s.by) - m); r <= rowOf(Math.max(s.ay, s.by) + m); r += 1) {
+      for (let c = colOf(Math.min(s.ax, s.bx) - m); c <= colOf(Math.max(s.ax, s.bx) + m); c += 1) buckets[r * cols + c].push(i);
     }
   });
   const bucketLists = buckets.map((list) => Int32Array.from(list));
@@ -74,7 +80,12 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const stamp = new Uint32Array(count);
   let query = 0;
 
-  /** Distance along the unit ray (dx, dy) from (px, py) to the nearest visible segment, or Infinity. */
+  /**
+   * Distance along the unit ray (dx, dy) from (px, py) to the nearest visible segment, or Infinity.
+   * The segment counts BEAM_HALF_WIDTH_CM longer at each end: the sensor's beam has a width, so a
+   * ray running exactly along a wall's end still echoes (an ideal line would flip between hit and
+   * miss on a sub-millimetre pose difference).
+   */
   function rayHit(px, py, i, dx, dy) {
     const ex = bx[i] - ax[i];
     const ey = by[i] - ay[i];
@@ -84,7 +95,8 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     const wy = ay[i] - py;
     const t = (wx * ey - wy * ex) / denom;
     const u = (wx * dy - wy * dx) / denom;
-    return t >= 0 && u >= 0 && u <= 1 ? t : NO_HIT;
+    const margin = beamMargin[i];
+    return t >= 0 && u >= -margin && u <= 1 + margin ? t : NO_HIT;
   }
 
   /**

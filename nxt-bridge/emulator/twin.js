@@ -1,8 +1,11 @@
 'use strict';
 // The digital twin: the emulated brick's motors drive a robot in a sim arena and its sensors read
-// that arena. Every firmware ms the wheel angles of the profile's left/right motors become a
-// differential-drive motion (§7.4) applied to a sim world (createWorld's advance/rotate), and
-// the sensors read world.sense(). A wheel against a wall slips: the robot stays, the tacho counts.
+// that arena. The wheels' encoder counts (whole degrees, as the NXT's tacho) since the current
+// motion segment began become the body's pose: the world goes back to the segment's start and
+// spins by half the spin degrees, drives by the straight degrees and spins by the rest (the
+// midpoint rule of §7.4), so a finished move is one rounding from its start, exactly as the
+// simulator's one-shot move (sim/drive-train.js; docs/nxt.md "What same outcome means"). A wall
+// stops the body mid-move and the wheels slip; the sensors read the world during the move.
 //
 // The twin's sensors mirror the simulator's robot so a tethered run can match `evobot run`:
 // the colour sensor reads the spot one step ahead (the simulator's `colour-ahead?` patch), and
@@ -10,53 +13,57 @@
 // goal region (a real robot detects its goal with the colour sensor; see docs/nxt.md).
 const { OutputPort } = require('../constants');
 const { createRng } = require('../../sim/rng');
-
-const QUANTUM_CM = 1 / 1024; // motion is handed to the world in whole fixed-point units
-const QUANTUM_DEG = 1 / 1000;
+const { BUMPED } = require('../../sim/motion-codes');
+const { NxtLinkError } = require('../errors');
 
 /**
  * @param {{world: object, profile: object, noise?: {distanceCm?: number, colourRgb?: number}, seed?: number}} options
+ *   world: a continuous world (createWorld) with the twin's motion API (saveMotion, restoreMotion,
+ *   spinWheels, driveWheels; docs/sim.md)
  * @returns {{source, afterTick, devices, world}} pass as createFirmware({twin, devices: twin.devices})
  */
 function createTwin({ world, profile, noise = {}, seed = 1 }) {
+  if (world.kind !== 'continuous') {
+    throw new NxtLinkError(`the emulated NXT drives in continuous arenas only; '${world.arena.name}' is a ${world.kind} arena`, 'BAD_ARENA');
+  }
   const left = OutputPort[profile.ports.leftMotor];
   const right = OutputPort[profile.ports.rightMotor];
-  const wheelCmPerDeg = (Math.PI * (profile.wheelDiameterMm / 10)) / 360;
-  const trackCm = profile.trackWidthMm / 10;
   const rng = createRng(seed);
   const jitter = (amount) => (amount > 0 ? (2 * rng.next() - 1) * amount : 0);
-  let last = null;
-  let travel = 0; // cm and degrees not yet handed to the world (less than one quantum)
-  let turn = 0;
-
-  function quantised(value, quantum) {
-    return Math.trunc(value / quantum) * quantum;
-  }
+  let last = null; // wheel angles after the previous tick
+  let segment = null; // the running motion: encoder counts and world motion state at its start
+  let pushing = false; // driving forwards, a wall stops the body: the bumper is pressed against it
 
   function afterTick(outputs) {
     const positions = outputs.positions();
     if (!last) last = positions;
-    const dL = (positions[left] - last[left]) * wheelCmPerDeg;
-    const dR = (positions[right] - last[right]) * wheelCmPerDeg;
+    const turned = positions[left] !== last[left] || positions[right] !== last[right];
+    if (!turned) {
+      segment = null;
+      pushing = false;
+      return;
+    }
+    if (!segment) {
+      segment = { left: Math.round(last[left]), right: Math.round(last[right]), start: world.saveMotion() };
+    }
     last = positions;
-    if (dL === 0 && dR === 0) return;
-    travel += (dL + dR) / 2;
-    turn += ((dR - dL) / trackCm) * (180 / Math.PI);
-    // Rotate by half the turn, move, rotate the rest: the midpoint rule of §7.4.
-    const first = quantised(turn / 2, QUANTUM_DEG);
-    if (first !== 0) world.rotate(first);
-    turn -= first;
-    const move = quantised(travel, QUANTUM_CM);
-    if (move !== 0) world.advance(move);
-    travel -= move;
-    const second = quantised(turn, QUANTUM_DEG);
-    if (second !== 0) world.rotate(second);
-    turn -= second;
+    const dL = Math.round(positions[left]) - segment.left;
+    const dR = Math.round(positions[right]) - segment.right;
+    const straight = (dL + dR) / 2;
+    const spin = (dR - dL) / 2; // right wheel forwards turns the body left (positive)
+    world.restoreMotion(segment.start);
+    if (spin !== 0) world.spinWheels(spin / 2);
+    const code = straight !== 0 ? world.driveWheels(straight) : 0;
+    if (spin !== 0) world.spinWheels(spin - spin / 2);
+    pushing = straight > 0 && (code & BUMPED) !== 0;
   }
 
   const clampByte = (v) => Math.max(0, Math.min(255, Math.round(v)));
   const source = {
-    touch: () => world.sense().bump,
+    // While the wheels turn, the bumper is pressed only once a wall stops the body (not as the body
+    // passes within the bumper's range: a robot stopping there would stop short of the simulator's
+    // pose); at rest it reads the world.
+    touch: () => (segment ? pushing : world.sense().bump),
     colourRgb() {
       const { r, g, b } = world.sense().colourAhead;
       const n = noise.colourRgb || 0;

@@ -25,7 +25,7 @@ describe('the thesis programs in every maze', () => {
     });
   }
 
-  test.each([[1, 166], [2, 321], [3, 292]])('the Maze %i solution reaches its own goal (in %i steps)', (n, steps) => {
+  test.each([[1, 167], [2, 321], [3, 292]])('the Maze %i solution reaches its own goal (in %i steps)', (n, steps) => {
     const r = runEpisode({ program: example(`maze${n}-solution`), arena: `maze${n}`, steps: 600 });
     expect(r).toMatchObject({ goalReached: true, steps });
     expect(r.fitness.maze).toBe((600 - steps) - 5 * r.obstaclesDetected + 5000 - 2 * r.turns);
@@ -79,6 +79,7 @@ describe('cycle detection changes nothing but the speed', () => {
   const cases = [
     ['maze1-solution', 'maze2'], ['maze2-solution', 'maze1'], ['maze3-solution', 'maze1'],
     ['listing-5-5', 'colour'], ['listing-5-7', 'colour'], ['subsumption-roamer', 'colour'], ['line-follower', 'line'],
+    ['subsumption-roamer', 'maze1'], ['santa-fe-ant', 'maze3'],
   ];
   test.each(cases)('%s in %s: extrapolated result equals the step-by-step one', (name, arena) => {
     const fast = runEpisode({ program: example(name), arena, steps: 1000, trace: true });
@@ -144,8 +145,9 @@ describe('episode ends and start poses', () => {
       boundary: { colour: 'red' }, goal: { shape: 'rect', x: 60, y: 0, w: 40, h: 30 }, start: [{ x: 20, y: 15, heading: 0 }],
     });
     const r = runEpisode({ program: parse('forward'), arena, steps: 300 });
-    expect(r).toMatchObject({ goalReached: true, steps: 8, moves: 8 }); // 20 + 8·5 = 60
-    expect(r.fitness.maze).toBe(300 - 8 + 5000);
+    // A step is 143 whole wheel degrees, 4.992 cm: 20 + 8 steps = 59.93, the 9th enters at 60.
+    expect(r).toMatchObject({ goalReached: true, steps: 9, moves: 9 });
+    expect(r.fitness.maze).toBe(300 - 9 + 5000);
   });
 
   test('seeds pick among several start poses', () => {

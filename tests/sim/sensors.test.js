@@ -2,6 +2,10 @@
 const { validateArena } = require('../../sim/arenas');
 const { createWorld } = require('../../sim/world');
 const { makeProfile } = require('../../sim/profile');
+const { createDriveTrain } = require('../../sim/drive-train');
+const { MOVED, BUMPED, PRESSED } = require('../../sim/motion-codes');
+
+const STEP_CM = createDriveTrain(makeProfile()).straightCm(5); // 143 whole wheel degrees: 4.9916 cm
 
 // A 200 × 100 box: a wall whose left face is at x = 150, a patch of floor colours, a goal.
 function boxArena(overrides = {}) {
@@ -60,13 +64,35 @@ describe('motion, bump and goal', () => {
     expect(world.distanceCm()).toBe(0);
     world.rotate(180);
     expect(world.bumped()).toBe(false);
-    expect(world.advance(5)).toEqual({ moved: 5, bumped: false });
+    expect(world.advance(5)).toEqual({ moved: STEP_CM, bumped: false });
+  });
+
+  test('a bump is what the front bumper feels: a blocked backward move is none', () => {
+    const world = createWorld(boxArena());
+    world.pose = { x: 130, y: 25, heading: 180 };
+    expect(world.drive(-20)).toBe(MOVED | BUMPED); // backing into the wall at x = 150
+    expect(world.bumped()).toBe(false);
+    world.pose = { x: 130, y: 25, heading: 0 };
+    expect(world.drive(20)).toBe(MOVED | BUMPED | PRESSED);
+  });
+
+  test('a free forward move that ends within 1/32 cm of a wall presses the bumper', () => {
+    const world = createWorld(boxArena());
+    world.pose = { x: 150 - 8 - STEP_CM - 0.01, y: 25, heading: 0 };
+    expect(world.drive(5)).toBe(MOVED | PRESSED);
+    expect(world.bumped()).toBe(true);
+    world.pose = { x: 150 - 8 - STEP_CM - 0.1, y: 25, heading: 0 };
+    expect(world.drive(5)).toBe(MOVED);
+    expect(world.bumped()).toBe(false);
   });
 
   test('the body is a circle: grazing a wall end with its side blocks it', () => {
     const world = createWorld(boxArena({ walls: [{ shape: 'rect', x: 150, y: 0, w: 10, h: 30 }] }));
     world.pose = { x: 100, y: 36, heading: 0 }; // centre 6 cm below the wall's end, radius 8
     expect(world.distanceCm()).toBe(200 - 108); // the centre ray passes the wall's end to the boundary…
+    world.pose = { x: 100, y: 30.4, heading: 0 };
+    expect(world.distanceCm()).toBe(150 - 108); // the beam's 0.5 cm half-width still meets the wall's end
+    world.pose = { x: 100, y: 36, heading: 0 };
     expect(world.advance(100).bumped).toBe(true); // …but the body does not
     expect(world.pose.x).toBeLessThan(150);
   });
@@ -159,6 +185,6 @@ describe('seeded noise (off by default)', () => {
     expect(readings(7)).not.toEqual(readings(8));
     const quiet = createWorld(boxArena(), makeProfile(), { seed: 7 });
     quiet.advance(5);
-    expect(quiet.pose.x).toBe(25);
+    expect(quiet.pose.x).toBe(20 + Math.round(STEP_CM * 1024) / 1024);
   });
 });
