@@ -107,12 +107,19 @@ function createEvolvePanel(deps) {
   async function showSavedGallery(saved) {
     const ticket = ++lastRestore;
     if (state.running) return;
-    const restored = saved ? await replaySavedGallery(saved, sim) : { job: null, gallery: null };
+    let restored = { job: null, gallery: null };
+    let said = t(saved ? 'evGalleryRestored' : 'evIdle');
+    try {
+      if (saved) restored = await replaySavedGallery(saved, sim);
+    } catch (err) {
+      if (!err || !err.userFacing) throw err;
+      said = err.message; // the simulator could not replay a card: the settings still open
+    }
     if (ticket !== lastRestore || state.running) return;
     Object.assign(state, { job: restored.job, gallery: restored.gallery, result: null, compare: [], history: [] });
     $('ev-compare').hidden = true;
     $('ev-progress').value = 0;
-    $('ev-progress-text').textContent = t(saved ? 'evGalleryRestored' : 'evIdle');
+    $('ev-progress-text').textContent = said;
     drawChart();
     showGallery();
   }

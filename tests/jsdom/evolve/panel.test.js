@@ -204,4 +204,17 @@ describe('the last search\'s gallery in the project', () => {
     expect($('ev-gallery-count').textContent).toBe('');
     expect($('ev-export-sheet').disabled).toBe(true);
   });
+
+  test('a card the simulator cannot replay is said; the settings still open', async () => {
+    const sim = { run: async () => { throw Object.assign(new Error('The simulator stopped: arena maze1 is out of reach'), { userFacing: true }); } };
+    ({ panel, root, client, $ } = mountTestPanel({ sim }));
+    const saved = {
+      kind: 'evolve', goal: 'reach', grammarLabel: 'maze', seed: 0, replay: { arenas: ['maze1'], steps: 50, seed: 0, fitness: 'maze' },
+      top: [{ phenotype: 'forward', score: 1, found: null }], bottom: [],
+    };
+    await panel.showEvolution({ ...newProject().evolution, population: 33, gallery: saved });
+    expect($('ev-population').value).toBe('33');
+    expect($('ev-progress-text').textContent).toBe('The simulator stopped: arena maze1 is out of reach');
+    expect(scores('ev-top')).toEqual([]);
+  });
 });
