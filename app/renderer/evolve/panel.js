@@ -80,6 +80,7 @@ function createEvolvePanel(deps) {
    * @returns {Promise} settled when its saved gallery (if any) is replayed into the cards
    */
   function showEvolution(evolution) {
+    abandonSearch();
     form.querySelector(`input[name="ev-goal"][value="${goalOfFitness(evolution.fitness)}"]`).checked = true;
     for (const box of form.querySelectorAll('input[name="ev-arena"]')) box.checked = evolution.arenas.includes(box.value);
     useGrammar(evolution.grammar);
@@ -315,12 +316,32 @@ function createEvolvePanel(deps) {
     $('ev-go').disabled = true;
     $('ev-stop').disabled = false;
     root.classList.add('running');
+    const ticket = ++searchTicket;
+    const current = () => ticket === searchTicket;
+    const ended = (message) => {
+      if (current()) finish(message);
+      else $('ev-go').disabled = false; // an abandoned search has stopped: the worker is free again
+    };
     state.running = client.start(job, {
-      onProgress,
-      onBest: (m) => watch(m.episode, m.phenotype, t('evBestSoFar', { score: formatScore(m.fitness), name: scoreName() })),
-      onDone: finish,
-      onError: finish,
+      onProgress: (event) => current() && onProgress(event),
+      onBest: (m) => current() && watch(m.episode, m.phenotype, t('evBestSoFar', { score: formatScore(m.fitness), name: scoreName() })),
+      onDone: ended,
+      onError: ended,
     });
+  }
+
+  let searchTicket = 0;
+  /**
+   * Another project was opened while a search ran: the search belonged to the project that was
+   * closed, so it stops and its results go nowhere (they must not land in the new project).
+   */
+  function abandonSearch() {
+    if (!state.running) return;
+    searchTicket += 1;
+    state.running.stop();
+    state.running = null;
+    $('ev-stop').disabled = true;
+    root.classList.remove('running');
   }
 
   function stop() {

@@ -68,6 +68,28 @@ test('an error from the worker ends the run and is shown', () => {
   expect($('ev-start-mine').getAttribute('aria-invalid')).toBe('true');
 });
 
+test('opening another project while a search runs stops it, and its results never land in the new project', async () => {
+  const edits = jest.fn();
+  panel.onEvolutionChange(edits);
+  $('ev-go').click();
+  const abandoned = client.handlers;
+  const opened = newProject().evolution;
+  await panel.showEvolution({ ...opened, population: 77 });
+  expect(client.stops).toBe(1);
+  expect($('ev-stop').disabled).toBe(true);
+  expect($('ev-go').disabled).toBe(true); // until the worker has really stopped
+  abandoned.onProgress({ type: 'generation', run: 0, generation: 4, best: 9, mean: 1, elapsed: 1 });
+  expect(panel.state.history).toHaveLength(0);
+  abandoned.onDone({ type: 'done', result: { history: [], cancelled: true }, gallery: { top: [], bottom: [] } });
+  expect(edits).not.toHaveBeenCalled();
+  expect(panel.state.gallery).toBeNull();
+  expect($('ev-population').value).toBe('77');
+  expect($('ev-go').disabled).toBe(false);
+  $('ev-go').click();
+  expect(client.started).toHaveLength(2);
+  expect(client.started[1].settings.population).toBe(77);
+});
+
 describe('the panel and the project\'s evolution section', () => {
   const checkedArenas = () => [...root.querySelectorAll('input[name="ev-arena"]:checked')].map((b) => b.value);
   const chosen = {
