@@ -2,7 +2,7 @@
 // The grammar of "use the blocks in my toolbox": given what a toolbox offers, in the language's
 // own words, a GE grammar that derives only programs made of those words. Argument kinds come
 // from the primitives table, so a new primitive needs no change here. The app turns its toolbox
-// blocks into these words (app/renderer/evolve/toolbox-grammar.js); this module knows no blocks.
+// blocks into these words (blocks/level-grammar.js); this module knows no blocks.
 const { primitive } = require('../lang/primitives');
 const { grammarFromObject } = require('./grammar');
 const { GrammarError } = require('./errors');

@@ -11,7 +11,7 @@ const { loadGrammar, loadArena, readable, writeResults } = require('../../evolve
 const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 const { LEVELS } = require('../../blocks/toolbox');
 // The app's "use the blocks in my toolbox" grammar, so a run exported from the app can be redone here.
-const { toolboxGrammar } = require('../../app/renderer/evolve/toolbox-grammar');
+const { levelGrammar } = require('../../blocks/level-grammar');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 
@@ -56,7 +56,7 @@ async function run(argv, io) {
   if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (Boolean(options.grammar) === Boolean(options.toolbox)) throw new UsageError(`give one of --grammar <file|name> or --toolbox ${LEVELS.join('|')}`);
   const fitness = fitnessFrom(options, loadArena, {});
-  const grammar = options.toolbox ? toolboxGrammar(options.toolbox).grammar : loadGrammar(options.grammar);
+  const grammar = options.toolbox ? levelGrammar(options.toolbox).grammar : loadGrammar(options.grammar);
   const settings = { ...settingsFrom(options), grammar, fitness };
   if (options.start) {
     if (!fs.existsSync(options.start)) throw new UsageError(`--start: no such program file '${options.start}'`);

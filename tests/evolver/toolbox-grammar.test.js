@@ -137,7 +137,7 @@ test.each([
 });
 
 describe('evobot evolve --toolbox', () => {
-  const { toolboxGrammar: levelGrammar } = require('../../app/renderer/evolve/toolbox-grammar');
+  const { levelGrammar } = require('../../blocks/level-grammar');
 
   test('evolves with the level\'s toolbox grammar: every program found uses only that toolbox\'s words', async () => {
     const r = await cli(['evolve', '--toolbox', 'beginner', '--arena', 'maze2', '--fitness', 'maze', '--generations', '2',

@@ -52,7 +52,7 @@ function withHoles(ast, locked) {
  * blocks fixed and its holes left to evolution.
  * @param {Object} ast the workspace program (nodes carry block ids)
  * @param {Object} workspaceJson the workspace (where the lock marks are)
- * @param {{start, rules}} toolboxObject the toolbox grammar object (toolbox-grammar.js)
+ * @param {{start, rules}} toolboxObject the toolbox grammar object (blocks/level-grammar.js)
  */
 function lockedGrammarText(ast, workspaceJson, toolboxObject) {
   const locked = lockedBlockIds(workspaceJson);

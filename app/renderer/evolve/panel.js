@@ -6,7 +6,7 @@ const { parse, print } = require('../../../lang');
 const { listArenas } = require('../../../sim/arenas');
 const { PANEL_HTML } = require('./panel-markup');
 const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, goalOfFitness, readEvolutionForm } = require('./settings');
-const { toolboxGrammar } = require('./toolbox-grammar');
+const { levelGrammar } = require('../../../blocks/level-grammar');
 const { lockedGrammarText } = require('./locks');
 const { drawFitnessChart, drawHistogram } = require('./chart');
 const { renderCards, formatScore, savedGallery, replaySavedGallery } = require('./gallery');
@@ -52,7 +52,7 @@ function createEvolvePanel(deps) {
     state.grammarName = name;
     state.grammarEdited = false;
     grammarSelect.value = name;
-    $('ev-grammar-text').value = name === 'toolbox' ? toolboxGrammar(deps.level()).text : shippedGrammars[name];
+    $('ev-grammar-text').value = name === 'toolbox' ? levelGrammar(deps.level()).text : shippedGrammars[name];
   }
 
   const showDurationLabel = () => { $('ev-duration-label').textContent = t('evDurations')[Number($('ev-duration').value)]; };
@@ -182,7 +182,7 @@ function createEvolvePanel(deps) {
     let grammarText = $('ev-grammar-text').value;
     if (state.mode === 'evolve' && $('ev-use-locks').checked) {
       const ast = myProgram();
-      grammarText = lockedGrammarText(ast, deps.workspaceJson(), toolboxGrammar(deps.level()).object);
+      grammarText = lockedGrammarText(ast, deps.workspaceJson(), levelGrammar(deps.level()).object);
     }
     const values = Object.fromEntries(Object.keys(EXPERT_FIELDS).map((key) => [key, $(`ev-${key}`).value]));
     return buildJob({

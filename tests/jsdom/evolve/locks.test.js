@@ -4,7 +4,7 @@
 const lang = require('../../../lang');
 const { mapGenome, parseGrammar } = require('../../../evolver');
 const { astToWorkspace, workspaceToAst } = require('../../../blocks');
-const { toolboxGrammarObject } = require('../../../app/renderer/evolve/toolbox-grammar');
+const { levelGrammarObject } = require('../../../blocks/level-grammar');
 const { lockedGrammarText, lockedBlockIds, LOCK_MARK } = require('../../../app/renderer/evolve/locks');
 const { FieldError } = require('../../../app/renderer/evolve/settings');
 
@@ -40,7 +40,7 @@ function phenotypes(text, count = 60) {
   return out;
 }
 
-const beginner = toolboxGrammarObject('beginner');
+const beginner = levelGrammarObject('beginner');
 
 test('a locked ifelse with an empty branch: every derivation keeps it and fills only the branch', () => {
   const { json, ast } = workspaceWithLocks('ifelse obstacle-ahead? [ ] [ forward ]\nbackward', (s) => s.type === 'IfElse' || s.name === 'forward');

@@ -1,11 +1,11 @@
 'use strict';
 // "Use the blocks in my toolbox": every program the generated grammar derives parses, opens as
 // blocks that are all in the toolbox (or the shadows its entries carry), and reads back the same.
-const lang = require('../../../lang');
-const { mapGenome } = require('../../../evolver');
-const { createRandom } = require('../../../evolver/random');
-const { astToWorkspace, workspaceToAst } = require('../../../blocks');
-const { toolboxGrammar, offeredWords, offeredBlockTypes } = require('../../../app/renderer/evolve/toolbox-grammar');
+const lang = require('../../lang');
+const { mapGenome } = require('../../evolver');
+const { createRandom } = require('../../evolver/random');
+const { astToWorkspace, workspaceToAst } = require('../../blocks');
+const { levelGrammar, offeredWords, offeredBlockTypes } = require('../../blocks/level-grammar');
 
 function blockTypesOf(workspaceJson) {
   const blocks = [];
@@ -35,7 +35,7 @@ function derivations(grammar, count, seed) {
 }
 
 describe.each(['beginner', 'expert'])('the %s toolbox grammar', (level) => {
-  const { grammar, text } = toolboxGrammar(level);
+  const { grammar, text } = levelGrammar(level);
   const offered = offeredBlockTypes(level);
   const programs = derivations(grammar, 300, level.length);
 
@@ -60,15 +60,15 @@ describe.each(['beginner', 'expert'])('the %s toolbox grammar', (level) => {
   });
 
   test('its BNF text (the teacher view) is the same grammar', () => {
-    const reparsed = require('../../../evolver').parseGrammar(text, { source: 'shown' });
+    const reparsed = require('../../evolver').parseGrammar(text, { source: 'shown' });
     const genome = [7, 200, 13, 99, 42, 5, 250, 31];
     expect(mapGenome(reparsed, genome, { maxWraps: 10 })).toEqual(mapGenome(grammar, genome, { maxWraps: 10 }));
   });
 });
 
 test('the beginner grammar leaves out what beginners cannot see; the expert one uses it', () => {
-  const beginner = toolboxGrammar('beginner').text;
-  const expert = toolboxGrammar('expert').text;
+  const beginner = levelGrammar('beginner').text;
+  const expert = levelGrammar('expert').text;
   for (const word of ["'if '", "'while '", "'turn-around'", "'left '<angle>", 'distance', "'not '"]) {
     expect(beginner).not.toContain(word);
     expect(expert).toContain(word);

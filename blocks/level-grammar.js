@@ -1,11 +1,12 @@
 'use strict';
 // "Use the blocks in my toolbox": the grammar of what the child can see at their toolbox level.
-// Read from the toolbox JSON (blocks/toolbox.js), so a block added to or removed from a level
-// changes the grammar with it. The blocks become language words here; the evolver's
-// toolbox-grammar.js builds the grammar from those words.
-const { toolbox, wordForBlockType, primitiveBlock } = require('../../../blocks');
-const { grammarFromObject, grammarToBnf } = require('../../../evolver');
-const { toolboxGrammarObject: grammarObjectOf, CONTROL_WORDS } = require('../../../evolver/toolbox-grammar');
+// Read from the toolbox JSON (toolbox.js), so a block added to or removed from a level changes
+// the grammar with it. The blocks become language words here; the evolver's toolbox-grammar.js
+// builds the grammar from those words. Used by the evolve panel and `evobot evolve --toolbox`.
+const { toolbox } = require('./toolbox');
+const { wordForBlockType, primitiveBlock } = require('./words');
+const { grammarFromObject, grammarToBnf } = require('../evolver');
+const { toolboxGrammarObject, CONTROL_WORDS } = require('../evolver/toolbox-grammar');
 
 /** Every block type the toolbox of `level` offers, and the shadow blocks its entries carry. */
 function offeredBlockTypes(level) {
@@ -43,15 +44,15 @@ function offeredWords(level) {
  * @param {'beginner'|'expert'} level
  * @returns {{start: string, rules: Object<string, string[]>}}
  */
-function toolboxGrammarObject(level) {
-  return grammarObjectOf(offeredWords(level));
+function levelGrammarObject(level) {
+  return toolboxGrammarObject(offeredWords(level));
 }
 
 /** The toolbox grammar of a level, parsed, and as BNF text for the teacher's view. */
-function toolboxGrammar(level) {
-  const object = toolboxGrammarObject(level);
+function levelGrammar(level) {
+  const object = levelGrammarObject(level);
   const grammar = grammarFromObject(object, { source: `${level} toolbox` });
   return { object, grammar, text: grammarToBnf(grammar) };
 }
 
-module.exports = { toolboxGrammar, toolboxGrammarObject, offeredWords, offeredBlockTypes };
+module.exports = { levelGrammar, levelGrammarObject, offeredWords, offeredBlockTypes };
