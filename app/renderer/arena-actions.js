@@ -4,8 +4,14 @@
 const { getArena, parseArenaText } = require('../../sim/arenas');
 const { downloadBlob, readPickedFile } = require('./download');
 const { editArena } = require('./arena-editor');
+const { builtInArenaTitle } = require('./arena-titles');
 
-function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, elements, renderThumbnail, onArenaChanged, arenaView, titleOf }) {
+function createArenaActions({ doc, dialogs, t, language, toast, builtIn, currentArena, elements, renderThumbnail, onArenaChanged, arenaView, titleOf }) {
+  /** What the child sees an arena called: a built-in's title in the UI language, a custom arena's own. */
+  function shownTitle(arena) {
+    return arena === doc.project.arena.custom ? arena.title || arena.name : builtInArenaTitle(arena, language());
+  }
+
   function drawThumb(canvas, arena) {
     const ctx = canvas.getContext('2d');
     ctx.clearRect(0, 0, canvas.width, canvas.height);
@@ -14,7 +20,7 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
 
   function showCurrent() {
     const arena = currentArena();
-    elements.title.textContent = arena.title || arena.name;
+    elements.title.textContent = shownTitle(arena);
     drawThumb(elements.thumb, arena);
   }
 
@@ -27,7 +33,7 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
   async function pick() {
     const custom = doc.project.arena.custom;
     const tiles = builtIn.map((entry) => ({
-      label: entry.title || entry.name,
+      label: builtInArenaTitle(entry, language()),
       value: { name: entry.name, custom: null },
       pressed: !custom && doc.project.arena.name === entry.name,
       draw: (canvas) => drawThumb(canvas, getArena(entry.name)),
@@ -45,7 +51,7 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
     try {
       const arena = parseArenaText(await readPickedFile(file), file.name);
       choose(arena.name, arena);
-      toast(`${t('arenaImported')}: ${arena.title || arena.name}`);
+      toast(t('arenaImported', { title: arena.title || arena.name }));
     } catch (err) {
       if (!err.userFacing) throw err;
       dialogs.tell(t('importArena'), err.message);
@@ -64,7 +70,8 @@ function createArenaActions({ doc, dialogs, t, toast, builtIn, currentArena, ele
       dialogs.tell(t('editArena'), t('editorGridOnly'));
       return;
     }
-    const edited = await editArena({ dialogs, t, arena });
+    // The editor proposes "<title> (mine)": in the child's language for a built-in.
+    const edited = await editArena({ dialogs, t, arena: { ...arena, title: shownTitle(arena) } });
     if (edited) choose(edited.name, edited);
   }
 

@@ -23,9 +23,19 @@ function titleFromFile(file) {
   return words.charAt(0).toUpperCase() + words.slice(1);
 }
 
-function projectFromExample(example, arenaNames) {
-  if (example.kind === 'project') return parseProjectText(example.text, example.file);
-  return newProject({ title: titleFromFile(example.file), text: example.text, arena: arenaForExample(example, arenaNames) });
+/**
+ * The example's title in the UI language: the shipped examples have one in the catalogues
+ * (key example_<file stem>); any other keeps the title the host gave it (its first comment).
+ */
+function exampleTitle(example, t, has) {
+  const key = `example_${example.file.replace(/\.[a-z]+$/, '')}`;
+  return has(key) ? t(key) : example.title;
 }
 
-module.exports = { arenaForExample, projectFromExample, titleFromFile };
+/** A program example becomes a new project titled `title` (by default from its file name); a project example opens as it is. */
+function projectFromExample(example, arenaNames, title = titleFromFile(example.file)) {
+  if (example.kind === 'project') return parseProjectText(example.text, example.file);
+  return newProject({ title, text: example.text, arena: arenaForExample(example, arenaNames) });
+}
+
+module.exports = { arenaForExample, exampleTitle, projectFromExample, titleFromFile };

@@ -2,9 +2,13 @@
 // New, Open, Save, Save as, Examples and crash recovery, as the user sees them: dialogs,
 // confirmations before losing edits, and clear messages for files that cannot be opened.
 const { fileNameFor } = require('./project-format');
-const { projectFromExample } = require('./examples');
+const { exampleTitle, projectFromExample } = require('./examples');
 
-function createFileActions({ host, session, dialogs, t, toast, snapshot, loadProject, setTitle, arenaNames, blankProject }) {
+/**
+ * @param {{t, has: (key) => boolean, language: () => string}} deps.t, deps.has, deps.language the UI's words
+ *   (has: whether a message exists) and language (for dates)
+ */
+function createFileActions({ host, session, dialogs, t, has, language, toast, snapshot, loadProject, setTitle, arenaNames, blankProject }) {
   /** True when there is nothing unsaved, or the user agreed to leave it. */
   async function mayDiscard() {
     if (!session.state.dirty) return true;
@@ -26,7 +30,7 @@ function createFileActions({ host, session, dialogs, t, toast, snapshot, loadPro
     try {
       const project = await session.open(name);
       loadProject(project);
-      toast(`${t('open').replace('…', '')}: ${name}`);
+      toast(t('openedMsg', { name }));
     } catch (err) {
       report(err);
     }
@@ -37,20 +41,22 @@ function createFileActions({ host, session, dialogs, t, toast, snapshot, loadPro
     const [recent, all] = await Promise.all([host.call('projects.recent'), host.call('projects.list')]);
     const name = await dialogs.choose(t('openTitle'), [
       { heading: t('recent'), items: recent.map((n) => ({ label: n.replace(/\.evobot$/, ''), value: n })) },
-      { heading: t('allProjects'), items: all.map((f) => ({ label: f.name.replace(/\.evobot$/, ''), detail: new Date(f.modified).toLocaleString(), value: f.name })) },
+      { heading: t('allProjects'), items: all.map((f) => ({ label: f.name.replace(/\.evobot$/, ''), detail: new Date(f.modified).toLocaleString(language()), value: f.name })) },
     ], t('noProjects'));
     if (name) await openNamed(name);
   }
 
   async function writeAs(name) {
+    // Saving again under the open file's own name conflicts only when the file changed meanwhile.
+    const conflictText = t(name === session.state.fileName ? 'replaceChanged' : 'replaceExists', { name });
     try {
       await session.saveAs(snapshot(), name);
     } catch (err) {
       if (err.code !== 'conflict') throw err;
-      if (!(await dialogs.confirm(t('replaceTitle'), err.message, t('replaceText')))) return false;
+      if (!(await dialogs.confirm(t('replaceTitle'), conflictText, t('replaceText')))) return false;
       await session.saveAs(snapshot(), name, { overwrite: true });
     }
-    toast(`${t('saved')}: ${name}`);
+    toast(t('savedMsg', { name }));
     return true;
   }
 
@@ -69,13 +75,13 @@ function createFileActions({ host, session, dialogs, t, toast, snapshot, loadPro
     if (!session.state.fileName) return saveAs();
     try {
       await session.save(snapshot());
-      toast(`${t('saved')}: ${session.state.fileName}`);
+      toast(t('savedMsg', { name: session.state.fileName }));
     } catch (err) {
       if (err.code === 'conflict') {
         // The file changed on disk since it was opened: never overwrite it silently.
-        if (await dialogs.confirm(t('replaceTitle'), err.message, t('replaceText'))) {
+        if (await dialogs.confirm(t('replaceTitle'), t('replaceChanged', { name: session.state.fileName }), t('replaceText'))) {
           await session.saveAs(snapshot(), session.state.fileName, { overwrite: true });
-          toast(`${t('saved')}: ${session.state.fileName}`);
+          toast(t('savedMsg', { name: session.state.fileName }));
         }
         return;
       }
@@ -87,11 +93,11 @@ function createFileActions({ host, session, dialogs, t, toast, snapshot, loadPro
     if (!(await mayDiscard())) return;
     const list = await host.call('examples.list');
     const chosen = await dialogs.choose(t('examplesTitle'), [
-      { items: list.map((e) => ({ label: e.title, detail: e.file, value: e })) },
-    ], '–');
+      { items: list.map((e) => ({ label: exampleTitle(e, t, has), detail: e.file, value: e })) },
+    ], t('noExamples'));
     if (!chosen) return;
     try {
-      loadProject(projectFromExample(chosen, arenaNames));
+      loadProject(projectFromExample(chosen, arenaNames, exampleTitle(chosen, t, has)));
       session.replace(snapshot());
     } catch (err) {
       report(err);

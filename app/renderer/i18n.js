@@ -18,6 +18,8 @@ function createI18n(language = 'en') {
   };
   return {
     t,
+    /** True when the catalogues have this message (some texts, e.g. shipped examples' titles, are optional). */
+    has: (key) => key in CATALOGUES.en,
     get language() { return current; },
     setLanguage(next) {
       if (!CATALOGUES[next]) throw new Error(`unknown language '${next}'`);

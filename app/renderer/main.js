@@ -27,6 +27,15 @@ const { mountRobotPanel } = require('./robot/mount');
 
 const $ = (id) => document.getElementById(id);
 const PREFERENCES_KEY = 'evobot.preferences';
+// Accessible names the markup (index.html, evolve/panel-markup.js) gives in English only, with the
+// message each should follow: [selector, dataset marker (app's or the evolve panel's words), key].
+const UNMARKED_NAMES = [
+  ['.file-actions', 'i18nAria', 'projectActions'], ['#code-nxc', 'i18nAria', 'nxcCode'],
+  ['.run-controls', 'i18nAria', 'runControls'], ['.view-toggles', 'i18nAria', 'showToggles'],
+  ['#counters', 'i18nAria', 'countersName'], ['#btn-connect', 'i18nAria', 'connect'], ['#evolve-panel', 'i18nAria', 'evolve'],
+  ['#ev-grammar-text', 'evI18nAria', 'evGrammarTextName'], ['#ev-progress', 'evI18nAria', 'evProgressName'],
+  ['#ev-chart', 'evI18nAria', 'evChartName'], ['#ev-arena', 'evI18nAria', 'evReplayName'], ['#ev-histogram', 'evI18nAria', 'evHistogramName'],
+];
 
 function loadPreferences() {
   try {
@@ -192,7 +201,7 @@ function startApp() {
   }
 
   const arenaActions = createArenaActions({
-    doc, dialogs, t, toast, builtIn, currentArena,
+    doc, dialogs, t, language: () => i18n.language, toast, builtIn, currentArena,
     elements: { title: $('arena-title'), thumb: $('arena-pick-thumb'), file: $('arena-file') },
     renderThumbnail,
     onArenaChanged: programChanged,
@@ -201,7 +210,7 @@ function startApp() {
   });
 
   const fileActions = createFileActions({
-    host, session, dialogs, t, toast,
+    host, session, dialogs, t, has: i18n.has, language: () => i18n.language, toast,
     snapshot, loadProject,
     setTitle: (title) => { doc.project = { ...doc.project, title }; },
     arenaNames: builtIn.map((a) => a.name),
@@ -244,11 +253,15 @@ function startApp() {
   $('language-select').value = preferences.language;
   $('level-select').value = preferences.level;
   $('language-select').addEventListener('change', () => {
+    const untitled = t('untitled');
     i18n.setLanguage($('language-select').value);
+    // A project never named yet is called "Untitled" in the language of the moment.
+    if (!session.state.fileName && doc.project.title === untitled) doc.project = { ...doc.project, title: t('untitled') };
     i18n.apply(document);
     editor.setLanguage(i18n.language);
     runControls.relabel();
     renderArena(runControls.player);
+    arenaActions.showCurrent();
     showDocumentState(session.state);
     savePreferences();
   });
@@ -280,7 +293,7 @@ function startApp() {
   $('btn-arena-import').addEventListener('click', arenaActions.importFile);
   $('btn-arena-export').addEventListener('click', arenaActions.exportFile);
   host.on('menu', (command) => commands[command] && commands[command]());
-  host.on('disconnected', () => toast('The connection to the Evobot Studio host was lost; your work is autosaved up to the last change it received.', true));
+  host.on('disconnected', () => toast(t('hostLost'), true));
   window.addEventListener('keydown', (event) => {
     if (!(event.ctrlKey || event.metaKey) || window.evobotHost) return; // Electron's menu has these
     const key = event.key.toLowerCase();
@@ -309,6 +322,9 @@ function startApp() {
       programChanged();
     },
   });
+  for (const [selector, marker, key] of UNMARKED_NAMES) document.querySelector(selector).dataset[marker] = key;
+  i18n.apply(document);
+  evolve.relabel();
   $('language-select').addEventListener('change', () => evolve.relabel());
   // Its settings are part of the project: a change is an edit like any other (unsaved, autosaved).
   evolve.panel.onEvolutionChange((evolution) => {

@@ -4,6 +4,7 @@
 // the gallery. It only renders and asks: evolution runs in the worker, replays in the sim worker.
 const { parse, print } = require('../../../lang');
 const { listArenas } = require('../../../sim/arenas');
+const { builtInArenaTitle } = require('../arena-titles');
 const { PANEL_HTML } = require('./panel-markup');
 const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, goalOfFitness, readEvolutionForm } = require('./settings');
 const { levelGrammar } = require('../../../blocks/level-grammar');
@@ -33,14 +34,19 @@ function createEvolvePanel(deps) {
   const evolutionListeners = [];
 
   // Arenas: one checkbox each; the goal picks a sensible one.
-  for (const arena of listArenas()) {
+  const arenaLabels = listArenas().map((arena) => {
     const label = root.ownerDocument.createElement('label');
     label.className = 'ev-arena-choice';
     label.innerHTML = '<input type="checkbox" name="ev-arena"> <span></span>';
     label.firstChild.value = arena.name;
-    label.lastChild.textContent = arena.title;
     $('ev-arena-list').append(label);
-  }
+    return { arena, text: label.lastChild };
+  });
+  // Titled in the page's language (the app's i18n sets <html lang> before the panel relabels).
+  const labelArenas = () => {
+    for (const { arena, text } of arenaLabels) text.textContent = builtInArenaTitle(arena, root.ownerDocument.documentElement.lang);
+  };
+  labelArenas();
   const grammarSelect = $('ev-grammar');
   const grammarOptions = [['toolbox', t('evGrammarToolbox')], ...Object.keys(shippedGrammars).map((n) => [n, n]), ['file', t('evGrammarFile')]];
   for (const [value, text] of grammarOptions) grammarSelect.append(new Option(text, value));
@@ -411,6 +417,7 @@ function createEvolvePanel(deps) {
     relabel() {
       showDurationLabel();
       setMode(state.mode);
+      labelArenas();
       grammarSelect.options[0].textContent = t('evGrammarToolbox');
       grammarSelect.options[grammarSelect.options.length - 1].textContent = t('evGrammarFile');
     },

@@ -29,6 +29,8 @@ const WORDS = {
     evLock: 'Lock for evolution', evUnlock: 'Unlock for evolution',
     evHint: 'Press Evolve to let evolution write programs for you, or Connect to play them on a LEGO NXT.',
     evReachTip: 'Mazes are hard to solve by chance: build part of a way out, lock it (right-click a block), leave a branch empty and let evolution fill it in.',
+    evGrammarTextName: 'Grammar text', evProgressName: 'Progress', evChartName: 'Best and mean fitness per generation',
+    evReplayName: 'The behaviour replaying in the arena', evHistogramName: 'Histogram of the scores',
   },
   de: {
     evolve: 'Evolution', evTitle: 'Lass die Evolution ein Programm schreiben', evModeEvolve: 'Evolution', evModeExplore: 'Erkunden',
@@ -55,6 +57,8 @@ const WORDS = {
     evLock: 'Für die Evolution sperren', evUnlock: 'Für die Evolution freigeben',
     evHint: 'Drücke Evolution, dann schreibt die Evolution Programme für dich, oder Verbinden, um sie auf einem LEGO-NXT zu spielen.',
     evReachTip: 'Labyrinthe löst der Zufall kaum: Baue einen Teil des Wegs, sperre ihn (Rechtsklick auf einen Block), lass einen Zweig leer und die Evolution füllt ihn.',
+    evGrammarTextName: 'Grammatiktext', evProgressName: 'Fortschritt', evChartName: 'Beste und mittlere Fitness pro Generation',
+    evReplayName: 'Das Verhalten läuft in der Arena noch einmal ab', evHistogramName: 'Histogramm der Punktzahlen',
   },
   fr: {
     evolve: 'Évoluer', evTitle: "Laisse l'évolution écrire un programme", evModeEvolve: 'Évoluer', evModeExplore: 'Explorer',
@@ -81,6 +85,8 @@ const WORDS = {
     evLock: "Verrouiller pour l'évolution", evUnlock: "Déverrouiller pour l'évolution",
     evHint: "Appuie sur Évoluer : l'évolution écrit des programmes pour toi, ou sur Connecter pour les jouer sur un LEGO NXT.",
     evReachTip: "Le hasard résout rarement un labyrinthe : construis une partie du chemin, verrouille-la (clic droit sur un bloc), laisse une branche vide et l'évolution la remplira.",
+    evGrammarTextName: 'Texte de la grammaire', evProgressName: 'Progression', evChartName: 'Meilleure fitness et fitness moyenne par génération',
+    evReplayName: 'Le comportement rejoué dans l’arène', evHistogramName: 'Histogramme des scores',
   },
 };
 
