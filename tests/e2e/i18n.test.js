@@ -1,0 +1,151 @@
+'use strict';
+// The language switch, end to end in Chromium: after switching to German (then French) no
+// visible text and no accessible name on the page, in the Examples dialog, the arena picker,
+// the evolve panel or the robot panel is still one of our English strings or an English
+// built-in arena title.
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+const { CATALOGUES: APP } = require('../../app/renderer/i18n');
+const { WORDS: EVOLVE } = require('../../app/renderer/evolve/words');
+const { WORDS: ROBOT } = require('../../app/renderer/robot/words');
+const { listArenas } = require('../../sim/arenas');
+const BLOCKS_EN = require('../../blocks/msg/en.json');
+
+jest.setTimeout(180000);
+
+// Words that are the same in English and the other language (checked below to really be that
+// language's translation somewhere in our catalogues, so the list cannot hide a missing one).
+const SAME_WORD = {
+  de: ['Arena', 'Text', 'Pause', 'Fitness', 'OK', 'Start', 'Name', 'Linux', 'Windows', 'macOS', 'orange', 'cyan', 'magenta'],
+  fr: ['Expert', 'Pause', 'Obstacles', 'obstacles', 'Obstacle', 'Fitness', 'fitness', 'OK', 'distance', 'angle', 'Robot', 'robot',
+    'Port', 'Stop', 'Variables', 'Linux', 'Windows', 'macOS', 'orange', 'turquoise', 'cyan', 'violet', 'magenta'],
+};
+
+// English still shown by parts of the IDE outside this test's remit, reported to their owners.
+// Each must still be found (a fixed one fails the test until it is removed here).
+const PENDING = [
+  { owner: 'run-controls.js sets aria-valuetext to the speed id', pattern: /^page: instant \(aria-valuetext of input in #speed-input\)$/ },
+  { owner: 'evolve/panel-markup.js EXPERT_LABELS are English literals', pattern: /^evolvePanel: (Max steps|Seed) \(span in #ev-expert\)$/ },
+  { owner: 'robot/calibration.js lists the colour table\'s names untranslated', pattern: /^robotPanel: \w+ \(option of select in #rb-cal-colour\)$/ },
+];
+
+const textsOf = (value) => (Array.isArray(value) ? value : [value]).filter((v) => typeof v === 'string');
+const catalogueTexts = (catalogue) => Object.values(catalogue).flatMap(textsOf);
+
+/**
+ * Every English string of ours, as matchers of a whole shown text: a text with {slots} matches
+ * whatever fills them; a block message is shown in pieces around its %1 inputs.
+ */
+function englishMatchers() {
+  const escape = (s) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+  const ours = [APP.en, EVOLVE.en, ROBOT.en].flatMap(catalogueTexts).map((text) => text.trim()).filter(Boolean);
+  const blockPieces = catalogueTexts(BLOCKS_EN).flatMap((text) => text.split(/%\d+|%\{BKY_\w+\}/)).map((s) => s.trim()).filter(Boolean);
+  const titles = listArenas().map((arena) => arena.title);
+  return [...new Set([...ours, ...blockPieces, ...titles])].map((text) => ({
+    text,
+    pattern: new RegExp(`^${text.split(/\{\w+\}/).map(escape).join('.+')}$`, 's'),
+  }));
+}
+
+/** In the page: every visible text node and every visible element's accessible text, each with where it is. */
+function collectShownTexts(rootSelector) {
+  const root = document.querySelector(rootSelector);
+  const shown = (el) => el.checkVisibility({ checkOpacity: true, checkVisibilityCSS: true });
+  const where = (el) => {
+    const holder = el.closest('[id]');
+    return `${el.tagName.toLowerCase()}${el.className && typeof el.className === 'string' ? '.' + el.className.split(' ')[0] : ''} in #${holder ? holder.id : '?'}`;
+  };
+  const found = [];
+  const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const el = node.parentElement;
+    if (el && shown(el) && node.textContent.trim()) found.push({ text: node.textContent.trim(), where: where(el) });
+  }
+  for (const el of [root, ...root.querySelectorAll('*')]) {
+    if (!shown(el)) continue;
+    for (const attr of ['aria-label', 'title', 'alt', 'aria-valuetext']) {
+      const value = el.getAttribute(attr);
+      if (value && value.trim()) found.push({ text: value.trim(), where: `${attr} of ${where(el)}` });
+    }
+    if (el.tagName === 'SELECT') for (const option of el.options) found.push({ text: option.textContent.trim(), where: `option of ${where(el)}` });
+  }
+  return found;
+}
+
+describeInBrowser('the IDE in German and French', () => {
+  const matchers = englishMatchers();
+  let host;
+  let browser;
+  let page;
+  let pageErrors;
+
+  beforeAll(async () => {
+    host = await startWebHost(tempProjectsDir());
+    browser = await launchBrowser();
+    ({ page, errors: pageErrors } = await openApp(browser, host.url));
+    page.setDefaultTimeout(60000); // the whole suite runs beside this one on a slow machine
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+  });
+
+  /** The shown texts under rootSelector that are still English, as "text (where)". */
+  async function englishLeft(language, rootSelector) {
+    const allowed = new Set(SAME_WORD[language]);
+    const texts = await page.evaluate(collectShownTexts, rootSelector);
+    expect(texts.length).toBeGreaterThan(0);
+    return texts
+      .filter(({ text }) => !allowed.has(text) && !/^[\d\s.,:;%°×/+–·-]*$/.test(text))
+      .filter(({ text }) => matchers.some((m) => m.pattern.test(text)))
+      .map(({ text, where }) => `${text} (${where})`);
+  }
+
+  /** Opens the page's dialog with `button`, checks it, and closes it with Escape. */
+  async function englishInDialog(language, button) {
+    await page.locator(button).click();
+    await page.locator('#dialog[open]').waitFor();
+    const left = await englishLeft(language, '#dialog');
+    await page.keyboard.press('Escape');
+    await page.locator('#dialog:not([open])').waitFor({ state: 'attached' });
+    return left;
+  }
+
+  /** Opens a panel, shows its folded parts too, checks it, and closes it. */
+  async function englishInPanel(language, button, panelSelector, closeButton) {
+    await page.locator(button).click();
+    await page.locator(panelSelector).waitFor();
+    await page.evaluate((selector) => { for (const d of document.querySelectorAll(`${selector} details`)) d.open = true; }, panelSelector);
+    const left = await englishLeft(language, panelSelector);
+    await page.locator(closeButton).click();
+    await page.locator(panelSelector).waitFor({ state: 'hidden' });
+    return left;
+  }
+
+  test.each(Object.keys(SAME_WORD))('the same-word list for %s holds only words that language really uses', (language) => {
+    const translations = new Set([APP, EVOLVE, ROBOT].flatMap((c) => catalogueTexts(c[language])).concat(
+      catalogueTexts(require(`../../blocks/msg/${language}.json`)).flatMap((t) => t.split(/%\d+/)).map((s) => s.trim())));
+    expect(SAME_WORD[language].filter((word) => !translations.has(word))).toEqual([]);
+  });
+
+  test.each(['de', 'fr'])('in %s nothing shown is English', async (language) => {
+    await page.locator('#language-select').selectOption(language);
+    await page.waitForFunction((l) => document.documentElement.lang === l, language);
+    const left = {};
+    left.examples = await englishInDialog(language, '#btn-examples');
+    // A program as blocks, run to the end: block labels, counters and the end message are shown.
+    await page.locator('#btn-examples').click();
+    await page.locator('#dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
+    await page.locator('#speed-input').fill('6');
+    await page.locator('#btn-run').click();
+    await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+    left.page = await englishLeft(language, 'body');
+    left.arenaPicker = await englishInDialog(language, '#btn-arena-pick');
+    left.evolvePanel = await englishInPanel(language, '#btn-evolve', '#evolve-panel', '#ev-close');
+    left.robotPanel = await englishInPanel(language, '#btn-connect', '#robot-panel', '#rb-close');
+    const all = Object.entries(left).flatMap(([surface, texts]) => texts.map((text) => `${surface}: ${text}`));
+    expect(all.filter((text) => !PENDING.some((p) => p.pattern.test(text)))).toEqual([]);
+    expect(PENDING.filter((p) => !all.some((text) => p.pattern.test(text))).map((p) => p.owner)).toEqual([]);
+    expect(pageErrors).toEqual([]);
+  });
+});
