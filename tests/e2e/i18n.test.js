@@ -1,9 +1,11 @@
 'use strict';
 // The language switch, end to end in Chromium: after switching to German (then French) no
-// visible text and no accessible name on the page, in the Examples dialog, the arena picker,
-// the evolve panel or the robot panel is still one of our English strings or an English
-// built-in arena title.
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+// visible text and no accessible name on the page, in the Examples, Open, arena picker and
+// arena editor dialogs, the evolve panel or the robot panel is still one of our English
+// strings or an English built-in arena title, or the very text the same place shows in English.
+const fs = require('fs');
+const path = require('path');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
 const { CATALOGUES: APP } = require('../../app/renderer/i18n');
 const { WORDS: EVOLVE } = require('../../app/renderer/evolve/words');
 const { WORDS: ROBOT } = require('../../app/renderer/robot/words');
@@ -24,9 +26,19 @@ const SAME_WORD = {
 // Each must still be found (a fixed one fails the test until it is removed here).
 const PENDING = [
   { owner: 'run-controls.js sets aria-valuetext to the speed id', pattern: /^page: instant \(aria-valuetext of input in #speed-input\)$/ },
-  { owner: 'evolve/panel-markup.js EXPERT_LABELS are English literals', pattern: /^evolvePanel: (Max steps|Seed) \(span in #ev-expert\)$/ },
+  { owner: 'evolve/panel-markup.js EXPERT_LABELS are English literals', pattern: /^evolvePanel: [\w ]+ \(span in #ev-expert\)$/ },
+  {
+    owner: 'Blockly 13\'s own de/fr message files leave its new screen-reader names untranslated',
+    pattern: /^page: (Blocks workspace\.|\d+ stacks? of blocks|Open trash|Zoom in|Zoom out|Reset zoom) \(aria-label of \w+ in #/,
+  },
   { owner: 'robot/calibration.js lists the colour table\'s names untranslated', pattern: /^robotPanel: \w+ \(option of select in #rb-cal-colour\)$/ },
+  { owner: 'arena-editor.js lists the floor colours\' names untranslated', pattern: /^arenaEditor: \w+ \(option of select in #dialog\)$/ },
 ];
+
+// Data, not words: the same in every language (the brand, the languages' own names, file names,
+// grammar names, numbers and units).
+const DATA = ['Evobot Studio', 'English', 'Deutsch', 'Français', 'NXC', 'LEGO NXT', ...fs.readdirSync(path.join(ROOT, 'grammars')).map((f) => f.replace(/\.bnf$/, ''))];
+const DATA_PATTERN = /^[^\p{L}]*$|^[\d.,]+ ?(cm|mm|ms|s)$|^[\w-]+\.(txt|evobot|json|bnf)$/u;
 
 const textsOf = (value) => (Array.isArray(value) ? value : [value]).filter((v) => typeof v === 'string');
 const catalogueTexts = (catalogue) => Object.values(catalogue).flatMap(textsOf);
@@ -46,7 +58,10 @@ function englishMatchers() {
   }));
 }
 
-/** In the page: every visible text node and every visible element's accessible text, each with where it is. */
+/**
+ * In the page: every visible text node and every visible element's accessible text, each with
+ * where it is (for people) and its place in the DOM (the same element in another language).
+ */
 function collectShownTexts(rootSelector) {
   const root = document.querySelector(rootSelector);
   const shown = (el) => el.checkVisibility({ checkOpacity: true, checkVisibilityCSS: true });
@@ -54,19 +69,24 @@ function collectShownTexts(rootSelector) {
     const holder = el.closest('[id]');
     return `${el.tagName.toLowerCase()}${el.className && typeof el.className === 'string' ? '.' + el.className.split(' ')[0] : ''} in #${holder ? holder.id : '?'}`;
   };
+  const place = (el) => (el.id || !el.parentElement ? `#${el.id}` : `${place(el.parentElement)}>${[...el.parentElement.children].indexOf(el)}`);
   const found = [];
   const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
   for (let node = walker.nextNode(); node; node = walker.nextNode()) {
     const el = node.parentElement;
-    if (el && shown(el) && node.textContent.trim()) found.push({ text: node.textContent.trim(), where: where(el) });
+    if (el && shown(el) && node.textContent.trim()) {
+      found.push({ text: node.textContent.trim(), where: where(el), place: `${place(el)}/${[...el.childNodes].indexOf(node)}` });
+    }
   }
   for (const el of [root, ...root.querySelectorAll('*')]) {
     if (!shown(el)) continue;
     for (const attr of ['aria-label', 'title', 'alt', 'aria-valuetext']) {
       const value = el.getAttribute(attr);
-      if (value && value.trim()) found.push({ text: value.trim(), where: `${attr} of ${where(el)}` });
+      if (value && value.trim()) found.push({ text: value.trim(), where: `${attr} of ${where(el)}`, place: `${place(el)}@${attr}` });
     }
-    if (el.tagName === 'SELECT') for (const option of el.options) found.push({ text: option.textContent.trim(), where: `option of ${where(el)}` });
+    if (el.tagName === 'SELECT') {
+      [...el.options].forEach((option, i) => found.push({ text: option.textContent.trim(), where: `option of ${where(el)}`, place: `${place(el)}/option${i}` }));
+    }
   }
   return found;
 }
@@ -77,12 +97,14 @@ describeInBrowser('the IDE in German and French', () => {
   let browser;
   let page;
   let pageErrors;
+  let english;
 
   beforeAll(async () => {
     host = await startWebHost(tempProjectsDir());
     browser = await launchBrowser();
     ({ page, errors: pageErrors } = await openApp(browser, host.url));
     page.setDefaultTimeout(60000); // the whole suite runs beside this one on a slow machine
+    english = await visitEverySurface(); // what each place shows in English, to compare with
   });
 
   afterAll(async () => {
@@ -90,36 +112,50 @@ describeInBrowser('the IDE in German and French', () => {
     if (host) await host.stop();
   });
 
-  /** The shown texts under rootSelector that are still English, as "text (where)". */
-  async function englishLeft(language, rootSelector) {
-    const allowed = new Set(SAME_WORD[language]);
+  /** The shown texts under rootSelector. */
+  async function shownUnder(rootSelector) {
     const texts = await page.evaluate(collectShownTexts, rootSelector);
     expect(texts.length).toBeGreaterThan(0);
-    return texts
-      .filter(({ text }) => !allowed.has(text) && !/^[\d\s.,:;%°×/+–·-]*$/.test(text))
-      .filter(({ text }) => matchers.some((m) => m.pattern.test(text)))
-      .map(({ text, where }) => `${text} (${where})`);
+    return texts;
   }
 
-  /** Opens the page's dialog with `button`, checks it, and closes it with Escape. */
-  async function englishInDialog(language, button) {
+  /** Opens the page's dialog with `button`, reads it, and closes it with Escape. */
+  async function shownInDialog(button) {
     await page.locator(button).click();
     await page.locator('#dialog[open]').waitFor();
-    const left = await englishLeft(language, '#dialog');
+    const texts = await shownUnder('#dialog');
     await page.keyboard.press('Escape');
     await page.locator('#dialog:not([open])').waitFor({ state: 'attached' });
-    return left;
+    return texts;
   }
 
-  /** Opens a panel, shows its folded parts too, checks it, and closes it. */
-  async function englishInPanel(language, button, panelSelector, closeButton) {
+  /** Opens a panel, unfolds its folded parts too, reads it, and closes it. */
+  async function shownInPanel(button, panelSelector, closeButton) {
     await page.locator(button).click();
     await page.locator(panelSelector).waitFor();
     await page.evaluate((selector) => { for (const d of document.querySelectorAll(`${selector} details`)) d.open = true; }, panelSelector);
-    const left = await englishLeft(language, panelSelector);
+    const texts = await shownUnder(panelSelector);
     await page.locator(closeButton).click();
     await page.locator(panelSelector).waitFor({ state: 'hidden' });
-    return left;
+    return texts;
+  }
+
+  /** The same walk in whatever language is on: the shown texts of every surface. */
+  async function visitEverySurface() {
+    const shown = { examples: await shownInDialog('#btn-examples') };
+    // A program as blocks, run to the end: block labels, counters and the end message are shown.
+    await page.locator('#btn-examples').click();
+    await page.locator('#dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
+    await page.locator('#speed-input').fill('6');
+    await page.locator('#btn-run').click();
+    await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+    shown.page = await shownUnder('body');
+    shown.arenaPicker = await shownInDialog('#btn-arena-pick');
+    shown.arenaEditor = await shownInDialog('#btn-arena-edit');
+    shown.openDialog = await shownInDialog('#btn-open');
+    shown.evolvePanel = await shownInPanel('#btn-evolve', '#evolve-panel', '#ev-close');
+    shown.robotPanel = await shownInPanel('#btn-connect', '#robot-panel', '#rb-close');
+    return shown;
   }
 
   test.each(Object.keys(SAME_WORD))('the same-word list for %s holds only words that language really uses', (language) => {
@@ -131,18 +167,15 @@ describeInBrowser('the IDE in German and French', () => {
   test.each(['de', 'fr'])('in %s nothing shown is English', async (language) => {
     await page.locator('#language-select').selectOption(language);
     await page.waitForFunction((l) => document.documentElement.lang === l, language);
-    const left = {};
-    left.examples = await englishInDialog(language, '#btn-examples');
-    // A program as blocks, run to the end: block labels, counters and the end message are shown.
-    await page.locator('#btn-examples').click();
-    await page.locator('#dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
-    await page.locator('#speed-input').fill('6');
-    await page.locator('#btn-run').click();
-    await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
-    left.page = await englishLeft(language, 'body');
-    left.arenaPicker = await englishInDialog(language, '#btn-arena-pick');
-    left.evolvePanel = await englishInPanel(language, '#btn-evolve', '#evolve-panel', '#ev-close');
-    left.robotPanel = await englishInPanel(language, '#btn-connect', '#robot-panel', '#rb-close');
+    const shown = await visitEverySurface();
+    const allowed = new Set([...SAME_WORD[language], ...DATA]);
+    const left = Object.fromEntries(Object.entries(shown).map(([surface, texts]) => {
+      const unchanged = new Set(english[surface].map((e) => `${e.place}\n${e.text}`));
+      return [surface, texts
+        .filter(({ text }) => !allowed.has(text) && !DATA_PATTERN.test(text))
+        .filter(({ text, place }) => matchers.some((m) => m.pattern.test(text)) || unchanged.has(`${place}\n${text}`))
+        .map(({ text, where }) => `${text} (${where})`)];
+    }));
     const all = Object.entries(left).flatMap(([surface, texts]) => texts.map((text) => `${surface}: ${text}`));
     expect(all.filter((text) => !PENDING.some((p) => p.pattern.test(text)))).toEqual([]);
     expect(PENDING.filter((p) => !all.some((text) => p.pattern.test(text))).map((p) => p.owner)).toEqual([]);
