@@ -181,4 +181,14 @@ describeInBrowser('the IDE in German and French', () => {
     expect(PENDING.filter((p) => !all.some((text) => p.pattern.test(text))).map((p) => p.owner)).toEqual([]);
     expect(pageErrors).toEqual([]);
   });
+
+  test('a project not named yet is "untitled" in the language of the moment', async () => {
+    await page.locator('#btn-new').click();
+    await page.waitForFunction(() => window.evobotStudio.doc.project.program.text === '');
+    await page.locator('#language-select').selectOption('de');
+    await expect(page.locator('#project-name').textContent()).resolves.toBe(APP.de.untitled);
+    await page.locator('#language-select').selectOption('fr');
+    await expect(page.locator('#project-name').textContent()).resolves.toBe(APP.fr.untitled);
+    expect(pageErrors).toEqual([]);
+  });
 });
