@@ -75,6 +75,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let lastTravel = 0; // cm the last drive() covered (negative: backwards)
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
+  let stepReady = false; // stepMx/stepMy are for the current heading (computed when first needed)
 
   /** The physical heading in degrees: the start heading turned by the whole spin degrees. */
   function physicalHeading() {
@@ -93,8 +94,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       dirX = Math.cos(rad);
       dirY = -Math.sin(rad);
     }
-    stepMx = roundSymmetric(stepTravel * dirX * FIXED);
-    stepMy = roundSymmetric(stepTravel * dirY * FIXED);
+    stepReady = false;
     distanceCache = -1;
   }
 
@@ -130,6 +130,11 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     // The common case, a plain step with nothing near: the precomputed displacement. It is the
     // very number the general path below would compute (same operations, same order).
     if ((wanted === stepTravel || wanted === -stepTravel) && segments.nothingNear(xi / FIXED, yi / FIXED)) {
+      if (!stepReady) {
+        stepMx = roundSymmetric(stepTravel * dirX * FIXED);
+        stepMy = roundSymmetric(stepTravel * dirY * FIXED);
+        stepReady = true;
+      }
       xi += wanted < 0 ? -stepMx : stepMx;
       yi += wanted < 0 ? -stepMy : stepMy;
       lastTravel = wanted;
@@ -201,7 +206,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     xi = saved.xi;
     yi = saved.yi;
     hm = saved.hm;
-    faceSpin(saved.spin);
+    if (saved.spin !== spin) faceSpin(saved.spin); // the twin restores every ms: skip the trigonometry
+    else distanceCache = -1;
   }
 
   /** The ultrasonic reading; `exact` leaves the noise out (and draws nothing from the generator). */

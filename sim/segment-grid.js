@@ -23,20 +23,23 @@ function pointSegmentDistance(px, py, ax, ay, bx, by) {
  * could touch: those within reach of the cell centre plus half the cell diagonal.
  */
 function nearSegmentLists(segments, minX, minY, cols, rows, reach) {
-  const lists = new Array(cols * rows);
+  const near = Array.from({ length: cols * rows }, () => []);
   const limit = reach + (NEAR_CELL_CM * Math.SQRT2) / 2;
-  for (let r = 0; r < rows; r += 1) {
-    for (let c = 0; c < cols; c += 1) {
-      const cx = minX + (c + 0.5) * NEAR_CELL_CM;
-      const cy = minY + (r + 0.5) * NEAR_CELL_CM;
-      const near = [];
-      segments.forEach((s, i) => {
-        if (pointSegmentDistance(cx, cy, s.ax, s.ay, s.bx, s.by) <= limit) near.push(i);
-      });
-      lists[r * cols + c] = Int32Array.from(near);
+  // Only cells whose centre lies in the segment's bounding box grown by the limit can be near it.
+  const firstCell = (lo, origin) => Math.max(0, Math.ceil((lo - origin) / NEAR_CELL_CM - 0.5));
+  const lastCell = (hi, origin, count) => Math.min(count - 1, Math.floor((hi - origin) / NEAR_CELL_CM - 0.5));
+  segments.forEach((s, i) => {
+    const r1 = lastCell(Math.max(s.ay, s.by) + limit, minY, rows);
+    const c1 = lastCell(Math.max(s.ax, s.bx) + limit, minX, cols);
+    for (let r = firstCell(Math.min(s.ay, s.by) - limit, minY); r <= r1; r += 1) {
+      for (let c = firstCell(Math.min(s.ax, s.bx) - limit, minX); c <= c1; c += 1) {
+        const cx = minX + (c + 0.5) * NEAR_CELL_CM;
+        const cy = minY + (r + 0.5) * NEAR_CELL_CM;
+        if (pointSegmentDistance(cx, cy, s.ax, s.ay, s.bx, s.by) <= limit) near[r * cols + c].push(i);
+      }
     }
-  }
-  return lists;
+  });
+  return near.map((list) => Int32Array.from(list));
 }
 
 /**

@@ -53,6 +53,8 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
   const ultrasonic = { regs: createUltrasonicRegisters(), lastPing: -Infinity };
 
   const deviceAt = (port) => devices[port];
+  // Where the ultrasonic sensor is plugged in (the wiring is fixed for the brick's life).
+  const usPort = Object.keys(devices).find((p) => devices[p] === 'ultrasonic');
   const isValid = (port) => {
     const p = ports[port];
     if (now < p.invalidUntil) return false;
@@ -179,22 +181,22 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
   function tick() {
     now += 1;
     const regs = ultrasonic.regs;
-    const usPort = Object.keys(devices).find((p) => devices[p] === 'ultrasonic');
     if (usPort !== undefined && ports[usPort].type === T.LOWSPEED_9V && regs[US.REG_COMMAND] === US.CMD_CONTINUOUS &&
       now - ultrasonic.lastPing >= ULTRASONIC_PING_MS) {
       measureUltrasonic();
     }
-    ports.forEach((p, port) => {
-      if (p.ls.state !== 'busy' || now < p.ls.doneAt) return;
+    for (let port = 0; port < PORTS; port++) {
+      const p = ports[port];
+      if (p.ls.state !== 'busy' || now < p.ls.doneAt) continue;
       const rx = transfer(port, p.ls.tx, p.ls.rxLength);
       if (rx === null) {
         p.ls.state = 'error';
-        return;
+        continue;
       }
       // Bytes pile up in a 16-byte buffer until an LSREAD takes them (§2.3).
       p.ls.buffer = p.ls.buffer.concat(rx).slice(-Limits.LS_BUFFER);
       p.ls.state = 'idle';
-    });
+    }
   }
 
   /** Program start/stop (§7.5): every input back to NO_SENSOR. */

@@ -61,13 +61,12 @@ function createOutputs({ overshootDeg = 0 } = {}) {
     }
   }
 
-  /** The synchronised pair (§2.1): the lowest two running ports in SYNC mode; MotorOne is the lower. */
-  function syncPair() {
-    const synced = [];
-    motors.forEach((m, p) => {
-      if (m.speed !== 0 && (m.mode & OutputMode.REGULATED) && m.regulationMode === RegulationMode.MOTOR_SYNC) synced.push(p);
-    });
-    return synced.length >= 2 ? [synced[0], synced[1]] : null;
+  const synced = (m) => m.speed !== 0 && (m.mode & OutputMode.REGULATED) !== 0 && m.regulationMode === RegulationMode.MOTOR_SYNC;
+
+  /** The first running port in SYNC mode from `from` on, or −1 (no allocation: it runs every ms). */
+  function firstSynced(from) {
+    for (let p = from; p < PORTS; p++) if (synced(motors[p])) return p;
+    return -1;
   }
 
   function finish(m) {
@@ -89,12 +88,19 @@ function createOutputs({ overshootDeg = 0 } = {}) {
     return false;
   }
 
+  // Nothing commanded, nothing turning or coasting: most of the brick's milliseconds between moves.
+  const still = (m) => m.pending === null && m.speed === 0 && m.coastLeft <= 0;
+
   function tick() {
+    if (motors.every(still)) return;
     for (const m of motors) if (m.pending) apply(m);
-    const pair = syncPair();
-    const moved = new Set();
-    if (pair) {
-      const [one, two] = pair.map((p) => motors[p]);
+    // The synchronised pair (§2.1): the lowest two running ports in SYNC mode; MotorOne is the lower.
+    const first = firstSynced(0);
+    const twoPort = first < 0 ? -1 : firstSynced(first + 1);
+    const onePort = twoPort < 0 ? -1 : first;
+    if (onePort >= 0) {
+      const one = motors[onePort];
+      const two = motors[twoPort];
       const turn = Math.max(-100, Math.min(100, one.turnRatio));
       const slow = one.speed * (1 - Math.abs(turn) / 50);
       // Positive turn slows MotorOne; the limit is tested on the faster motor.
@@ -115,10 +121,10 @@ function createOutputs({ overshootDeg = 0 } = {}) {
         finish(leader);
         finish(follower);
       }
-      pair.forEach((p) => moved.add(p));
     }
-    motors.forEach((m, p) => {
-      if (moved.has(p)) return;
+    for (let p = 0; p < PORTS; p++) {
+      if (p === onePort || p === twoPort) continue; // the pair has moved
+      const m = motors[p];
       if (m.speed !== 0) {
         if (step(m, m.speed)) finish(m);
       } else if (m.coastLeft > 0) {
@@ -126,7 +132,7 @@ function createOutputs({ overshootDeg = 0 } = {}) {
         m.position += m.coastDirection * d;
         m.coastLeft -= d;
       }
-    });
+    }
   }
 
   /** GETOUTPUTSTATE's fields (§2). */
@@ -166,8 +172,8 @@ function createOutputs({ overshootDeg = 0 } = {}) {
 
   return {
     set, tick, state, resetPosition, resetCount, resetAll,
-    /** Continuous wheel angles in degrees (what the digital twin turns into motion). */
-    positions: () => motors.map((m) => m.position),
+    /** A wheel's continuous angle in degrees (what the digital twin turns into motion). */
+    positionOf: (port) => motors[port].position,
     /** Signed degrees per ms actually commanded (ActualSpeed in the IOMap is this × 100). */
     speedOf: (port) => motors[port].speed,
     isRunning: (port) => motors[port].speed !== 0,

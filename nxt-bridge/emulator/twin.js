@@ -30,31 +30,32 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
   const right = OutputPort[profile.ports.rightMotor];
   const rng = createRng(seed);
   const jitter = (amount) => (amount > 0 ? (2 * rng.next() - 1) * amount : 0);
-  let last = null; // wheel angles after the previous tick
+  let lastLeft = null; // wheel angles after the previous tick
+  let lastRight = null;
   let segment = null; // the running motion: encoder counts and world motion state at its start
   let pushing = false; // driving forwards, a wall stops the body: the bumper is pressed against it
 
   function afterTick(outputs) {
-    const positions = outputs.positions();
-    if (!last) last = positions;
-    const turned = positions[left] !== last[left] || positions[right] !== last[right];
-    if (!turned) {
+    const l = outputs.positionOf(left);
+    const r = outputs.positionOf(right);
+    if (lastLeft === null) [lastLeft, lastRight] = [l, r];
+    if (l === lastLeft && r === lastRight) {
       segment = null;
       pushing = false;
       return;
     }
-    if (!segment) {
-      segment = { left: Math.round(last[left]), right: Math.round(last[right]), start: world.saveMotion() };
-    }
-    last = positions;
-    const dL = Math.round(positions[left]) - segment.left;
-    const dR = Math.round(positions[right]) - segment.right;
+    if (!segment) segment = { left: Math.round(lastLeft), right: Math.round(lastRight), start: world.saveMotion() };
+    lastLeft = l;
+    lastRight = r;
+    const dL = Math.round(l) - segment.left;
+    const dR = Math.round(r) - segment.right;
     const straight = (dL + dR) / 2;
     const spin = (dR - dL) / 2; // right wheel forwards turns the body left (positive)
     world.restoreMotion(segment.start);
-    if (spin !== 0) world.spinWheels(spin / 2);
+    const first = straight === 0 ? spin : spin / 2; // with no translation one spin does it
+    if (first !== 0) world.spinWheels(first);
     const code = straight !== 0 ? world.driveWheels(straight) : 0;
-    if (spin !== 0) world.spinWheels(spin - spin / 2);
+    if (spin !== first) world.spinWheels(spin - first);
     pushing = straight > 0 && (code & BUMPED) !== 0;
   }
 

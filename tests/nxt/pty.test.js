@@ -151,9 +151,8 @@ function stopCli(child) {
 }
 
 withPty('the evobot nxt CLI', () => {
-  // 120 steps: at step 147 the simulated robot's ultrasonic ray runs exactly along a wall's edge
-  // (7 cm on the edge, 57 cm 0.03 cm beside it), so the real robot's sub-mm pose error flips
-  // `obstacle-ahead?` there (docs/nxt.md).
+  // The full default run (300 steps, the goal at step 292): sim and robot share the drive train,
+  // so every counter matches exactly (docs/nxt.md "What same outcome means").
   test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
     let exitCode;
@@ -164,23 +163,26 @@ withPty('the evobot nxt CLI', () => {
     }
     expect(exitCode).toBe(0);
     expect(fs.existsSync(info.path)).toBe(false); // the emulator removed its links
-  }, 90000);
+  }, 240000);
 
   async function playMazeIII(info) {
     expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
     const [tethered, simulated] = await Promise.all([
-      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--steps', '120', '--json',
-        '--send-spacing', '0', '--poll', '2', '--timeout', '5000']),
-      evobot(['run', '--arena', 'maze3', '--program', program, '--steps', '120', '--json']),
+      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--json',
+        '--send-spacing', '0', '--poll', '2', '--timeout', '10000']),
+      evobot(['run', '--arena', 'maze3', '--program', program, '--json']),
     ]);
     expect(tethered.stderr).toBe('');
     const nxt = JSON.parse(tethered.stdout);
     const sim = JSON.parse(simulated.stdout);
     for (const key of ['goalReached', 'steps', 'moves', 'turns', 'obstaclesDetected', 'bumps']) expect([key, nxt[key]]).toEqual([key, sim[key]]);
     expect(nxt.fitness.maze).toBe(sim.fitness.maze);
-    const [x, y] = sim.path[sim.path.length - 1];
-    expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(2);
+    expect(sim).toMatchObject({ goalReached: true, steps: 292 });
+    // The CLI reports odometry (RotationCount dead reckoning): within 0.5 cm and 0.5° of the simulated end pose.
+    const [x, y, heading] = sim.path[sim.path.length - 1];
+    expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(0.5);
+    expect(Math.abs(((nxt.pose.heading - heading + 540) % 360) - 180)).toBeLessThan(0.5);
   }
 
   test('nxt info, nxt list and a nxt drive script of Table 3.1 commands', async () => {

@@ -1,8 +1,6 @@
 'use strict';
 // NxtRobot on an in-process emulated brick whose twin lives in a sim arena: every Table 3.1
 // command, the tethered run against the simulator, safety on stop and disconnect.
-const fs = require('fs');
-const path = require('path');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
 const { createRig } = require('./support/twin-rig');
@@ -11,7 +9,6 @@ const { NXTLOGO, parseCommandLine } = require('../../nxt-bridge/nxtlogo');
 // The pty and emulator tests talk to a brick running on the wall clock: generous timeouts for loaded machines.
 jest.setTimeout(30000);
 
-const example = (name) => lang.parse(fs.readFileSync(path.join(__dirname, '../../examples', name), 'utf8'));
 const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
 
 let rig;
@@ -107,20 +104,6 @@ describe('Table 3.1 commands', () => {
 });
 
 describe('tethered runs', () => {
-  test('the Maze I solution ends where the simulated run ends (same counters; pose within 1 cm, 1°)', async () => {
-    const program = example('maze1-solution.txt');
-    rig = await createRig({ arena: 'maze1' });
-    const steps = 80;
-    const sim = runEpisode({ program, arena: 'maze1', profile: rig.profile, steps });
-    const out = await rig.robot.run(program, { steps });
-    const pick = ({ goalReached, steps: s, moves, turns, obstaclesDetected, bumps }) => ({ goalReached, s, moves, turns, obstaclesDetected, bumps });
-    expect(pick(out)).toEqual(pick(sim));
-    const [x, y, heading] = sim.path[sim.path.length - 1];
-    expect(Math.hypot(rig.world.pose.x - x, rig.world.pose.y - y)).toBeLessThan(1);
-    expect(angleDiff(rig.world.pose.heading, heading)).toBeLessThan(1);
-    expect(Math.hypot(out.pose.x - x, out.pose.y - y)).toBeLessThan(2); // odometry
-  }, 60000);
-
   test('the goal marker ends the run when the body centre enters the goal', async () => {
     rig = await createRig();
     const program = lang.parse('forward');

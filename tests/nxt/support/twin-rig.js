@@ -17,15 +17,17 @@ const BOX = validateArena({
   start: [{ x: 50, y: 50, heading: 0 }],
 }, 'box.json');
 
-async function createRig({ arena = BOX, speed = 50, firmware = {}, host = {}, robot: robotOptions = {} } = {}) {
+/** @param {{world?: object}} [options] world: an existing world of `arena` to reuse (it is reset) */
+async function createRig({ arena = BOX, speed = 50, firmware = {}, host = {}, robot: robotOptions = {}, replyTimeoutMs = 2000, world: reused } = {}) {
   const resolved = typeof arena === 'string' ? getArena(arena) : arena;
-  const profile = makeProfile();
-  const world = createWorld(resolved, profile, { seed: 0 });
+  const profile = reused ? reused.profile : makeProfile();
+  const world = reused || createWorld(resolved, profile, { seed: 0 });
+  world.reset({ seed: 0 });
   const twin = createTwin({ world, profile });
   const { transport, host: emulatorHost } = createEmulatedTransport({
     speed, ...host, firmwareOptions: { twin, devices: twin.devices, ...firmware },
   });
-  const link = createLink(transport, { sendSpacingMs: 0, replyTimeoutMs: 2000 });
+  const link = createLink(transport, { sendSpacingMs: 0, replyTimeoutMs });
   const robot = createNxtRobot(link, { profile, pollMs: 2, startPose: resolved.start[0], ...robotOptions });
   await robot.start();
   return { robot, link, world, transport, host: emulatorHost, profile, arena: resolved };
