@@ -149,6 +149,7 @@ describeInBrowser('the IDE in German and French', () => {
     await page.locator('#speed-input').fill('6');
     await page.locator('#btn-run').click();
     await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+    await page.evaluate(() => window.evobotStudio.Blockly.renderManagement.finishQueuedRenders()); // blocks drawn
     shown.page = await shownUnder('body');
     shown.arenaPicker = await shownInDialog('#btn-arena-pick');
     shown.arenaEditor = await shownInDialog('#btn-arena-edit');
