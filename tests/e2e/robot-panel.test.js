@@ -13,8 +13,9 @@ const {
 jest.setTimeout(90000);
 
 const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
-// 120 steps: the Maze III run passes a geometric tie at step 147 (docs/nxt.md, "same outcome").
-const STEPS = 120;
+// The full default budget: the Maze III solution reaches the goal at step 292, the robot exactly
+// as the simulator (they share the drive train: docs/nxt.md, "same outcome").
+const STEPS = 300;
 const SOLUTION = fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8');
 
 function startEmulator(args) {
@@ -99,8 +100,9 @@ describeInBrowser('the robot panel', () => {
     await connectByPort(info.path);
     await expect(page.locator('[data-monitor="battery"] dd').textContent()).resolves.toMatch(/\d\.\d\d V/);
     await panel().getByRole('button', { name: 'Play on robot' }).click();
-    await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden, null, { timeout: 60000 });
+    await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden, null, { timeout: 120000 });
     const expected = evobotRun('maze3', SOLUTION, STEPS);
+    expect(expected).toMatchObject({ goalReached: true, steps: 292 });
     const shown = await shownOutcome();
     const yesNo = (v) => (v ? 'yes' : 'no');
     expect(shown).toEqual({
@@ -125,11 +127,12 @@ describeInBrowser('the robot panel', () => {
     expect(ghost.simPoses).toBe(expected.steps + 1);
     expect(ghost.poses).toBeGreaterThan(expected.moves / 2);
     expect(ghost.drawn).toBeGreaterThan(500);
+    // Odometry (RotationCount dead reckoning) ends within 0.5 cm of the simulated end pose.
     const [x, y] = expected.path[expected.path.length - 1];
-    expect(Math.hypot(ghost.last.x - x, ghost.last.y - y)).toBeLessThan(2);
+    expect(Math.hypot(ghost.last.x - x, ghost.last.y - y)).toBeLessThan(0.5);
     if (process.env.UPDATE_SCREENSHOTS === '1') await page.screenshot({ path: path.join(ROOT, 'docs', 'screenshots', 'robot-maze3-played.png') });
     else await screenshot(page, 'robot-maze3-played');
-  });
+  }, 180000);
 
   test('drives with the arrow keys, prints the state to the log', async () => {
     const before = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath.length);
