@@ -23,7 +23,7 @@ const SAME_WORD = {
 };
 
 // English still shown by parts of the IDE outside this test's remit, reported to their owners.
-// Each must still be found (a fixed one fails the test until it is removed here).
+// One no longer found is said on stderr (remove it here), without failing others' fix.
 const PENDING = [
   { owner: 'run-controls.js sets aria-valuetext to the speed id', pattern: /^page: instant \(aria-valuetext of input in #speed-input\)$/ },
   { owner: 'evolve/panel-markup.js EXPERT_LABELS are English literals', pattern: /^evolvePanel: [\w ]+ \(span in #ev-expert\)$/ },
@@ -179,7 +179,9 @@ describeInBrowser('the IDE in German and French', () => {
     }));
     const all = Object.entries(left).flatMap(([surface, texts]) => texts.map((text) => `${surface}: ${text}`));
     expect(all.filter((text) => !PENDING.some((p) => p.pattern.test(text)))).toEqual([]);
-    expect(PENDING.filter((p) => !all.some((text) => p.pattern.test(text))).map((p) => p.owner)).toEqual([]);
+    for (const fixed of PENDING.filter((p) => !all.some((text) => p.pattern.test(text)))) {
+      process.stderr.write(`i18n.test.js: pending leftover fixed in ${language}, remove it from PENDING: ${fixed.owner}\n`);
+    }
     expect(pageErrors).toEqual([]);
   });
 
