@@ -27,15 +27,6 @@ const { mountRobotPanel } = require('./robot/mount');
 
 const $ = (id) => document.getElementById(id);
 const PREFERENCES_KEY = 'evobot.preferences';
-// Accessible names the markup (index.html, evolve/panel-markup.js) gives in English only, with the
-// message each should follow: [selector, dataset marker (app's or the evolve panel's words), key].
-const UNMARKED_NAMES = [
-  ['.file-actions', 'i18nAria', 'projectActions'], ['#code-nxc', 'i18nAria', 'nxcCode'],
-  ['.run-controls', 'i18nAria', 'runControls'], ['.view-toggles', 'i18nAria', 'showToggles'],
-  ['#counters', 'i18nAria', 'countersName'], ['#btn-connect', 'i18nAria', 'connect'], ['#evolve-panel', 'i18nAria', 'evolve'],
-  ['#ev-grammar-text', 'evI18nAria', 'evGrammarTextName'], ['#ev-progress', 'evI18nAria', 'evProgressName'],
-  ['#ev-chart', 'evI18nAria', 'evChartName'], ['#ev-arena', 'evI18nAria', 'evReplayName'], ['#ev-histogram', 'evI18nAria', 'evHistogramName'],
-];
 
 function loadPreferences() {
   try {
@@ -322,8 +313,8 @@ function startApp() {
       programChanged();
     },
   });
-  for (const [selector, marker, key] of UNMARKED_NAMES) document.querySelector(selector).dataset[marker] = key;
-  i18n.apply(document);
+  // evolve/mount.js names the panel's region once, in the language of the moment: the marker lets a switch rename it.
+  $('evolve-panel').dataset.evI18nAria = 'evolve';
   evolve.relabel();
   $('language-select').addEventListener('change', () => evolve.relabel());
   // Its settings are part of the project: a change is an edit like any other (unsaved, autosaved).

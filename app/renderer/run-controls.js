@@ -1,7 +1,7 @@
 'use strict';
 // Run, Pause, Step, Stop, Reset and speed: asks the simulator for the whole episode once, then
 // replays it through the player, one display frame at a time, highlighting the running block.
-const { createPlayer, SPEEDS } = require('./player');
+const { createPlayer } = require('./player');
 
 /**
  * @param {{sim, buttons: {run, step, stop, reset}, speedInput, speedLabel, t,
@@ -38,9 +38,10 @@ function createRunControls({ sim, buttons, speedInput, speedLabel, t, request, o
     buttons.stop.disabled = !(playing || player.state === 'paused');
     buttons.reset.disabled = player.state === 'empty' || player.state === 'ready';
     buttons.step.disabled = player.state === 'finished';
-    const speed = SPEEDS[player.speed];
-    speedLabel.textContent = t('speedNames')[player.speed];
-    speedInput.setAttribute('aria-valuetext', speed.id);
+    // Screen readers say the same speed name the label shows, in the UI language.
+    const speedName = t('speedNames')[player.speed];
+    speedLabel.textContent = speedName;
+    speedInput.setAttribute('aria-valuetext', speedName);
   }
 
   /** The episode for the current program, computed once per change. */

@@ -17,16 +17,14 @@ jest.setTimeout(180000);
 // Words that are the same in English and the other language (checked below to really be that
 // language's translation somewhere in our catalogues, so the list cannot hide a missing one).
 const SAME_WORD = {
-  de: ['Arena', 'Text', 'Pause', 'Fitness', 'OK', 'Start', 'Name', 'Linux', 'Windows', 'macOS', 'orange', 'cyan', 'magenta'],
-  fr: ['Expert', 'Pause', 'Obstacles', 'obstacles', 'Obstacle', 'Fitness', 'fitness', 'OK', 'distance', 'angle', 'Robot', 'robot',
+  de: ['Arena', 'Text', 'Pause', 'Fitness', 'Population', 'Mutation', 'OK', 'Start', 'Name', 'Linux', 'Windows', 'macOS', 'orange', 'cyan', 'magenta'],
+  fr: ['Expert', 'Pause', 'Population', 'Mutation', 'Obstacles', 'obstacles', 'Obstacle', 'Fitness', 'fitness', 'OK', 'distance', 'angle', 'Robot', 'robot',
     'Port', 'Stop', 'Variables', 'Linux', 'Windows', 'macOS', 'orange', 'turquoise', 'cyan', 'violet', 'magenta'],
 };
 
 // English still shown by parts of the IDE outside this test's remit, reported to their owners.
 // One no longer found is said on stderr (remove it here), without failing others' fix.
 const PENDING = [
-  { owner: 'run-controls.js sets aria-valuetext to the speed id', pattern: /^page: instant \(aria-valuetext of input in #speed-input\)$/ },
-  { owner: 'evolve/panel-markup.js EXPERT_LABELS are English literals', pattern: /^evolvePanel: [\w ]+ \(span in #ev-expert\)$/ },
   {
     owner: 'Blockly 13\'s own de/fr message files leave its new screen-reader names untranslated',
     pattern: /^page: (Blocks workspace\.|\d+ stacks? of blocks|Open trash|Zoom in|Zoom out|Reset zoom) \(aria-label of \w+ in #/,

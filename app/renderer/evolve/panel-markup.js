@@ -2,15 +2,14 @@
 // The evolve panel's elements. Words come from words.js (data-ev-i18n), applied by the
 // panel's own words.apply(), so the app's catalogues stay the app's.
 
-const EXPERT_LABELS = [
-  ['runs', 'Runs'], ['generations', 'Generations'], ['population', 'Population'],
-  ['generationGap', 'Generation gap'], ['crossover', 'Crossover'], ['mutation', 'Mutation'],
-  ['codonSize', 'Codon size'], ['minCodon', 'Min codon'], ['maxCodon', 'Max codon'],
-  ['maxWraps', 'Max wraps'], ['steps', 'Max steps'], ['seed', 'Seed'], ['workers', 'Workers'],
-];
+const { EXPERT_FIELDS } = require('./settings');
+const { WORDS } = require('./words');
 
-const expertFields = () => EXPERT_LABELS.map(([key, label]) => `
-        <label class="field"><span>${label}</span><input id="ev-${key}" data-field="${key}" inputmode="decimal"></label>`).join('');
+// Each expert field's label is the word evExpert<Field> (e.g. evExpertRuns for 'runs').
+const expertLabelKey = (field) => `evExpert${field[0].toUpperCase()}${field.slice(1)}`;
+
+const expertFields = () => Object.keys(EXPERT_FIELDS).map((field) => `
+        <label class="field"><span data-ev-i18n="${expertLabelKey(field)}">${WORDS.en[expertLabelKey(field)]}</span><input id="ev-${field}" data-field="${field}" inputmode="decimal"></label>`).join('');
 
 const PANEL_HTML = `
   <div class="ev-head">
@@ -34,7 +33,7 @@ const PANEL_HTML = `
         <select id="ev-grammar"></select></label>
       <input type="file" id="ev-grammar-file" accept=".bnf,.txt,text/plain" hidden>
       <details class="ev-teacher"><summary data-ev-i18n="evGrammarText">Grammar (for teachers, editable)</summary>
-        <textarea id="ev-grammar-text" class="code" spellcheck="false" rows="8" aria-label="Grammar text"></textarea></details>
+        <textarea id="ev-grammar-text" class="code" spellcheck="false" rows="8" aria-label="Grammar text" data-ev-i18n-aria="evGrammarTextName"></textarea></details>
       <div class="ev-evolve-only">
         <label class="field ev-wide"><span data-ev-i18n="evHowLong">How long to search</span>
           <input id="ev-duration" type="range" min="0" max="4" step="1" value="1"><span id="ev-duration-label" class="small"></span></label>
@@ -56,12 +55,12 @@ const PANEL_HTML = `
     </form>
     <div class="ev-watch">
       <div class="ev-progress" aria-live="polite">
-        <progress id="ev-progress" max="1" value="0" aria-label="Progress"></progress>
+        <progress id="ev-progress" max="1" value="0" aria-label="Progress" data-ev-i18n-aria="evProgressName"></progress>
         <span id="ev-progress-text" class="small" data-ev-i18n="evIdle">Pick a goal and press Evolve!</span>
       </div>
-      <canvas id="ev-chart" class="ev-chart" width="420" height="150" role="img" aria-label="Best and mean fitness per generation"></canvas>
+      <canvas id="ev-chart" class="ev-chart" width="420" height="150" role="img" aria-label="Best and mean fitness per generation" data-ev-i18n-aria="evChartName"></canvas>
       <div class="ev-chart-key small"><span class="ev-key-best" data-ev-i18n="evBest">best</span> <span class="ev-key-mean" data-ev-i18n="evMean">mean</span></div>
-      <div class="ev-stage arena-stage"><canvas id="ev-arena" aria-label="The behaviour replaying in the arena" role="img"></canvas></div>
+      <div class="ev-stage arena-stage"><canvas id="ev-arena" aria-label="The behaviour replaying in the arena" data-ev-i18n-aria="evReplayName" role="img"></canvas></div>
       <p id="ev-watch-caption" class="ev-caption small"></p>
       <pre id="ev-watch-program" class="ev-program code"></pre>
     </div>
@@ -77,8 +76,8 @@ const PANEL_HTML = `
     <ol id="ev-top" class="ev-cards"></ol>
     <h4 class="ev-least-head" data-ev-i18n="evLeast" hidden>Least interesting</h4>
     <ol id="ev-bottom" class="ev-cards"></ol>
-    <canvas id="ev-histogram" class="ev-chart" width="420" height="120" hidden role="img" aria-label="Histogram of the scores"></canvas>
+    <canvas id="ev-histogram" class="ev-chart" width="420" height="120" hidden role="img" aria-label="Histogram of the scores" data-ev-i18n-aria="evHistogramName"></canvas>
     <div id="ev-compare" class="ev-compare" hidden></div>
   </section>`;
 
-module.exports = { PANEL_HTML, EXPERT_LABELS };
+module.exports = { PANEL_HTML, expertLabelKey };

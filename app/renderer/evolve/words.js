@@ -31,6 +31,9 @@ const WORDS = {
     evReachTip: 'Mazes are hard to solve by chance: build part of a way out, lock it (right-click a block), leave a branch empty and let evolution fill it in.',
     evGrammarTextName: 'Grammar text', evProgressName: 'Progress', evChartName: 'Best and mean fitness per generation',
     evReplayName: 'The behaviour replaying in the arena', evHistogramName: 'Histogram of the scores',
+    evExpertRuns: 'Runs', evExpertGenerations: 'Generations', evExpertPopulation: 'Population', evExpertGenerationGap: 'Generation gap',
+    evExpertCrossover: 'Crossover', evExpertMutation: 'Mutation', evExpertCodonSize: 'Codon size', evExpertMinCodon: 'Min codon',
+    evExpertMaxCodon: 'Max codon', evExpertMaxWraps: 'Max wraps', evExpertSteps: 'Max steps', evExpertSeed: 'Seed', evExpertWorkers: 'Workers',
   },
   de: {
     evolve: 'Evolution', evTitle: 'Lass die Evolution ein Programm schreiben', evModeEvolve: 'Evolution', evModeExplore: 'Erkunden',
@@ -59,6 +62,9 @@ const WORDS = {
     evReachTip: 'Labyrinthe löst der Zufall kaum: Baue einen Teil des Wegs, sperre ihn (Rechtsklick auf einen Block), lass einen Zweig leer und die Evolution füllt ihn.',
     evGrammarTextName: 'Grammatiktext', evProgressName: 'Fortschritt', evChartName: 'Beste und mittlere Fitness pro Generation',
     evReplayName: 'Das Verhalten läuft in der Arena noch einmal ab', evHistogramName: 'Histogramm der Punktzahlen',
+    evExpertRuns: 'Läufe', evExpertGenerations: 'Generationen', evExpertPopulation: 'Population', evExpertGenerationGap: 'Generationslücke',
+    evExpertCrossover: 'Kreuzung', evExpertMutation: 'Mutation', evExpertCodonSize: 'Codon-Größe', evExpertMinCodon: 'Kleinstes Codon',
+    evExpertMaxCodon: 'Größtes Codon', evExpertMaxWraps: 'Max. Umläufe', evExpertSteps: 'Max. Schritte', evExpertSeed: 'Startwert', evExpertWorkers: 'Helfer-Threads',
   },
   fr: {
     evolve: 'Évoluer', evTitle: "Laisse l'évolution écrire un programme", evModeEvolve: 'Évoluer', evModeExplore: 'Explorer',
@@ -87,6 +93,9 @@ const WORDS = {
     evReachTip: "Le hasard résout rarement un labyrinthe : construis une partie du chemin, verrouille-la (clic droit sur un bloc), laisse une branche vide et l'évolution la remplira.",
     evGrammarTextName: 'Texte de la grammaire', evProgressName: 'Progression', evChartName: 'Meilleure fitness et fitness moyenne par génération',
     evReplayName: 'Le comportement rejoué dans l’arène', evHistogramName: 'Histogramme des scores',
+    evExpertRuns: 'Tours', evExpertGenerations: 'Générations', evExpertPopulation: 'Population', evExpertGenerationGap: 'Écart de génération',
+    evExpertCrossover: 'Croisement', evExpertMutation: 'Mutation', evExpertCodonSize: 'Taille des codons', evExpertMinCodon: 'Codon minimal',
+    evExpertMaxCodon: 'Codon maximal', evExpertMaxWraps: 'Enroulements max.', evExpertSteps: 'Pas max.', evExpertSeed: 'Graine', evExpertWorkers: 'Fils de calcul',
   },
 };
 

@@ -2,7 +2,7 @@
 const { createRunControls } = require('../../../app/renderer/run-controls');
 const { createI18n } = require('../../../app/renderer/i18n');
 
-function setup({ request = () => ({ program: 'p' }) } = {}) {
+function setup({ request = () => ({ program: 'p' }), i18n = createI18n('en') } = {}) {
   document.body.innerHTML = `
     <button id="run"><svg aria-hidden="true"></svg><span data-i18n="run">Run</span></button>
     <button id="step">Step</button><button id="stop">Stop</button><button id="reset">Reset</button>
@@ -17,7 +17,7 @@ function setup({ request = () => ({ program: 'p' }) } = {}) {
     buttons: { run: $('run'), step: $('step'), stop: $('stop'), reset: $('reset') },
     speedInput: $('speed'),
     speedLabel: $('speed-label'),
-    t: createI18n('en').t,
+    t: i18n.t,
     request,
     onReplay: () => {},
     onError: (message) => errors.push(message),
@@ -86,5 +86,19 @@ describe('run controls', () => {
     frame();
     expect(controls.player.speed).toBe(6);
     expect($('speed-label').textContent).toBe('instant');
+  });
+
+  test('the slider\'s spoken value is the shown speed name, renamed on a language switch', () => {
+    const i18n = createI18n('en');
+    const { controls, $, frame } = setup({ i18n });
+    $('speed').value = '6';
+    $('speed').dispatchEvent(new Event('input'));
+    frame();
+    expect($('speed').getAttribute('aria-valuetext')).toBe('instant');
+    i18n.setLanguage('de');
+    controls.relabel();
+    expect($('speed').getAttribute('aria-valuetext')).toBe(i18n.t('speedNames')[6]);
+    expect($('speed').getAttribute('aria-valuetext')).not.toBe('instant');
+    expect($('speed-label').textContent).toBe($('speed').getAttribute('aria-valuetext'));
   });
 });

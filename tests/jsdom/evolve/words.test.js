@@ -27,3 +27,19 @@ test('every word the markup names exists, and apply() relabels in the current la
   expect(document.querySelector('[data-ev-i18n="evGoalReach"]').textContent).toBe('Atteindre le but');
   expect(words.t('evProgress', { generation: 3, run: 1, best: 7, left: 9 })).toBe('Génération 3 du tour 1 · meilleur 7 · encore environ 9 s');
 });
+
+test('every expert field is labelled and every accessible name is marked, in each language', () => {
+  const { EXPERT_FIELDS } = require('../../../app/renderer/evolve/settings');
+  const { expertLabelKey } = require('../../../app/renderer/evolve/panel-markup');
+  document.body.innerHTML = PANEL_HTML;
+  const i18n = { language: 'fr' };
+  createEvolveWords(i18n).apply(document);
+  for (const field of Object.keys(EXPERT_FIELDS)) {
+    const label = document.querySelector(`#ev-${field}`).closest('label').querySelector('span');
+    expect([field, label.textContent]).toEqual([field, WORDS.fr[expertLabelKey(field)]]);
+  }
+  // No element keeps an English-only accessible name: each aria-label follows a word.
+  const unmarked = [...document.querySelectorAll('[aria-label]:not([data-ev-i18n-aria])')].map((el) => el.getAttribute('aria-label'));
+  expect(unmarked).toEqual([]);
+  expect(document.querySelector('#ev-progress').getAttribute('aria-label')).toBe('Progression');
+});
