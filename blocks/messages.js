@@ -42,4 +42,12 @@ function translate(text, locale) {
   return text.replace(/%\{BKY_([A-Z0-9_]+)\}/g, (whole, key) => messages[key] ?? core[key] ?? whole);
 }
 
-module.exports = { LOCALES, ourMessages, setLocale, translate };
+/**
+ * A colour's name in a locale ('sky' → 'sky blue', 'Himmelblau', 'bleu ciel'): the blocks' colour
+ * words are the one table of colour names, so every drop-down of colours says what the blocks say.
+ */
+function colourName(name, locale) {
+  return ourMessages(OURS[locale] ? locale : 'en')[`EVOBOT_COLOUR_${name.toUpperCase()}`] ?? name;
+}
+
+module.exports = { LOCALES, ourMessages, setLocale, translate, colourName };

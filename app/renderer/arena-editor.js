@@ -5,6 +5,7 @@
 const { drawScene } = require('../../sim/draw');
 const { validateArena } = require('../../sim/arenas');
 const { createArenaEditorModel } = require('./arena-editor-model');
+const { colourName } = require('../../blocks/messages');
 
 const CANVAS_SIZE = 560;
 const TOOLS = ['move', 'walls', 'obstacles', 'regions', 'goal', 'start'];
@@ -29,7 +30,9 @@ function editArena({ dialogs, t, arena }) {
     width: String(Math.round(arena.width * fit)), height: String(Math.round(arena.height * fit)),
     class: 'editor-canvas', tabindex: '0', 'aria-label': t('editorCanvas'),
   });
-  const colour = el('select', { 'aria-label': t('editorColour') }, REGION_COLOURS.map((c) => el('option', { value: c, text: c })));
+  // Named as the colour blocks name them, in the page's language (the dialog is modal: no switch while open).
+  const language = canvas.ownerDocument.documentElement.lang;
+  const colour = el('select', { 'aria-label': t('editorColour') }, REGION_COLOURS.map((c) => el('option', { value: c, text: colourName(c, language) })));
   const problem = el('p', { className: 'error-text', role: 'status' });
   const nameInput = el('input', { type: 'text', value: arena.kind === 'continuous' ? `${arena.name}-mine` : '', 'aria-label': t('editorName') });
   const titleInput = el('input', { type: 'text', value: `${arena.title || arena.name} (${t('editorMine')})`, 'aria-label': t('editorTitle') });

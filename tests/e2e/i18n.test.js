@@ -29,8 +29,6 @@ const PENDING = [
     owner: 'Blockly 13\'s own de/fr message files leave its new screen-reader names untranslated',
     pattern: /^page: (Blocks workspace\.|\d+ stacks? of blocks|Open trash|Zoom in|Zoom out|Reset zoom) \(aria-label of \w+ in #/,
   },
-  { owner: 'robot/calibration.js lists the colour table\'s names untranslated', pattern: /^robotPanel: \w+ \(option of select in #rb-cal-colour\)$/ },
-  { owner: 'arena-editor.js lists the floor colours\' names untranslated', pattern: /^arenaEditor: \w+ \(option of select in #dialog\)$/ },
 ];
 
 // Data, not words: the same in every language (the brand, the languages' own names, file names,

@@ -6,6 +6,7 @@
 // simulator uses as well.
 const { makeProfile } = require('../../../sim/profile');
 const { createColourClassifier } = require('../../../sim/colour-sensor');
+const { colourName } = require('../../../blocks/messages');
 
 /** The track width that turns `commandedDeg` when the robot turned `measuredDeg` (N = θ·W/D, §7.2). */
 function correctedTrackWidth(trackWidthMm, commandedDeg, measuredDeg) {
@@ -51,7 +52,13 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected 
     const profile = makeProfile(overrides());
     const select = $('rb-cal-colour');
     const chosen = select.value;
-    select.replaceChildren(...Object.keys(profile.colourTable).map((name) => Object.assign(root.ownerDocument.createElement('option'), { value: name, textContent: name })));
+    // In the page's language (the app sets <html lang>); words.js renames them on a switch.
+    const language = root.ownerDocument.documentElement.lang;
+    select.replaceChildren(...Object.keys(profile.colourTable).map((name) => {
+      const option = Object.assign(root.ownerDocument.createElement('option'), { value: name, textContent: colourName(name, language) });
+      option.dataset.rbColour = name;
+      return option;
+    }));
     if (chosen) select.value = chosen;
     $('rb-cal-tolerance').value = String(profile.colourToleranceRgb);
   }

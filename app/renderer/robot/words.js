@@ -2,6 +2,7 @@
 // The robot panel's words in the app's three languages, kept with the panel. Elements name them
 // with data-rb-i18n (text), data-rb-i18n-aria (aria-label); the language is the app's.
 const { createPanelWords } = require('../panel-words');
+const { colourName } = require('../../../blocks/messages');
 const WORDS = {
   en: {
     rbTitle: 'Robot', rbClose: 'Close', rbHow: 'How is the robot connected?', rbByPort: 'Port', rbByName: 'Brick name',
@@ -106,7 +107,15 @@ const WORDS = {
 
 /** @param {{language: string}} i18n the app's i18n (its language is followed live) */
 function createRobotWords(i18n) {
-  return createPanelWords(WORDS, i18n, 'rb');
+  const words = createPanelWords(WORDS, i18n, 'rb');
+  return {
+    ...words,
+    /** Relabels the marked elements, and the colour options (data-rb-colour) with the blocks' colour names. */
+    apply(root) {
+      words.apply(root);
+      for (const option of root.querySelectorAll('option[data-rb-colour]')) option.textContent = colourName(option.dataset.rbColour, i18n.language);
+    },
+  };
 }
 
 module.exports = { createRobotWords, WORDS };
