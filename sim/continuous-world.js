@@ -76,6 +76,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
   let stepReady = false; // stepMx/stepMy are for the current heading (computed when first needed)
+  // Unit vectors per whole spin (reduced to one turn), for the start heading directionsStart.
+  const directions = driveTrain.fullTurnWhole > 0 ? new Float64Array(2 * driveTrain.fullTurnWhole) : null;
+  const directionsKnown = directions !== null ? new Uint8Array(driveTrain.fullTurnWhole) : null;
+  let directionsStart = NaN;
 
   /** The physical heading in degrees: the start heading turned by the whole spin degrees. */
   function physicalHeading() {
@@ -83,16 +87,36 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     return deg >= 360 ? deg - 360 : deg < 0 ? deg + 360 : deg;
   }
 
+  /** The unit vector along the physical heading into dirX, dirY (y grows downwards: heading 90 points up). */
+  function computeDirection() {
+    const rad = physicalHeading() * (Math.PI / 180);
+    dirX = Math.cos(rad);
+    dirY = -Math.sin(rad);
+  }
+
   /** Points the body along the physical heading (exact unit vectors on whole degrees). */
   function faceSpin(newSpin) {
     spin = driveTrain.reduceSpin(newSpin);
     if (spin === 0 && startMilli % MILLI === 0) {
       dirX = COS[startMilli / MILLI];
-      dirY = -SIN[startMilli / MILLI]; // y grows downwards; heading 90 points up the screen
+      dirY = -SIN[startMilli / MILLI];
+    } else if (directions !== null && Number.isInteger(spin)) {
+      // Whole spins repeat (a program turns by the same angles over and over): remember their
+      // vectors, computed once by the same expression, so cached and fresh are the same floats.
+      if (directionsStart !== startMilli) {
+        directionsKnown.fill(0);
+        directionsStart = startMilli;
+      }
+      if (directionsKnown[spin] === 0) {
+        computeDirection();
+        directions[2 * spin] = dirX;
+        directions[2 * spin + 1] = dirY;
+        directionsKnown[spin] = 1;
+      }
+      dirX = directions[2 * spin];
+      dirY = directions[2 * spin + 1];
     } else {
-      const rad = physicalHeading() * (Math.PI / 180);
-      dirX = Math.cos(rad);
-      dirY = -Math.sin(rad);
+      computeDirection();
     }
     stepReady = false;
     distanceCache = -1;
