@@ -13,6 +13,14 @@ const BLOCKLY = {
   fr: () => require('blockly/msg/fr'),
 };
 
+// Blockly 13's own de/fr files leave its newer screen-reader and workspace labels in English
+// ("Zoom in", "Blocks workspace."); our translations of those, laid over Blockly's own.
+const BLOCKLY_LEFTOVERS = {
+  en: {},
+  de: require('./msg/blockly-de.json'),
+  fr: require('./msg/blockly-fr.json'),
+};
+
 const LOCALES = Object.keys(OURS);
 
 function checkLocale(locale) {
@@ -25,20 +33,25 @@ function ourMessages(locale = 'en') {
   return { ...OURS.en, ...OURS[locale] };
 }
 
+/** Blockly's own messages in a locale, with the labels its file leaves in English translated by us. */
+function blocklyMessages(locale) {
+  return { ...BLOCKLY.en(), ...BLOCKLY[locale](), ...BLOCKLY_LEFTOVERS[locale] };
+}
+
 /**
  * Switches Blockly to a language: its own messages, then ours. Blocks already on a
  * workspace keep their old labels until reloaded (see switchLanguage in blocks/index.js).
  */
 function setLocale(Blockly, locale) {
   checkLocale(locale);
-  Blockly.setLocale({ ...BLOCKLY.en(), ...BLOCKLY[locale]() });
+  Blockly.setLocale(blocklyMessages(locale));
   Object.assign(Blockly.Msg, ourMessages(locale));
 }
 
 /** A message with its %{BKY_…} references and %1-style placeholders resolved in a locale. */
 function translate(text, locale) {
   const messages = ourMessages(locale);
-  const core = { ...BLOCKLY.en(), ...BLOCKLY[locale]() };
+  const core = blocklyMessages(locale);
   return text.replace(/%\{BKY_([A-Z0-9_]+)\}/g, (whole, key) => messages[key] ?? core[key] ?? whole);
 }
 
@@ -50,4 +63,4 @@ function colourName(name, locale) {
   return ourMessages(OURS[locale] ? locale : 'en')[`EVOBOT_COLOUR_${name.toUpperCase()}`] ?? name;
 }
 
-module.exports = { LOCALES, ourMessages, setLocale, translate, colourName };
+module.exports = { LOCALES, ourMessages, blocklyMessages, setLocale, translate, colourName };
