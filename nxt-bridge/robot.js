@@ -356,8 +356,9 @@ function createNxtRobot(link, options = {}) {
       return wheels.left.running || wheels.right.running;
     },
     /**
-     * Live monitors while idle: a 'sensors' event ({bumped, distanceCm, colour, goalReached, pose}) every
-     * intervalMs, skipped while a move or a program runs (they refresh the sensors themselves).
+     * Live monitors while idle: a 'sensors' event ({bumped, distanceCm, colour, goalReached, tacho:
+     * {left, right} RotationCount degrees, pose}) every intervalMs, skipped while a move or a program
+     * runs (they refresh the sensors themselves). The wheels are read anyway for the odometry.
      */
     startMonitoring(intervalMs = 250) {
       clearInterval(monitorTimer);
@@ -367,7 +368,8 @@ function createNxtRobot(link, options = {}) {
         busy = true;
         try {
           const s = await snapshot(null);
-          events.emit('sensors', { ...s, pose: odometry.pose });
+          const { wheels, pose } = await updatePose();
+          events.emit('sensors', { ...s, tacho: { left: wheels.left.rotationCount, right: wheels.right.rotationCount }, pose });
         } catch (err) {
           report(err);
         } finally {

@@ -85,15 +85,18 @@ describe('Table 3.1 commands', () => {
     rig = null;
   });
 
-  test('live monitors: sensor snapshots with the pose while idle', async () => {
+  test('live monitors: sensor snapshots with the wheel counts and the pose while idle', async () => {
     rig = await createRig();
+    await rig.robot.forward(); // 143 whole wheel degrees (5 cm asked, 4.99 cm driven)
     const seen = [];
     rig.robot.on('sensors', (s) => seen.push(s));
     rig.robot.startMonitoring(20);
     for (let i = 0; i < 200 && seen.length < 2; i++) await new Promise((r) => setTimeout(r, 10));
     rig.robot.stopMonitoring();
     expect(seen[0]).toMatchObject({ bumped: false, distanceCm: rig.world.sense().distanceCm, goalReached: false });
-    expect(seen[0].pose).toMatchObject({ x: 50, y: 50 });
+    expect(seen[0].tacho).toEqual({ left: 143, right: 143 });
+    expect(seen[0].pose.x).toBeCloseTo(rig.world.pose.x, 1);
+    expect(seen[0].pose.y).toBeCloseTo(50, 5);
   });
 
   test('battery level is reported and warned about below the threshold', async () => {

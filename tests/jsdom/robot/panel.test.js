@@ -76,8 +76,11 @@ describe('robot panel', () => {
     await connectByPort(s);
     expect(s.$('rb-status').textContent).toBe('Connected to /dev/rfcomm0.');
     expect(s.root.querySelector('[data-monitor="battery"] dd').textContent).toBe('7.20 V');
-    s.hub.emit('robot.sensors', { bumped: true, distanceCm: 12, colour: { r: 1, g: 2, b: 3, name: 'black' }, goalReached: false, pose: CONNECTED.pose });
+    s.hub.emit('robot.sensors', {
+      bumped: true, distanceCm: 12, colour: { r: 1, g: 2, b: 3, name: 'black' }, goalReached: false, tacho: { left: 143, right: -349 }, pose: CONNECTED.pose,
+    });
     expect(s.root.querySelector('[data-monitor="bumped"] dd').textContent).toBe('yes');
+    expect(s.root.querySelector('[data-monitor="tacho"] dd').textContent).toBe('143° / -349°'); // live, not only on Print state
     expect(s.root.querySelector('[data-monitor="colour"] dd').textContent).toBe(' black (1, 2, 3)');
     s.$('rb-play').click();
     expect(s.$('rb-play').disabled).toBe(true);
