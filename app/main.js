@@ -51,7 +51,12 @@ app.whenReady().then(async () => {
   await buildRenderer();
   const store = createProjectStore(path.join(app.getPath('documents'), 'Evobot Projects'));
   const robot = createRobotService();
-  const handlers = createHandlers({ store, examplesDir: path.join(__dirname, '..', 'examples'), shell: 'electron', version: app.getVersion(), robot });
+  const send = (command) => mainWindow && mainWindow.webContents.send('host:event', { event: 'menu', data: command });
+  // The menu speaks the renderer's UI language: built in English, rebuilt whenever the renderer says its language.
+  const setMenu = (language) => Menu.setApplicationMenu(Menu.buildFromTemplate(menuTemplate(send, process.platform, language)));
+  const handlers = createHandlers({
+    store, examplesDir: path.join(__dirname, '..', 'examples'), shell: 'electron', version: app.getVersion(), robot, onLanguage: setMenu,
+  });
   // Robot events (battery, sensors, steps, disconnects) reach the window on the same channel as menu commands.
   robot.attach((event, data) => mainWindow && mainWindow.webContents.send('host:event', { event, data }));
   // Quitting stops the motors and closes the link.
@@ -66,8 +71,7 @@ app.whenReady().then(async () => {
     }
   });
 
-  const send = (command) => mainWindow && mainWindow.webContents.send('host:event', { event: 'menu', data: command });
-  Menu.setApplicationMenu(Menu.buildFromTemplate(menuTemplate(send, process.platform)));
+  setMenu('en');
   createWindow();
   app.on('activate', () => {
     if (BrowserWindow.getAllWindows().length === 0) createWindow();

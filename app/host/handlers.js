@@ -7,14 +7,23 @@ const { createRobotService } = require('./robot-service');
 
 /**
  * @param {{store: ReturnType<import('./project-store').createProjectStore>, examplesDir: string,
- *          shell: 'electron'|'web', version: string, robot?: ReturnType<typeof createRobotService>}} deps
+ *          shell: 'electron'|'web', version: string, robot?: ReturnType<typeof createRobotService>,
+ *          onLanguage?: (language: string) => void}} deps
  *   robot: the robot panel's service; the shell attaches its clients to it for the robot.* events
+ *   onLanguage: the renderer's UI language changed (Electron rewords its menu; the browser has none)
  */
-function createHandlers({ store, examplesDir, shell, version, robot = createRobotService() }) {
+function createHandlers({ store, examplesDir, shell, version, robot = createRobotService(), onLanguage = () => {} }) {
   return {
     'app.info': {
       params: {},
       run: async () => ({ shell, version, projectsFolder: store.root }),
+    },
+    'app.language': {
+      params: { language: 'language' },
+      run: (p) => {
+        onLanguage(p.language);
+        return { language: p.language };
+      },
     },
     'projects.list': { params: {}, run: () => store.list() },
     'projects.recent': { params: {}, run: () => store.recent() },

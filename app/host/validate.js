@@ -12,6 +12,7 @@ class HostError extends Error {
 }
 
 const MAX_TEXT_BYTES = 8 * 1024 * 1024;
+const UI_LANGUAGES = ['en', 'de', 'fr'];
 
 /** A project file name relative to the projects folder: no folders, no dot files. */
 function isProjectName(value) {
@@ -33,6 +34,8 @@ const CHECKS = {
   amount: (v) => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= 10000,
   driveCommand: (v) => ['forward', 'backward', 'left', 'right', 'forward-until-bump'].includes(v),
   goalMode: (v) => ['marker', 'colour', 'none'].includes(v),
+  // The UI languages (app/renderer/i18n.js LANGUAGES; a test keeps the lists equal).
+  language: (v) => UI_LANGUAGES.includes(v),
 };
 
 const EXPECTED = {
@@ -48,6 +51,7 @@ const EXPECTED = {
   amount: 'a number of cm or degrees, at most 10000',
   driveCommand: "one of 'forward', 'backward', 'left', 'right', 'forward-until-bump'",
   goalMode: "one of 'marker', 'colour', 'none'",
+  language: `one of ${UI_LANGUAGES.map((l) => `'${l}'`).join(', ')}`,
 };
 
 /**
@@ -79,4 +83,4 @@ function checkParams(method, schema, params) {
   return clean;
 }
 
-module.exports = { HostError, checkParams, isProjectName };
+module.exports = { HostError, checkParams, isProjectName, UI_LANGUAGES };

@@ -241,6 +241,8 @@ function startApp() {
   function savePreferences() {
     localStorage.setItem(PREFERENCES_KEY, JSON.stringify({ language: i18n.language, level: editor.settings.level }));
   }
+  // The host's own words (Electron's menu) follow the UI language too.
+  const tellHostLanguage = () => host.call('app.language', { language: i18n.language }).catch((err) => toast(err.message, true));
   $('language-select').value = preferences.language;
   $('level-select').value = preferences.level;
   $('language-select').addEventListener('change', () => {
@@ -255,6 +257,7 @@ function startApp() {
     arenaActions.showCurrent();
     showDocumentState(session.state);
     savePreferences();
+    tellHostLanguage();
   });
   $('level-select').addEventListener('change', () => {
     editor.setLevel($('level-select').value);
@@ -299,6 +302,7 @@ function startApp() {
   });
 
   i18n.apply(document);
+  tellHostLanguage();
   editor.start({ language: preferences.language, level: preferences.level });
 
   // The evolve panel (app/renderer/evolve/): a program it opens as blocks runs with its arena and settings.
