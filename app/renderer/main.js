@@ -11,6 +11,7 @@ const { BlocksError, explainProblem } = require('../../blocks');
 const { createHostClient } = require('./host-client');
 const { createI18n, LANGUAGES } = require('./i18n');
 const { createEditor } = require('./editor');
+const { renameWorkspaceChrome } = require('./blockly-chrome');
 const { createCodeView } = require('./code-view');
 const { createNxcView } = require('./nxc-view');
 const { createArenaView } = require('./arena-view');
@@ -252,6 +253,7 @@ function startApp() {
     if (!session.state.fileName && doc.project.title === untitled) doc.project = { ...doc.project, title: t('untitled') };
     i18n.apply(document);
     editor.setLanguage(i18n.language);
+    renameWorkspaceChrome(Blockly, editor.workspace);
     runControls.relabel();
     renderArena(runControls.player);
     arenaActions.showCurrent();

@@ -1,14 +1,18 @@
 'use strict';
 // The language switch, end to end in Chromium: after switching to German (then French) no
 // visible text and no accessible name on the page, in the Examples, Open, arena picker and
-// arena editor dialogs, the evolve panel or the robot panel is still one of our English
-// strings or an English built-in arena title, or the very text the same place shows in English.
+// arena editor dialogs, the evolve panel (its expert settings unfolded) or the robot panel is
+// still one of our English strings or an English built-in arena title, or the very text the
+// same place shows in English (Blockly's own names included). The expert labels and the speed
+// slider's spoken value are checked to be this language's words.
 const fs = require('fs');
 const path = require('path');
 const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
 const { CATALOGUES: APP } = require('../../app/renderer/i18n');
 const { WORDS: EVOLVE } = require('../../app/renderer/evolve/words');
 const { WORDS: ROBOT } = require('../../app/renderer/robot/words');
+const { EXPERT_FIELDS } = require('../../app/renderer/evolve/settings');
+const { expertLabelKey } = require('../../app/renderer/evolve/panel-markup');
 const { listArenas } = require('../../sim/arenas');
 const BLOCKS_EN = require('../../blocks/msg/en.json');
 
@@ -21,15 +25,6 @@ const SAME_WORD = {
   fr: ['Expert', 'Pause', 'Population', 'Mutation', 'Obstacles', 'obstacles', 'Obstacle', 'Fitness', 'fitness', 'OK', 'distance', 'angle', 'Robot', 'robot',
     'Port', 'Stop', 'Variables', 'Linux', 'Windows', 'macOS', 'orange', 'turquoise', 'cyan', 'violet', 'magenta'],
 };
-
-// English still shown by parts of the IDE outside this test's remit, reported to their owners.
-// One no longer found is said on stderr (remove it here), without failing others' fix.
-const PENDING = [
-  {
-    owner: 'Blockly 13\'s own de/fr message files leave its new screen-reader names untranslated',
-    pattern: /^page: (Blocks workspace\.|\d+ stacks? of blocks|Open trash|Zoom in|Zoom out|Reset zoom) \(aria-label of \w+ in #/,
-  },
-];
 
 // Data, not words: the same in every language (the brand, the languages' own names, file names,
 // grammar names, numbers and units).
@@ -174,10 +169,13 @@ describeInBrowser('the IDE in German and French', () => {
         .map(({ text, where }) => `${text} (${where})`)];
     }));
     const all = Object.entries(left).flatMap(([surface, texts]) => texts.map((text) => `${surface}: ${text}`));
-    expect(all.filter((text) => !PENDING.some((p) => p.pattern.test(text)))).toEqual([]);
-    for (const fixed of PENDING.filter((p) => !all.some((text) => p.pattern.test(text)))) {
-      process.stderr.write(`i18n.test.js: pending leftover fixed in ${language}, remove it from PENDING: ${fixed.owner}\n`);
-    }
+    expect(all).toEqual([]);
+    // The expert settings were unfolded and read: each field is labelled in this language.
+    const expertLabels = shown.evolvePanel.filter(({ where }) => where === 'span in #ev-expert').map(({ text }) => text);
+    expect(expertLabels).toEqual(Object.keys(EXPERT_FIELDS).map((field) => EVOLVE[language][expertLabelKey(field)]));
+    // The speed slider (left at its last step by the run) is spoken as the shown speed name.
+    const spokenSpeed = shown.page.filter(({ where }) => where === 'aria-valuetext of input in #speed-input').map(({ text }) => text);
+    expect(spokenSpeed).toEqual([APP[language].speedNames[6]]);
     expect(pageErrors).toEqual([]);
   });
 

@@ -1,0 +1,28 @@
+'use strict';
+// After a language switch the workspace, its zoom buttons and its trash can are renamed in the
+// new language (Blockly itself names them only when it makes them).
+const Blockly = require('./blockly');
+const { injectOptions, setLocale } = require('../../../blocks');
+const { renameWorkspaceChrome } = require('../../../app/renderer/blockly-chrome');
+const BLOCKLY_DE = require('../../../blocks/msg/blockly-de.json');
+
+afterEach(() => setLocale(Blockly, 'en'));
+
+test('zoom buttons, trash can and workspace follow a switch to German', () => {
+  document.body.innerHTML = '<div id="blocks" style="width: 600px; height: 400px"></div>';
+  const workspace = Blockly.inject('blocks', injectOptions({ locale: 'en' }));
+  const label = (selector) => document.querySelector(selector).getAttribute('aria-label');
+  expect(label('.blocklyZoomIn')).toBe('Zoom in');
+  expect(label('.blocklyTrash')).toBe(Blockly.Msg.ARIA_LABEL_TRASH_EMPTY);
+  expect(document.getElementById(workspace.id).getAttribute('aria-label')).toBe('Blocks workspace.');
+
+  setLocale(Blockly, 'de');
+  renameWorkspaceChrome(Blockly, workspace);
+  expect(label('.blocklyZoomIn')).toBe(BLOCKLY_DE.ZOOM_IN);
+  expect(label('.blocklyZoomOut')).toBe(BLOCKLY_DE.ZOOM_OUT);
+  expect(label('.blocklyZoomReset')).toBe(BLOCKLY_DE.RESET_ZOOM);
+  expect(label('.blocklyTrash')).toBe(BLOCKLY_DE.ARIA_LABEL_TRASH_EMPTY);
+  // The main workspace's group carries its id (Blockly's own flyouts are workspaces too).
+  expect(document.getElementById(workspace.id).getAttribute('aria-label')).toBe(BLOCKLY_DE.WORKSPACE_LABEL_PLAIN);
+  workspace.dispose();
+});
