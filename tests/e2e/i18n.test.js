@@ -9,10 +9,9 @@ const fs = require('fs');
 const path = require('path');
 const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
 const { CATALOGUES: APP } = require('../../app/renderer/i18n');
-const { WORDS: EVOLVE } = require('../../app/renderer/evolve/words');
+const { WORDS: EVOLVE, expertLabelKey } = require('../../app/renderer/evolve/words');
 const { WORDS: ROBOT } = require('../../app/renderer/robot/words');
 const { EXPERT_FIELDS } = require('../../app/renderer/evolve/settings');
-const { expertLabelKey } = require('../../app/renderer/evolve/panel-markup');
 const { listArenas } = require('../../sim/arenas');
 const BLOCKS_EN = require('../../blocks/msg/en.json');
 

@@ -3,10 +3,7 @@
 // panel's own words.apply(), so the app's catalogues stay the app's.
 
 const { EXPERT_FIELDS } = require('./settings');
-const { WORDS } = require('./words');
-
-// Each expert field's label is the word evExpert<Field> (e.g. evExpertRuns for 'runs').
-const expertLabelKey = (field) => `evExpert${field[0].toUpperCase()}${field.slice(1)}`;
+const { WORDS, expertLabelKey } = require('./words');
 
 const expertFields = () => Object.keys(EXPERT_FIELDS).map((field) => `
         <label class="field"><span data-ev-i18n="${expertLabelKey(field)}">${WORDS.en[expertLabelKey(field)]}</span><input id="ev-${field}" data-field="${field}" inputmode="decimal"></label>`).join('');
@@ -80,4 +77,4 @@ const PANEL_HTML = `
     <div id="ev-compare" class="ev-compare" hidden></div>
   </section>`;
 
-module.exports = { PANEL_HTML, expertLabelKey };
+module.exports = { PANEL_HTML };

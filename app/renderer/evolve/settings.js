@@ -34,13 +34,22 @@ const MAX_SAMPLES = 100000;
 const MAX_STEPS = 100000;
 
 class FieldError extends Error {
-  constructor(field, message) {
+  /**
+   * @param {string|null} field the form field (and evolution section key) it is about
+   * @param {string} message in English, naming the field by its key (files, logs)
+   * @param {{key: string, vars?: Object}|null} [word] how the form says it: a words.js key and its
+   *   values, worded next to the field in the UI language (words.js formErrorText)
+   */
+  constructor(field, message, word = null) {
     super(message);
     this.name = 'FieldError';
     this.userFacing = true;
     this.field = field;
+    this.word = word;
   }
 }
+
+const noArenaPicked = () => new FieldError('arenas', 'pick at least one arena', { key: 'evErrPickArena' });
 
 /** The expert values a goal and a slider position start from (what the simple view runs). */
 function defaultSettings(goal, duration = 2) {
@@ -58,7 +67,8 @@ function defaultSettings(goal, duration = 2) {
 function readNumber(field, kind, text) {
   const value = typeof text === 'number' ? text : Number(String(text).trim());
   if (String(text).trim() === '' || !Number.isFinite(value) || (kind === 'integer' && !Number.isInteger(value))) {
-    throw new FieldError(field, `${field} must be ${kind === 'integer' ? 'a whole number' : 'a number'}, got '${text}'`);
+    throw new FieldError(field, `${field} must be ${kind === 'integer' ? 'a whole number' : 'a number'}, got '${text}'`,
+      { key: kind === 'integer' ? 'evErrWholeNumber' : 'evErrNumber', vars: { text: String(text) } });
   }
   return value;
 }
@@ -77,12 +87,14 @@ function asFieldError(field, err) {
  */
 function buildJob(form) {
   const goal = GOALS[form.goal];
-  if (!goal) throw new FieldError('goal', `pick a goal (${Object.keys(GOALS).join(', ')})`);
-  if (!Array.isArray(form.arenas) || form.arenas.length === 0) throw new FieldError('arenas', 'pick at least one arena');
+  if (!goal) throw new FieldError('goal', `pick a goal (${Object.keys(GOALS).join(', ')})`, { key: 'evErrPickGoal' });
+  if (!Array.isArray(form.arenas) || form.arenas.length === 0) throw noArenaPicked();
   const values = {};
   for (const [field, kind] of Object.entries(EXPERT_FIELDS)) values[field] = readNumber(field, kind, form.values[field]);
   const { steps, workers, ...ga } = values;
-  if (workers < 0 || workers > MAX_WORKERS) throw new FieldError('workers', `workers must be a whole number in [0, ${MAX_WORKERS}], got ${workers}`);
+  if (workers < 0 || workers > MAX_WORKERS) {
+    throw new FieldError('workers', `workers must be a whole number in [0, ${MAX_WORKERS}], got ${workers}`, EVOLUTION_RULES.workers.word(workers));
+  }
 
   let fitness;
   try {
@@ -99,7 +111,9 @@ function buildJob(form) {
 
   if (form.mode === 'explore') {
     const samples = readNumber('samples', 'integer', form.samples);
-    if (samples < 1 || samples > MAX_SAMPLES) throw new FieldError('samples', `samples must be a whole number in [1, ${MAX_SAMPLES}], got ${samples}`);
+    if (samples < 1 || samples > MAX_SAMPLES) {
+      throw new FieldError('samples', `samples must be a whole number in [1, ${MAX_SAMPLES}], got ${samples}`, EVOLUTION_RULES.samples.word(samples));
+    }
     const settings = { samples, fitness, workers, seed: ga.seed, maxWraps: ga.maxWraps, codonSize: ga.codonSize, minCodon: ga.minCodon, maxCodon: ga.maxCodon };
     if (form.angleProgram) Object.assign(settings, { program: form.angleProgram, angleRange: [1, 360] });
     else settings.grammar = form.grammarText;
@@ -152,15 +166,22 @@ function defaultEvolution(goal = DEFAULT_GOAL, duration = DEFAULT_DURATION) {
   };
 }
 
+// A rule's `word(value)`, where the form can break it, is how the form says so (a words.js key).
+const rangeWord = (key, lo, hi) => (value) => ({ key, vars: { lo, hi, value } });
+
 function wholeNumber(lo, hi) {
-  return { what: `a whole number from ${lo} to ${hi}`, ok: (v) => Number.isInteger(v) && v >= lo && v <= hi };
+  return { what: `a whole number from ${lo} to ${hi}`, ok: (v) => Number.isInteger(v) && v >= lo && v <= hi, word: rangeWord('evErrWholeNumberRange', lo, hi) };
 }
 
 /** An evolver parameter's range as the evolver itself checks it (evolver/settings.js). */
 function parameter(key) {
   const p = PARAMETERS[key];
   if (p.kind === 'integer') return wholeNumber(p.lo, p.hi);
-  return { what: p.loOpen ? `a number above ${p.lo}, up to ${p.hi}` : `a number from ${p.lo} to ${p.hi}`, ok: (v) => typeof v === 'number' && Number.isFinite(v) && (p.loOpen ? v > p.lo : v >= p.lo) && v <= p.hi };
+  return {
+    what: p.loOpen ? `a number above ${p.lo}, up to ${p.hi}` : `a number from ${p.lo} to ${p.hi}`,
+    ok: (v) => typeof v === 'number' && Number.isFinite(v) && (p.loOpen ? v > p.lo : v >= p.lo) && v <= p.hi,
+    word: rangeWord(p.loOpen ? 'evErrNumberAbove' : 'evErrNumberRange', p.lo, p.hi),
+  };
 }
 
 const oneOf = (choices) => ({ what: `one of ${choices.join(', ')}`, ok: (v) => choices.includes(v) });
@@ -255,7 +276,7 @@ function readEvolutionForm(form) {
     try {
       const value = read();
       const problem = evolutionFieldProblem(key, value);
-      if (problem) throw new FieldError(key, `${key} must be ${problem}, got ${JSON.stringify(value)}`);
+      if (problem) throw new FieldError(key, `${key} must be ${problem}, got ${JSON.stringify(value)}`, EVOLUTION_RULES[key].word && EVOLUTION_RULES[key].word(value));
       fields[key] = value;
     } catch (err) {
       if (!(err instanceof FieldError)) throw err;
@@ -265,7 +286,7 @@ function readEvolutionForm(form) {
   keep('mode', () => form.mode);
   keep('fitness', () => (GOALS[form.goal] || {}).fitness);
   keep('arenas', () => {
-    if (form.arenas.length === 0) throw new FieldError('arenas', 'pick at least one arena');
+    if (form.arenas.length === 0) throw noArenaPicked();
     return form.arenas;
   });
   for (const key of ['grammar', 'grammarText', 'useLocks', 'startFromProgram', 'exploreAngles']) keep(key, () => form[key]);

@@ -34,6 +34,11 @@ const WORDS = {
     evExpertRuns: 'Runs', evExpertGenerations: 'Generations', evExpertPopulation: 'Population', evExpertGenerationGap: 'Generation gap',
     evExpertCrossover: 'Crossover', evExpertMutation: 'Mutation', evExpertCodonSize: 'Codon size', evExpertMinCodon: 'Min codon',
     evExpertMaxCodon: 'Max codon', evExpertMaxWraps: 'Max wraps', evExpertSteps: 'Max steps', evExpertSeed: 'Seed', evExpertWorkers: 'Workers',
+    evErrPickGoal: 'Pick what the robot should do.', evErrPickArena: 'Pick at least one arena.',
+    evErrWholeNumber: '{label}: type a whole number (not “{text}”).', evErrNumber: '{label}: type a number (not “{text}”).',
+    evErrWholeNumberRange: '{label}: type a whole number from {lo} to {hi} (not {value}).',
+    evErrNumberRange: '{label}: type a number from {lo} to {hi} (not {value}).',
+    evErrNumberAbove: '{label}: type a number above {lo}, up to {hi} (not {value}).',
   },
   de: {
     evolve: 'Evolution', evTitle: 'Lass die Evolution ein Programm schreiben', evModeEvolve: 'Evolution', evModeExplore: 'Erkunden',
@@ -65,6 +70,11 @@ const WORDS = {
     evExpertRuns: 'Läufe', evExpertGenerations: 'Generationen', evExpertPopulation: 'Population', evExpertGenerationGap: 'Generationslücke',
     evExpertCrossover: 'Kreuzung', evExpertMutation: 'Mutation', evExpertCodonSize: 'Codon-Größe', evExpertMinCodon: 'Kleinstes Codon',
     evExpertMaxCodon: 'Größtes Codon', evExpertMaxWraps: 'Max. Umläufe', evExpertSteps: 'Max. Schritte', evExpertSeed: 'Startwert', evExpertWorkers: 'Helfer-Threads',
+    evErrPickGoal: 'Wähle, was der Roboter tun soll.', evErrPickArena: 'Wähle mindestens eine Arena.',
+    evErrWholeNumber: '{label}: Gib eine ganze Zahl ein (nicht „{text}“).', evErrNumber: '{label}: Gib eine Zahl ein (nicht „{text}“).',
+    evErrWholeNumberRange: '{label}: Gib eine ganze Zahl von {lo} bis {hi} ein (nicht {value}).',
+    evErrNumberRange: '{label}: Gib eine Zahl von {lo} bis {hi} ein (nicht {value}).',
+    evErrNumberAbove: '{label}: Gib eine Zahl über {lo} und höchstens {hi} ein (nicht {value}).',
   },
   fr: {
     evolve: 'Évoluer', evTitle: "Laisse l'évolution écrire un programme", evModeEvolve: 'Évoluer', evModeExplore: 'Explorer',
@@ -96,12 +106,33 @@ const WORDS = {
     evExpertRuns: 'Tours', evExpertGenerations: 'Générations', evExpertPopulation: 'Population', evExpertGenerationGap: 'Écart de génération',
     evExpertCrossover: 'Croisement', evExpertMutation: 'Mutation', evExpertCodonSize: 'Taille des codons', evExpertMinCodon: 'Codon minimal',
     evExpertMaxCodon: 'Codon maximal', evExpertMaxWraps: 'Enroulements max.', evExpertSteps: 'Pas max.', evExpertSeed: 'Graine', evExpertWorkers: 'Fils de calcul',
+    evErrPickGoal: 'Choisis ce que le robot doit faire.', evErrPickArena: 'Choisis au moins une arène.',
+    evErrWholeNumber: '{label} : tape un nombre entier (pas « {text} »).', evErrNumber: '{label} : tape un nombre (pas « {text} »).',
+    evErrWholeNumberRange: '{label} : tape un nombre entier de {lo} à {hi} (pas {value}).',
+    evErrNumberRange: '{label} : tape un nombre de {lo} à {hi} (pas {value}).',
+    evErrNumberAbove: '{label} : tape un nombre au-dessus de {lo}, jusqu’à {hi} (pas {value}).',
   },
 };
+
+// Each expert field's label is the word evExpert<Field> (e.g. evExpertRuns for 'runs').
+const expertLabelKey = (field) => `evExpert${field[0].toUpperCase()}${field.slice(1)}`;
+// The label a form message names its field by: an expert field's, or the explore box's.
+const fieldLabelKey = (field) => (field === 'samples' ? 'evSamples' : expertLabelKey(field));
 
 /** @param {{language: string}} i18n the app's i18n (its language is followed live) */
 function createEvolveWords(i18n) {
   return createPanelWords(WORDS, i18n, 'ev');
 }
 
-module.exports = { createEvolveWords, WORDS };
+/**
+ * A settings.js FieldError as the form says it next to its field: its word in t's language,
+ * naming the field by its label; English as settings.js wrote it when the form has no word for it.
+ * @param {FieldError} err  @param {(key: string, vars?: Object) => string} t the panel's words
+ */
+function formErrorText(err, t) {
+  if (!err.word || !(err.word.key in WORDS.en)) return err.message;
+  const label = err.field && fieldLabelKey(err.field) in WORDS.en ? t(fieldLabelKey(err.field)) : '';
+  return t(err.word.key, { ...err.word.vars, label });
+}
+
+module.exports = { createEvolveWords, formErrorText, expertLabelKey, WORDS };

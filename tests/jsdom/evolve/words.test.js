@@ -30,7 +30,7 @@ test('every word the markup names exists, and apply() relabels in the current la
 
 test('every expert field is labelled and every accessible name is marked, in each language', () => {
   const { EXPERT_FIELDS } = require('../../../app/renderer/evolve/settings');
-  const { expertLabelKey } = require('../../../app/renderer/evolve/panel-markup');
+  const { expertLabelKey } = require('../../../app/renderer/evolve/words');
   document.body.innerHTML = PANEL_HTML;
   const i18n = { language: 'fr' };
   createEvolveWords(i18n).apply(document);
