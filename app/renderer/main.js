@@ -319,8 +319,6 @@ function startApp() {
       programChanged();
     },
   });
-  // evolve/mount.js names the panel's region once, in the language of the moment: the marker lets a switch rename it.
-  $('evolve-panel').dataset.evI18nAria = 'evolve';
   evolve.relabel();
   $('language-select').addEventListener('change', () => evolve.relabel());
   // Its settings are part of the project: a change is an edit like any other (unsaved, autosaved).

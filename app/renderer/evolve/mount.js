@@ -39,6 +39,7 @@ function mountEvolvePanel({ Blockly, editor, i18n, button, container, program, u
   root.className = 'evolve-panel';
   root.setAttribute('role', 'region');
   root.setAttribute('aria-label', t('evolve'));
+  root.dataset.evI18nAria = 'evolve'; // a language switch renames the region
   root.hidden = true;
   container.append(root);
 

@@ -6,6 +6,7 @@ const { parse, print } = require('../../../lang');
 const { listArenas } = require('../../../sim/arenas');
 const { builtInArenaTitle } = require('../arena-titles');
 const { PANEL_HTML } = require('./panel-markup');
+const { formErrorText } = require('./words');
 const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, goalOfFitness, readEvolutionForm } = require('./settings');
 const { levelGrammar } = require('../../../blocks/level-grammar');
 const { lockedGrammarText } = require('./locks');
@@ -167,7 +168,7 @@ function createEvolvePanel(deps) {
 
   function showFieldError(err) {
     for (const input of form.querySelectorAll('[aria-invalid="true"]')) input.setAttribute('aria-invalid', 'false');
-    $('ev-form-error').textContent = err ? err.message : '';
+    $('ev-form-error').textContent = err ? formErrorText(err, t) : '';
     if (!err) return;
     const input = err.field && $(`ev-${err.field}`);
     if (input) {

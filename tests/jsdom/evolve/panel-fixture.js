@@ -37,13 +37,13 @@ function fakeClient() {
 const idleSim = { run: async () => ({ frames: [], result: {} }) };
 
 /** A fresh document with the panel in it: {panel, root, client, openProgram, $}. */
-function mountTestPanel({ level = 'beginner', sim = idleSim } = {}) {
+function mountTestPanel({ level = 'beginner', sim = idleSim, language = 'en' } = {}) {
   HTMLCanvasElement.prototype.getContext = () => recorder();
   document.body.innerHTML = '<main></main>';
   const root = document.createElement('section');
   document.body.firstChild.append(root);
   const client = fakeClient();
-  const words = createEvolveWords({ language: 'en' });
+  const words = createEvolveWords({ language });
   const openProgram = jest.fn();
   const panel = createEvolvePanel({
     root, t: words.t, client, sim,

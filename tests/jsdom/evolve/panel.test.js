@@ -52,6 +52,12 @@ test('a bad setting is said next to the form and its field marked; nothing is se
   expect(root.querySelector('#ev-expert').open).toBe(true);
 });
 
+test('the form says its messages in the panel\'s language, naming the field by its label', () => {
+  ({ panel, root, client, $ } = mountTestPanel({ language: 'de' }));
+  setField($('ev-population'), 'viele');
+  expect($('ev-form-error').textContent).toBe('Population: Gib eine ganze Zahl ein (nicht „viele“).');
+});
+
 test('"start from my program" with an empty workspace asks for a program first', () => {
   $('ev-start-mine').checked = true;
   $('ev-go').click();
@@ -129,15 +135,15 @@ describe('the panel and the project\'s evolution section', () => {
     expect(edits).toHaveBeenLastCalledWith({ ...chosen, population: 64 });
     setField($('ev-population'), 'lots');
     expect(edits).toHaveBeenCalledTimes(1);
-    expect($('ev-form-error').textContent).toBe("population must be a whole number, got 'lots'");
+    expect($('ev-form-error').textContent).toBe('Population: type a whole number (not “lots”).');
     expect($('ev-population').getAttribute('aria-invalid')).toBe('true');
     setField($('ev-crossover'), '0.5');
     expect(edits).toHaveBeenLastCalledWith({ ...chosen, population: 64, crossover: 0.5 });
     setField($('ev-population'), '3000000');
-    expect($('ev-form-error').textContent).toBe('population must be a whole number from 2 to 1000000, got 3000000');
+    expect($('ev-form-error').textContent).toBe('Population: type a whole number from 2 to 1000000 (not 3000000).');
     setField(root.querySelector('input[name="ev-arena"][value="maze2"]'), false);
     setField(root.querySelector('input[name="ev-arena"][value="santa-fe"]'), false);
-    expect($('ev-form-error').textContent).toBe('pick at least one arena');
+    expect($('ev-form-error').textContent).toBe('Pick at least one arena.');
     expect(edits.mock.calls.at(-1)[0].arenas).toEqual(['santa-fe']);
     $('ev-mode-evolve').click();
     expect(edits.mock.calls.at(-1)[0]).toMatchObject({ mode: 'evolve', population: 64, arenas: ['santa-fe'] });
