@@ -4,10 +4,15 @@
 // compared with the ~203 behaviours/s of the thesis's NetLogo runs (Table 5.2: 93,750 in 516.74 s
 // is 181/s, 5,000 in 24.63 s is 203/s). The evaluator runs the same code as the replayed
 // animation (runEpisode with trace), so the display-equals-score rule holds at this speed.
+// Baseline, measured in the same run on the same programs and starts: the straightforward
+// matter-js implementation (bench/baselines/colour-arena-matter.js: the engine stepped per move,
+// Query.point and Query.ray for the sensors), which counts the same (tests/bench/).
 const fs = require('fs');
 const path = require('path');
 const lang = require('../../lang');
 const { createEvaluator } = require('../../sim/episode');
+const { getArena } = require('../../sim/arenas');
+const { createMatterEvaluator } = require('../baselines/colour-arena-matter');
 
 const THESIS_PER_SECOND = 5000 / 24.63;
 const STEPS = 300;
@@ -30,10 +35,9 @@ function cpuSeconds(since) {
   return (used.user + used.system) / 1e6;
 }
 
-function measure(evaluators, compiled, minSeconds) {
+/** Episodes (one per start, round and round) and the CPU and wall seconds they took. */
+function timeEpisodes(evaluators, compiled, minSeconds) {
   let episodes = 0;
-  let cycles = 0;
-  const observe = {};
   const wallStart = process.hrtime.bigint();
   const cpuStart = process.cpuUsage();
   while (cpuSeconds(cpuStart) < minSeconds) {
@@ -42,8 +46,13 @@ function measure(evaluators, compiled, minSeconds) {
       episodes += 1;
     }
   }
-  const cpu = cpuSeconds(cpuStart);
-  const wall = Number(process.hrtime.bigint() - wallStart) / 1e9;
+  return { episodes, cpu: cpuSeconds(cpuStart), wall: Number(process.hrtime.bigint() - wallStart) / 1e9 };
+}
+
+function measure(evaluators, compiled, minSeconds) {
+  const { episodes, cpu, wall } = timeEpisodes(evaluators, compiled, minSeconds);
+  let cycles = 0;
+  const observe = {};
   // How many of these episodes ended in an extrapolated periodic tail (one run per start).
   for (const seed of SEEDS) {
     createEvaluator({ arena: 'colour', steps: STEPS, seed, observe })(compiled);
@@ -54,25 +63,42 @@ function measure(evaluators, compiled, minSeconds) {
 
 async function run({ quick, log }) {
   const evaluators = SEEDS.map((seed) => createEvaluator({ arena: 'colour', steps: STEPS, seed }));
+  const baselines = SEEDS.map((seed) => createMatterEvaluator({ arena: getArena('colour'), steps: STEPS, seed }));
   const list = programs();
   for (const { compiled } of list) for (let i = 0; i < 50; i += 1) evaluators.forEach((e) => e(compiled)); // warm the JIT
+  for (const { compiled } of list) for (let i = 0; i < 3; i += 1) baselines.forEach((e) => e(compiled));
   let episodes = 0;
   let cpu = 0;
   let wall = 0;
+  let baselineEpisodes = 0;
+  let baselineCpu = 0;
   const perProgram = {};
+  const programRatios = {};
   for (const { name, compiled } of list) {
     const m = measure(evaluators, compiled, quick ? 0.2 : 1.5);
     episodes += m.episodes;
     cpu += m.cpu;
     wall += m.wall;
-    perProgram[name] = Math.round(m.episodes / m.cpu);
-    log(`  ${name.padEnd(28)} ${String(perProgram[name]).padStart(7)} episodes/s  (periodic tail in ${m.cycles} of ${SEEDS.length} starts)`);
+    const b = timeEpisodes(baselines, compiled, quick ? 0.3 : 1.5);
+    baselineEpisodes += b.episodes;
+    baselineCpu += b.cpu;
+    const perSecond = m.episodes / m.cpu;
+    const ratio = Number((perSecond / (b.episodes / b.cpu)).toFixed(1));
+    perProgram[name] = Math.round(perSecond);
+    programRatios[name] = ratio;
+    log(`  ${name.padEnd(28)} ${String(perProgram[name]).padStart(7)} episodes/s = ${String(ratio).padStart(5)}× baseline's ${Math.round(b.episodes / b.cpu)}/s  (periodic tail in ${m.cycles} of ${SEEDS.length} starts)`);
   }
   const episodesPerSecond = Math.round(episodes / cpu);
   const ratioToThesis = Math.round((episodesPerSecond / THESIS_PER_SECOND) * 10) / 10;
+  const baseline = { name: 'matter-js engine stepped per move, Query sensors', perSecond: Math.round(baselineEpisodes / baselineCpu) };
+  const ratioToBaseline = Number((episodesPerSecond / baseline.perSecond).toFixed(1));
   log(`colour arena: ${episodesPerSecond} episodes/s of ${STEPS} steps per CPU second on one thread `
     + `(${Math.round(episodes / wall)}/s wall clock) = ${ratioToThesis}× the thesis's ${Math.round(THESIS_PER_SECOND)}/s; target ≥ 10,000/s`);
-  return { episodesPerSecond, ratioToThesis, wallEpisodesPerSecond: Math.round(episodes / wall), steps: STEPS, programs: perProgram };
+  log(`colour arena baseline (${baseline.name}): ${baseline.perSecond} episodes/s; product = ${ratioToBaseline}× baseline (same run, same programs)`);
+  return {
+    episodesPerSecond, ratioToThesis, wallEpisodesPerSecond: Math.round(episodes / wall), steps: STEPS, programs: perProgram,
+    baseline, ratioToBaseline, programRatiosToBaseline: programRatios,
+  };
 }
 
-module.exports = { key: 'colourArena', title: 'colour arena episodes (sim)', run };
+module.exports = { key: 'colourArena', title: 'colour arena episodes (sim)', run, MIXES };

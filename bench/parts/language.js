@@ -70,7 +70,9 @@ async function run({ quick, log }) {
   for (let i = 0; i < rounds; i++) createMachine(compile(parse(text)), { sense: makeSense() });
   const compilesPerSecond = rounds / cpuSeconds(start);
   log(`parse+compile+createMachine (Maze I) ${Math.round(compilesPerSecond)} /s`);
-  return { referenceLoopNs: +reference.toFixed(2), programs, parseCompilePerSecond: Math.round(compilesPerSecond) };
+  // The same-run baseline is the reference loop: each program's referenceLoops is its ratio to it.
+  const baseline = { name: 'reference loop (one typed-array add)', perSecond: Math.round(1e9 / reference) };
+  return { referenceLoopNs: +reference.toFixed(2), baseline, programs, parseCompilePerSecond: Math.round(compilesPerSecond) };
 }
 
 module.exports = { key: 'language', title: 'Behaviour language machine', run };

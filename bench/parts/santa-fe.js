@@ -1,11 +1,15 @@
 'use strict';
 // Santa Fe trail evaluations per second: distinct random programs from the classic GE grammar,
 // each parsed, compiled and run for 600 steps (the Langdon & Poli / DEAP / GEVA budget).
+// Baseline, measured in the same run on the same programs: a plain tree-walking ant
+// (bench/baselines/santa-fe-tree.js), parsing each program and walking its tree.
 const { loadGrammar } = require('../../evolver/files-node');
 const { mapGenome } = require('../../evolver/mapper');
 const { createFitness } = require('../../evolver/fitness');
 const { createRandom } = require('../../evolver/random');
 const { evolve } = require('../../evolver/evolve');
+const { getArena } = require('../../sim/arenas');
+const { parseAnt, createAntRunner } = require('../baselines/santa-fe-tree');
 
 const STEPS = 600;
 
@@ -36,9 +40,27 @@ async function run({ quick, log }) {
   const seconds = cpuSeconds() - started;
   const evaluationsPerSecond = Math.round(programs.length / seconds);
   log(`santa fe: ${programs.length} distinct programs × ${STEPS} steps in ${seconds.toFixed(2)} s = ${evaluationsPerSecond} evaluations/s (mean food ${(food / programs.length).toFixed(1)}; target ≥ 10,000/s)`);
-  const report = { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds };
+  const baseline = measureTreeWalker(all, count);
+  if (baseline.food !== food) throw new Error(`santa fe baseline ate ${baseline.food} food, the product ${food}: not the same work`);
+  const ratioToBaseline = Number((evaluationsPerSecond / baseline.perSecond).toFixed(2));
+  log(`santa fe baseline (${baseline.name}, same programs, same food): ${baseline.perSecond} evaluations/s; product = ${ratioToBaseline}× baseline`);
+  const report = {
+    evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds,
+    baseline: { name: baseline.name, perSecond: baseline.perSecond }, ratioToBaseline,
+  };
   if (!quick) report.memory = await peakMemory(log);
   return report;
+}
+
+/** The tree-walking ant on the same programs (warmed on the others first, as the product is). */
+function measureTreeWalker(all, count) {
+  const run = createAntRunner(getArena('santa-fe'));
+  for (const p of all.slice(count)) run(parseAnt(p), STEPS);
+  const started = cpuSeconds();
+  let food = 0;
+  for (const p of all.slice(0, count)) food += run(parseAnt(p), STEPS);
+  const seconds = cpuSeconds() - started;
+  return { name: 'tree-walking interpreter', perSecond: Math.round(count / seconds), food };
 }
 
 /** Peak heap and RSS of a population 1,000 × 100 generations search (target: under 300 MB). */
