@@ -62,6 +62,7 @@ let browser;
 let page;
 let pageErrors;
 const emulators = [];
+let mazerPath; // the first emulated brick's device, which stays up for the whole file
 
 describeInBrowser('the robot panel', () => {
   beforeAll(async () => {
@@ -97,6 +98,7 @@ describeInBrowser('the robot panel', () => {
   test('plays the Maze III solution on the emulated NXT over a pty with the outcome of evobot run', async () => {
     const { child, info } = await startEmulator(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
     emulators.push(child);
+    mazerPath = info.path;
     await connectByPort(info.path);
     await expect(page.locator('[data-monitor="battery"] dd').textContent()).resolves.toMatch(/\d\.\d\d V/);
     await panel().getByRole('button', { name: 'Play on robot' }).click();
@@ -144,18 +146,25 @@ describeInBrowser('the robot panel', () => {
     await expect(page.locator('[data-monitor="colour"] .rb-swatch').count()).resolves.toBe(1);
   });
 
-  test('killing the emulator mid-run shows a clear message, and the panel does not hang', async () => {
+  test('killing the emulator mid-run shows a clear message, the panel does not hang, and a reconnect works', async () => {
+    // A brick of its own, at twice real time: the 292-step run takes far longer than the kill needs,
+    // so the run cannot finish first however slow the machine is.
+    const slow = await startEmulator(['--arena', 'maze3', '--speed', '2', '--name', 'SLOWPOKE']);
+    emulators.push(slow.child);
     await setMaxSteps(300);
-    await panel().getByRole('button', { name: 'Reset' }).click();
-    await page.waitForFunction(() => /^Connected to/.test(document.getElementById('rb-status').textContent));
+    await connectByPort(slow.info.path);
     await panel().getByRole('button', { name: 'Play on robot' }).click();
-    await page.waitForFunction(() => Number(document.querySelector('[data-monitor="step"] dd').textContent) >= 10, null, { timeout: 30000 });
-    await stopChild(emulators[0]); // SIGTERM: the emulator removes its pty, as a brick switched off
-    await page.waitForFunction(() => /run on the robot stopped: the connection to the NXT is closed/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 });
+    await page.waitForFunction(() => Number(document.querySelector('[data-monitor="step"] dd').textContent) >= 3, null, { timeout: 30000 });
+    await stopChild(slow.child); // SIGTERM: the emulator removes its pty, as a brick switched off
+    await page.waitForFunction(() => /run on the robot stopped: the connection to the NXT is closed/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 })
+      .catch(async (err) => { throw new Error(`${err.message}\nthe panel said: ${await page.locator('#rb-play-message').textContent()}`); });
     await expect(panel().locator('#rb-status').textContent()).resolves.toMatch(/connection was lost|not connected/i);
     await expect(panel().getByRole('button', { name: 'Play on robot' }).isDisabled()).resolves.toBe(true);
     await expect(panel().getByRole('button', { name: 'Connect', exact: true }).isEnabled()).resolves.toBe(true);
     await expect(panel().locator('#rb-errors li').count()).resolves.toBeGreaterThan(0);
+    // Reconnect: the brick that is still there answers as before.
+    await connectByPort(mazerPath);
+    await expect(panel().getByRole('button', { name: 'Play on robot' }).isEnabled()).resolves.toBe(true);
     expect(pageErrors).toEqual([]);
   });
 

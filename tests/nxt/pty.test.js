@@ -107,8 +107,8 @@ withPty('over a pty', () => {
     await robot.start();
     const lost = [];
     robot.on('disconnected', (e) => lost.push(e.reason));
-    const run = robot.run(lang.parse('forward left'), { steps: 300 });
-    setTimeout(() => emulator.stop(), 300);
+    // Switched off during step 3, however fast or slow the machine runs the steps.
+    const run = robot.run(lang.parse('forward left'), { steps: 300, onStep: ({ step }) => step === 3 && emulator.stop() });
     // Either the pty's hang-up arrives first, or the request in flight and the keep-alive probe go
     // unanswered first: both close the link.
     const err = await run.catch((e) => e);
