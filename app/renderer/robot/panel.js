@@ -166,6 +166,8 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
       showBattery(status.battery);
       showPose(status.pose);
       log(t('rbConnected', { target: status.path }));
+      // Only an emulated arena in this host starts afresh; a brick on a table is where a hand left it.
+      $('rb-play-message').textContent = status.kind === 'emulated' ? '' : t('rbPlaceAtStart');
     } catch (err) {
       state.connected = null;
       setStatus(t('rbFailed', { message: err.message }), 'error');

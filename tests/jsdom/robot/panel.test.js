@@ -75,6 +75,7 @@ describe('robot panel', () => {
     } } });
     await connectByPort(s);
     expect(s.$('rb-status').textContent).toBe('Connected to /dev/rfcomm0.');
+    expect(s.$('rb-play-message').textContent).toBe(WORDS.en.rbPlaceAtStart); // a real brick is where a hand left it
     expect(s.root.querySelector('[data-monitor="battery"] dd').textContent).toBe('7.20 V');
     s.hub.emit('robot.sensors', {
       bumped: true, distanceCm: 12, colour: { r: 1, g: 2, b: 3, name: 'black' }, goalReached: false, tacho: { left: 143, right: -349 }, pose: CONNECTED.pose,
