@@ -76,6 +76,13 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
   let stepReady = false; // stepMx/stepMy are for the current heading (computed when first needed)
+  // Answers that depend on the position only, kept until it changes (turns leave it alone).
+  let freeAtXi = NaN; // nothing within a step's reach of (freeAtXi, freeAtYi): freeHere
+  let freeAtYi = NaN;
+  let freeHere = false;
+  let cellAtXi = NaN; // the visit cell under (cellAtXi, cellAtYi): cell
+  let cellAtYi = NaN;
+  let cell = 0;
   // Unit vectors per whole spin (reduced to one turn), for the start heading directionsStart.
   const directions = driveTrain.fullTurnWhole > 0 ? new Float64Array(2 * driveTrain.fullTurnWhole) : null;
   const directionsKnown = directions !== null ? new Uint8Array(driveTrain.fullTurnWhole) : null;
@@ -153,7 +160,12 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   function travel(wanted) {
     // The common case, a plain step with nothing near: the precomputed displacement. It is the
     // very number the general path below would compute (same operations, same order).
-    if ((wanted === stepTravel || wanted === -stepTravel) && segments.nothingNear(xi / FIXED, yi / FIXED)) {
+    if (xi !== freeAtXi || yi !== freeAtYi) {
+      freeHere = segments.nothingNear(xi / FIXED, yi / FIXED);
+      freeAtXi = xi;
+      freeAtYi = yi;
+    }
+    if ((wanted === stepTravel || wanted === -stepTravel) && freeHere) {
       if (!stepReady) {
         stepMx = roundSymmetric(stepTravel * dirX * FIXED);
         stepMy = roundSymmetric(stepTravel * dirY * FIXED);
@@ -294,9 +306,13 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   /** Adds one visit to the cell under the body centre and returns that cell's index. */
   function markVisit() {
-    const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi / FIXED / cellSize)));
-    const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi / FIXED / cellSize)));
-    const cell = r * visitCols + c;
+    if (xi !== cellAtXi || yi !== cellAtYi) {
+      const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi / FIXED / cellSize)));
+      const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi / FIXED / cellSize)));
+      cell = r * visitCols + c;
+      cellAtXi = xi;
+      cellAtYi = yi;
+    }
     visits.counts[cell] += 1;
     return cell;
   }

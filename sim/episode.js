@@ -25,7 +25,12 @@ const scratchByWorld = new WeakMap();
 function scratchFor(world, steps) {
   let scratch = scratchByWorld.get(world);
   if (!scratch || scratch.cells.length < steps + 1) {
-    scratch = { cells: new Int32Array(steps + 1), events: new Uint8Array(steps + 1), visited: new Int32Array(steps + 1) };
+    scratch = {
+      cells: new Int32Array(steps + 1),
+      events: new Uint8Array(steps + 1),
+      visited: new Int32Array(steps + 1),
+      visitCounts: new Uint32Array(steps + 1),
+    };
     scratchByWorld.set(world, scratch);
   }
   return scratch;
@@ -81,7 +86,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   }
   const machine = lang.createMachine(compiled, { sense, random: programRng.next });
 
-  const { cells, events, visited } = scratchFor(world, steps); // entries 1..steps are written before read
+  const { cells, events, visited, visitCounts } = scratchFor(world, steps); // entries 1..steps are written before read
   const poses = wantPath || trace ? [poseEntry(world.pose)] : null;
   const frames = trace ? [] : null;
   let moves = 0;
@@ -123,16 +128,20 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   }
 
   // Everything the future depends on; random draws are counted, so a cycle never spans one.
-  function readState(out) {
-    readPoseKey(out);
+  // The pose (out[0..2]) is read every step; the rest only when the pose alone cannot tell.
+  function readRest(out) {
     out[3] = machine.stateKey();
     out[4] = moving;
     out[5] = foodEaten();
     out[6] = randomDraws() + programRng.draws();
   }
 
-  function sameState(p, q) {
-    for (let i = 0; i < STATE_FIELDS; i += 1) if (p[i] !== q[i]) return false;
+  function samePose(p, q) {
+    return p[0] === q[0] && p[1] === q[1] && p[2] === q[2];
+  }
+
+  function sameRest(p, q) {
+    for (let i = 3; i < STATE_FIELDS; i += 1) if (p[i] !== q[i]) return false;
     return true;
   }
 
@@ -152,8 +161,11 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     goalReached = atGoal();
     if (goalReached || (hasFood && foodLeft() === 0)) break;
     if (!cycles) continue;
-    readState(current);
-    if (saved !== null && sameState(current, saved)) {
+    readPoseKey(current);
+    // A wandering robot rarely returns to the saved pose: most steps stop at the pose test.
+    const poseRepeats = saved !== null && samePose(current, saved);
+    if (poseRepeats) readRest(current);
+    if (poseRepeats && sameRest(current, saved)) {
       simulated = step;
       extrapolate(step, lambda + 1);
       used = steps;
@@ -161,6 +173,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     }
     lambda += 1;
     if (saved === null || lambda === power) {
+      if (!poseRepeats) readRest(current);
       const spare = saved || new Array(STATE_FIELDS);
       saved = current;
       current = spare;
@@ -205,7 +218,9 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   if (simulated < 0) simulated = used;
   for (let s = 1; s <= simulated; s += 1) tally(events[s], 1);
   // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
-  const nonZero = Array.from(visited.subarray(0, visitedCount).sort(), (c) => counts[c]); // sorts in place: fine, done with it
+  visited.subarray(0, visitedCount).sort(); // in place: fine, done with it
+  for (let k = 0; k < visitedCount; k += 1) visitCounts[k] = counts[visited[k]];
+  const nonZero = visitCounts.subarray(0, visitedCount);
   const result = {
     goalReached,
     steps: used,

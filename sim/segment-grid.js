@@ -60,6 +60,14 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const by = new Float64Array(count);
   const visible = new Uint8Array(count);
   const beamMargin = new Float64Array(count); // BEAM_HALF_WIDTH_CM as a fraction of the segment's length
+  // What every sweep recomputed per segment, computed once by the same expressions (same floats):
+  // the side vector, its length and squared length, and the unit normal.
+  const sideX = new Float64Array(count);
+  const sideY = new Float64Array(count);
+  const sideLength = new Float64Array(count);
+  const sideLength2 = new Float64Array(count);
+  const normalX = new Float64Array(count);
+  const normalY = new Float64Array(count);
   const buckets = Array.from({ length: cols * rows }, () => []);
   const colOf = (x) => Math.min(cols - 1, Math.max(0, Math.floor((x - minX) / BUCKET_CM)));
   const rowOf = (y) => Math.min(rows - 1, Math.max(0, Math.floor((y - minY) / BUCKET_CM)));
@@ -68,6 +76,15 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     ax[i] = s.ax; ay[i] = s.ay; bx[i] = s.bx; by[i] = s.by; visible[i] = s.visible ? 1 : 0;
     const length = Math.hypot(s.bx - s.ax, s.by - s.ay);
     beamMargin[i] = length > 0 ? BEAM_HALF_WIDTH_CM / length : 0;
+    const sx = s.bx - s.ax;
+    const sy = s.by - s.ay;
+    const len = Math.sqrt(sx * sx + sy * sy);
+    sideX[i] = sx;
+    sideY[i] = sy;
+    sideLength[i] = len;
+    sideLength2[i] = len * len;
+    normalX[i] = len === 0 ? 0 : -sy / len;
+    normalY[i] = len === 0 ? 0 : sx / len;
     // A segment goes into every bucket its bounding box (grown by the beam's margin) touches:
     // conservative, never misses.
     const m = BEAM_HALF_WIDTH_CM;
@@ -151,14 +168,11 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
 
   /** Smallest t >= 0 at which the swept circle touches segment i (its side or either end). */
   function sweepSegment(px, py, dx, dy, rad, i) {
-    const sx = bx[i] - ax[i];
-    const sy = by[i] - ay[i];
-    const len = Math.sqrt(sx * sx + sy * sy);
     let best = Math.min(sweepPoint(px, py, dx, dy, rad, ax[i], ay[i]), sweepPoint(px, py, dx, dy, rad, bx[i], by[i]));
-    if (len === 0) return best;
+    if (sideLength[i] === 0) return best;
     // Unit normal, oriented towards the circle's centre.
-    let nx = -sy / len;
-    let ny = sx / len;
+    let nx = normalX[i];
+    let ny = normalY[i];
     let dist = (px - ax[i]) * nx + (py - ay[i]) * ny;
     if (dist < 0) { nx = -nx; ny = -ny; dist = -dist; }
     const approach = dx * nx + dy * ny; // < 0 when moving towards the line
@@ -166,7 +180,7 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
       const t = dist <= rad ? 0 : (dist - rad) / -approach;
       const cx = px + t * dx;
       const cy = py + t * dy;
-      const along = ((cx - ax[i]) * sx + (cy - ay[i]) * sy) / (len * len);
+      const along = ((cx - ax[i]) * sideX[i] + (cy - ay[i]) * sideY[i]) / sideLength2[i];
       if (along >= 0 && along <= 1 && t < best) best = t;
     }
     return best;
