@@ -1,0 +1,41 @@
+'use strict';
+// Bluetooth by address (the optional native bluetooth-serial-port module). CI installs libbluetooth3
+// so the module loads; its machines have no Bluetooth adapter, which is exactly the failure a
+// classroom PC without Bluetooth gives: clear errors, and no crash of the process that asked.
+const { openBluetoothTransport, discoverBluetooth } = require('../../nxt-bridge/transports/bluetooth-node');
+
+function moduleLoads() {
+  try {
+    require('bluetooth-serial-port');
+    return true;
+  } catch {
+    return false;
+  }
+}
+const withModule = moduleLoads() || process.env.CI ? test : test.skip;
+
+withModule('connecting to an address nobody answers on names the address and what to check', async () => {
+  const err = await openBluetoothTransport('00:16:53:00:00:01').catch((e) => e);
+  expect(err).toMatchObject({ code: 'OPEN_FAILED', userFacing: true });
+  expect(err.message).toMatch(/^cannot connect to the NXT at 00:16:53:00:00:01 over Bluetooth .*paired with this computer \(PIN 1234\)\?$/);
+});
+
+withModule('discovery without an adapter fails with a message, and this process survives the native crash', async () => {
+  const outcome = await discoverBluetooth({ timeoutMs: 20000 }).then((found) => ({ found }), (err) => ({ err }));
+  if (outcome.found) {
+    expect(Array.isArray(outcome.found)).toBe(true); // a machine with an adapter: a list, maybe empty
+  } else {
+    expect(outcome.err).toMatchObject({ code: 'DISCOVERY_FAILED', userFacing: true });
+    expect(outcome.err.message).toMatch(/^Bluetooth discovery failed: .*Is there a Bluetooth adapter/);
+  }
+});
+
+test('without the module the error says how to get it, or to use the serial port', async () => {
+  jest.resetModules();
+  jest.doMock('bluetooth-serial-port', () => {
+    throw Object.assign(new Error("Cannot find module 'bluetooth-serial-port'"), { code: 'MODULE_NOT_FOUND' });
+  }, { virtual: true });
+  const { openBluetoothTransport: open } = require('../../nxt-bridge/transports/bluetooth-node');
+  expect(() => open('00:16:53:00:00:01')).toThrow(/needs the optional package bluetooth-serial-port, which is not installed \(npm install bluetooth-serial-port\); or pair the NXT and connect to its serial port/);
+  jest.dontMock('bluetooth-serial-port');
+});
