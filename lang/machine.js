@@ -14,6 +14,13 @@ const MAX_CALL_DEPTH = 64;
 // 60 deep); after this many calls within one step the machine yields an `idle` step instead.
 const MAX_CALLS_PER_STEP = 1000;
 
+const NO_FLOATS = new Float64Array(0);
+const NO_CALLS = new Int32Array(0);
+
+function floats(length) {
+  return length > 0 ? new Float64Array(length) : NO_FLOATS;
+}
+
 function colourValue(reported) {
   if (typeof reported === 'number') return reported;
   const n = NETLOGO_NUMBERS[reported];
@@ -32,10 +39,12 @@ function createMachine(compiled, { sense, random } = {}) {
   const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
   const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, arg: 0, node: a.node }));
   const budgetIdle = idles[0]; // the whole program's idle
-  const mem = new Float64Array(compiled.globalSlots + MAX_CALL_DEPTH * compiled.frameSlots);
-  const marks = new Float64Array(compiled.globalMarks + MAX_CALL_DEPTH * compiled.frameMarks);
-  const stack = new Float64Array(compiled.stackSize);
-  const calls = new Int32Array(MAX_CALL_DEPTH * 3); // return pc, frame base, mark base
+  // The evolver makes a machine per episode, most for programs without variables or procedures:
+  // those share one empty array instead of allocating (nothing ever reads or writes it).
+  const mem = floats(compiled.globalSlots + MAX_CALL_DEPTH * compiled.frameSlots);
+  const marks = floats(compiled.globalMarks + MAX_CALL_DEPTH * compiled.frameMarks);
+  const stack = floats(compiled.stackSize);
+  const calls = procedures.length > 0 ? new Int32Array(MAX_CALL_DEPTH * 3) : NO_CALLS; // return pc, frame base, mark base
 
   let savedPc = 0;
   let count = 0; // actions (idle included) performed so far

@@ -17,6 +17,7 @@ const { createMatterEvaluator } = require('../baselines/colour-arena-matter');
 const THESIS_PER_SECOND = 5000 / 24.63;
 const STEPS = 300;
 const SEEDS = [0, 1, 2, 3]; // the colour arena's four start poses
+const ROUNDS_PER_CLOCK_READ = 8;
 const EXAMPLES = path.join(__dirname, '..', '..', 'examples');
 const MIXES = {
   'colour-ahead? 55 [left 75]': 'ifelse (colour-ahead? 55) [ left 75 ] [ forward ]',
@@ -41,9 +42,12 @@ function timeEpisodes(evaluators, compiled, minSeconds) {
   const wallStart = process.hrtime.bigint();
   const cpuStart = process.cpuUsage();
   while (cpuSeconds(cpuStart) < minSeconds) {
-    for (const evaluate of evaluators) {
-      evaluate(compiled);
-      episodes += 1;
+    // Reading the CPU clock costs about a microsecond: read it every few rounds, not every round.
+    for (let round = 0; round < ROUNDS_PER_CLOCK_READ; round += 1) {
+      for (const evaluate of evaluators) {
+        evaluate(compiled);
+        episodes += 1;
+      }
     }
   }
   return { episodes, cpu: cpuSeconds(cpuStart), wall: Number(process.hrtime.bigint() - wallStart) / 1e9 };
