@@ -4,6 +4,7 @@
 // (blocks/convert.js) or as Blockly JSON (what a project stores).
 const {
   defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, toolbox, astToWorkspace, workspaceToAst,
+  themeDefinition, searchToolbox, searchWorkspace,
 } = require('../../blocks');
 
 const MEDIA_PATH = 'dist/media/';
@@ -14,7 +15,9 @@ const MEDIA_PATH = 'dist/media/';
  */
 function createEditor({ Blockly, container, onChange }) {
   let workspace = null;
-  let settings = { level: 'beginner', language: 'en' };
+  let settings = { level: 'beginner', language: 'en', highContrast: false };
+  // The toolbox filter being typed: a level or language switch rebuilds the toolbox with it.
+  let toolboxQuery = '';
   // The workspace as last reported or loaded: Blockly also fires change events for its own
   // loads and re-renders, so an edit is a change of this serialized form.
   let lastJson = '';
@@ -34,8 +37,8 @@ function createEditor({ Blockly, container, onChange }) {
       setLocale(Blockly, settings.language);
       defineBlocks(Blockly);
       workspace = Blockly.inject(container, {
-        ...injectOptions({ locale: settings.language, level: settings.level, media: MEDIA_PATH }),
-        grid: { spacing: 24, length: 2, colour: '#e3e7f5', snap: true },
+        ...injectOptions({ locale: settings.language, level: settings.level, highContrast: settings.highContrast, media: MEDIA_PATH }),
+        grid: { spacing: 24, length: 2, colour: '#e3e7f5', snap: true }, // styles.css recolours it in high contrast
       });
       setupWorkspace(Blockly, workspace);
       workspace.addChangeListener((event) => {
@@ -72,10 +75,30 @@ function createEditor({ Blockly, container, onChange }) {
     setLanguage(language) {
       settings = { ...settings, language };
       quietly(() => switchLanguage(Blockly, workspace, language, { level: settings.level }));
+      if (toolboxQuery) api.filterToolbox(toolboxQuery);
     },
     setLevel(level) {
       settings = { ...settings, level };
-      workspace.updateToolbox(toolbox({ level, locale: settings.language }));
+      if (toolboxQuery) api.filterToolbox(toolboxQuery);
+      else workspace.updateToolbox(toolbox({ level, locale: settings.language }));
+    },
+    /** Switches the blocks' theme live (blocks/theme.js). */
+    setHighContrast(highContrast) {
+      settings = { ...settings, highContrast };
+      const definition = themeDefinition({ highContrast });
+      workspace.setTheme(Blockly.Theme.defineTheme(definition.name, definition));
+    },
+    /** Shows only the level's blocks that match `query` in the toolbox; '' puts the whole toolbox back. */
+    filterToolbox(query) {
+      toolboxQuery = query.trim();
+      searchToolbox(workspace, toolboxQuery, { level: settings.level, locale: settings.language });
+    },
+    /**
+     * Selects and scrolls to the `index`-th workspace block matching `query` (wrapping round).
+     * @returns {string[]} the ids of every matching block, in workspace order
+     */
+    findInWorkspace(query, index) {
+      return searchWorkspace(Blockly, workspace, query, { locale: settings.language, index });
     },
     resize() {
       if (workspace) Blockly.svgResize(workspace);

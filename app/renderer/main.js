@@ -9,7 +9,10 @@ const { makeProfile } = require('../../sim/profile');
 const { parse, print } = require('../../lang');
 const { BlocksError, explainProblem } = require('../../blocks');
 const { createHostClient } = require('./host-client');
-const { createI18n, LANGUAGES } = require('./i18n');
+const { createI18n } = require('./i18n');
+const { loadPreferences, savePreferences } = require('./preferences');
+const { createContrastSwitch } = require('./contrast');
+const { createBlockSearch } = require('./search-box');
 const { createEditor } = require('./editor');
 const { renameWorkspaceChrome } = require('./blockly-chrome');
 const { createCodeView } = require('./code-view');
@@ -27,22 +30,9 @@ const { mountEvolvePanel } = require('./evolve/mount');
 const { mountRobotPanel } = require('./robot/mount');
 
 const $ = (id) => document.getElementById(id);
-const PREFERENCES_KEY = 'evobot.preferences';
-
-function loadPreferences() {
-  try {
-    const saved = JSON.parse(localStorage.getItem(PREFERENCES_KEY) || '{}');
-    return {
-      language: LANGUAGES.includes(saved.language) ? saved.language : 'en',
-      level: saved.level === 'expert' ? 'expert' : 'beginner',
-    };
-  } catch {
-    return { language: 'en', level: 'beginner' };
-  }
-}
 
 function startApp() {
-  const preferences = loadPreferences();
+  const preferences = loadPreferences(localStorage, window.matchMedia && ((query) => window.matchMedia(query)));
   const i18n = createI18n(preferences.language);
   const t = i18n.t;
   const host = createHostClient(window);
@@ -239,9 +229,9 @@ function startApp() {
     });
   }
 
-  function savePreferences() {
-    localStorage.setItem(PREFERENCES_KEY, JSON.stringify({ language: i18n.language, level: editor.settings.level }));
-  }
+  const rememberPreferences = () => savePreferences(localStorage, {
+    language: i18n.language, level: editor.settings.level, highContrast: editor.settings.highContrast,
+  });
   // The host's own words (Electron's menu) follow the UI language too.
   const tellHostLanguage = () => host.call('app.language', { language: i18n.language }).catch((err) => toast(err.message, true));
   $('language-select').value = preferences.language;
@@ -258,12 +248,12 @@ function startApp() {
     renderArena(runControls.player);
     arenaActions.showCurrent();
     showDocumentState(session.state);
-    savePreferences();
+    rememberPreferences();
     tellHostLanguage();
   });
   $('level-select').addEventListener('change', () => {
     editor.setLevel($('level-select').value);
-    savePreferences();
+    rememberPreferences();
   });
 
   const commands = {
@@ -305,7 +295,17 @@ function startApp() {
 
   i18n.apply(document);
   tellHostLanguage();
-  editor.start({ language: preferences.language, level: preferences.level });
+  editor.start({ language: preferences.language, level: preferences.level, highContrast: preferences.highContrast });
+  createContrastSwitch({
+    button: $('btn-contrast'), root: document.documentElement, initial: preferences.highContrast,
+    onChange: (on) => {
+      editor.setHighContrast(on);
+      rememberPreferences();
+    },
+  });
+  const blockSearch = createBlockSearch({ input: $('block-search'), findButton: $('btn-find-block'), status: $('block-search-status'), editor, t });
+  blockSearch.relabel();
+  $('language-select').addEventListener('change', () => blockSearch.relabel());
 
   // The evolve panel (app/renderer/evolve/): a program it opens as blocks runs with its arena and settings.
   const evolve = mountEvolvePanel({

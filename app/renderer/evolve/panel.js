@@ -6,7 +6,7 @@ const { parse, print } = require('../../../lang');
 const { listArenas } = require('../../../sim/arenas');
 const { builtInArenaTitle } = require('../arena-titles');
 const { PANEL_HTML } = require('./panel-markup');
-const { formErrorText } = require('./words');
+const { formErrorText, grammarWords } = require('./words');
 const { GOALS, EXPERT_FIELDS, FieldError, defaultSettings, buildJob, timeLeft, goalOfFitness, readEvolutionForm } = require('./settings');
 const { levelGrammar } = require('../../../blocks/level-grammar');
 const { lockedGrammarText } = require('./locks');
@@ -49,8 +49,20 @@ function createEvolvePanel(deps) {
   };
   labelArenas();
   const grammarSelect = $('ev-grammar');
-  const grammarOptions = [['toolbox', t('evGrammarToolbox')], ...Object.keys(shippedGrammars).map((n) => [n, n]), ['file', t('evGrammarFile')]];
-  for (const [value, text] of grammarOptions) grammarSelect.append(new Option(text, value));
+  for (const value of ['toolbox', ...Object.keys(shippedGrammars), 'file']) grammarSelect.append(new Option(value, value));
+  // Shipped grammars by title, their description as the tooltip; the value stays the file stem (what a project stores).
+  const labelGrammarOptions = () => {
+    for (const option of grammarSelect.options) {
+      if (option.value === 'toolbox') option.textContent = t('evGrammarToolbox');
+      else if (option.value === 'file') option.textContent = t('evGrammarFile');
+      else {
+        const { title, about } = grammarWords(option.value, t);
+        option.textContent = title;
+        option.title = about;
+      }
+    }
+  };
+  labelGrammarOptions();
 
   const goal = () => form.querySelector('input[name="ev-goal"]:checked').value;
   const chosenArenas = () => [...form.querySelectorAll('input[name="ev-arena"]:checked')].map((i) => i.value);
@@ -312,7 +324,9 @@ function createEvolvePanel(deps) {
       return;
     }
     showFieldError(null);
-    state.job = { ...job, goal: goal(), grammarLabel: $('ev-use-locks').checked && state.mode === 'evolve' ? t('evGrammarLocked') : grammarSelect.selectedOptions[0].textContent };
+    // A shipped grammar is named by its file stem, as projects and gallery files store it.
+    const grammarLabel = grammarSelect.value in shippedGrammars ? grammarSelect.value : grammarSelect.selectedOptions[0].textContent;
+    state.job = { ...job, goal: goal(), grammarLabel: $('ev-use-locks').checked && state.mode === 'evolve' ? t('evGrammarLocked') : grammarLabel };
     state.history = [];
     state.compare = [];
     $('ev-compare').hidden = true;
@@ -419,8 +433,7 @@ function createEvolvePanel(deps) {
       showDurationLabel();
       setMode(state.mode);
       labelArenas();
-      grammarSelect.options[0].textContent = t('evGrammarToolbox');
-      grammarSelect.options[grammarSelect.options.length - 1].textContent = t('evGrammarFile');
+      labelGrammarOptions();
     },
   };
 }

@@ -114,6 +114,50 @@ const WORDS = {
   },
 };
 
+// The grammar picker's names for the grammars shipped in grammars/ (the project stores the file
+// stem): a title and a one-line description each, per language.
+const GRAMMARS = {
+  en: {
+    maze: ['Maze solving (thesis chapter 4)', 'Turn when a wall is ahead, otherwise move: listing 4.1 of the thesis.'],
+    'colours-initial': ['Colour sensing (thesis first grammar)', 'A colour the robot sees makes it turn, never move: listing 5.1 of the thesis.'],
+    'colours-example1': ['Colour sensing (thesis example 1)', 'Right turns for white, yellow and blue, left turns for green and red: listing 5.4 of the thesis.'],
+    'colours-example2': ['Colour sensing (thesis example 2)', 'Any colour may lead to a left or right turn of 5 to 90 degrees: listing 5.6 of the thesis.'],
+    'santa-fe': ['Santa Fe ant trail', 'The classic grammar for the ant that follows a trail of food.'],
+    'grid-maze': ['Grid mazes (Hampton Court, Chevening House)', 'Wall following on grid worlds: a wall ahead may lead to a short sequence of moves.'],
+    'all-blocks': ['All the blocks', 'Every block of the language, for open-ended search.'],
+  },
+  de: {
+    maze: ['Labyrinthe lösen (Doktorarbeit, Kapitel 4)', 'Vor einer Wand drehen, sonst fahren: Listing 4.1 der Doktorarbeit.'],
+    'colours-initial': ['Farben erkennen (erste Grammatik der Doktorarbeit)', 'Eine Farbe, die der Roboter sieht, lässt ihn drehen, nie fahren: Listing 5.1 der Doktorarbeit.'],
+    'colours-example1': ['Farben erkennen (Beispiel 1 der Doktorarbeit)', 'Rechts drehen bei Weiß, Gelb und Blau, links bei Grün und Rot: Listing 5.4 der Doktorarbeit.'],
+    'colours-example2': ['Farben erkennen (Beispiel 2 der Doktorarbeit)', 'Jede Farbe kann zu einer Links- oder Rechtsdrehung um 5 bis 90 Grad führen: Listing 5.6 der Doktorarbeit.'],
+    'santa-fe': ['Santa-Fe-Ameisenpfad', 'Die klassische Grammatik für die Ameise, die einer Futterspur folgt.'],
+    'grid-maze': ['Gitter-Labyrinthe (Hampton Court, Chevening House)', 'An der Wand entlang in Gitterwelten: Eine Wand vorne kann zu einer kurzen Folge von Zügen führen.'],
+    'all-blocks': ['Alle Blöcke', 'Jeder Block der Sprache, für eine offene Suche.'],
+  },
+  fr: {
+    maze: ['Résoudre un labyrinthe (thèse, chapitre 4)', 'Tourner devant un mur, sinon avancer : listing 4.1 de la thèse.'],
+    'colours-initial': ['Détecter les couleurs (première grammaire de la thèse)', 'Une couleur que voit le robot le fait tourner, jamais avancer : listing 5.1 de la thèse.'],
+    'colours-example1': ['Détecter les couleurs (exemple 1 de la thèse)', 'Virages à droite pour le blanc, le jaune et le bleu, à gauche pour le vert et le rouge : listing 5.4 de la thèse.'],
+    'colours-example2': ['Détecter les couleurs (exemple 2 de la thèse)', 'Toute couleur peut mener à un virage à gauche ou à droite de 5 à 90 degrés : listing 5.6 de la thèse.'],
+    'santa-fe': ['Piste de la fourmi de Santa Fe', 'La grammaire classique de la fourmi qui suit une piste de nourriture.'],
+    'grid-maze': ['Labyrinthes en grille (Hampton Court, Chevening House)', 'Longer les murs dans des mondes en grille : un mur devant peut mener à une courte suite de mouvements.'],
+    'all-blocks': ['Tous les blocs', 'Chaque bloc du langage, pour une recherche ouverte.'],
+  },
+};
+const grammarTitleKey = (stem) => `evGrammarTitle:${stem}`;
+const grammarAboutKey = (stem) => `evGrammarAbout:${stem}`;
+/** A shipped grammar's title and description in t's language; a grammar without words shows its stem. */
+function grammarWords(stem, t) {
+  return stem in GRAMMARS.en ? { title: t(grammarTitleKey(stem)), about: t(grammarAboutKey(stem)) } : { title: stem, about: '' };
+}
+for (const [language, grammars] of Object.entries(GRAMMARS)) {
+  for (const [stem, [title, about]] of Object.entries(grammars)) {
+    WORDS[language][grammarTitleKey(stem)] = title;
+    WORDS[language][grammarAboutKey(stem)] = about;
+  }
+}
+
 // Each expert field's label is the word evExpert<Field> (e.g. evExpertRuns for 'runs').
 const expertLabelKey = (field) => `evExpert${field[0].toUpperCase()}${field.slice(1)}`;
 // The label a form message names its field by: an expert field's, or the explore box's.
@@ -135,4 +179,4 @@ function formErrorText(err, t) {
   return t(err.word.key, { ...err.word.vars, label });
 }
 
-module.exports = { createEvolveWords, formErrorText, expertLabelKey, WORDS };
+module.exports = { createEvolveWords, formErrorText, expertLabelKey, grammarWords, WORDS };
