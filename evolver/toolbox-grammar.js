@@ -57,6 +57,7 @@ function toolboxGrammarObject(offered) {
   const names = new Set();
   for (const item of primitives) {
     const { entry, forms } = primitiveForms(item);
+    if (entry.evolve === false) continue; // terminate, error?: the primitives table says why
     if (entry.action) actions.push(...forms);
     else if (entry.returns === 'boolean') tests.push(...forms);
     names.add(entry.name);

@@ -13,6 +13,8 @@
 //             uses profile[profileDefault]; `example` is the value a new block starts with
 //   returns   reporters only: 'boolean' | 'number' | 'colour'
 //   nxtlogo   the NXTLogo command of thesis table 3.1 it stands for (documentation, NXT dispatch)
+//   evolve    false for words the toolbox grammar never offers to evolution: `terminate` would
+//             end every episode it reaches, and `error?` is always false in the simulator
 
 const degrees = Object.freeze({ kind: 'degrees', optional: true, example: 90, profileDefault: 'turnAngleDeg' });
 
@@ -26,12 +28,16 @@ const PRIMITIVES = Object.freeze([
   { name: 'forward-until-bump', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'forward-until-bump' },
   { name: 'wait', aliases: [], action: true, category: 'control', arg: { kind: 'ms', optional: false, example: 500 }, nxtlogo: null },
   { name: 'beep', aliases: [], action: true, category: 'sound', arg: null, nxtlogo: null },
+  { name: 'terminate', aliases: ['end-program'], action: true, category: 'control', arg: null, nxtlogo: 'terminate', evolve: false },
   { name: 'obstacle-ahead?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'ultrasonic-data' },
-  { name: 'bumped?', aliases: ['bump?'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'bump-data' },
-  { name: 'distance', aliases: [], action: false, category: 'sensing', arg: null, returns: 'number', nxtlogo: 'ultrasonic-data' },
+  { name: 'bumped?', aliases: ['bump?', 'bump-data'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'bump-data' },
+  { name: 'distance', aliases: ['ultrasonic-data'], action: false, category: 'sensing', arg: null, returns: 'number', nxtlogo: 'ultrasonic-data' },
   { name: 'colour-ahead?', aliases: [], action: false, category: 'sensing', arg: { kind: 'colour', optional: false, example: 'green' }, returns: 'boolean', nxtlogo: 'colour-data' },
-  { name: 'colour', aliases: [], action: false, category: 'sensing', arg: null, returns: 'colour', nxtlogo: 'colour-data' },
+  { name: 'colour', aliases: ['colour-data'], action: false, category: 'sensing', arg: null, returns: 'colour', nxtlogo: 'colour-data' },
   { name: 'moving?', aliases: ['moving'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'moving' },
+  { name: 'heading', aliases: ['angle-data'], action: false, category: 'sensing', arg: null, returns: 'number', nxtlogo: 'angle-data' },
+  { name: 'tacho', aliases: ['tacho-data'], action: false, category: 'sensing', arg: null, returns: 'number', nxtlogo: 'tacho-data' },
+  { name: 'error?', aliases: ['errors?', 'get-errors'], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: 'get-errors', evolve: false },
   { name: 'food-ahead?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: null },
   { name: 'goal-reached?', aliases: [], action: false, category: 'sensing', arg: null, returns: 'boolean', nxtlogo: null },
 ].map((entry) => Object.freeze({ ...entry, aliases: Object.freeze(entry.aliases) })));

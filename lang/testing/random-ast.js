@@ -4,8 +4,6 @@
 const { PRIMITIVES } = require('../primitives');
 const { COLOUR_NAMES } = require('../colours');
 
-const ACTIONS = PRIMITIVES.filter((p) => p.action);
-const REPORTERS = PRIMITIVES.filter((p) => !p.action);
 const OPERATORS = ['+', '-', '*', '/', '<', '>', '=', '<=', '>=', '!=', 'and', 'or'];
 const VARIABLE_NAMES = ['x', 'speed', 'turn-angle', 'count', 'seen?', 'home-colour'];
 const PROCEDURE_NAMES = ['avoid', 'wiggle', 'explore', 'go-home', 'spin'];
@@ -24,7 +22,10 @@ function createRandom(seed) {
 }
 
 class Generator {
-  constructor(random, { maxDepth, maxStatements }) {
+  constructor(random, { maxDepth, maxStatements, without }) {
+    const drawn = PRIMITIVES.filter((p) => !without.includes(p.name));
+    this.actions = drawn.filter((p) => p.action);
+    this.reporters = drawn.filter((p) => !p.action);
     this.random = random;
     this.maxDepth = maxDepth;
     this.maxStatements = maxStatements;
@@ -61,7 +62,7 @@ class Generator {
   }
 
   sensor(depth) {
-    const entry = this.pick(REPORTERS);
+    const entry = this.pick(this.reporters);
     if (!entry.arg) return { type: 'Sensor', name: entry.name };
     const arg = this.chance(0.5) ? { type: 'Colour', name: this.pick(COLOUR_NAMES) } : this.expression(depth + 1);
     return { type: 'Sensor', name: entry.name, arg };
@@ -88,7 +89,7 @@ class Generator {
   simpleStatement(depth) {
     const roll = this.int(10);
     if (roll < 6 || this.procedures.length === 0 && roll < 8) {
-      const entry = this.pick(ACTIONS);
+      const entry = this.pick(this.actions);
       const node = { type: 'Action', name: entry.name };
       if (entry.arg && (!entry.arg.optional || this.chance(0.5))) node.arg = this.chance(0.6) ? this.number() : this.expression(depth + 1);
       return node;
@@ -118,10 +119,14 @@ class Generator {
 /**
  * A random, well-formed Program AST.
  * @param {number} seed
- * @param {{maxDepth?: number, maxStatements?: number}} [options]
+ * @param {{maxDepth?: number, maxStatements?: number, without?: string[]}} [options]
+ *   without: canonical primitive names never drawn (a test pinned to seeds chosen before a
+ *   primitive existed keeps its programs: the draws are the same over the same list)
  */
-function randomProgram(seed, { maxDepth = 3, maxStatements = 4 } = {}) {
-  return new Generator(createRandom(seed), { maxDepth, maxStatements }).program();
+function randomProgram(seed, { maxDepth = 3, maxStatements = 4, without = [] } = {}) {
+  const unknown = without.find((name) => !PRIMITIVES.some((p) => p.name === name));
+  if (unknown) throw new Error(`randomProgram: '${unknown}' is not a primitive's canonical name`);
+  return new Generator(createRandom(seed), { maxDepth, maxStatements, without }).program();
 }
 
 /** A deep copy of an AST without `loc` (parser output compares equal to generated ASTs). */

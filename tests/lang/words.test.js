@@ -52,6 +52,6 @@ test('the primitives table: every action and reporter once, with its aliases', (
   expect(primitive('fly')).toBeUndefined();
   expect(() => primitiveNamed('fd')).toThrow(/no primitive named 'fd'/);
   expect(PRIMITIVES.filter((p) => p.action).map((p) => p.name)).toEqual(
-    ['forward', 'backward', 'left', 'right', 'turn-around', 'stop', 'forward-until-bump', 'wait', 'beep']);
+    ['forward', 'backward', 'left', 'right', 'turn-around', 'stop', 'forward-until-bump', 'wait', 'beep', 'terminate']);
   for (const p of PRIMITIVES) if (!p.action) expect(['boolean', 'number', 'colour']).toContain(p.returns);
 });

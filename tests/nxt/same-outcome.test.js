@@ -15,8 +15,11 @@ const { makeProfile } = require('../../sim/profile');
 
 const EXAMPLES = path.join(__dirname, '../../examples');
 const STEPS = 300;
-// Random programs that move, turn, bump and look (seeded, so the same programs every run).
+// Random programs that move, turn, bump and look (seeded, so the same programs every run). The
+// seeds were picked before the Table 3.1 words existed: drawing without them keeps those programs
+// (tests/nxt/table-3-1.test.js runs programs that use them).
 const RANDOM_SEEDS = [27, 47, 59];
+const LATER_WORDS = ['terminate', 'heading', 'tacho', 'error?'];
 // The twin's end pose against the simulator's: the same arithmetic, so only float printing could differ.
 const POSE_CM = 0.05;
 const HEADING_DEG = 0.05;
@@ -24,7 +27,7 @@ const HEADING_DEG = 0.05;
 const programs = [
   ...fs.readdirSync(EXAMPLES).filter((f) => f.endsWith('.txt')).sort()
     .map((f) => [f, lang.parse(fs.readFileSync(path.join(EXAMPLES, f), 'utf8'), { source: f })]),
-  ...RANDOM_SEEDS.map((seed) => [`randomProgram(${seed})`, randomProgram(seed)]),
+  ...RANDOM_SEEDS.map((seed) => [`randomProgram(${seed})`, randomProgram(seed, { without: LATER_WORDS })]),
 ];
 
 const counters = ({ goalReached, steps, moves, turns, obstaclesDetected, bumps, fitness }) =>
