@@ -67,4 +67,28 @@ function convert(name, def, raw) {
   return n;
 }
 
-module.exports = { parseArgs, UsageError };
+/** `--name <arg>` as the usage text shows it. */
+function optionLabel(name, def) {
+  if (def.type === 'boolean') return `--${name}`;
+  const arg = def.arg || (def.choices ? def.choices.join('|') : def.type === 'string' ? 'text' : def.type === 'integer' ? 'N' : 'number');
+  return `--${name} <${arg}>`;
+}
+
+/**
+ * A command's usage text, generated from the same option table parseArgs reads, so the two
+ * cannot disagree. An option's `help` says what it is for; its default is shown when it has one.
+ * @param {string} synopsis e.g. 'evobot run --arena <name|file> --program <file|-> [options]'
+ * @param {string} summary one line
+ * @param {Object} spec the option table
+ */
+function formatUsage(synopsis, summary, spec) {
+  const rows = Object.entries(spec).map(([name, def]) => {
+    const shown = def.default !== undefined && def.default !== false ? ` (default ${def.default})` : '';
+    return [optionLabel(name, def), `${def.help || ''}${shown}`.trim()];
+  });
+  const width = Math.min(30, Math.max(0, ...rows.map(([label]) => label.length)));
+  const lines = rows.map(([label, text]) => (text ? `  ${label.padEnd(width)}  ${text}` : `  ${label}`).trimEnd());
+  return `usage: ${synopsis}\n${summary}\n${lines.length ? `\noptions:\n${lines.join('\n')}\n` : ''}`;
+}
+
+module.exports = { parseArgs, formatUsage, UsageError };

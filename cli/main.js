@@ -3,7 +3,7 @@
 // A command module exports { summary, run(argv, io) -> Promise<exit code> }.
 const fs = require('fs');
 const path = require('path');
-const { UsageError } = require('./args');
+const { UsageError, formatUsage } = require('./args');
 
 const COMMANDS_DIR = path.join(__dirname, 'commands');
 
@@ -16,7 +16,7 @@ function listCommands() {
 }
 
 function usage() {
-  const lines = ['usage: evobot <command> [options]', '', 'commands:'];
+  const lines = ['usage: evobot <command> [options]   (evobot help <command>: its options)', '', 'commands:'];
   for (const name of listCommands()) {
     const cmd = require(path.join(COMMANDS_DIR, name));
     lines.push(`  ${name.padEnd(10)} ${cmd.summary}`);
@@ -36,15 +36,33 @@ const defaultIo = {
   }),
 };
 
+/** One command's usage: its own text (commands with subcommands) or one generated from its option table. */
+function commandUsage(name) {
+  const cmd = require(path.join(COMMANDS_DIR, name));
+  return cmd.usage || formatUsage(cmd.synopsis || `evobot ${name} [options]`, cmd.summary, cmd.options || {});
+}
+
+function unknownCommand(name, io) {
+  io.stderr(`evobot: unknown command '${name}' (try 'evobot help')\n`);
+  return 2;
+}
+
 async function main(argv, io = defaultIo) {
   const [name, ...rest] = argv;
   if (!name || name === '--help' || name === 'help') {
+    // `evobot help <command>` is that command's usage; `evobot help` the list.
+    if (name === 'help' && rest.length) {
+      if (!listCommands().includes(rest[0])) return unknownCommand(rest[0], io);
+      io.stdout(commandUsage(rest[0]));
+      return 0;
+    }
     io.stdout(usage());
     return name ? 0 : 2;
   }
-  if (!listCommands().includes(name)) {
-    io.stderr(`evobot: unknown command '${name}' (try 'evobot help')\n`);
-    return 2;
+  if (!listCommands().includes(name)) return unknownCommand(name, io);
+  if (rest.includes('--help')) {
+    io.stdout(commandUsage(name));
+    return 0;
   }
   const command = require(path.join(COMMANDS_DIR, name));
   try {
@@ -63,4 +81,4 @@ async function main(argv, io = defaultIo) {
   }
 }
 
-module.exports = { main, usage };
+module.exports = { main, usage, commandUsage };

@@ -59,6 +59,13 @@ function tokenize(text, source) {
         advance(m[0].length + (arrow ? arrow[0].length : 0));
         continue;
       }
+      // `<x` with no `>` is a non-terminal left open, not text ('<' before a digit or a space stays
+      // literal, as in a comparison); quoting it is how to mean the text.
+      const open = /^<([A-Za-z][^>|\s]*)/.exec(text.slice(i, i + 200));
+      if (open) {
+        throw new GrammarError(`expected '>' to close the non-terminal <${open[1]} (to mean the text, quote it: '<${open[1]}')`,
+          { source, ...at });
+      }
     }
     if (ch === '\\' && (text[i + 1] === 'n' || text[i + 1] === 't')) {
       // An escape is literal text that trimming and line-joining must not touch.
@@ -76,6 +83,13 @@ function unescape(s) {
   return s.replace(/\\n/g, '\n').replace(/\\t/g, '\t');
 }
 
+/** Where a text token's first non-blank character is. */
+function afterSpace({ value, line, col }) {
+  const blank = /^\s*/.exec(value)[0];
+  const lines = blank.split('\n');
+  return lines.length === 1 ? { line, col: col + blank.length } : { line: line + lines.length - 1, col: lines[lines.length - 1].length + 1 };
+}
+
 /** One alternative's tokens → symbols: trimmed, adjacent text joined, GE_RANGE expanded. */
 function buildAlternatives(pieces, source) {
   // Trim unquoted whitespace at both ends; a run of unquoted whitespace that spans lines
@@ -87,7 +101,7 @@ function buildAlternatives(pieces, source) {
   if (lastIdx >= 0 && parts[lastIdx].kind === 'text') parts[lastIdx] = { ...parts[lastIdx], value: parts[lastIdx].value.trimEnd() };
   const kept = parts.filter((p) => !(p.kind === 'text' && p.value === ''));
   if (kept.length === 0) return []; // whitespace-only alternative: dropped
-  const loc = { line: kept[0].line, col: kept[0].col };
+  const loc = kept[0] === parts[0] && pieces[0].kind === 'text' ? afterSpace(pieces[0]) : { line: kept[0].line, col: kept[0].col };
 
   if (kept.length === 1 && kept[0].kind === 'text') {
     const range = GE_RANGE.exec(kept[0].value);

@@ -9,7 +9,7 @@ const { GrammarError } = require('./errors');
 /**
  * @typedef {Object} Grammar
  * @property {string} [source]
- * @property {{name, line, col, alts: number[][], minDepth: number, recursive: boolean}[]} rules
+ * @property {{name, line, col, alts: number[][], altLocs: ({line, col}|null)[], minDepth: number, recursive: boolean}[]} rules
  *   rules[0] is the start rule. In `alts`, a symbol >= 0 is a rule index, a symbol < 0 is the
  *   terminal `terminals[~symbol]`.
  * @property {string[]} terminals
@@ -40,7 +40,9 @@ function assemble(rawRules, source) {
       }
       return index.get(sym.nonterminal);
     }));
-    return { name: raw.name, line: raw.line, col: raw.col, alts, minDepth: Infinity, recursive: false };
+    // Where each alternative was written (BNF text only), so `grammar check` can point at a production.
+    const altLocs = raw.alternatives.map((alt) => alt.loc || null);
+    return { name: raw.name, line: raw.line, col: raw.col, alts, altLocs, minDepth: Infinity, recursive: false };
   });
   const grammar = { source, rules, terminals, index, altDepth: [], altRecursive: [] };
   computeDepths(grammar);

@@ -234,6 +234,10 @@ function createNxtRobot(link, options = {}) {
     const rng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
     const threshold = profile.obstacleThresholdCm;
     let snap = await snapshot(wanted);
+    // On the goal already (a second run without moving the robot back) the run would "succeed" in 0 steps.
+    if (snap.goalReached) {
+      throw new NxtLinkError('the goal is already reached before step 1: put the robot back on the arena\'s start (an emulator: Reset in the robot panel, or restart `evobot nxt emulate`) and play again', 'GOAL_AT_START');
+    }
     let stopped = false;
     let obstacleSeen = false;
     let lastMoved = false;

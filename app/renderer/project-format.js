@@ -2,6 +2,7 @@
 // The .evobot project file: workspace + arena + robot profile + run and evolution settings,
 // one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
 
+const { describeJsonError } = require('../../lang/json-problem');
 const { defaultEvolution, evolutionFieldProblem, savedGalleryProblem, EVOLUTION_RULES } = require('./evolve/settings');
 
 const PROJECT_FORMAT = 'evobot-project';
@@ -43,18 +44,8 @@ function serializeProject(project) {
   return JSON.stringify(project, null, 2) + '\n';
 }
 
-/** 1-based line and column of a character offset. */
-function lineColOf(text, offset) {
-  const before = text.slice(0, offset);
-  const line = before.split('\n').length;
-  return { line, col: offset - before.lastIndexOf('\n') };
-}
-
 function jsonProblem(text, err) {
-  const match = /position (\d+)/.exec(err.message);
-  if (!match) return 'it is not valid JSON';
-  const { line, col } = lineColOf(text, Number(match[1]));
-  return `it is not valid JSON (line ${line}, col ${col})`;
+  return `it is ${describeJsonError(text, err).text}`;
 }
 
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);

@@ -4,9 +4,11 @@ const { parseArgs, UsageError } = require('../args');
 const { listArenas } = require('../../sim/arenas');
 
 const summary = 'list the built-in arenas';
+const synopsis = 'evobot arenas [--json]';
+const OPTIONS = { json: { type: 'boolean', default: false, help: 'print one JSON document on stdout' } };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, { json: { type: 'boolean', default: false } });
+  const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
   const arenas = listArenas();
   if (options.json) {
@@ -21,4 +23,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

@@ -5,12 +5,15 @@ const { runBenchmarks } = require('../../bench');
 
 const summary = 'speed benchmarks (episodes/s, evaluations/s, thesis ratios)';
 
+const synopsis = 'evobot bench [--only part,part] [--quick] [--json]';
+const OPTIONS = {
+  json: { type: 'boolean', default: false, help: 'print one JSON document on stdout' },
+  only: { type: 'string', arg: 'part,part', help: 'run only these parts (bench/parts/<key>.js)' },
+  quick: { type: 'boolean', default: false, help: 'shorter runs, rougher figures' },
+};
+
 async function run(argv, io) {
-  const { options } = parseArgs(argv, {
-    json: { type: 'boolean', default: false },
-    only: { type: 'string' },
-    quick: { type: 'boolean', default: false },
-  });
+  const { options } = parseArgs(argv, OPTIONS);
   const only = options.only ? options.only.split(',') : null;
   const report = await runBenchmarks({
     only,
@@ -21,4 +24,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

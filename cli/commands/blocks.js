@@ -10,13 +10,16 @@ const { readInput } = require('../../blocks/read-input-node');
 
 const summary = 'a behaviour program as Blockly workspace JSON (or --nxc: NXC for the NXT)';
 
+const synopsis = 'evobot blocks --program <file|-> [--json] [--nxc [--steps N]]';
+const OPTIONS = {
+  program: { type: 'string', arg: 'file|-', help: 'the behaviour program ('-': read it from stdin)' },
+  json: { type: 'boolean', default: false, help: 'the workspace JSON on one line' },
+  nxc: { type: 'boolean', default: false, help: 'print NXC source for the NXT instead' },
+  steps: { type: 'integer', min: 1, help: 'with --nxc: how many steps the NXT program runs' },
+};
+
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, {
-    program: { type: 'string' },
-    json: { type: 'boolean', default: false },
-    nxc: { type: 'boolean', default: false },
-    steps: { type: 'integer', min: 1 },
-  });
+  const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (!options.program) throw new UsageError('--program <file|-> is required');
   if (options.steps !== undefined && !options.nxc) throw new UsageError('--steps only applies with --nxc');
@@ -33,4 +36,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

@@ -3,17 +3,17 @@
 //  [GA options] [--json] [--out dir]`: Grammatical Evolution of behaviour programs.
 // Without --json: a live progress line on stderr, then the best program in readable form.
 // Ctrl-C stops after the current generation and still reports what was found.
-const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
+const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
-const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
+const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
+const { sampleGrammar, sampleProblems } = require('../../evolver/grammar-sample');
 const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 const { LEVELS } = require('../../blocks/toolbox');
-// The app's "use the blocks in my toolbox" grammar, so a run exported from the app can be redone here.
-const { levelGrammar } = require('../../blocks/level-grammar');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
+const synopsis = 'evobot evolve (--grammar <file|name> | --toolbox beginner|expert) --arena <name|file>[,...] --fitness maze|codelength|food|custom [options]';
 
 const OPTIONS = {
   ...MAPPING_OPTIONS,
@@ -29,7 +29,7 @@ const OPTIONS = {
   selection: { type: 'string', choices: ['roulette', 'tournament'] },
   'tournament-size': { type: 'number' },
   elitism: { type: 'number' },
-  start: { type: 'string' },
+  start: { type: 'string', arg: 'file', help: 'a program to seed the first population with' },
   toolbox: { type: 'string', choices: LEVELS },
 };
 
@@ -51,17 +51,26 @@ function contractView(result) {
   };
 }
 
+/** Why no program was found: the grammar derives none the language accepts, or the search was too short. */
+function nothingValid(grammar, grammarName, evaluations) {
+  const found = `no valid program was found in ${evaluations} evaluations with grammar '${grammarName}'`;
+  const sample = sampleGrammar(grammar);
+  if (sample.parsed > 0) return `${found} (try more generations or a larger population)`;
+  const [first] = sampleProblems(grammar, sample).filter((p) => p.severity === 'warning');
+  const where = first ? `: ${first.line ? `line ${first.line}, col ${first.col}: ` : ''}${first.message}` : '';
+  return `${found}: none of its derivations is a behaviour program${where} (see 'evobot grammar check')`;
+}
+
 async function run(argv, io) {
   const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (Boolean(options.grammar) === Boolean(options.toolbox)) throw new UsageError(`give one of --grammar <file|name> or --toolbox ${LEVELS.join('|')}`);
-  const fitness = fitnessFrom(options, loadArena, {});
-  const grammar = options.toolbox ? levelGrammar(options.toolbox).grammar : loadGrammar(options.grammar);
+  const fitness = fitnessFrom(options, (name) => arenaArg(name), {});
+  // The app's "use the blocks in my toolbox" grammar, so a run exported from the app can be redone here;
+  // loaded only then, since it brings in every block definition.
+  const grammar = options.toolbox ? require('../../blocks/level-grammar').levelGrammar(options.toolbox).grammar : loadGrammar(grammarArg(options.grammar));
   const settings = { ...settingsFrom(options), grammar, fitness };
-  if (options.start) {
-    if (!fs.existsSync(options.start)) throw new UsageError(`--start: no such program file '${options.start}'`);
-    settings.startPrograms = [fs.readFileSync(options.start, 'utf8')];
-  }
+  if (options.start) settings.startPrograms = [(await programArg(options.start, io)).text];
   const runs = settings.runs || 1;
   const onProgress = options.json ? undefined : (e) => {
     if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`);
@@ -72,19 +81,17 @@ async function run(argv, io) {
     writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar || `${options.toolbox} toolbox`, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
   }
-  if (options.json) {
-    io.stdout(JSON.stringify(contractView(result)) + '\n');
-    return 0;
-  }
-  io.stderr('\n');
+  if (options.json) io.stdout(JSON.stringify(contractView(result)) + '\n');
+  else io.stderr('\n');
   if (!result.best) {
-    io.stdout(`no valid program was found in ${result.evaluations} evaluations (try more generations or a larger population)\n`);
+    io.stderr(`evobot evolve: ${nothingValid(grammar, options.grammar || `the ${options.toolbox} toolbox's grammar`, result.evaluations)}\n`);
     return 1;
   }
+  if (options.json) return 0;
   io.stdout(`${result.cancelled ? 'stopped early; ' : ''}best fitness ${result.best.fitness} (run ${result.best.run + 1}, generation ${result.best.generation}), ${result.evaluations} evaluations in ${result.seconds.toFixed(1)} s\n`);
   io.stdout(readable(result.best.phenotype).trimEnd() + '\n');
   if (options.out) io.stdout(`results written to ${options.out}\n`);
   return 0;
 }
 
-module.exports = { summary, run, progressLine };
+module.exports = { summary, synopsis, options: OPTIONS, run, progressLine };

@@ -2,21 +2,22 @@
 // `evobot explore (--grammar <file|name> | --program <file>) [--samples N] [--angle-range lo,hi]
 //  [--arena colour] [--fitness codelength] [--json] [--out dir]`: random search ranked by
 // fitness (codelength by default), the thesis's Interesting-Behaviours model.
-const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
+const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { explore } = require('../../evolver/explore');
 const { createNodePool } = require('../../evolver/pool-node');
-const { loadGrammar, loadArena, readable, writeResults } = require('../../evolver/files-node');
+const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
 const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 
 const summary = 'random search for interesting behaviours, ranked by codelength';
+const synopsis = 'evobot explore (--grammar <file|name> | --program <file|->) [--samples N] [--angle-range lo,hi] [options]';
 
 const OPTIONS = {
   ...MAPPING_OPTIONS,
   ...FITNESS_OPTIONS,
-  program: { type: 'string' },
-  samples: { type: 'number', default: 1000 },
-  'angle-range': { type: 'string' },
+  program: { type: 'string', arg: 'file|-', help: "vary the angles of this program ('-': read it from stdin)" },
+  samples: { type: 'number', default: 1000, help: 'how many programs to try' },
+  'angle-range': { type: 'string', arg: 'lo,hi', help: 'with --program: the range angles are drawn from (default 1,360)' },
 };
 
 function angleRange(text) {
@@ -29,14 +30,11 @@ function angleRange(text) {
 async function run(argv, io) {
   const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
-  if (Boolean(options.grammar) === Boolean(options.program)) throw new UsageError('give one of --grammar <file|name> or --program <file>');
-  const fitness = fitnessFrom(options, loadArena, { kind: 'codelength', arena: 'colour' });
+  if (Boolean(options.grammar) === Boolean(options.program)) throw new UsageError('give one of --grammar <file|name> or --program <file|->');
+  const fitness = fitnessFrom(options, (name) => arenaArg(name), { kind: 'codelength', arena: 'colour' });
   const settings = { ...settingsFrom(options), samples: options.samples, fitness, angleRange: angleRange(options['angle-range']) };
-  if (options.grammar) settings.grammar = loadGrammar(options.grammar);
-  else {
-    if (!fs.existsSync(options.program)) throw new UsageError(`--program: no such file '${options.program}'`);
-    settings.program = fs.readFileSync(options.program, 'utf8');
-  }
+  if (options.grammar) settings.grammar = loadGrammar(grammarArg(options.grammar));
+  else settings.program = (await programArg(options.program, io)).text;
   const onProgress = options.json ? undefined : (e) => io.stderr(`\r${e.done}/${e.samples} programs, ${e.evaluations} distinct, best ${e.best === null ? '–' : e.best.toFixed(1)}\x1b[K`);
   const result = await runInterruptible((signal) => explore(settings, { onProgress, signal, makePool: createNodePool }));
   const view = {
@@ -59,4 +57,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

@@ -7,6 +7,14 @@ const { mapGenome } = require('../../evolver/mapper');
 
 const summary = 'map genomes (JSON on stdin) to phenotypes with a grammar';
 
+const synopsis = 'evobot map --grammar <file|name> [--max-wraps N] [--consume-unit] < genomes.json';
+const OPTIONS = {
+  grammar: { type: 'string', arg: 'file|name', help: 'a BNF file or a shipped grammar (grammars/*.bnf)' },
+  'max-wraps': { type: 'integer', default: 0, min: 0, max: 1000, help: 'times the genome may be reused from its start' },
+  'consume-unit': { type: 'boolean', default: false, help: 'read a codon for rules with one alternative too' },
+  json: { type: 'boolean', default: true, help: 'the output is always JSON' },
+};
+
 function parseGenomes(text) {
   let genomes;
   try {
@@ -25,12 +33,7 @@ function parseGenomes(text) {
 }
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, {
-    grammar: { type: 'string' },
-    'max-wraps': { type: 'integer', default: 0, min: 0, max: 1000 },
-    'consume-unit': { type: 'boolean', default: false },
-    json: { type: 'boolean', default: true },
-  });
+  const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (!options.grammar) throw new UsageError('--grammar <file|name> is required');
   const grammar = loadGrammar(options.grammar);
@@ -40,4 +43,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

@@ -1,13 +1,44 @@
 'use strict';
 // `evobot nxt <list|info|run|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
-const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseArgs, formatUsage, UsageError } = require('../args');
+const { arenaArg, programArg } = require('../inputs');
 
 const summary = 'LEGO NXT: list, info, run a program tethered, drive, emulate a brick on a pty';
 
 const TARGET = {
-  port: { type: 'string' }, name: { type: 'string' }, address: { type: 'string' },
-  timeout: { type: 'integer', default: 1000, min: 1 }, // ms to wait for each reply
+  port: { type: 'string', arg: 'path', help: 'the serial port (e.g. /dev/rfcomm0, or an emulator\'s pty)' },
+  name: { type: 'string', arg: 'brick name', help: 'the NXT (or emulator) that answers to this name' },
+  address: { type: 'string', arg: 'bluetooth address', help: 'the NXT with this Bluetooth address' },
+  timeout: { type: 'integer', default: 1000, min: 1, help: 'ms to wait for each reply' },
+};
+const JSON_OPTION = { json: { type: 'boolean', default: false, help: 'print JSON on stdout' } };
+const LIST_OPTIONS = { ...JSON_OPTION };
+const INFO_OPTIONS = { ...TARGET, ...JSON_OPTION };
+const RUN_OPTIONS = {
+  ...TARGET,
+  program: { type: 'string', arg: 'file|-', help: "the behaviour program ('-': read it from stdin)" },
+  steps: { type: 'integer', default: 300, min: 0, help: 'how many steps the run lasts' },
+  seed: { type: 'integer', default: 0, help: 'picks the arena start pose and the random numbers' },
+  arena: { type: 'string', arg: 'name|file', help: 'the arena the robot stands in (start pose, goal colour)' },
+  goal: { type: 'string', default: 'marker', choices: ['marker', 'colour', 'none'], help: 'how goal-reached? is sensed' },
+  'goal-colour': { type: 'string', default: 'yellow', help: 'with --goal colour: the goal region\'s colour' },
+  poll: { type: 'integer', default: 10, min: 1, help: 'ms between motor-state polls' },
+  'send-spacing': { type: 'integer', default: 5, min: 0, help: 'ms between commands sent' },
+  ...JSON_OPTION,
+};
+const DRIVE_OPTIONS = { ...TARGET, ...JSON_OPTION };
+const EMULATE_OPTIONS = {
+  arena: { type: 'string', arg: 'name|file', default: 'maze1', help: 'the arena the emulated robot drives in' },
+  name: { type: 'string', default: 'NXT', help: 'the brick name it answers to (at most 15 characters)' },
+  ...JSON_OPTION,
+  speed: { type: 'number', default: 1, min: 0.1, max: 1000, help: 'how many times faster than a real NXT' },
+  latency: { type: 'number', default: 0, min: 0, help: 'ms of Bluetooth delay per reply' },
+  jitter: { type: 'number', default: 0, min: 0, help: 'ms of random extra delay' },
+  overshoot: { type: 'number', default: 0, min: 0, help: 'degrees the motors overshoot a target' },
+  'distance-noise': { type: 'number', default: 0, min: 0, help: 'cm of ultrasonic noise' },
+  'colour-noise': { type: 'number', default: 0, min: 0, help: 'RGB noise of the colour sensor' },
+  battery: { type: 'integer', default: 7800, min: 0, max: 65535, help: 'battery millivolts it reports' },
+  seed: { type: 'integer', default: 0, help: 'picks the start pose and the noise' },
 };
 const SUBCOMMANDS = { list, info, run: runProgram, drive, emulate };
 
@@ -31,7 +62,7 @@ async function openRobot(options, robotOptions = {}) {
 }
 
 async function list(argv, io) {
-  const { options } = parseArgs(argv, { json: { type: 'boolean', default: false } });
+  const { options } = parseArgs(argv, LIST_OPTIONS);
   const { listBricks } = require('../../nxt-bridge/connect-node');
   const bricks = await listBricks();
   if (options.json) {
@@ -46,7 +77,7 @@ async function list(argv, io) {
 }
 
 async function info(argv, io) {
-  const { options } = parseArgs(argv, { ...TARGET, json: { type: 'boolean', default: false } });
+  const { options } = parseArgs(argv, INFO_OPTIONS);
   const { connect } = require('../../nxt-bridge/connect-node');
   const { brickInfo } = require('../../nxt-bridge/info');
   const { link, path } = await connect(targetOf(options), { replyTimeoutMs: options.timeout });
@@ -61,15 +92,9 @@ async function info(argv, io) {
   return 0;
 }
 
-function readProgramFile(file) {
-  const lang = require('../../lang');
-  let text;
-  try {
-    text = fs.readFileSync(file, 'utf8');
-  } catch (err) {
-    throw userError(`cannot read program file '${file}': ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
-  }
-  return lang.parse(text, { source: file });
+async function readProgram(source, io) {
+  const { text, name } = await programArg(source, io);
+  return require('../../lang').parse(text, { source: name });
 }
 
 const degrees = (h) => ((Math.round(h) % 360) + 360) % 360;
@@ -88,24 +113,12 @@ function outcomeText(o) {
 }
 
 async function runProgram(argv, io) {
-  const { options } = parseArgs(argv, {
-    ...TARGET,
-    program: { type: 'string' },
-    steps: { type: 'integer', default: 300, min: 0 },
-    seed: { type: 'integer', default: 0 },
-    arena: { type: 'string' },
-    goal: { type: 'string', default: 'marker', choices: ['marker', 'colour', 'none'] },
-    'goal-colour': { type: 'string', default: 'yellow' },
-    poll: { type: 'integer', default: 10, min: 1 },
-    'send-spacing': { type: 'integer', default: 5, min: 0 },
-    json: { type: 'boolean', default: false },
-  });
+  const { options } = parseArgs(argv, RUN_OPTIONS);
   if (!options.program) throw new UsageError('--program <file> is required');
-  const program = readProgramFile(options.program);
+  const program = await readProgram(options.program, io);
   const robotOptions = { goal: options.goal, goalColour: options['goal-colour'], pollMs: options.poll };
   if (options.arena) {
-    const { loadArena } = require('../../sim/arenas/load-node');
-    const arena = loadArena(options.arena);
+    const arena = arenaArg(options.arena);
     robotOptions.startPose = arena.start[Math.abs(options.seed) % arena.start.length];
     if (arena.goal && arena.goal.colour) robotOptions.goalColour = options['goal-colour'] === 'yellow' ? arena.goal.colour : options['goal-colour'];
   }
@@ -147,7 +160,7 @@ async function execute(robot, line) {
 }
 
 async function drive(argv, io) {
-  const { options } = parseArgs(argv, { ...TARGET, json: { type: 'boolean', default: false } });
+  const { options } = parseArgs(argv, DRIVE_OPTIONS);
   const { robot } = await openRobot(options, { goal: 'none' });
   const show = (r) => io.stdout((options.json ? JSON.stringify(r) : `${r.command}${r.result === undefined ? '' : ` → ${JSON.stringify(r.result)}`}`) + '\n');
   if (!process.stdin.isTTY) {
@@ -200,27 +213,14 @@ async function drive(argv, io) {
 }
 
 async function emulate(argv, io) {
-  const { options } = parseArgs(argv, {
-    arena: { type: 'string', default: 'maze1' },
-    name: { type: 'string', default: 'NXT' },
-    json: { type: 'boolean', default: false },
-    speed: { type: 'number', default: 1, min: 0.1, max: 1000 },
-    latency: { type: 'number', default: 0, min: 0 },
-    jitter: { type: 'number', default: 0, min: 0 },
-    overshoot: { type: 'number', default: 0, min: 0 },
-    'distance-noise': { type: 'number', default: 0, min: 0 },
-    'colour-noise': { type: 'number', default: 0, min: 0 },
-    battery: { type: 'integer', default: 7800, min: 0, max: 65535 },
-    seed: { type: 'integer', default: 0 },
-  });
+  const { options } = parseArgs(argv, EMULATE_OPTIONS);
   if (options.name.length > 15) throw new UsageError(`--name: a brick name has at most 15 characters, got ${options.name.length}`);
-  const { loadArena } = require('../../sim/arenas/load-node');
   const { createWorld } = require('../../sim/world');
   const { makeProfile } = require('../../sim/profile');
   const { createTwin } = require('../../nxt-bridge/emulator/twin');
   const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
   const { register } = require('../../nxt-bridge/emulator/registry-node');
-  const arena = loadArena(options.arena);
+  const arena = arenaArg(options.arena);
   const profile = makeProfile();
   const world = createWorld(arena, profile, { seed: options.seed });
   const twin = createTwin({ world, profile, seed: options.seed, noise: { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] } });
@@ -242,15 +242,16 @@ async function emulate(argv, io) {
   });
 }
 
-const USAGE = `usage: evobot nxt <subcommand> [options]   (docs/nxt.md)
-  list [--json]                                   serial ports and emulators, with the names of the bricks that answer
-  info --port P|--name N|--address A [--json]      name, firmware, battery, free flash
-  run  --port P|--name N --program F [--steps 300] [--arena A] [--goal marker|colour|none] [--json]
-                                                  play a program tethered, with a live log
-  drive --port P|--name N                          keyboard driving (or Table 3.1 commands on stdin)
-  emulate [--arena maze1] [--name NXT] [--speed 1] [--latency ms] [--jitter ms] [--overshoot deg] [--json]
-                                                  an emulated NXT on a pty, until Ctrl-C
-`;
+// Each subcommand's usage comes from its option table, so the help cannot drift from what is parsed.
+const SUBCOMMAND_USAGE = [
+  ['list [--json]', 'serial ports and emulators, with the names of the bricks that answer', {}],
+  ['info --port P|--name N|--address A [options]', 'name, firmware, battery, free flash', INFO_OPTIONS],
+  ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal', RUN_OPTIONS],
+  ['drive --port P|--name N [options]', 'keyboard driving (or Table 3.1 commands on stdin)', DRIVE_OPTIONS],
+  ['emulate [options]', 'an emulated NXT on a pty, until Ctrl-C', EMULATE_OPTIONS],
+];
+const USAGE = 'usage: evobot nxt <subcommand> [options]   (docs/nxt.md)\n' +
+  SUBCOMMAND_USAGE.map(([synopsis, text, table]) => `\n${formatUsage(`evobot nxt ${synopsis}`, text, table)}`).join('');
 
 async function run(argv, io) {
   const [sub, ...rest] = argv;
@@ -264,4 +265,4 @@ async function run(argv, io) {
   return SUBCOMMANDS[sub](rest, io);
 }
 
-module.exports = { summary, run };
+module.exports = { summary, usage: USAGE, run };

@@ -3,9 +3,9 @@
 // Runs one episode and prints the result (the CLI contract), or a readable summary.
 const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
+const { arenaArg, programArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
-const { loadArena } = require('../../sim/arenas/load-node');
 const { makeProfile } = require('../../sim/profile');
 
 const summary = 'run a behaviour program in an arena (counters, fitness, visits, path)';
@@ -14,15 +14,6 @@ function userError(message) {
   const err = new Error(message);
   err.userFacing = true;
   return err;
-}
-
-async function readProgram(source, io) {
-  if (source === '-') return { text: await io.readStdin(), name: '<stdin>' };
-  try {
-    return { text: fs.readFileSync(source, 'utf8'), name: source };
-  } catch (err) {
-    throw userError(`cannot read program file '${source}': ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
-  }
 }
 
 function describe(result, arena) {
@@ -42,23 +33,26 @@ function describe(result, arena) {
   return lines.join('\n') + '\n';
 }
 
+const synopsis = 'evobot run --arena <name|file> --program <file|-> [options]';
+const OPTIONS = {
+  arena: { type: 'string', arg: 'name|file', help: "a built-in arena ('evobot arenas') or an arena JSON file" },
+  program: { type: 'string', arg: 'file|-', help: "the behaviour program ('-': read it from stdin)" },
+  steps: { type: 'integer', default: 300, min: 0, help: 'how many steps the episode lasts' },
+  seed: { type: 'integer', default: 0, help: 'picks the start pose and the random numbers' },
+  omega: { type: 'number', default: 1, help: 'the codelength fitness weight' },
+  json: { type: 'boolean', default: false, help: 'print one JSON document on stdout' },
+  png: { type: 'string', arg: 'file.png', help: 'also draw the arena, trail and heatmap to a PNG' },
+};
+
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, {
-    arena: { type: 'string' },
-    program: { type: 'string' },
-    steps: { type: 'integer', default: 300, min: 0 },
-    seed: { type: 'integer', default: 0 },
-    omega: { type: 'number', default: 1 },
-    json: { type: 'boolean', default: false },
-    png: { type: 'string' },
-  });
+  const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (!options.arena) throw new UsageError('--arena <name|file> is required (see `evobot arenas`)');
   if (!options.program) throw new UsageError('--program <file|-> is required');
   if (!(options.omega > 0)) throw new UsageError(`--omega must be greater than 0, got ${options.omega}`);
 
-  const arena = loadArena(options.arena);
-  const source = await readProgram(options.program, io);
+  const arena = arenaArg(options.arena);
+  const source = await programArg(options.program, io);
   const program = lang.parse(source.text, { source: source.name });
   const profile = makeProfile();
   const result = runEpisode({ program, arena, profile, steps: options.steps, seed: options.seed, omega: options.omega });
@@ -75,4 +69,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

@@ -8,11 +8,14 @@ const { readInput, parseJsonInput } = require('../../blocks/read-input-node');
 
 const summary = 'the behaviour text of a Blockly workspace JSON';
 
+const synopsis = 'evobot script --workspace <file|-> [--json]';
+const OPTIONS = {
+  workspace: { type: 'string', arg: 'file|-', help: 'a Blockly workspace JSON ('-': read it from stdin)' },
+  json: { type: 'boolean', default: false, help: 'print {text, ast} as one JSON document' },
+};
+
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, {
-    workspace: { type: 'string' },
-    json: { type: 'boolean', default: false },
-  });
+  const { options, positional } = parseArgs(argv, OPTIONS);
   if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
   if (!options.workspace) throw new UsageError('--workspace <file|-> is required');
 
@@ -30,4 +33,4 @@ async function run(argv, io) {
   return 0;
 }
 
-module.exports = { summary, run };
+module.exports = { summary, synopsis, options: OPTIONS, run };

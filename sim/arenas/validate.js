@@ -5,6 +5,7 @@
 const { ArenaError } = require('../errors');
 const { DEFAULT_PROFILE } = require('../profile');
 const { canonicalColourName } = require('../../lang/colours');
+const { describeJsonError } = require('../../lang/json-problem');
 
 const FORMAT = 'evobot-arena';
 const VERSION = 1;
@@ -198,18 +199,9 @@ function parseArenaText(text, fileName = 'arena') {
   try {
     doc = JSON.parse(text);
   } catch (err) {
-    throw new ArenaError(fileName, '', `not valid JSON (${jsonErrorPlace(text, err)})`);
+    throw new ArenaError(fileName, '', describeJsonError(text, err).text);
   }
   return validateArena(doc, fileName);
-}
-
-function jsonErrorPlace(text, err) {
-  const match = /position (\d+)/.exec(err.message);
-  if (!match) return err.message;
-  const before = text.slice(0, Number(match[1]));
-  const line = before.split('\n').length;
-  const col = before.length - before.lastIndexOf('\n');
-  return `line ${line}, col ${col}: ${err.message.replace(/ in JSON at position \d+.*$/, '')}`;
 }
 
 module.exports = { validateArena, parseArenaText, DEFAULT_COLOURS, FORMAT, VERSION };

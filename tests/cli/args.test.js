@@ -42,6 +42,26 @@ describe('main', () => {
     expect(out.stderr).toBe("evobot: unknown command 'frobnicate' (try 'evobot help')\n");
   });
 
+  test.each(['run', 'explore', 'evolve', 'grammar', 'nxt', 'arenas'])('%s --help and help %s print its usage from its option table (exit 0)', async (name) => {
+    const viaFlag = io();
+    expect(await main([name, '--help'], viaFlag.io)).toBe(0);
+    const viaHelp = io();
+    expect(await main(['help', name], viaHelp.io)).toBe(0);
+    expect(viaHelp.out.stdout).toBe(viaFlag.out.stdout);
+    expect(viaFlag.out.stdout).toMatch(new RegExp(`^usage: evobot ${name}`));
+    const cmd = require(`../../cli/commands/${name}`);
+    // Every option the command parses is in its usage text.
+    for (const option of Object.keys(cmd.options || {})) expect(viaFlag.out.stdout).toContain(`--${option}`);
+  });
+
+  test('run --help lists --steps with its default; help of an unknown command exits 2', async () => {
+    const r = io();
+    await main(['run', '--help'], r.io);
+    expect(r.out.stdout).toMatch(/ {2}--steps <N> +how many steps the episode lasts \(default 300\)/);
+    const bad = io();
+    expect(await main(['help', 'frobnicate'], bad.io)).toBe(2);
+  });
+
   test('help lists the commands', async () => {
     const { out, io: sink } = io();
     expect(await main(['help'], sink)).toBe(0);

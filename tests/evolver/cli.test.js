@@ -82,6 +82,23 @@ describe('evobot grammar check', () => {
     expect(bad.stderr).toMatch(/q\.bnf: line 2, col 5: unbalanced quote/);
   });
 
+  test('samples derivations: words the language does not know are located; no valid derivation fails', async () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evogrammar-'));
+    fs.writeFileSync(path.join(dir, 'frob.bnf'), '<s> ::= frob\n');
+    const none = await cli(['grammar', 'check', path.join(dir, 'frob.bnf')]);
+    expect(none.code).toBe(1);
+    expect(none.stdout).toMatch(/error line 1, col 1: none of 200 sampled derivations is a valid behaviour program; e\.g\. 'frob': line 1, col 1: unknown word 'frob'/);
+    expect(none.stdout).toMatch(/warning line 1, col 9: 'frob' is not a word of the behaviour language \(in a production of <s>\)/);
+    fs.writeFileSync(path.join(dir, 'some.bnf'), '<s> ::= forward\n  | <t>\n<t> ::= left 90 | zap\n');
+    const some = await cli(['grammar', 'check', path.join(dir, 'some.bnf'), '--json']);
+    expect(some.code).toBe(0);
+    const report = JSON.parse(some.stdout);
+    expect(report).toMatchObject({ ok: true, unknownWords: [{ word: 'zap', rule: 't', line: 3, col: 19 }] });
+    expect(report.sample.valid).toBeGreaterThan(0);
+    const missing = await cli(['grammar', 'check', path.join(dir, 'gone.bnf')]);
+    expect(missing).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read grammar file '.*gone\.bnf': no such file/) });
+  });
+
   test('usage errors exit 2', async () => {
     expect((await cli(['grammar', 'lint', 'maze'])).code).toBe(2);
     expect((await cli(['grammar', 'check'])).code).toBe(2);
@@ -156,12 +173,31 @@ describe('evobot evolve', () => {
     expect(loop.code).toBe(1);
     expect(loop.stderr).toMatch(/loop\.bnf: line 1, col 1: <a> can never derive a string of terminals/);
     const arena = await cli(['evolve', '--grammar', 'maze', '--arena', 'nowhere', '--fitness', 'maze']);
-    expect(arena.code).toBe(1);
-    expect(arena.stderr).toMatch(/arena 'nowhere' is neither a built-in arena \(maze1, .*\) nor a file/);
+    expect(arena.code).toBe(2);
+    expect(arena.stderr).toMatch(/--arena: no built-in arena is called 'nowhere'; the arenas are maze1, /);
+  });
+
+  test('a grammar none of whose derivations is a program: exit 1 naming the grammar and the word, also with --json', async () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobad-'));
+    const file = path.join(dir, 'frob.bnf');
+    fs.writeFileSync(file, '<s> ::= frob\n');
+    const r = await cli(['evolve', '--grammar', file, '--arena', 'maze1', '--fitness', 'maze', '--generations', '1', '--population', '6', '--json']);
+    expect(r.code).toBe(1);
+    expect(JSON.parse(r.stdout).best).toBeNull();
+    expect(r.stderr).toContain(`evaluations with grammar '${file}': none of its derivations is a behaviour program`);
+    expect(r.stderr).toMatch(/: line 1, col 9: 'frob' is not a word of the behaviour language \(in a production of <s>\)/);
+    const start = await cli(['evolve', '--grammar', 'maze', '--arena', 'maze1', '--fitness', 'maze', '--start', path.join(dir, 'none.txt')]);
+    expect(start).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file '.*none\.txt': no such file/) });
   });
 });
 
 describe('evobot explore', () => {
+  test("--program - reads the program from stdin, as 'run' does", async () => {
+    const r = await cli(['explore', '--program', '-', '--samples', '5', '--steps', '50', '--json'], 'forward\nleft 30\n');
+    expect(r.code).toBe(0);
+    expect(JSON.parse(r.stdout).top[0].phenotype).toMatch(/^forward\nleft \d+\n$/);
+  });
+
   test('ranks random programs of a grammar by codelength, with the least interesting too', async () => {
     const r = await cli(['explore', '--grammar', 'colours-example1', '--samples', '60', '--top', '4', '--steps', '150', '--json']);
     expect(r.code).toBe(0);

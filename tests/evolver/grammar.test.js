@@ -21,6 +21,7 @@ describe('parseGrammar: PonyGE2 syntax', () => {
   test('a stray < is a terminal, \\n and \\t are escapes, whitespace-only alternatives are dropped', () => {
     const g = parseGrammar('<a> ::= a < b | line\\nnext\\tx |   | c');
     expect(altTexts(g, 'a')).toEqual(['a < b', 'line\nnext\tx', 'c']);
+    expect(altTexts(parseGrammar("<a> ::= d <20 | '<x'"), 'a')).toEqual(['d <20', '<x']);
   });
 
   test('GE_RANGE:N expands to 0..N-1', () => {
@@ -42,6 +43,8 @@ describe('parseGrammar: PonyGE2 syntax', () => {
     ['hello\n<a> ::= x', /line 1, col 1: expected a rule/],
     ['', /no rules/],
     ['<a> ::= GE_RANGE:0', /GE_RANGE needs a positive whole number/],
+    ['<s> ::= forward | <x', /line 1, col 19: expected '>' to close the non-terminal <x \(to mean the text, quote it: '<x'\)/],
+    ['<s> ::= forward\n  | left <turn 90\n', /line 2, col 10: expected '>' to close the non-terminal <turn/],
   ])('%j is refused with a located message', (text, message) => {
     expect(() => parseGrammar(text, { source: 'g.bnf' })).toThrow(message);
     try { parseGrammar(text, { source: 'g.bnf' }); } catch (err) {

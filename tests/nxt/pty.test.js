@@ -212,6 +212,22 @@ withPty('the evobot nxt CLI', () => {
     }
   }, 90000);
 
+  test('nxt run refuses to start when the robot is already on the goal before step 1', async () => {
+    const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--speed', '20', '--name', 'ONGOAL']);
+    try {
+      // The floor the robot starts on is its "goal" colour: the goal is reached before any step.
+      const floor = await evobot(['nxt', 'drive', '--port', info.path, '--json', '--timeout', '5000'], { input: 'colour-data\nterminate\n' });
+      const colour = JSON.parse(floor.stdout.trim().split('\n')[0]).result.name;
+      const r = await evobot(['nxt', 'run', '--port', info.path, '--program', path.join(ROOT, 'examples/maze3-solution.txt'),
+        '--goal', 'colour', '--goal-colour', colour, '--timeout', '5000']);
+      expect(r.code).toBe(1);
+      expect(r.stderr).toMatch(/the goal is already reached before step 1: put the robot back on the arena's start/);
+      expect(r.stdout).not.toMatch(/steps +0/);
+    } finally {
+      await stopCli(child);
+    }
+  }, 90000);
+
   test('usage errors exit 2 with a clear message', async () => {
     expect(await evobot(['nxt'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/a subcommand is needed/) });
     expect(await evobot(['nxt', 'help'])).toMatchObject({ code: 0, stdout: expect.stringMatching(/^usage: evobot nxt/) });

@@ -97,10 +97,20 @@ describe('evobot run', () => {
     expect(err).toContain(`${arena}: walls[0].w: expected a positive number, got "ten"`);
   });
 
-  test('an arena that is neither built in nor a file: exit 1 naming both', async () => {
+  test('an unknown arena name is a usage error (exit 2) listing the names; a missing arena file exits 1 naming it', async () => {
     const { code, err } = await evobot(['run', '--arena', 'maze7', '--program', MAZE3]);
+    expect(code).toBe(2);
+    expect(err).toMatch(/--arena: no built-in arena is called 'maze7'; the arenas are maze1, maze2, .*santa-fe/);
+    const file = await evobot(['run', '--arena', '/nonexistent/a.json', '--program', MAZE3]);
+    expect(file.code).toBe(1);
+    expect(file.err).toMatch(/--arena: cannot read arena file '\/nonexistent\/a\.json': no such file/);
+  });
+
+  test('a truncated arena file says it ends early and at which line', async () => {
+    const file = tempFile('cut.json', '{\n  "format": "evobot-arena",\n  "walls": [\n');
+    const { code, err } = await evobot(['run', '--arena', file, '--program', MAZE3]);
     expect(code).toBe(1);
-    expect(err).toMatch(/arena 'maze7' is neither a built-in arena \(maze1, .*\) nor a readable file/);
+    expect(err).toMatch(/cut\.json: not valid JSON: it ends early \(line 3, after "\\"walls\\": \["\)/);
   });
 
   test('a missing program file: exit 1', async () => {

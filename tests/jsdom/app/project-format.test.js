@@ -14,7 +14,15 @@ describe('.evobot project files', () => {
 
   test('a damaged file names the file and where the JSON breaks', () => {
     const text = serializeProject(newProject()).replace('"title"', '"title" "x"');
-    expect(() => parseProjectText(text, 'broken.evobot')).toThrow(/^broken\.evobot is damaged: it is not valid JSON \(line 4, col \d+\)\. It was not changed\.$/);
+    expect(() => parseProjectText(text, 'broken.evobot')).toThrow(/^broken\.evobot is damaged: it is not valid JSON \(line 4, col \d+: [^)]+\)\. It was not changed\.$/);
+  });
+
+  test('a truncated file says it ends early and at which line, with the parser giving no position', () => {
+    const whole = serializeProject(newProject());
+    const cut = whole.slice(0, whole.indexOf('"program"') + '"program": {'.length);
+    const lines = cut.split('\n').length;
+    expect(() => parseProjectText(cut, 'cut.evobot')).toThrow(new RegExp(`^cut\\.evobot is damaged: it is not valid JSON: it ends early \\(line ${lines}, after "\\\\"program\\\\": \\{"\\)\\. It was not changed\\.$`));
+    expect(() => parseProjectText('  \n', 'empty.evobot')).toThrow(/empty\.evobot is damaged: it is not valid JSON: it is empty\./);
   });
 
   test('a newer version is refused with a clear message', () => {

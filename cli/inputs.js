@@ -1,0 +1,37 @@
+'use strict';
+// The CLI's named inputs, with one rule for every command (README, "Command line"):
+// an arena *name* that is not built in is a usage error (exit 2, with the names); a *file*
+// (program, grammar, arena) that does not exist is an input error (exit 1): "cannot read <what>
+// file '<path>': no such file".
+const fs = require('fs');
+const { UsageError } = require('./args');
+const { builtInNames } = require('../sim/arenas');
+const { loadArena } = require('../sim/arenas/load-node');
+const { readInput, userError } = require('../blocks/read-input-node');
+
+// A path names a file; a bare word (maze1, santa-fe) names something built in or shipped.
+const looksLikePath = (text) => /[/\\]|\.[A-Za-z0-9]+$/.test(text);
+
+/** --arena: a built-in arena name or an arena file. */
+function arenaArg(nameOrFile, flag = '--arena') {
+  if (!builtInNames().includes(nameOrFile) && !fs.existsSync(nameOrFile)) {
+    if (!looksLikePath(nameOrFile)) {
+      throw new UsageError(`${flag}: no built-in arena is called '${nameOrFile}'; the arenas are ${builtInNames().join(', ')} (or give an arena file)`);
+    }
+    throw userError(`${flag}: cannot read arena file '${nameOrFile}': no such file`);
+  }
+  return loadArena(nameOrFile);
+}
+
+/** --grammar: a path must exist; a bare word may also be a shipped grammar (files-node says which). */
+function grammarArg(nameOrFile, flag = '--grammar') {
+  if (looksLikePath(nameOrFile) && !fs.existsSync(nameOrFile)) throw userError(`${flag}: cannot read grammar file '${nameOrFile}': no such file`);
+  return nameOrFile;
+}
+
+/** A program file or '-' (stdin) → {text, name}. */
+function programArg(source, io) {
+  return readInput(source, io, 'program');
+}
+
+module.exports = { arenaArg, grammarArg, programArg };
