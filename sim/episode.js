@@ -10,6 +10,8 @@ const { createRng } = require('./rng');
 const { mazeFitness, codelengthOfNonZero } = require('./metrics');
 const { PRESSED } = require('./motion-codes');
 const { getArena } = require('./arenas');
+const { createDriveTrain } = require('./drive-train');
+const { headingSinceStart } = require('./odometer');
 
 // Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
 const MOVE = 1;
@@ -66,6 +68,13 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   } = world;
   let obstacleSeen = false;
   let moving = false;
+  const startHeading = world.pose.heading;
+  // tacho is a running total the pose does not hold: kept (and the cycle detector, which only
+  // compares the pose and the machine, turned off) for the programs that read it.
+  const tracksTacho = compiled.strings.includes('tacho');
+  const driveTrain = tracksTacho ? createDriveTrain(profile) : null;
+  const cmPerPoseUnit = world.kind === 'grid' ? world.arena.cellSize : 1;
+  let tacho = 0;
 
   function sense(name, arg) {
     switch (name) {
@@ -81,6 +90,9 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       case 'moving?': return moving;
       case 'food-ahead?': return foodAhead();
       case 'goal-reached?': return atGoal();
+      case 'heading': return headingSinceStart(startHeading, world.pose.heading);
+      case 'tacho': return tacho;
+      case 'error?': return false; // nothing in the simulator can fail the way a Bluetooth link can
       default: throw new Error(`the simulator has no sensor '${name}'`);
     }
   }
@@ -107,6 +119,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   function perform(action) {
     const name = action.name;
     if (name === 'forward' || name === 'backward' || name === 'forward-until-bump') {
+      const before = tracksTacho ? world.pose : null;
       const code = name === 'forward-until-bump'
         ? driveUntilBump(profile.forwardUntilBumpMaxCm)
         : drive(name === 'forward' ? profile.stepLengthCm : -profile.stepLengthCm);
@@ -114,6 +127,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       // bump and the end of `moving?`: a robot cannot tell a blocked backward move from a free one.
       const pressed = (code & PRESSED) !== 0;
       moving = !pressed;
+      if (tracksTacho) countWheels(before, name === 'backward' ? -1 : 1);
       return MOVE | (pressed ? BUMP : 0);
     }
     moving = false;
@@ -124,7 +138,14 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
       rotate(name === 'right' ? -turn : turn);
       return TURN;
     }
-    return 0; // stop, wait, beep, idle: time passes, nothing moves
+    return 0; // stop, wait, beep, terminate, idle: time passes, nothing moves
+  }
+
+  /** The whole wheel degrees of the distance the move covered (a wall stops the simulated wheels). */
+  function countWheels(before, sign) {
+    const after = world.pose;
+    const cm = Math.hypot(after.x - before.x, after.y - before.y) * cmPerPoseUnit;
+    tacho += driveTrain.straightWheelDeg(sign * cm);
   }
 
   // Everything the future depends on; random draws are counted, so a cycle never spans one.
@@ -159,8 +180,8 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
     if (frames) frames.push(frameOf(world, action, step, event));
     used = step;
     goalReached = atGoal();
-    if (goalReached || (hasFood && foodLeft() === 0)) break;
-    if (!cycles) continue;
+    if (goalReached || (hasFood && foodLeft() === 0) || action.name === 'terminate') break;
+    if (!cycles || tracksTacho) continue;
     readPoseKey(current);
     // A wandering robot rarely returns to the saved pose: most steps stop at the pose test.
     const poseRepeats = saved !== null && samePose(current, saved);
