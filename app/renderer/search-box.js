@@ -2,6 +2,7 @@
 // The search box over the blocks: typing filters the toolbox to the matching blocks; Enter (or
 // the find button) selects, focuses and scrolls to the next matching block on the workspace,
 // Shift+Enter to the previous one; Escape clears the box and puts the whole toolbox back.
+// Ctrl+F (Cmd+F) brings the keyboard back to the box, so Ctrl+F, Enter finds the next block.
 
 /**
  * @param {{input: HTMLInputElement, findButton: HTMLButtonElement, status: HTMLElement,
@@ -26,8 +27,7 @@ function createBlockSearch({ input, findButton, status, editor, t }) {
     const index = found && found.query === text && found.total ? found.index + step : 0;
     const ids = editor.findInWorkspace(text, index);
     found = { query: text, index: ids.length ? ((index % ids.length) + ids.length) % ids.length : 0, total: ids.length };
-    // Blockly focuses the block it selects, so the keyboard can work on it at once; the find
-    // button, just before the workspace, goes on to the next one (Shift+Tab, Enter).
+    // Blockly focuses the block it selects, so the keyboard can work on it at once.
     showStatus();
   }
 
@@ -53,6 +53,12 @@ function createBlockSearch({ input, findButton, status, editor, t }) {
     }
   });
   findButton.addEventListener('click', () => find(1));
+  input.ownerDocument.addEventListener('keydown', (event) => {
+    if (!(event.ctrlKey || event.metaKey) || event.shiftKey || event.altKey || event.key.toLowerCase() !== 'f') return;
+    event.preventDefault();
+    input.focus();
+    input.select();
+  });
 
   return {
     clear,
