@@ -93,6 +93,23 @@ test('Enter selects and focuses each matching workspace block in turn, Shift+Ent
   expect(selectedId()).toBe(forwards[1]);
 });
 
+test('Ctrl+F (or Cmd+F) brings the keyboard back to the box with its text selected', () => {
+  mount('en');
+  type('left');
+  $('btn-find-block').focus();
+  const ctrlF = new KeyboardEvent('keydown', { key: 'f', ctrlKey: true, bubbles: true, cancelable: true });
+  document.body.dispatchEvent(ctrlF);
+  expect(ctrlF.defaultPrevented).toBe(true);
+  expect(document.activeElement).toBe($('block-search'));
+  expect([$('block-search').selectionStart, $('block-search').selectionEnd]).toEqual([0, 4]);
+  $('btn-find-block').focus();
+  document.body.dispatchEvent(new KeyboardEvent('keydown', { key: 'F', metaKey: true, bubbles: true }));
+  expect(document.activeElement).toBe($('block-search'));
+  $('btn-find-block').focus();
+  document.body.dispatchEvent(new KeyboardEvent('keydown', { key: 'f', bubbles: true })); // a plain f is typing
+  expect(document.activeElement).toBe($('btn-find-block'));
+});
+
 test('a word no workspace block has says so, in the UI language', () => {
   mount('fr');
   editor.loadAst(parse('forward'));
