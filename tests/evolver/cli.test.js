@@ -15,6 +15,13 @@ async function cli(argv, stdin = '') {
   return { code, stdout, stderr };
 }
 
+/** A new file holding `text` in a fresh temporary folder. */
+function tempFile(name, text) {
+  const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'evocli-')), name);
+  fs.writeFileSync(file, text);
+  return file;
+}
+
 describe('evobot map', () => {
   test('maps genomes from stdin with a grammar file, null where invalid', async () => {
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evomap-'));
@@ -83,19 +90,16 @@ describe('evobot grammar check', () => {
   });
 
   test('samples derivations: words the language does not know are located; no valid derivation fails', async () => {
-    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evogrammar-'));
-    fs.writeFileSync(path.join(dir, 'frob.bnf'), '<s> ::= frob\n');
-    const none = await cli(['grammar', 'check', path.join(dir, 'frob.bnf')]);
+    const none = await cli(['grammar', 'check', tempFile('frob.bnf', '<s> ::= frob\n')]);
     expect(none.code).toBe(1);
     expect(none.stdout).toMatch(/error line 1, col 1: none of 200 sampled derivations is a valid behaviour program; e\.g\. 'frob': line 1, col 1: unknown word 'frob'/);
     expect(none.stdout).toMatch(/warning line 1, col 9: 'frob' is not a word of the behaviour language \(in a production of <s>\)/);
-    fs.writeFileSync(path.join(dir, 'some.bnf'), '<s> ::= forward\n  | <t>\n<t> ::= left 90 | zap\n');
-    const some = await cli(['grammar', 'check', path.join(dir, 'some.bnf'), '--json']);
+    const some = await cli(['grammar', 'check', tempFile('some.bnf', '<s> ::= forward\n  | <t>\n<t> ::= left 90 | zap\n'), '--json']);
     expect(some.code).toBe(0);
     const report = JSON.parse(some.stdout);
     expect(report).toMatchObject({ ok: true, unknownWords: [{ word: 'zap', rule: 't', line: 3, col: 19 }] });
     expect(report.sample.valid).toBeGreaterThan(0);
-    const missing = await cli(['grammar', 'check', path.join(dir, 'gone.bnf')]);
+    const missing = await cli(['grammar', 'check', path.join(os.tmpdir(), 'evocli-gone', 'gone.bnf')]);
     expect(missing).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read grammar file '.*gone\.bnf': no such file/) });
   });
 
@@ -178,15 +182,13 @@ describe('evobot evolve', () => {
   });
 
   test('a grammar none of whose derivations is a program: exit 1 naming the grammar and the word, also with --json', async () => {
-    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobad-'));
-    const file = path.join(dir, 'frob.bnf');
-    fs.writeFileSync(file, '<s> ::= frob\n');
+    const file = tempFile('frob.bnf', '<s> ::= frob\n');
     const r = await cli(['evolve', '--grammar', file, '--arena', 'maze1', '--fitness', 'maze', '--generations', '1', '--population', '6', '--json']);
     expect(r.code).toBe(1);
     expect(JSON.parse(r.stdout).best).toBeNull();
     expect(r.stderr).toContain(`evaluations with grammar '${file}': none of its derivations is a behaviour program`);
     expect(r.stderr).toMatch(/: line 1, col 9: 'frob' is not a word of the behaviour language \(in a production of <s>\)/);
-    const start = await cli(['evolve', '--grammar', 'maze', '--arena', 'maze1', '--fitness', 'maze', '--start', path.join(dir, 'none.txt')]);
+    const start = await cli(['evolve', '--grammar', 'maze', '--arena', 'maze1', '--fitness', 'maze', '--start', path.join(path.dirname(file), 'none.txt')]);
     expect(start).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file '.*none\.txt': no such file/) });
   });
 });
