@@ -83,6 +83,15 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let cellAtXi = NaN; // the visit cell under (cellAtXi, cellAtYi): cell
   let cellAtYi = NaN;
   let cell = 0;
+  // A move that left the body where it was (pushing at a wall) gives the same answer when asked
+  // again from the same place, facing the same way, for the same distance: remember it.
+  let stuckXi = NaN;
+  let stuckYi = NaN;
+  let stuckDirX = NaN;
+  let stuckDirY = NaN;
+  let stuckWanted = NaN;
+  let stuckCode = 0;
+  let stuckTravel = 0;
   // Unit vectors per whole spin (reduced to one turn), for the start heading directionsStart.
   const directions = driveTrain.fullTurnWhole > 0 ? new Float64Array(2 * driveTrain.fullTurnWhole) : null;
   const directionsKnown = directions !== null ? new Uint8Array(driveTrain.fullTurnWhole) : null;
@@ -177,6 +186,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       distanceCache = -1;
       return MOVED;
     }
+    if (wanted === stuckWanted && xi === stuckXi && yi === stuckYi && dirX === stuckDirX && dirY === stuckDirY) {
+      lastTravel = stuckTravel;
+      return stuckCode;
+    }
     const sign = wanted < 0 ? -1 : 1;
     const dx = dirX * sign;
     const dy = dirY * sign;
@@ -195,7 +208,17 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     if (mx !== 0 || my !== 0) distanceCache = -1;
     // Blocked going forwards, the body rests SKIN_CM from the wall: inside the bumper's range.
     const pressed = sign > 0 && (blocked || (free < reach && bumped())) ? PRESSED : 0;
-    return (mx !== 0 || my !== 0 ? MOVED : 0) | (blocked ? BUMPED : 0) | pressed;
+    const code = (mx !== 0 || my !== 0 ? MOVED : 0) | (blocked ? BUMPED : 0) | pressed;
+    if (mx === 0 && my === 0) {
+      stuckXi = xi;
+      stuckYi = yi;
+      stuckDirX = dirX;
+      stuckDirY = dirY;
+      stuckWanted = wanted;
+      stuckCode = code;
+      stuckTravel = lastTravel;
+    }
+    return code;
   }
 
   /** A commanded move of cm: the whole wheel degrees it becomes (drive-train.js), with the profile's noise. */
