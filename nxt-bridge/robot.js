@@ -9,6 +9,7 @@ const { createColourClassifier } = require('../sim/colour-sensor');
 const { mazeFitness } = require('../sim/metrics');
 const { createRng } = require('../sim/rng');
 const { createDriveTrain, MILLI } = require('../sim/drive-train');
+const { headingSinceStart, meanWheelDeg } = require('../sim/odometer');
 const { OutputPort, OutputMode, RegulationMode, RunState, SensorType, SensorMode, Property } = require('./constants');
 const sensors = require('./sensors');
 const { createOdometry } = require('./odometry');
@@ -64,6 +65,7 @@ function createNxtRobot(link, options = {}) {
   const leftSpinRatio = left < right ? 100 : -100;
   const odometry = createOdometry(profile, options.startPose);
   const errors = [];
+  let errorsReported = 0; // ever, so a run can tell an error since its start (`error?`) after get-errors popped it
   let turnMilli = 0; // the cumulative intended turn since the start (milli-degrees, as the simulator's heading)
   let moving = false;
   let running = false; // a program is playing
@@ -73,6 +75,7 @@ function createNxtRobot(link, options = {}) {
   let closed = null; // why the link closed, once it has
 
   function report(err) {
+    errorsReported += 1;
     errors.push(err.message);
     events.emit('error', err);
   }
@@ -203,6 +206,11 @@ function createNxtRobot(link, options = {}) {
       s.colour = { ...rgb, name: classifier.classify([rgb.r, rgb.g, rgb.b]) };
     }
     if (want('goal')) s.goalReached = await goalReached(s);
+    if (wanted && wanted.has('wheels')) {
+      const { wheels, pose } = await updatePose();
+      s.wheels = { left: wheels.left.rotationCount, right: wheels.right.rotationCount };
+      s.heading = pose.heading;
+    }
     return s;
   }
 
@@ -220,6 +228,7 @@ function createNxtRobot(link, options = {}) {
     if (names.has('obstacle-ahead?') || names.has('distance')) wanted.add('distance');
     if (names.has('bumped?')) wanted.add('bump');
     if (names.has('colour-ahead?') || names.has('colour')) wanted.add('colour');
+    if (names.has('heading') || names.has('tacho')) wanted.add('wheels');
     return wanted;
   }
 
@@ -238,6 +247,8 @@ function createNxtRobot(link, options = {}) {
     if (snap.goalReached) {
       throw new NxtLinkError('the goal is already reached before step 1: put the robot back on the arena\'s start (an emulator: Reset in the robot panel, or restart `evobot nxt emulate`) and play again', 'GOAL_AT_START');
     }
+    const start = snap; // heading and tacho count from here, as the simulator's from its start pose
+    const errorsBefore = errorsReported;
     let stopped = false;
     let obstacleSeen = false;
     let lastMoved = false;
@@ -257,6 +268,11 @@ function createNxtRobot(link, options = {}) {
           case 'moving?': return lastMoved;
           case 'food-ahead?': return false;
           case 'goal-reached?': return snap.goalReached;
+          case 'heading': return headingSinceStart(start.heading, snap.heading);
+          // RotationCount: on a real robot the wheels slip against a wall, so after a bump this
+          // reads more than the simulator's, whose wheels stop with the body (docs/nxt.md).
+          case 'tacho': return meanWheelDeg(snap.wheels.left - start.wheels.left, snap.wheels.right - start.wheels.right);
+          case 'error?': return errorsReported > errorsBefore;
           default: throw new NxtLinkError(`the NXT has no sensor '${name}'`, 'NO_SENSOR');
         }
       },
@@ -305,6 +321,7 @@ function createNxtRobot(link, options = {}) {
         counters.steps = step;
         snap = await snapshot(wanted);
         onStep({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: bumped, sensors: snap });
+        if (action.name === 'terminate') break; // the motors coast (perform) and the run ends; the link stays
       }
     }
   }
@@ -324,7 +341,8 @@ function createNxtRobot(link, options = {}) {
       case 'left': return turn(angleOf(action));
       case 'right': return turn(-angleOf(action));
       case 'turn-around': return turn(180);
-      case 'stop': return coast();
+      case 'stop':
+      case 'terminate': return coast();
       case 'beep': return link.send('playTone', { frequencyHz: 880, durationMs: 100 });
       case 'wait': return sleep(Math.max(0, Number(action.arg) || 0));
       default: return undefined; // idle: a step passes
