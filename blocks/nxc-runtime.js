@@ -23,6 +23,7 @@ function header(hw, steps) {
     `#define POWER ${hw.power}`,
     `#define STEP_DEGREES ${hw.stepDegrees} // wheel degrees for one step`,
     `#define TURN_RATIO ${hw.turnRatio} // wheel degrees per degree the robot turns on the spot`,
+    ...spinConstants(hw),
     `#define TURN_ANGLE ${hw.turnAngle} // left/right without an angle`,
     `#define MAX_RUN_DEGREES ${hw.maxRunDegrees} // forward-until-bump never runs further`,
     `#define OBSTACLE_CM ${hw.obstacleCm}`,
@@ -34,8 +35,89 @@ function header(hw, steps) {
     `#define MOTORS ${hw.both}`,
     '',
     'long steps = 0;',
+    'long turn_milli = 0; // the intended turn since the start, milli-degrees (within one full turn when that is exact)',
+    'long spin_done = 0; // whole spin degrees of each wheel so far (right wheel forwards = left)',
+    'long tacho_total = 0; // mean wheel rotation so far (the tacho reporter)',
     '',
   ].join('\n');
+}
+
+// The spin of a turn, in whole wheel degrees, is the simulator's (sim/drive-train.js): the
+// cumulative intended turn rounded, so rounding never accumulates. When a full turn is a whole
+// number of spin degrees and the profile's sizes are tenths of a millimetre, it is integer
+// arithmetic on a turn kept within one revolution (exactly the simulator's numbers); otherwise
+// (a calibrated profile) single-precision floats, which can differ on an exact half.
+function spinConstants(hw) {
+  if (!hw.exactSpin) return [];
+  return [
+    `#define SPIN_NUM ${hw.exactSpin.num} // track width, tenths of a mm`,
+    `#define SPIN_DEN ${hw.exactSpin.den} // wheel diameter, tenths of a mm, times 1000`,
+    `#define FULL_TURN_SPIN ${hw.exactSpin.fullTurn} // spin degrees of one full turn`,
+  ];
+}
+
+function spinRuntime(hw) {
+  const common = `// Rounds half up, as JavaScript's Math.round.
+long round_half_up(float v) {
+  long f = v; // truncates toward zero
+  if (f > v) f--;
+  if (v - f >= 0.5) f++;
+  return f;
+}
+`;
+  if (!hw.exactSpin) {
+    return `${common}
+// The spin degrees from the start to the intended turn turn_milli.
+long spin_of(long milli) {
+  return round_half_up(milli * TURN_RATIO / 1000);
+}
+
+// Turns the intended turn by milli: the spin degrees the wheels must add.
+long spin_step(long milli) {
+  turn_milli += milli;
+  long target = spin_of(turn_milli);
+  long spin = target - spin_done;
+  spin_done = target;
+  return spin;
+}
+
+// The turn since the start in whole degrees, 0 to 359 (heading).
+long heading_now() {
+  float turned = spin_done / TURN_RATIO;
+  long turns = turned / 360;
+  if (turns * 360 > turned) turns--;
+  long whole = round_half_up(turned - 360 * turns);
+  if (whole >= 360) whole -= 360;
+  return whole;
+}
+`;
+  }
+  return `${common}
+// The spin degrees for an intended turn of 0 <= milli < 360000: round(milli * W / (D * 1000)).
+long spin_of(long milli) {
+  return (2 * milli * SPIN_NUM + SPIN_DEN) / (2 * SPIN_DEN);
+}
+
+// Turns the intended turn by milli: the spin degrees the wheels must add. Both the turn and the
+// spin are kept within one revolution; a whole revolution is FULL_TURN_SPIN degrees exactly.
+long spin_step(long milli) {
+  long before = spin_of(turn_milli);
+  long total = turn_milli + milli;
+  long revolutions = total / 360000;
+  if (revolutions * 360000 > total) revolutions--;
+  turn_milli = total - 360000 * revolutions;
+  long spin = spin_of(turn_milli) + revolutions * FULL_TURN_SPIN - before;
+  spin_done = spin_of(turn_milli);
+  return spin;
+}
+
+// The turn since the start in whole degrees, 0 to 359 (heading).
+long heading_now() {
+  long whole = round_half_up(spin_done / TURN_RATIO);
+  if (whole >= 360) whole -= 360;
+  return whole;
+}
+`;
 }
 
 const STEP_RUNTIME = `// One step of the budget; when it is spent the program ends, as in the simulator.
@@ -52,15 +134,25 @@ void idle_if_no_action(long mark) {
   if (steps == mark) take_step();
 }
 
+// After a motor action: the mean of the two wheels' rotation (reset before the action), rounded
+// half away from zero (integer division truncates toward zero), as NxtRobot's tacho.
+void count_wheels() {
+  long sum = MotorRotationCount(LEFT_MOTOR) + MotorRotationCount(RIGHT_MOTOR);
+  if (sum >= 0) tacho_total += (sum + 1) / 2;
+  else tacho_total += (sum - 1) / 2;
+}
+
 void act_move(long degrees) {
   take_step();
+  ResetRotationCount(MOTORS);
   RotateMotorEx(MOTORS, POWER, degrees, 0, true, true);
+  count_wheels();
 }
 
 // Spin on the spot: positive degrees turn left (right wheel forward, left wheel back).
 void act_turn(float robotDegrees) {
   take_step();
-  long wheel = robotDegrees * TURN_RATIO;
+  long wheel = spin_step(round_half_up(robotDegrees * 1000));
   long target = abs(wheel);
   if (target == 0) return;
   ResetRotationCount(MOTORS);
@@ -73,6 +165,7 @@ void act_turn(float robotDegrees) {
   }
   until (abs(MotorRotationCount(RIGHT_MOTOR)) >= target);
   Off(MOTORS);
+  count_wheels();
 }
 
 void act_stop() {
@@ -86,6 +179,14 @@ void act_forward_until_bump() {
   OnFwdSync(MOTORS, POWER, 0);
   until (Sensor(TOUCH) != 0 || abs(MotorRotationCount(LEFT_MOTOR)) >= MAX_RUN_DEGREES);
   Off(MOTORS);
+  count_wheels();
+}
+
+// terminate: the motors coast and the program ends here.
+void act_terminate() {
+  take_step();
+  Float(MOTORS);
+  Stop(true);
 }
 
 void act_wait(float ms) {
@@ -187,4 +288,4 @@ int colour_index_of_number(float n) {
 `;
 }
 
-module.exports = { NxcError, header, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime };
+module.exports = { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime };

@@ -7,7 +7,8 @@
 const { compile } = require('../lang');
 const { NETLOGO_NUMBERS, COLOUR_NAMES, colourNameOfNumber } = require('../lang/colours');
 const { makeProfile } = require('../sim/profile');
-const { NxcError, header, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./nxc-runtime');
+const { createDriveTrain } = require('../sim/drive-train');
+const { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./nxc-runtime');
 
 const DEFAULT_STEPS = 300;
 
@@ -30,7 +31,9 @@ function hardware(profile) {
   const right = port(profile, 'rightMotor', /^[ABC]$/, 'A, B or C');
   if (left === right) throw new NxcError(`robot profile: ports.leftMotor and ports.rightMotor are both '${left}'`);
   const wheelMm = positive(profile, 'wheelDiameterMm');
-  const wheelDegreesPerCm = 3600 / (Math.PI * wheelMm); // one wheel turn moves π·d mm
+  const trackMm = positive(profile, 'trackWidthMm');
+  // Whole wheel degrees as the simulator and NxtRobot move (sim/drive-train.js).
+  const driveTrain = createDriveTrain(profile);
   return {
     touch: port(profile, 'touch', /^S[1-4]$/, 'S1 to S4'),
     colour: port(profile, 'colour', /^S[1-4]$/, 'S1 to S4'),
@@ -38,15 +41,28 @@ function hardware(profile) {
     left: `OUT_${left}`,
     right: `OUT_${right}`,
     both: `OUT_${[left, right].sort().join('')}`,
-    stepDegrees: Math.round(positive(profile, 'stepLengthCm') * wheelDegreesPerCm),
+    stepDegrees: driveTrain.straightWheelDeg(positive(profile, 'stepLengthCm')),
     // Turning on the spot: each wheel runs along a circle of the track's diameter.
-    turnRatio: positive(profile, 'trackWidthMm') / wheelMm,
-    maxRunDegrees: Math.round(positive(profile, 'forwardUntilBumpMaxCm') * wheelDegreesPerCm),
+    turnRatio: trackMm / wheelMm,
+    exactSpin: exactSpin(trackMm, wheelMm, driveTrain.fullTurnWhole),
+    maxRunDegrees: driveTrain.straightWheelDeg(positive(profile, 'forwardUntilBumpMaxCm')),
     power: positive(profile, 'motorPower'),
     turnAngle: positive(profile, 'turnAngleDeg'),
     obstacleCm: positive(profile, 'obstacleThresholdCm'),
     tolerance: profile.colourToleranceRgb,
   };
+}
+
+/**
+ * Integer spin arithmetic (nxc-runtime.js spinRuntime) needs sizes in whole tenths of a mm and a
+ * full turn of whole spin degrees; null otherwise. 2·360000·num must fit the NXT's 32-bit long.
+ */
+function exactSpin(trackMm, wheelMm, fullTurn) {
+  const num = Math.round(trackMm * 10);
+  const den = Math.round(wheelMm * 10) * 1000;
+  const tenths = Math.abs(num - trackMm * 10) < 1e-9 && Math.abs(den - wheelMm * 10000) < 1e-6;
+  if (!tenths || fullTurn === 0 || 2 * 360000 * num + den > 2 ** 31 - 1) return null;
+  return { num, den, fullTurn };
 }
 
 // ---------------------------------------------------------------- names
@@ -218,6 +234,10 @@ class NxcWriter {
         return this.value('colour_number[nearest_colour()]', true);
       // The brick has no food sensor: grid worlds exist only in the simulator.
       case 'food-ahead?': return this.value('0');
+      case 'heading': return this.call('heading_now', []);
+      case 'tacho': return this.value('tacho_total');
+      // A program on the brick has no Bluetooth link that could fail: nothing to report.
+      case 'error?': return this.value('0');
       // The mazes mark their goal with a yellow floor patch; on the robot that is the test.
       case 'goal-reached?':
         this.uses.add('colour');
@@ -300,6 +320,7 @@ class NxcWriter {
       case 'forward-until-bump': return 'act_forward_until_bump()';
       case 'wait': return this.call('act_wait', arg).text;
       case 'beep': return 'act_beep()';
+      case 'terminate': return 'act_terminate()';
       default: throw new NxcError(`the NXT has no action '${s.name}'`);
     }
   }
@@ -332,7 +353,7 @@ function generateNxc(program, profile, { steps = DEFAULT_STEPS } = {}) {
   const globals = [...writer.uses].filter((u) => u.startsWith('global:')).map((u) => u.slice('global:'.length));
   const parts = [header(hw, steps)];
   if (globals.length) parts.push(globals.map((name) => `float ${writer.globals(name)} = 0;`).join('\n') + '\n');
-  parts.push(STEP_RUNTIME);
+  parts.push(spinRuntime(hw), STEP_RUNTIME);
   if (writer.uses.has('divide')) parts.push(DIVIDE_RUNTIME);
   if (writer.uses.has('random')) parts.push(RANDOM_RUNTIME);
   if (writer.uses.has('colour')) parts.push(colourRuntime(fullProfile, hw));

@@ -6,6 +6,7 @@ const { spawnSync } = require('child_process');
 const { generateNxc } = require('../../blocks/nxc');
 const { parse } = require('../../lang');
 const { makeProfile } = require('../../sim/profile');
+const { createDriveTrain } = require('../../sim/drive-train');
 const { examplePrograms } = require('./helpers');
 
 const GOLDEN_DIR = path.join(__dirname, 'golden');
@@ -55,6 +56,13 @@ describe('NXC compiles with the real nbc', () => {
     const rxe = compileWithNbc(generateNxc(ast), path.basename(name, '.txt'));
     expect(rxe.subarray(0, 13).toString('latin1')).toBe('MindstormsNXT');
   });
+
+  test('a calibrated profile (a full turn not whole spin degrees) compiles its float turns', () => {
+    const ast = parse(fs.readFileSync(path.join(GOLDEN_DIR, 'table-3-1.txt'), 'utf8'));
+    const nxc = generateNxc(ast, makeProfile({ trackWidthMm: 151.3 }));
+    expect(nxc).not.toContain('FULL_TURN_SPIN');
+    expect(compileWithNbc(nxc, 'calibrated').subarray(0, 13).toString('latin1')).toBe('MindstormsNXT');
+  });
 });
 
 describe('what the NXC says', () => {
@@ -69,6 +77,28 @@ describe('what the NXC says', () => {
     // 10 cm with 40 mm wheels: 100 / (π·40) turns = 286.5°
     expect(nxc).toMatch(/#define STEP_DEGREES 286 /);
     expect(nxc).toMatch(/#define TURN_RATIO 3.875 /);
+  });
+
+  test('turns spin to the rounded cumulative turn, with the simulator\'s numbers', () => {
+    const profile = makeProfile();
+    const nxc = nxcOf('left 30', profile);
+    const driveTrain = createDriveTrain(profile);
+    // round(milli · 1550 / 400000) is drive-train's spinWheelDeg on a turn kept within a revolution.
+    expect(nxc).toContain('#define SPIN_NUM 1550 ');
+    expect(nxc).toContain('#define SPIN_DEN 400000 ');
+    expect(nxc).toContain(`#define FULL_TURN_SPIN ${driveTrain.fullTurnWhole} `);
+    expect(driveTrain.fullTurnWhole).toBe(1395);
+    expect(nxc).toMatch(/long wheel = spin_step\(round_half_up\(robotDegrees \* 1000\)\);/);
+    expect(nxc).not.toMatch(/robotDegrees \* TURN_RATIO/); // the old per-turn truncation
+    // Straight moves round per move, as the drive train does.
+    expect(nxc).toContain(`#define STEP_DEGREES ${driveTrain.straightWheelDeg(profile.stepLengthCm)} `);
+  });
+
+  test('Table 3.1 words: heading and tacho from the runtime, error? never on the brick, terminate coasts and ends', () => {
+    const nxc = nxcOf('if error? [ beep ] if heading > tacho [ terminate ]');
+    expect(nxc).toMatch(/if \(0 != 0\) \{\n\s*act_beep\(\);/);
+    expect(nxc).toMatch(/if \(heading_now\(\) > tacho_total\) \{\n\s*act_terminate\(\);/);
+    expect(nxc).toMatch(/void act_terminate\(\) \{\n {2}take_step\(\);\n {2}Float\(MOTORS\);\n {2}Stop\(true\);/);
   });
 
   test('the step budget bounds the program', () => {
