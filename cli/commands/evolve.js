@@ -9,28 +9,30 @@ const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
 const { sampleGrammar, sampleProblems } = require('../../evolver/grammar-sample');
-const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
+const { SHARED_OPTIONS, withHelp } = require('../evolver-options');
+const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 const { LEVELS } = require('../../blocks/toolbox');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 const synopsis = 'evobot evolve (--grammar <file|name> | --toolbox beginner|expert) --arena <name|file>[,...] --fitness maze|codelength|food|custom [options]';
 
 const OPTIONS = {
-  ...MAPPING_OPTIONS,
-  ...FITNESS_OPTIONS,
-  runs: { type: 'number' },
-  generations: { type: 'number' },
-  population: { type: 'number' },
-  'generation-gap': { type: 'number' },
-  crossover: { type: 'number' },
-  mutation: { type: 'number' },
-  duplication: { type: 'number' },
-  pruning: { type: 'number' },
-  selection: { type: 'string', choices: ['roulette', 'tournament'] },
-  'tournament-size': { type: 'number' },
-  elitism: { type: 'number' },
+  ...SHARED_OPTIONS,
+  ...withHelp({
+    runs: { type: 'number' },
+    generations: { type: 'number' },
+    population: { type: 'number' },
+    'generation-gap': { type: 'number' },
+    crossover: { type: 'number' },
+    mutation: { type: 'number' },
+    duplication: { type: 'number' },
+    pruning: { type: 'number' },
+    selection: { type: 'string', choices: ['roulette', 'tournament'], help: 'how parents are picked (default roulette)' },
+    'tournament-size': { type: 'number' },
+    elitism: { type: 'number' },
+  }),
   start: { type: 'string', arg: 'file', help: 'a program to seed the first population with' },
-  toolbox: { type: 'string', choices: LEVELS },
+  toolbox: { type: 'string', choices: LEVELS, help: "evolve with the app's grammar of that toolbox level instead of --grammar" },
 };
 
 function progressLine(e) {

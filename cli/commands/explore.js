@@ -7,14 +7,14 @@ const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { explore } = require('../../evolver/explore');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
-const { MAPPING_OPTIONS, FITNESS_OPTIONS, settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
+const { SHARED_OPTIONS } = require('../evolver-options');
+const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 
 const summary = 'random search for interesting behaviours, ranked by codelength';
 const synopsis = 'evobot explore (--grammar <file|name> | --program <file|->) [--samples N] [--angle-range lo,hi] [options]';
 
 const OPTIONS = {
-  ...MAPPING_OPTIONS,
-  ...FITNESS_OPTIONS,
+  ...SHARED_OPTIONS,
   program: { type: 'string', arg: 'file|-', help: "vary the angles of this program ('-': read it from stdin)" },
   samples: { type: 'number', default: 1000, help: 'how many programs to try' },
   'angle-range': { type: 'string', arg: 'lo,hi', help: 'with --program: the range angles are drawn from (default 1,360)' },

@@ -62,6 +62,15 @@ describe('main', () => {
     expect(await main(['help', 'frobnicate'], bad.io)).toBe(2);
   });
 
+  test("evolve --help states the GA settings' defaults and ranges from the evolver's settings table", async () => {
+    const { PARAMETERS } = require('../../evolver/settings');
+    const r = io();
+    expect(await main(['evolve', '--help'], r.io)).toBe(0);
+    const { lo, hi } = PARAMETERS.population;
+    expect(r.out.stdout).toMatch(new RegExp(`--population <number> +default ${PARAMETERS.population.default}; whole number from ${lo} to ${hi}\n`));
+    expect(r.out.stdout).toMatch(/--generation-gap <number> +default 0\.9; above 0 to 1\n/);
+  });
+
   test('help lists the commands', async () => {
     const { out, io: sink } = io();
     expect(await main(['help'], sink)).toBe(0);
