@@ -22,8 +22,8 @@ const RUN_OPTIONS = {
   arena: { type: 'string', arg: 'name|file', help: 'the arena the robot stands in (start pose, goal colour)' },
   goal: { type: 'string', default: 'marker', choices: ['marker', 'colour', 'none'], help: 'how goal-reached? is sensed' },
   'goal-colour': { type: 'string', default: 'yellow', help: 'with --goal colour: the goal region\'s colour' },
-  poll: { type: 'integer', default: 10, min: 1, help: 'ms between motor-state polls' },
-  'send-spacing': { type: 'integer', default: 5, min: 0, help: 'ms between commands sent' },
+  poll: { type: 'integer', default: 10, min: 1, help: 'ms between two status polls while a move runs' },
+  'send-spacing': { type: 'integer', default: 5, min: 0, help: 'least ms between two commands sent' },
   ...JSON_OPTION,
 };
 const DRIVE_OPTIONS = { ...TARGET, ...JSON_OPTION };
@@ -32,11 +32,11 @@ const EMULATE_OPTIONS = {
   name: { type: 'string', default: 'NXT', help: 'the brick name it answers to (at most 15 characters)' },
   ...JSON_OPTION,
   speed: { type: 'number', default: 1, min: 0.1, max: 1000, help: 'how many times faster than a real NXT' },
-  latency: { type: 'number', default: 0, min: 0, help: 'ms of Bluetooth delay per reply' },
-  jitter: { type: 'number', default: 0, min: 0, help: 'ms of random extra delay' },
-  overshoot: { type: 'number', default: 0, min: 0, help: 'degrees the motors overshoot a target' },
+  latency: { type: 'number', default: 0, min: 0, help: 'ms each telegram is delayed each way (Bluetooth latency)' },
+  jitter: { type: 'number', default: 0, min: 0, help: 'up to this many ms of random extra delay' },
+  overshoot: { type: 'number', default: 0, min: 0, help: 'degrees a motor coasts past a tacho goal at power 100' },
   'distance-noise': { type: 'number', default: 0, min: 0, help: 'cm of ultrasonic noise' },
-  'colour-noise': { type: 'number', default: 0, min: 0, help: 'RGB noise of the colour sensor' },
+  'colour-noise': { type: 'number', default: 0, min: 0, help: 'noise on the colour sensor\'s RGB readings' },
   battery: { type: 'integer', default: 7800, min: 0, max: 65535, help: 'battery millivolts it reports' },
   seed: { type: 'integer', default: 0, help: 'picks the start pose and the noise' },
 };
@@ -244,7 +244,7 @@ async function emulate(argv, io) {
 
 // Each subcommand's usage comes from its option table, so the help cannot drift from what is parsed.
 const SUBCOMMAND_USAGE = [
-  ['list [--json]', 'serial ports and emulators, with the names of the bricks that answer', {}],
+  ['list [--json]', 'serial ports and emulators, with the names of the bricks that answer', LIST_OPTIONS],
   ['info --port P|--name N|--address A [options]', 'name, firmware, battery, free flash', INFO_OPTIONS],
   ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal', RUN_OPTIONS],
   ['drive --port P|--name N [options]', 'keyboard driving (or Table 3.1 commands on stdin)', DRIVE_OPTIONS],
