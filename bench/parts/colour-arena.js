@@ -53,16 +53,34 @@ function timeEpisodes(evaluators, compiled, minSeconds) {
   return { episodes, cpu: cpuSeconds(cpuStart), wall: Number(process.hrtime.bigint() - wallStart) / 1e9 };
 }
 
-function measure(evaluators, compiled, minSeconds) {
-  const { episodes, cpu, wall } = timeEpisodes(evaluators, compiled, minSeconds);
-  let cycles = 0;
+/** How many of the starts end in an extrapolated periodic tail. */
+function cyclingStarts(compiled) {
   const observe = {};
-  // How many of these episodes ended in an extrapolated periodic tail (one run per start).
+  let cycles = 0;
   for (const seed of SEEDS) {
     createEvaluator({ arena: 'colour', steps: STEPS, seed, observe })(compiled);
     if (observe.cycle) cycles += 1;
   }
-  return { episodes, cpu, wall, cycles };
+  return cycles;
+}
+
+/**
+ * The product and the baseline on one program, in alternating slices: the load of a shared
+ * machine drifts, and alternating lets both see the same drift, so their ratio stays steady.
+ */
+function measurePair(evaluators, baselines, compiled, { slices, productSeconds, baselineSeconds }) {
+  const product = { episodes: 0, cpu: 0, wall: 0 };
+  const baseline = { episodes: 0, cpu: 0 };
+  for (let k = 0; k < slices; k += 1) {
+    const p = timeEpisodes(evaluators, compiled, productSeconds);
+    product.episodes += p.episodes;
+    product.cpu += p.cpu;
+    product.wall += p.wall;
+    const b = timeEpisodes(baselines, compiled, baselineSeconds);
+    baseline.episodes += b.episodes;
+    baseline.cpu += b.cpu;
+  }
+  return { product, baseline };
 }
 
 async function run({ quick, log }) {
@@ -79,18 +97,19 @@ async function run({ quick, log }) {
   const perProgram = {};
   const programRatios = {};
   for (const { name, compiled } of list) {
-    const m = measure(evaluators, compiled, quick ? 0.2 : 1.5);
+    const { product: m, baseline: b } = measurePair(evaluators, baselines, compiled, quick
+      ? { slices: 2, productSeconds: 0.1, baselineSeconds: 0.15 }
+      : { slices: 10, productSeconds: 0.15, baselineSeconds: 0.15 });
     episodes += m.episodes;
     cpu += m.cpu;
     wall += m.wall;
-    const b = timeEpisodes(baselines, compiled, quick ? 0.3 : 1.5);
     baselineEpisodes += b.episodes;
     baselineCpu += b.cpu;
     const perSecond = m.episodes / m.cpu;
     const ratio = Number((perSecond / (b.episodes / b.cpu)).toFixed(1));
     perProgram[name] = Math.round(perSecond);
     programRatios[name] = ratio;
-    log(`  ${name.padEnd(28)} ${String(perProgram[name]).padStart(7)} episodes/s = ${String(ratio).padStart(5)}× baseline's ${Math.round(b.episodes / b.cpu)}/s  (periodic tail in ${m.cycles} of ${SEEDS.length} starts)`);
+    log(`  ${name.padEnd(28)} ${String(perProgram[name]).padStart(7)} episodes/s = ${String(ratio).padStart(5)}× baseline's ${Math.round(b.episodes / b.cpu)}/s  (periodic tail in ${cyclingStarts(compiled)} of ${SEEDS.length} starts)`);
   }
   const episodesPerSecond = Math.round(episodes / cpu);
   const ratioToThesis = Math.round((episodesPerSecond / THESIS_PER_SECOND) * 10) / 10;

@@ -28,39 +28,42 @@ function distinctPrograms(count, seed) {
   return [...programs];
 }
 
+const CHUNKS = 4; // the product and the baseline take turns over quarters of the programs
+
 async function run({ quick, log }) {
   const count = quick ? 2000 : 20000;
   const all = distinctPrograms(2 * count, 1);
   const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS });
-  for (const p of all.slice(count)) evaluate(p); // an untimed pass over other programs warms the JIT
+  const walk = createAntRunner(getArena('santa-fe'));
+  const treeWalk = (p) => walk(parseAnt(p), STEPS);
+  const product = (p) => evaluate(p).fitness;
+  // An untimed pass of each over other programs warms the JIT.
+  for (const p of all.slice(count)) { product(p); treeWalk(p); }
   const programs = all.slice(0, count);
-  const started = cpuSeconds();
-  let food = 0;
-  for (const p of programs) food += evaluate(p).fitness;
-  const seconds = cpuSeconds() - started;
+  // Taking turns, both see the same drift in the load of a shared machine.
+  const timed = { product: { seconds: 0, food: 0 }, baseline: { seconds: 0, food: 0 } };
+  for (let k = 0; k < CHUNKS; k += 1) {
+    const chunk = programs.slice((k * count) / CHUNKS, ((k + 1) * count) / CHUNKS);
+    timeFood(timed.product, product, chunk);
+    timeFood(timed.baseline, treeWalk, chunk);
+  }
+  const { seconds, food } = timed.product;
   const evaluationsPerSecond = Math.round(programs.length / seconds);
   log(`santa fe: ${programs.length} distinct programs × ${STEPS} steps in ${seconds.toFixed(2)} s = ${evaluationsPerSecond} evaluations/s (mean food ${(food / programs.length).toFixed(1)}; target ≥ 10,000/s)`);
-  const baseline = measureTreeWalker(all, count);
-  if (baseline.food !== food) throw new Error(`santa fe baseline ate ${baseline.food} food, the product ${food}: not the same work`);
+  if (timed.baseline.food !== food) throw new Error(`santa fe baseline ate ${timed.baseline.food} food, the product ${food}: not the same work`);
+  const baseline = { name: 'tree-walking interpreter', perSecond: Math.round(programs.length / timed.baseline.seconds) };
   const ratioToBaseline = Number((evaluationsPerSecond / baseline.perSecond).toFixed(2));
   log(`santa fe baseline (${baseline.name}, same programs, same food): ${baseline.perSecond} evaluations/s; product = ${ratioToBaseline}× baseline`);
-  const report = {
-    evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds,
-    baseline: { name: baseline.name, perSecond: baseline.perSecond }, ratioToBaseline,
-  };
+  const report = { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds, baseline, ratioToBaseline };
   if (!quick) report.memory = await peakMemory(log);
   return report;
 }
 
-/** The tree-walking ant on the same programs (warmed on the others first, as the product is). */
-function measureTreeWalker(all, count) {
-  const run = createAntRunner(getArena('santa-fe'));
-  for (const p of all.slice(count)) run(parseAnt(p), STEPS);
+/** Runs eat(program) over the programs, adding the CPU seconds and the food eaten to into. */
+function timeFood(into, eat, programs) {
   const started = cpuSeconds();
-  let food = 0;
-  for (const p of all.slice(0, count)) food += run(parseAnt(p), STEPS);
-  const seconds = cpuSeconds() - started;
-  return { name: 'tree-walking interpreter', perSecond: Math.round(count / seconds), food };
+  for (const p of programs) into.food += eat(p);
+  into.seconds += cpuSeconds() - started;
 }
 
 /** Peak heap and RSS of a population 1,000 × 100 generations search (target: under 300 MB). */
