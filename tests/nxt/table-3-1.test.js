@@ -6,6 +6,8 @@
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
 const { createRig } = require('./support/twin-rig');
+const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { NxtLinkError } = require('../../nxt-bridge/errors');
 
 const STEPS = 150;
 const counters = ({ goalReached, steps, moves, turns, obstaclesDetected, bumps }) => ({ goalReached, steps, moves, turns, obstaclesDetected, bumps });
@@ -51,3 +53,35 @@ test('terminate coasts the motors and ends the run; the link stays for the next 
     await rig.robot.terminate();
   }
 });
+
+test('error? turns true once the robot has reported an error during the run (a failed keep-alive)', async () => {
+  const rig = await createRig({ speed: 50 });
+  // The rig's link, except that one keep-alive after start() goes unanswered.
+  let armed = false;
+  const flaky = {
+    ...rig.link,
+    call: (name, values, opts) => {
+      if (armed && name === 'keepAlive') {
+        armed = false;
+        return Promise.reject(new NxtLinkError('no reply from the NXT to keepAlive', 'TIMEOUT'));
+      }
+      return rig.link.call(name, values, opts);
+    },
+  };
+  const robot = createNxtRobot(flaky, { profile: rig.profile, pollMs: 2, keepAliveMs: 20, startPose: rig.arena.start[0] });
+  try {
+    await robot.start();
+    const before = await robot.run(lang.parse('ifelse error? [ terminate ] [ forward ]'), { steps: 3 });
+    expect(before.steps).toBe(3); // nothing failed yet
+    armed = true;
+    // The next keep-alive (every 20 ms) fails while the program waits.
+    const out = await robot.run(lang.parse('ifelse error? [ terminate ] [ wait 5 ]'), { steps: 100000 });
+    expect(out.steps).toBeLessThan(100000);
+    expect(robot.getErrors()).toMatch(/keepAlive/);
+    // The error was before this run started: it does not count for it.
+    expect((await robot.run(lang.parse('ifelse error? [ terminate ] [ beep ]'), { steps: 3 })).steps).toBe(3);
+  } finally {
+    await robot.terminate();
+    await rig.robot.terminate();
+  }
+}, 120000);
