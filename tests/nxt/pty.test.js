@@ -235,6 +235,7 @@ withPty('the evobot nxt CLI', () => {
       .toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file 'missing.txt': no such file/) });
     expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });
     expect(await evobot(['nxt', 'info', '--port', '/nonexistent/tty'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot open serial port \/nonexistent\/tty/) });
-    expect(await evobot(['nxt', 'info', '--address', '00:16:53:01:02:03'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/bluetooth-serial-port, which is not installed/) });
+    // No adapter here (or no native module on a machine without libbluetooth): a clear error either way.
+    expect(await evobot(['nxt', 'info', '--address', '00:16:53:01:02:03'])).toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot connect to the NXT at 00:16:53:01:02:03 over Bluetooth|bluetooth-serial-port, which (is not installed|could not load)/) });
   }, 30000);
 });
