@@ -2,6 +2,7 @@
 // Node-only: reads a CLI input named by a path or '-' (stdin), failing with a clear,
 // user-facing message rather than a stack trace.
 const fs = require('fs');
+const { describeJsonError } = require('../lang/json-problem');
 
 function userError(message) {
   const err = new Error(message);
@@ -24,12 +25,7 @@ function parseJsonInput(text, name) {
   try {
     return JSON.parse(text);
   } catch (err) {
-    const at = /position (\d+)/.exec(err.message);
-    if (!at) throw userError(`${name}: not valid JSON (${err.message})`);
-    const before = text.slice(0, Number(at[1]));
-    const line = before.split('\n').length;
-    const col = before.length - before.lastIndexOf('\n');
-    throw userError(`${name}: line ${line}, col ${col}: not valid JSON (${err.message.replace(/ in JSON at position \d+.*$/, '')})`);
+    throw userError(`${name}: ${describeJsonError(text, err).text}`);
   }
 }
 
