@@ -245,7 +245,7 @@ function createNxtRobot(link, options = {}) {
     let snap = await snapshot(wanted);
     // On the goal already (a second run without moving the robot back) the run would "succeed" in 0 steps.
     if (snap.goalReached) {
-      throw new NxtLinkError('the goal is already reached before step 1: put the robot back on the arena\'s start (an emulator: Reset in the robot panel, or restart `evobot nxt emulate`) and play again', 'GOAL_AT_START');
+      throw new NxtLinkError('the goal is already reached before step 1: put the robot back on the arena\'s start and play again (an emulated brick: restart `evobot nxt emulate`; the app\'s "try without a robot" brick: Reset)', 'GOAL_AT_START');
     }
     const start = snap; // heading and tacho count from here, as the simulator's from its start pose
     const errorsBefore = errorsReported;

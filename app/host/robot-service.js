@@ -240,7 +240,8 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
         emit('robot.done', outcome);
         return outcome;
       } catch (err) {
-        throw new HostError(err.message, err.code === 'CLOSED' ? 'disconnected' : 'run-failed');
+        const code = { CLOSED: 'disconnected', GOAL_AT_START: 'goal-at-start' }[err.code] || 'run-failed';
+        throw new HostError(err.message, code);
       } finally {
         playing = null;
       }

@@ -297,7 +297,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
       showOutcome(outcome, await simulated);
       log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
     } catch (err) {
-      $('rb-play-message').textContent = t('rbRunFailed', { message: err.message });
+      $('rb-play-message').textContent = err.code === 'goal-at-start' ? t('rbGoalAtStart') : t('rbRunFailed', { message: err.message });
       addError(err.message);
     } finally {
       state.playing = false;

@@ -101,6 +101,17 @@ describe('robot panel', () => {
     expect(lastGhost.robotPath.length).toBe(3);
   });
 
+  test('a robot still on the goal is asked to go back to the start, in the panel\'s words', async () => {
+    const onGoal = Object.assign(new Error('the goal is already reached before step 1: ...'), { code: 'goal-at-start' });
+    const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.play': onGoal } });
+    await connectByPort(s);
+    s.$('rb-play').click();
+    for (let i = 0; i < 5; i++) await flush();
+    expect(s.$('rb-play-message').textContent).toBe(WORDS.en.rbGoalAtStart);
+    expect(s.$('rb-errors').textContent).toMatch(/already reached before step 1/);
+    expect(s.$('rb-play').disabled).toBe(false);
+  });
+
   test('an unexpected disconnect says so, lists the error and disables the robot buttons', async () => {
     const s = setup({ answers: { 'robot.connect': CONNECTED } });
     await connectByPort(s);
