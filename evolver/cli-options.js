@@ -29,7 +29,7 @@ const FITNESS_OPTIONS = {
   omega: { type: 'number' },
   seeds: { type: 'number' },
   'codelength-form': { type: 'string', choices: ['listing', 'eq5.1'] },
-  'codelength-bonus': { type: 'number' },
+  'codelength-bonus': { type: 'number', help: 'added to every codelength (default 0; the thesis\'s GE runs added 500000, section 5.2.4)' },
   json: { type: 'boolean', default: false },
   out: { type: 'string' },
 };
