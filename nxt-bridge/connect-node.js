@@ -32,7 +32,8 @@ async function openLink(target, linkOptions) {
 async function probe(path, { timeoutMs = 1500 } = {}) {
   let link;
   try {
-    link = createLink(await openSerialTransport(path), { replyTimeoutMs: timeoutMs });
+    // Asking who is there: a port that stays silent is simply not an NXT, no need to probe it twice.
+    link = createLink(await openSerialTransport(path), { replyTimeoutMs: timeoutMs, probeSilence: false });
     return { path, info: await deviceInfo(link) };
   } catch (err) {
     return { path, error: err.message };

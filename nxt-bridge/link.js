@@ -16,12 +16,13 @@ const BT_BURST_LIMIT = 128; // SIZE_OF_INBUF: one burst must fit the brick's rec
 
 /**
  * @param {object} transport
- * @param {{replyTimeoutMs?: number, sendSpacingMs?: number, turnaroundMs?: number, usb?: boolean}} [options]
- *   sendSpacingMs: least time between two sends; turnaroundMs: least time after a reply before the next send
+ * @param {{replyTimeoutMs?: number, sendSpacingMs?: number, turnaroundMs?: number, usb?: boolean, probeSilence?: boolean}} [options]
+ *   sendSpacingMs: least time between two sends; turnaroundMs: least time after a reply before the next send;
+ *   probeSilence (default true): after a missed reply, ask for a keep-alive and close the link if that goes unanswered too
  * @returns link with call(), send(), request(), close() and events 'closed', 'garbage'
  */
 function createLink(transport, options = {}) {
-  const { replyTimeoutMs = 1000, sendSpacingMs = 5, turnaroundMs = 0, usb = false } = options;
+  const { replyTimeoutMs = 1000, sendSpacingMs = 5, turnaroundMs = 0, usb = false, probeSilence = true } = options;
   const events = createEmitter();
   const deframer = createDeframer();
   let waiting = null; // {op, system, resolve, reject, timer}
@@ -159,7 +160,7 @@ function createLink(transport, options = {}) {
       try {
         return await exchange(name, values, timeoutMs);
       } catch (err) {
-        if (err.code !== 'TIMEOUT' || closed || (await stillAnswers())) throw err;
+        if (err.code !== 'TIMEOUT' || !probeSilence || closed || (await stillAnswers())) throw err;
         lose(`the NXT stopped answering: no reply to ${name} within ${timeoutMs} ms, nor to a keep-alive (is it switched on and in range?)`);
         throw closedError(closed);
       }

@@ -12,7 +12,10 @@ const TARGET = {
   timeout: { type: 'integer', default: 1000, min: 1, help: 'ms to wait for each reply' },
 };
 const JSON_OPTION = { json: { type: 'boolean', default: false, help: 'print JSON on stdout' } };
-const LIST_OPTIONS = { ...JSON_OPTION };
+const LIST_OPTIONS = {
+  bluetooth: { type: 'boolean', default: false, help: 'also search for Bluetooth devices nearby (connect to one with --address)' },
+  ...JSON_OPTION,
+};
 const INFO_OPTIONS = { ...TARGET, ...JSON_OPTION };
 const RUN_OPTIONS = {
   ...TARGET,
@@ -65,15 +68,29 @@ async function list(argv, io) {
   const { options } = parseArgs(argv, LIST_OPTIONS);
   const { listBricks } = require('../../nxt-bridge/connect-node');
   const bricks = await listBricks();
+  const nearby = options.bluetooth ? await bluetoothNearby(io) : [];
   if (options.json) {
-    io.stdout(JSON.stringify(bricks) + '\n');
+    io.stdout(JSON.stringify([...bricks, ...nearby]) + '\n');
     return 0;
   }
   if (bricks.length === 0) io.stdout('no serial ports and no running emulators found\n');
   for (const b of bricks) {
     io.stdout(`${b.path.padEnd(28)} ${b.info ? `NXT '${b.info.name}' (${b.info.address})` : `no NXT answered (${b.error})`}${b.kind === 'emulator' ? ' [emulator]' : ''}\n`);
   }
+  for (const d of nearby) io.stdout(`${d.path.padEnd(28)} Bluetooth device '${d.name}' (--address ${d.path})\n`);
   return 0;
+}
+
+/** Bluetooth devices nearby as list entries; a failed search is said on stderr and lists none. */
+async function bluetoothNearby(io) {
+  const { discoverBluetooth } = require('../../nxt-bridge/transports/bluetooth-node');
+  try {
+    return (await discoverBluetooth()).map((d) => ({ path: d.address, kind: 'bluetooth', name: d.name }));
+  } catch (err) {
+    if (!err.userFacing) throw err;
+    io.stderr(`${err.message}\n`);
+    return [];
+  }
 }
 
 async function info(argv, io) {
@@ -244,7 +261,7 @@ async function emulate(argv, io) {
 
 // Each subcommand's usage comes from its option table, so the help cannot drift from what is parsed.
 const SUBCOMMAND_USAGE = [
-  ['list [--json]', 'serial ports and emulators, with the names of the bricks that answer', LIST_OPTIONS],
+  ['list [--bluetooth] [--json]', 'serial ports and emulators, with the names of the bricks that answer; Bluetooth devices nearby', LIST_OPTIONS],
   ['info --port P|--name N|--address A [options]', 'name, firmware, battery, free flash', INFO_OPTIONS],
   ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal', RUN_OPTIONS],
   ['drive --port P|--name N [options]', 'keyboard driving (or Table 3.1 commands on stdin)', DRIVE_OPTIONS],

@@ -39,3 +39,20 @@ test('without the module the error says how to get it, or to use the serial port
   expect(() => open('00:16:53:00:00:01')).toThrow(/needs the optional package bluetooth-serial-port, which is not installed \(npm install bluetooth-serial-port\); or pair the NXT and connect to its serial port/);
   jest.dontMock('bluetooth-serial-port');
 });
+
+withModule('evobot nxt list --bluetooth: the ports are still listed when the search fails, and the reason is said', async () => {
+  const { execFile } = require('child_process');
+  const path = require('path');
+  const bin = path.join(__dirname, '..', '..', 'bin', 'evobot.js');
+  const { code, stdout, stderr } = await new Promise((resolve) => {
+    execFile(process.execPath, [bin, 'nxt', 'list', '--bluetooth', '--json'], { timeout: 60000 }, (err, out, errText) => {
+      resolve({ code: err ? err.code : 0, stdout: out, stderr: errText });
+    });
+  });
+  expect(code).toBe(0);
+  const entries = JSON.parse(stdout);
+  expect(Array.isArray(entries)).toBe(true);
+  const nearby = entries.filter((e) => e.kind === 'bluetooth');
+  if (nearby.length === 0) expect(stderr).toMatch(/Bluetooth discovery failed: /);
+  else for (const d of nearby) expect(d).toEqual({ path: expect.stringMatching(/^[0-9A-F:]{17}$/i), kind: 'bluetooth', name: expect.any(String) });
+});

@@ -60,6 +60,14 @@ test('a brick that stops answering altogether (switched off, out of range): the 
   expect(portClosed).toBe(1);
 });
 
+test('a link told not to probe (asking a port who it is) just times out, and stays open', async () => {
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 30, probeSilence: false });
+  await expect(link.call('getDeviceInfo')).rejects.toMatchObject({ code: 'TIMEOUT' });
+  expect(fake.writes).toHaveLength(1);
+  expect(link.closed).toBeNull();
+});
+
 test('a late reply to a timed-out request is discarded, not taken for the next one', async () => {
   const fake = createFakeTransport();
   const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 20 });
