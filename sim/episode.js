@@ -245,6 +245,7 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   const result = {
     goalReached,
     steps: used,
+    maxSteps: steps, // the budget M_s, so a reader of the result can recompute eq. 4.2
     moves,
     turns,
     obstaclesDetected: obstacles,

@@ -23,18 +23,9 @@ function tallyFrames(frames, index) {
   return tally;
 }
 
-/**
- * The step budget (M_s) the episode ran with, which the result does not list: the maze
- * fitness is the budget plus terms of the counters alone, so the same function with a zero
- * budget leaves exactly the budget as the difference.
- */
-function budgetOf(result) {
-  return result.fitness.maze - mazeFitness({ ...result, maxSteps: 0 });
-}
-
 /** The maze fitness of the counters so far, by the function the result's fitness comes from. */
 function liveFitness(tally, result) {
-  return mazeFitness({ ...tally, maxSteps: budgetOf(result) });
+  return mazeFitness({ ...tally, maxSteps: result.maxSteps });
 }
 
 const hasFood = (arena) => arena.kind === 'grid' && arena.grid.some((row) => row.includes('F'));

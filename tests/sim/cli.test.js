@@ -28,9 +28,9 @@ describe('evobot run', () => {
     expect(err).toBe('');
     expect(code).toBe(0);
     const r = JSON.parse(out);
-    expect(Object.keys(r).sort()).toEqual(['bumps', 'fitness', 'foodEaten', 'goalReached', 'moves', 'obstaclesDetected', 'path', 'steps', 'turns', 'visits']);
+    expect(Object.keys(r).sort()).toEqual(['bumps', 'fitness', 'foodEaten', 'goalReached', 'maxSteps', 'moves', 'obstaclesDetected', 'path', 'steps', 'turns', 'visits']);
     expect(Object.keys(r.fitness).sort()).toEqual(['codelength', 'maze', 'omega']);
-    expect(r).toMatchObject({ goalReached: true, steps: 292, foodEaten: 0, fitness: { omega: 1 } });
+    expect(r).toMatchObject({ goalReached: true, steps: 292, maxSteps: 600, foodEaten: 0, fitness: { omega: 1 } });
     expect(r.visits).toMatchObject({ width: 30, height: 30 });
     expect(r.visits.counts).toHaveLength(900);
     expect(r.visits.counts.every(Number.isInteger)).toBe(true);
