@@ -1,9 +1,10 @@
 'use strict';
 // Dead reckoning from the wheels' RotationCount (§7.4): the pose the robot panel shows for a
 // tethered robot. Units as the arena's: cm, y down, heading in degrees with 90 = up the screen.
+const { createDriveTrain } = require('../sim/drive-train');
 
 function createOdometry(profile, start = { x: 0, y: 0, heading: 0 }) {
-  const cmPerDeg = (Math.PI * (profile.wheelDiameterMm / 10)) / 360;
+  const cmPerDeg = createDriveTrain(profile).cmOfWheelDeg(1); // the wheel geometry the simulator uses
   const trackCm = profile.trackWidthMm / 10;
   let pose = { ...start };
   let last = null;
