@@ -7,19 +7,30 @@ const { mazeFitness } = require('../../sim/metrics');
 const MOVE_ACTIONS = new Set(['forward', 'backward', 'forward-until-bump']);
 const TURN_ACTIONS = new Set(['left', 'right', 'turn-around']);
 
+const emptyTally = () => ({ steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0, foodEaten: 0, goalReached: false });
+
+function addFrame(tally, frame) {
+  tally.steps = frame.step;
+  if (MOVE_ACTIONS.has(frame.action)) tally.moves += 1;
+  if (TURN_ACTIONS.has(frame.action)) tally.turns += 1;
+  if (frame.obstacle) tally.obstaclesDetected += 1;
+  if (frame.bump) tally.bumps += 1;
+  if (frame.foodEaten !== undefined) tally.foodEaten = frame.foodEaten; // grid worlds: eaten so far
+  tally.goalReached = tally.goalReached || Boolean(frame.goalReached);
+}
+
+// The counters are redrawn every display frame while a replay runs: keep how far each episode's
+// frames were counted, so a long replay counts each frame once rather than all of them each time.
+const counted = new WeakMap(); // frames → {index, tally}
+
 /** The result's counters over frames[0..index] (all zero before the first frame). */
 function tallyFrames(frames, index) {
-  const tally = { steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0, foodEaten: 0, goalReached: false };
-  for (let i = 0; i <= index && i < frames.length; i++) {
-    const frame = frames[i];
-    tally.steps = frame.step;
-    if (MOVE_ACTIONS.has(frame.action)) tally.moves += 1;
-    if (TURN_ACTIONS.has(frame.action)) tally.turns += 1;
-    if (frame.obstacle) tally.obstaclesDetected += 1;
-    if (frame.bump) tally.bumps += 1;
-    if (frame.foodEaten !== undefined) tally.foodEaten = frame.foodEaten; // grid worlds: eaten so far
-    tally.goalReached = tally.goalReached || Boolean(frame.goalReached);
-  }
+  const last = Math.min(index, frames.length - 1);
+  let known = counted.get(frames);
+  if (!known || known.index > last) known = { index: -1, tally: emptyTally() };
+  const tally = { ...known.tally };
+  for (let i = known.index + 1; i <= last; i++) addFrame(tally, frames[i]);
+  counted.set(frames, { index: last, tally: { ...tally } });
   return tally;
 }
 

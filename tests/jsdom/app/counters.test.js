@@ -139,3 +139,12 @@ describe('counter rows', () => {
     expect(first.querySelector('dd').textContent).toBe('4');
   });
 });
+
+test('counting resumes where the last redraw stopped, and a step back (Reset, seeking) counts afresh: same tallies either way', () => {
+  const { frames } = episodeOf(example('maze1-solution'), 'maze1', 300);
+  const fresh = (index) => tallyFrames(frames.slice(), index); // a copy: nothing counted before
+  for (const index of [40, 41, 120, 10, 10, 150, frames.length - 1, frames.length + 5, -1, 0]) {
+    expect([index, tallyFrames(frames, index)]).toEqual([index, fresh(index)]);
+  }
+  expect(tallyFrames(frames, -1)).toMatchObject({ steps: 0, moves: 0, goalReached: false });
+});
