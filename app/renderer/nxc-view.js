@@ -1,6 +1,6 @@
 'use strict';
-// The NXC tab: the program as NXC source for the brick (read only), from blocks/nxc.js.
-const { generateNxc } = require('../../blocks/nxc');
+// The NXC tab: the program as NXC source for the brick (read only), from nxc/generate.js.
+const { generateNxc } = require('../../nxc/generate');
 
 function createNxcView({ pre, profile }) {
   return {

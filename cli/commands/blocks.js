@@ -5,7 +5,7 @@
 const { parseArgs, UsageError } = require('../args');
 const { parse } = require('../../lang');
 const { astToWorkspace } = require('../../blocks/convert');
-const { generateNxc } = require('../../blocks/nxc');
+const { generateNxc } = require('../../nxc/generate');
 const { readInput } = require('../../blocks/read-input-node');
 
 const summary = 'a behaviour program as Blockly workspace JSON (or --nxc: NXC for the NXT)';

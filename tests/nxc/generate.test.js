@@ -3,11 +3,11 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { generateNxc } = require('../../blocks/nxc');
+const { generateNxc } = require('../../nxc/generate');
 const { parse } = require('../../lang');
 const { makeProfile } = require('../../sim/profile');
 const { createDriveTrain } = require('../../sim/drive-train');
-const { examplePrograms } = require('./helpers');
+const { examplePrograms } = require('../blocks/helpers');
 
 const GOLDEN_DIR = path.join(__dirname, 'golden');
 const goldenPrograms = fs.readdirSync(GOLDEN_DIR).filter((f) => f.endsWith('.txt')).sort();

@@ -8,7 +8,7 @@ const { compile } = require('../lang');
 const { NETLOGO_NUMBERS, COLOUR_NAMES, colourNameOfNumber } = require('../lang/colours');
 const { makeProfile } = require('../sim/profile');
 const { createDriveTrain } = require('../sim/drive-train');
-const { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./nxc-runtime');
+const { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./runtime');
 
 const DEFAULT_STEPS = 300;
 
@@ -54,7 +54,7 @@ function hardware(profile) {
 }
 
 /**
- * Integer spin arithmetic (nxc-runtime.js spinRuntime) needs sizes in whole tenths of a mm and a
+ * Integer spin arithmetic (runtime.js spinRuntime) needs sizes in whole tenths of a mm and a
  * full turn of whole spin degrees; null otherwise. 2·360000·num must fit the NXT's 32-bit long.
  */
 function exactSpin(trackMm, wheelMm, fullTurn) {
