@@ -1,0 +1,68 @@
+'use strict';
+// The checks and the stars against real runs in the simulator (lessons/run.js), and against
+// hand-made runs where the simulator cannot give the case (a robot play, a calibration).
+const fs = require('fs');
+const lang = require('../../lang');
+const { evaluateChecks, gradeRun, describeCheck, describeActual } = require('../../lessons/checks');
+const { validateChallenge } = require('../../lessons/format');
+const { runInSetting, gradeProgram } = require('../../lessons/run');
+const { programWords } = require('../../lessons/program-words');
+
+const maze1 = validateChallenge({
+  format: 'evobot-challenge', version: 1, title: 'Out of Maze I', goal: 'Reach the goal',
+  start: { arena: 'maze1', steps: 300, blocks: ['forward', 'left', 'right', 'turn-around', 'ifelse', 'obstacle-ahead?'] },
+  success: [{ kind: 'goal', within: 300 }],
+  stars: { two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 100 }, { kind: 'bumps', atMost: 0 }] },
+}, 'maze1.json');
+const WALL_FOLLOWER = 'ifelse obstacle-ahead? [ right ] [ forward ]'; // 55 steps in Maze I today
+
+test('the words of a program are the blocks it uses, without literals', () => {
+  expect([...programWords(lang.parse('to go\n  set x 3\n  if :x > 2 [ left 30 ]\nend\nrepeat 2 [ go ]'))].sort())
+    .toEqual(['>', 'if', 'left', 'repeat', 'set', 'to']);
+});
+
+test('stars: three for a quick, clean solution, one for a slow one, none for a miss', () => {
+  expect(gradeProgram(maze1, WALL_FOLLOWER).stars).toBe(3);
+  // The thesis's evolved solution takes longer (167 steps today): the stars follow its step count.
+  const slow = gradeProgram(maze1, fs.readFileSync(`${__dirname}/../../examples/maze1-solution.txt`, 'utf8'));
+  const { goalReached, steps } = slow.run.result;
+  expect([goalReached, steps > 100]).toEqual([true, true]);
+  expect(slow.stars).toBe(steps <= 200 ? 2 : 1);
+  const miss = gradeProgram(maze1, 'forward');
+  expect(miss.stars).toBe(0);
+  expect(miss.outcomes.success.map((o) => [o.check.kind, o.passed])).toEqual([['onlyBlocks', true], ['goal', false]]);
+});
+
+test('a block outside the allowed ones fails the success test, whatever the run did', () => {
+  const graded = gradeProgram(maze1, 'ifelse obstacle-ahead? [ right 90 ] [ forward-until-bump ]');
+  expect(graded.stars).toBe(0);
+  expect(describeActual(graded.outcomes.success[0])).toBe("also uses 'forward-until-bump'");
+});
+
+test('each measured check compares with its bound, at the bound itself too', () => {
+  const run = runInSetting(maze1.start, WALL_FOLLOWER);
+  const { steps, moves, turns, bumps } = run.result;
+  const outcomes = evaluateChecks([
+    { kind: 'steps', atMost: steps }, { kind: 'steps', atMost: steps - 1 },
+    { kind: 'moves', atLeast: moves }, { kind: 'moves', atLeast: moves + 1 },
+    { kind: 'turns', atLeast: turns }, { kind: 'bumps', atMost: bumps },
+    { kind: 'goal', within: steps }, { kind: 'goal', within: steps - 1 },
+    { kind: 'uses', block: 'obstacle-ahead?' }, { kind: 'uses', block: 'repeat' },
+    { kind: 'food', atLeast: 1 }, { kind: 'cells', atLeast: 10 }, { kind: 'codelength', atLeast: run.result.fitness.codelength + 0.5 },
+  ], run);
+  expect(outcomes.map((o) => o.passed)).toEqual([true, false, true, false, true, true, true, false, true, false, false, true, false]);
+});
+
+test('robot and calibration checks read how the run was made', () => {
+  const run = runInSetting(maze1.start, WALL_FOLLOWER);
+  const checks = [{ kind: 'robot' }, { kind: 'calibrated', what: 'turns' }, { kind: 'calibrated', what: 'colours' }];
+  expect(evaluateChecks(checks, run).map((o) => o.passed)).toEqual([false, false, false]);
+  const played = { ...run, onRobot: true, profile: { trackWidthMm: 150, colourTable: { red: [200, 40, 40] } } };
+  expect(evaluateChecks(checks, played).map((o) => o.passed)).toEqual([true, true, true]);
+});
+
+test('the command line\'s sentences', () => {
+  expect(maze1.stars.three.map(describeCheck)).toEqual(['take at most 100 steps', 'never bump into anything']);
+  expect(describeCheck({ kind: 'goal', within: 300 })).toBe('reach the goal within 300 steps');
+  expect(gradeRun(maze1, runInSetting(maze1.start, 'forward')).outcomes.success.map(describeActual)).toEqual(['only those', 'not reached']);
+});
