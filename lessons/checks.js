@@ -1,12 +1,34 @@
 'use strict';
 // What "done" means: the checks of a lesson step and a challenge's success test and stars,
-// evaluated against one run. A run is {result, program, onRobot, profile}: the episode result
+// evaluated against one run. A run is {result, program, onRobot, profile, arena, sensorOffsetCm}: the episode result
 // (sim/episode.js, or a tethered play's outcome), the program's AST, whether it was played on a
-// robot, and the project's robot profile overrides. One definition, shared by the app, the
+// robot, the project's robot profile overrides, the arena and the sensor's offset (sim/profile.js). One definition, shared by the app, the
 // `evobot grade` command and the tests. Pure: no DOM, no Node built-ins.
 const { programWords } = require('./program-words');
+const { createFloorMap } = require('../sim/floor-map');
 
 const visitedCells = (result) => (result.visits ? result.visits.counts.filter((c) => c > 0).length : 0);
+
+/**
+ * The colour under the colour sensor at each pose of the path (the spot the program senses,
+ * sensorOffsetCm ahead of the centre; headings count anticlockwise with y growing downwards).
+ */
+function sensedColours(run) {
+  const { arena, result } = run;
+  const floor = createFloorMap(arena);
+  const offset = arena.kind === 'grid' ? 0 : run.sensorOffsetCm;
+  return result.path.map(([x, y, heading]) => {
+    const a = (heading * Math.PI) / 180;
+    return floor.palette[floor.colourAt(x + offset * Math.cos(a), y - offset * Math.sin(a))];
+  });
+}
+
+/** Percent of the run's poses whose sensed colour is `colour` (default: the colour at the start). */
+function shareOnColour(run, colour) {
+  const seen = sensedColours(run);
+  const target = colour || seen[0];
+  return (100 * seen.filter((c) => c === target).length) / seen.length;
+}
 
 // Each kind: its bound field (atLeast / atMost / within) or its own fields, what it measures, and
 // an English sentence for the command line (the app words them in its catalogue, lessons.check.<kind>).
@@ -18,6 +40,7 @@ const MEASURED = {
   moves: { bound: 'atLeast', measure: (run) => run.result.moves, say: (n) => `move at least ${n} times` },
   turns: { bound: 'atLeast', measure: (run) => run.result.turns, say: (n) => `turn at least ${n} times` },
   cells: { bound: 'atLeast', measure: (run) => visitedCells(run.result), say: (n) => `visit at least ${n} cells of the arena` },
+  stayOn: { bound: 'atLeast', real: true, measure: (run, check) => shareOnColour(run, check.colour), say: (n, check) => `keep the colour sensor on ${check.colour || 'the starting colour'} ${n}% of the time` },
 };
 
 const CALIBRATED = {
@@ -34,13 +57,14 @@ const CHECK_FIELDS = {
   calibrated: { what: { type: 'choice', choices: Object.keys(CALIBRATED) } },
   ...Object.fromEntries(Object.entries(MEASURED).map(([kind, m]) => [kind, { [m.bound]: { type: m.real ? 'real' : 'count' } }])),
 };
+CHECK_FIELDS.stayOn.colour = { type: 'colour', optional: true };
 
 function evaluateOne(check, run) {
   const { kind } = check;
   const { result } = run;
   if (MEASURED[kind]) {
     const { bound, measure } = MEASURED[kind];
-    const actual = measure(run);
+    const actual = measure(run, check);
     const limit = check[bound];
     return { actual, passed: bound === 'atLeast' ? actual >= limit : actual <= limit };
   }
@@ -87,7 +111,7 @@ function gradeRun(challenge, run) {
 
 /** The check in English (the command line's words). */
 function describeCheck(check) {
-  if (MEASURED[check.kind]) return MEASURED[check.kind].say(check[MEASURED[check.kind].bound]);
+  if (MEASURED[check.kind]) return MEASURED[check.kind].say(check[MEASURED[check.kind].bound], check);
   switch (check.kind) {
     case 'goal': return check.within === undefined ? 'reach the goal' : `reach the goal within ${check.within} steps`;
     case 'uses': return `use the block '${check.block}'`;
@@ -107,6 +131,7 @@ function describeActual({ check, actual }) {
     case 'robot': return actual ? 'played on a robot' : 'run in the simulator';
     case 'calibrated': return actual ? 'calibrated' : 'not calibrated';
     case 'codelength': return actual.toFixed(1);
+    case 'stayOn': return `${actual.toFixed(1)}%`;
     default: return String(actual);
   }
 }

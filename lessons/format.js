@@ -8,6 +8,7 @@ const { getArena, builtInNames } = require('../sim/arenas');
 const { validateArena } = require('../sim/arenas/validate');
 const { DEFAULT_PROFILE } = require('../sim/profile');
 const { describeJsonError } = require('../lang/json-problem');
+const { canonicalColourName } = require('../lang/colours');
 const { CHECK_FIELDS } = require('./checks');
 const { blockWords } = require('./block-words');
 
@@ -71,6 +72,11 @@ function checkerFor(file) {
     real(value, path) {
       if (typeof value !== 'number' || !Number.isFinite(value) || value < 0) fail(path, `expected a number of at least 0, got ${describe(value)}`);
       return value;
+    },
+    colour(value, path) {
+      const name = typeof value === 'string' && canonicalColourName(value.trim().toLowerCase());
+      if (!name || !(name in DEFAULT_PROFILE.colourTable)) fail(path, `expected a colour name (${Object.keys(DEFAULT_PROFILE.colourTable).join(', ')}), got ${describe(value)}`);
+      return name;
     },
     word(value, path) {
       if (!blockWords().includes(value)) fail(path, `expected a block word (one of ${blockWords().join(' ')}), got ${describe(value)}`);
@@ -164,6 +170,7 @@ function validateCheck(c, value, path) {
   if (!kinds.includes(value.kind)) c.fail(join(path, 'kind'), `expected one of ${kinds.join(', ')}, got ${describe(value.kind)}`);
   const fields = CHECK_FIELDS[value.kind];
   c.object(value, path, ['kind', ...Object.keys(fields)]);
+  const check = { ...value };
   for (const [name, rule] of Object.entries(fields)) {
     const at = join(path, name);
     const v = value[name];
@@ -174,10 +181,11 @@ function validateCheck(c, value, path) {
     if (rule.type === 'count') c.whole(v, at);
     else if (rule.type === 'real') c.real(v, at);
     else if (rule.type === 'word') c.word(v, at);
+    else if (rule.type === 'colour') check[name] = c.colour(v, at);
     else if (rule.type === 'words') c.list(v, at, { nonEmpty: true }).forEach((w, i) => c.word(w, join(at, i)));
     else if (!rule.choices.includes(v)) c.fail(at, `expected one of ${rule.choices.join(', ')}, got ${describe(v)}`);
   }
-  return { ...value };
+  return check;
 }
 
 const validateChecks = (c, value, path, options) => c.list(value, path, options).map((check, i) => validateCheck(c, check, join(path, i)));

@@ -66,3 +66,14 @@ test('the command line\'s sentences', () => {
   expect(describeCheck({ kind: 'goal', within: 300 })).toBe('reach the goal within 300 steps');
   expect(gradeRun(maze1, runInSetting(maze1.start, 'forward')).outcomes.success.map(describeActual)).toEqual(['only those', 'not reached']);
 });
+
+test('stayOn: the share of poses whose sensed colour is the one named (or the start\'s)', () => {
+  const line = validateChallenge({ format: 'evobot-challenge', version: 1, title: 'Line', goal: 'Follow it', start: { arena: 'line' }, success: [{ kind: 'moves', atLeast: 0 }] }, 'line.json').start;
+  const checks = [{ kind: 'stayOn', colour: 'black', atLeast: 90 }, { kind: 'stayOn', atLeast: 90 }];
+  const follower = evaluateChecks(checks, runInSetting(line, 'ifelse colour-ahead? black [ forward ] [ left 10 ]'));
+  expect(follower.map((o) => o.passed)).toEqual([true, true]);
+  const straight = evaluateChecks(checks, runInSetting(line, 'forward')); // across the line into the wall
+  expect(straight.map((o) => o.passed)).toEqual([false, false]);
+  expect(straight[0].actual).toBeLessThan(20);
+  expect(describeActual(straight[0])).toMatch(/^\d+\.\d%$/);
+});

@@ -27,7 +27,7 @@ test('a minimal lesson is normalised: texts per language, the setting\'s default
 test.each([
   [lesson([]), 'l.json: steps: expected at least one entry, got an empty list'],
   [lesson([step({ checks: [{ kind: 'goal', within: -3 }] })]), 'l.json: steps[0].checks[0].within: expected a whole number of at least 0, got -3'],
-  [lesson([step({ checks: [{ kind: 'fly' }] })]), 'l.json: steps[0].checks[0].kind: expected one of goal, uses, onlyBlocks, robot, calibrated, steps, food, codelength, bumps, moves, turns, cells, got "fly"'],
+  [lesson([step({ checks: [{ kind: 'fly' }] })]), 'l.json: steps[0].checks[0].kind: expected one of goal, uses, onlyBlocks, robot, calibrated, steps, food, codelength, bumps, moves, turns, cells, stayOn, got "fly"'],
   [lesson([step({ checks: [{ kind: 'food' }] })]), "l.json: steps[0].checks[0].atLeast: a 'food' check needs atLeast"],
   [lesson([step({ checks: [{ kind: 'goal', withn: 3 }] })]), 'l.json: steps[0].checks[0].withn: unknown field (expected one of kind, within)'],
   [lesson([step({ start: { arena: 'maze1', blocks: ['forward', 'jump'] } })]), /^l\.json: steps\[0\]\.start\.blocks\[1\]: expected a block word \(one of forward backward .*\), got "jump"$/],
