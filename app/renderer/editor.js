@@ -6,6 +6,7 @@ const {
   defineBlocks, injectOptions, setupWorkspace, switchLanguage, setLocale, toolbox, astToWorkspace, workspaceToAst,
   themeDefinition, searchToolbox, searchWorkspace,
 } = require('../../blocks');
+const { carryComments } = require('../../blocks/carry-comments');
 
 const MEDIA_PATH = 'dist/media/';
 
@@ -61,6 +62,11 @@ function createEditor({ Blockly, container, onChange }) {
     },
     loadAst(ast) {
       api.loadJson(astToWorkspace(ast));
+    },
+    /** The program typed as text replaces the blocks: stacks keep their places, blocks that survive keep their comments. */
+    loadTypedAst(ast) {
+      const previous = api.saveJson();
+      api.loadJson(carryComments(previous, astToWorkspace(ast, { placeLike: previous })));
     },
     highlight(blockId) {
       if (workspace) workspace.highlightBlock(blockId || null);

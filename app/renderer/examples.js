@@ -17,6 +17,16 @@ function arenaForExample(example, arenaNames) {
   return arenaNames.includes('colour') ? 'colour' : arenaNames[0];
 }
 
+/**
+ * The step budget a program example asks for with a `; steps: N` comment (a maze solution
+ * needs room to reach its goal, the ant to eat every pellet); else the usual 300.
+ */
+function stepsForExample(example) {
+  const declared = /^\s*;+\s*steps:\s*(\d+)/im.exec(example.text);
+  const steps = declared ? Number(declared[1]) : NaN;
+  return Number.isInteger(steps) && steps >= 1 && steps <= 100000 ? steps : newProject().run.steps;
+}
+
 /** A short project title from a file name: maze3-solution.txt → Maze3 solution. */
 function titleFromFile(file) {
   const words = file.replace(/\.[a-z]+$/, '').replace(/[-_]+/g, ' ').trim();
@@ -35,7 +45,8 @@ function exampleTitle(example, t, has) {
 /** A program example becomes a new project titled `title` (by default from its file name); a project example opens as it is. */
 function projectFromExample(example, arenaNames, title = titleFromFile(example.file)) {
   if (example.kind === 'project') return parseProjectText(example.text, example.file);
-  return newProject({ title, text: example.text, arena: arenaForExample(example, arenaNames) });
+  const project = newProject({ title, text: example.text, arena: arenaForExample(example, arenaNames) });
+  return { ...project, run: { ...project.run, steps: stepsForExample(example) } };
 }
 
-module.exports = { arenaForExample, exampleTitle, projectFromExample, titleFromFile };
+module.exports = { arenaForExample, stepsForExample, exampleTitle, projectFromExample, titleFromFile };

@@ -94,6 +94,11 @@ function startApp() {
     t,
     request: () => {
       codeView.flush();
+      // The text the child typed is the program they mean: never quietly run the older blocks instead.
+      if (codeView.hasError) {
+        showRunError(t('textErrorBlocksRun'));
+        return null;
+      }
       const program = completeProgram();
       if (!program) return null;
       if (program.body.length === 0 && program.procedures.length === 0) {
@@ -129,7 +134,7 @@ function startApp() {
     status: $('code-status'),
     t,
     onProgram: (ast) => {
-      editor.loadAst(ast);
+      editor.loadTypedAst(ast);
       nxcView.show(editor.getAst());
       programChanged();
     },
@@ -180,6 +185,7 @@ function startApp() {
     arenaActions.showCurrent();
     evolve.panel.showEvolution(project.evolution);
     runControls.invalidate();
+    showDocumentState(session.state); // the title shown is the project's, also when the session changed first (recovery)
   }
 
   const arenaActions = createArenaActions({
@@ -196,7 +202,8 @@ function startApp() {
     snapshot, loadProject,
     setTitle: (title) => { doc.project = { ...doc.project, title }; },
     arenaNames: builtIn.map((a) => a.name),
-    blankProject: () => newProject({ title: t('untitled'), arena: doc.project.arena.name }),
+    // A new project keeps the built-in arena in use; an edited one belongs to its own project.
+    blankProject: () => newProject({ title: t('untitled'), ...(doc.project.arena.custom ? {} : { arena: doc.project.arena.name }) }),
   });
 
   function readSetting(input, field, min, max) {

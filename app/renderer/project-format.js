@@ -3,6 +3,7 @@
 // one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
 
 const { describeJsonError } = require('../../lang/json-problem');
+const { builtInNames } = require('../../sim/arenas');
 const { defaultEvolution, evolutionFieldProblem, savedGalleryProblem, EVOLUTION_RULES } = require('./evolve/settings');
 
 const PROJECT_FORMAT = 'evobot-project';
@@ -103,6 +104,9 @@ function parseProjectText(text, fileName = 'project') {
   expect(typeof data.arena.name === 'string' && data.arena.name !== '', fileName, 'arena.name', 'an arena name', data.arena.name);
   const custom = data.arena.custom === undefined ? null : data.arena.custom;
   expect(custom === null || isObject(custom), fileName, 'arena.custom', 'an arena object or null', custom);
+  // An edited or imported arena travels inside the project; a bare name must be a built-in one.
+  expect(custom !== null || builtInNames().includes(data.arena.name), fileName, 'arena.name',
+    `a built-in arena (${builtInNames().join(', ')}) or the arena itself in arena.custom`, data.arena.name);
   const run = { ...base.run, ...(isObject(data.run) ? data.run : {}) };
   expect(Number.isInteger(run.steps) && run.steps >= 1 && run.steps <= 100000, fileName, 'run.steps', 'a whole number from 1 to 100000', run.steps);
   expect(Number.isInteger(run.seed) && run.seed >= 0, fileName, 'run.seed', 'a whole number ≥ 0', run.seed);

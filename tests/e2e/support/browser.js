@@ -78,7 +78,7 @@ async function openApp(browser, url) {
   const errors = [];
   page.on('pageerror', (err) => errors.push(err.message));
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
-  await page.goto(url);
+  await page.goto(url, { timeout: 30000 }); // a loaded machine can take a while to parse the bundle
   await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName !== undefined);
   return { page, errors };
 }
