@@ -3,6 +3,7 @@
 // user-facing message rather than a stack trace.
 const fs = require('fs');
 const { describeJsonError } = require('../lang/json-problem');
+const { fileProblem } = require('../lang/file-problem');
 
 function userError(message) {
   const err = new Error(message);
@@ -16,7 +17,7 @@ async function readInput(source, io, what) {
   try {
     return { text: fs.readFileSync(source, 'utf8'), name: source };
   } catch (err) {
-    throw userError(`cannot read ${what} file '${source}': ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
+    throw userError(`cannot read ${what} file '${source}': ${fileProblem(err)}`);
   }
 }
 

@@ -10,6 +10,9 @@ const { GrammarError } = require('./errors');
 const NONTERMINAL = /<[^>|\s]+>/y;
 const RULE_ARROW = /[ \t\r\n]*::=/y;
 const GE_RANGE = /^GE_RANGE:(\S*)$/;
+// GE_RANGE expands to one alternative per number: this many in all keeps a grammar's tables small
+// (a codon picks among at most 2^codon-size alternatives anyway).
+const MAX_RANGE_ALTERNATIVES = 100000;
 
 /** Splits the text into tokens: nonterminal, arrow-headed rule name, bar, text, quoted. */
 function tokenize(text, source) {
@@ -91,7 +94,7 @@ function afterSpace({ value, line, col }) {
 }
 
 /** One alternative's tokens → symbols: trimmed, adjacent text joined, GE_RANGE expanded. */
-function buildAlternatives(pieces, source) {
+function buildAlternatives(pieces, source, budget) {
   // Trim unquoted whitespace at both ends; a run of unquoted whitespace that spans lines
   // (an alternative continued on the next line) counts as one space.
   const parts = pieces.map((p) => (p.kind === 'text'
@@ -110,6 +113,10 @@ function buildAlternatives(pieces, source) {
       if (!/^\d+$/.test(range[1]) || n < 1) {
         throw new GrammarError(`GE_RANGE needs a positive whole number, got '${range[1]}'`, { source, ...loc });
       }
+      if (n > budget.range) {
+        throw new GrammarError(`GE_RANGE:${range[1]} is too large: a grammar's ranges may add up to ${MAX_RANGE_ALTERNATIVES} numbers in all`, { source, ...loc });
+      }
+      budget.range -= n;
       return Array.from({ length: n }, (_, k) => ({ symbols: [{ terminal: String(k) }], loc }));
     }
   }
@@ -138,8 +145,10 @@ function readBnf(text, { source } = {}) {
   const seen = new Map();
   let current = null;
   let pieces = [];
+  const budget = { range: MAX_RANGE_ALTERNATIVES };
   const closeAlternative = () => {
-    if (current) current.alternatives.push(...buildAlternatives(pieces, source));
+    // A loop, not push(...): a spread of a long GE_RANGE would overflow the stack.
+    if (current) for (const alt of buildAlternatives(pieces, source, budget)) current.alternatives.push(alt);
     pieces = [];
   };
   for (const tok of tokens) {

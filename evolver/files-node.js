@@ -1,12 +1,12 @@
 'use strict';
 // Node-only file glue for the evolver's CLI commands: finding grammars (by path or shipped short
-// name), loading arenas (built-in name or file), and writing an `--out` folder.
+// name) and writing an `--out` folder.
 const fs = require('fs');
 const path = require('path');
 const lang = require('../lang');
 const { parseGrammar, analyseGrammarText } = require('./grammar');
-const { getArena, parseArenaText, builtInNames } = require('../sim/arenas');
 const { runEpisode } = require('../sim/episode');
+const { fileProblem } = require('../lang/file-problem');
 
 const GRAMMARS_DIR = path.join(__dirname, '..', 'grammars');
 
@@ -28,7 +28,11 @@ function readGrammarSource(nameOrPath) {
   if (!fs.existsSync(file)) {
     throw userError(`grammar '${nameOrPath}' is neither a file nor a shipped grammar (${shippedGrammars().join(', ')})`);
   }
-  return { text: fs.readFileSync(file, 'utf8'), source: path.basename(file) };
+  try {
+    return { text: fs.readFileSync(file, 'utf8'), source: path.basename(file) };
+  } catch (err) {
+    throw userError(`cannot read grammar file '${nameOrPath}': ${fileProblem(err)}`);
+  }
 }
 
 function loadGrammar(nameOrPath) {
@@ -41,15 +45,6 @@ function analyseGrammarFile(nameOrPath) {
   return { source, ...analyseGrammarText(text, { source }) };
 }
 
-/** A built-in arena name or an arena file; the result is a plain (cloneable) arena object. */
-function loadArena(nameOrFile) {
-  if (builtInNames().includes(nameOrFile)) return getArena(nameOrFile);
-  if (!fs.existsSync(nameOrFile)) {
-    throw userError(`arena '${nameOrFile}' is neither a built-in arena (${builtInNames().join(', ')}) nor a file`);
-  }
-  return parseArenaText(fs.readFileSync(nameOrFile, 'utf8'), path.basename(nameOrFile));
-}
-
 /** The program in the language's canonical layout (the phenotype itself if it does not parse). */
 function readable(phenotype) {
   try {
@@ -57,6 +52,20 @@ function readable(phenotype) {
   } catch (err) {
     if (err && err.userFacing) return phenotype;
     throw err;
+  }
+}
+
+/**
+ * Makes the `--out` folder before a search starts, so a path that cannot be one (an existing
+ * file, a read-only place) is said at once instead of after the run, losing it.
+ */
+function prepareOutDir(dir) {
+  try {
+    fs.mkdirSync(dir, { recursive: true });
+    fs.accessSync(dir, fs.constants.W_OK);
+  } catch (err) {
+    const why = err.code === 'EEXIST' || err.code === 'ENOTDIR' ? 'a file is in the way (it must be a folder)' : fileProblem(err);
+    throw userError(`--out '${dir}': cannot write results there: ${why}`);
   }
 }
 
@@ -84,4 +93,4 @@ function writeResults({ dir, result, arena, steps, omega, profile, galleries }) 
   return written;
 }
 
-module.exports = { shippedGrammars, loadGrammar, analyseGrammarFile, loadArena, readable, writeResults, GRAMMARS_DIR };
+module.exports = { shippedGrammars, loadGrammar, analyseGrammarFile, readable, prepareOutDir, writeResults, GRAMMARS_DIR };

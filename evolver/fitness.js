@@ -4,6 +4,7 @@
 // a plain, cloneable spec so a worker thread or a Web Worker can build the same function.
 const lang = require('../lang');
 const { createEvaluator } = require('../sim/episode');
+const { MAX_STEPS } = require('../sim/limits');
 const { codelength } = require('../sim/metrics');
 const { makeProfile } = require('../sim/profile');
 const { visitsKey } = require('./top');
@@ -33,7 +34,7 @@ function resolveFitnessSpec(input) {
   };
   if (!KINDS.includes(spec.kind)) throw new SettingsError('fitness', `must be one of ${KINDS.join(', ')}, got ${JSON.stringify(spec.kind)}`);
   if (!Array.isArray(spec.arenas) || spec.arenas.length === 0) throw new SettingsError('arenas', 'must list at least one arena');
-  if (!Number.isInteger(spec.steps) || spec.steps < 1 || spec.steps > 1e6) throw new SettingsError('steps', `must be a whole number in [1, 1000000], got ${JSON.stringify(spec.steps)}`);
+  if (!Number.isInteger(spec.steps) || spec.steps < 1 || spec.steps > MAX_STEPS) throw new SettingsError('steps', `must be a whole number in [1, ${MAX_STEPS}], got ${JSON.stringify(spec.steps)}`);
   if (!(typeof spec.omega === 'number' && spec.omega > 0 && Number.isFinite(spec.omega))) throw new SettingsError('omega', `must be a positive number, got ${JSON.stringify(spec.omega)}`);
   if (!Number.isInteger(spec.seeds) || spec.seeds < 1 || spec.seeds > 1000) throw new SettingsError('seeds', `must be a whole number in [1, 1000], got ${JSON.stringify(spec.seeds)}`);
   if (!['listing', 'eq5.1'].includes(spec.codelengthForm)) throw new SettingsError('codelengthForm', `must be 'listing' or 'eq5.1', got ${JSON.stringify(spec.codelengthForm)}`);
@@ -83,10 +84,47 @@ function createFitness(input, { loadModule } = {}) {
 function customScore(spec, loadModule) {
   if (typeof spec.score === 'function') return (r, s, ctx) => spec.score(r, { ...ctx, options: s.options });
   if (!loadModule) throw new SettingsError('fitness', 'a custom fitness module cannot be loaded here');
-  const mod = loadModule(spec.module);
+  const mod = loadCustomModule(spec.module, loadModule);
   const fn = typeof mod === 'function' ? mod : mod && mod.score;
   if (typeof fn !== 'function') throw new SettingsError('fitness', `${spec.module} must export score(result, context) or be that function`);
-  return (r, s, ctx) => fn(r, { ...ctx, options: s.options });
+  return (r, s, ctx) => {
+    let value;
+    try {
+      value = fn(r, { ...ctx, options: s.options });
+    } catch (err) {
+      throw moduleError(spec.module, `its score() failed on the program '${clip(ctx.phenotype)}': ${errorLine(err)}`);
+    }
+    if (typeof value !== 'number' || Number.isNaN(value)) {
+      throw moduleError(spec.module, `its score() must return a number, got ${clip(String(value))} for the program '${clip(ctx.phenotype)}'`);
+    }
+    return value;
+  };
+}
+
+// A custom module is the user's code: whatever goes wrong in it is reported as theirs, in one line.
+function moduleError(file, why) {
+  const err = new Error(`fitness module '${file}': ${why}`);
+  err.userFacing = true;
+  return err;
+}
+
+const clip = (text) => (text.length > 60 ? `${text.slice(0, 60)}…` : text).replace(/\s+/g, ' ');
+
+/** `Name: message` and, for a syntax error, where in the module (the first line of V8's stack names it). */
+function errorLine(err) {
+  // By name, not instanceof: a module loaded in another realm (a test runner's) throws its own Error.
+  if (!err || typeof err.message !== 'string') return `it threw ${clip(String(err))}`;
+  const where = err.name === 'SyntaxError' && /^(\S+:\d+)\n/.exec(err.stack || '');
+  return `${err.name}: ${err.message.split('\n')[0]}${where ? ` (${where[1]})` : ''}`;
+}
+
+function loadCustomModule(file, loadModule) {
+  try {
+    return loadModule(file);
+  } catch (err) {
+    if (err && err.code === 'MODULE_NOT_FOUND' && String(err.message).includes(file)) throw moduleError(file, 'cannot load it: no such file');
+    throw moduleError(file, `cannot load it: ${errorLine(err)}`);
+  }
 }
 
 module.exports = { createFitness, resolveFitnessSpec, KINDS };

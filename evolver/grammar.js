@@ -5,6 +5,8 @@
 // app generates from the blocks in its toolbox.
 const { readBnf } = require('./bnf-reader');
 const { GrammarError } = require('./errors');
+const { leastValues, recursiveAlternatives } = require('./grammar-facts');
+const { MAX_EXPANSIONS } = require('./mapper');
 
 /**
  * @typedef {Object} Grammar
@@ -52,6 +54,10 @@ function assemble(rawRules, source) {
       problems.push(problem('error', `<${rule.name}> can never derive a string of terminals (every alternative recurses forever)`, rule));
     }
   }
+  const smallest = rules.length && rules[0].minDepth < Infinity ? smallestDerivation(grammar) : 0;
+  if (smallest > MAX_EXPANSIONS) {
+    problems.push(problem('error', `every derivation of <${rules[0].name}> takes more than ${MAX_EXPANSIONS} expansions (do its rules double each level?), so no genome can map to a program`, rules[0]));
+  }
   const reachable = reachableFrom(grammar, 0);
   rules.forEach((rule, i) => {
     if (!reachable.has(i)) problems.push(problem('warning', `<${rule.name}> is unreachable from the start rule <${rules[0].name}>`, rule));
@@ -63,19 +69,17 @@ function problem(severity, message, where) {
   return { severity, message, line: where.line, col: where.col };
 }
 
-/** Min derivation depth per rule and per alternative (fixed point; Infinity = never ends). */
+/** Min derivation depth per rule and per alternative (Infinity = never ends). */
 function computeDepths(grammar) {
-  const { rules } = grammar;
-  const altDepth = (alt) => 1 + alt.reduce((d, s) => (s >= 0 ? Math.max(d, rules[s].minDepth) : d), 0);
-  let changed = true;
-  while (changed) {
-    changed = false;
-    for (const rule of rules) {
-      const d = rule.alts.reduce((m, alt) => Math.min(m, altDepth(alt)), Infinity);
-      if (d < rule.minDepth) { rule.minDepth = d; changed = true; }
-    }
-  }
-  grammar.altDepth = rules.map((rule) => rule.alts.map(altDepth));
+  const depths = leastValues(grammar.rules, (values) => 1 + values.reduce((m, v) => Math.max(m, v), 0));
+  grammar.rules.forEach((rule, i) => { rule.minDepth = depths.rule[i]; });
+  grammar.altDepth = depths.alt;
+}
+
+/** The fewest expansions any derivation of the start rule takes (capped just past the mapper's bound). */
+function smallestDerivation(grammar) {
+  const cap = MAX_EXPANSIONS + 1;
+  return leastValues(grammar.rules, (values) => Math.min(cap, 1 + values.reduce((sum, v) => sum + v, 0))).rule[0];
 }
 
 function reachableFrom(grammar, start) {
@@ -90,8 +94,7 @@ function reachableFrom(grammar, start) {
 }
 
 function computeRecursion(grammar) {
-  const reach = grammar.rules.map((_, i) => reachableFrom(grammar, i));
-  grammar.altRecursive = grammar.rules.map((rule, i) => rule.alts.map((alt) => alt.some((s) => s >= 0 && reach[s].has(i))));
+  grammar.altRecursive = recursiveAlternatives(grammar.rules);
   grammar.rules.forEach((rule, i) => { rule.recursive = grammar.altRecursive[i].some(Boolean); });
 }
 

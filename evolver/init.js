@@ -2,6 +2,7 @@
 // Initial populations: random genomes of random length, or "sensible initialisation"
 // (ramped half-and-half random derivation trees, written out as the codons that derive them).
 const { codonFor } = require('./reverse');
+const { MAX_EXPANSIONS } = require('./mapper');
 
 function randomCodon(random, s) {
   return s.minCodon + random.int(s.maxCodon - s.minCodon + 1);
@@ -20,7 +21,9 @@ function randomGenome(random, s) {
  */
 function derivationGenome(grammar, random, s, depth, full) {
   const genome = [];
+  let budget = MAX_EXPANSIONS; // the tree of a doubling grammar is exponential: stop where the mapper would
   const expand = (rule, remaining) => {
+    if (--budget < 0) return;
     const alts = grammar.rules[rule].alts;
     const depths = grammar.altDepth[rule];
     const reads = alts.length > 1 || s.consumeUnit;

@@ -3,6 +3,11 @@
 // Standard GE (jGE/libGE) by default: a rule with one alternative reads no codon.
 // `consumeUnit` (PonyGE2): every expansion reads a codon.
 
+// Rules with one alternative read no codon, so a grammar whose rules double each level
+// (`<a> ::= <b><b>`, ...) would expand 2^depth times from a short genome: past this many
+// expansions a mapping is invalid, as one that runs out of codons is.
+const MAX_EXPANSIONS = 20000;
+
 /**
  * @param {import('./grammar').Grammar} grammar
  * @param {ArrayLike<number>} genome non-negative integer codons
@@ -17,9 +22,11 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false } = {}) 
   const stack = [0];
   let out = '';
   let used = 0;
+  let expansions = 0;
   while (stack.length) {
     const sym = stack.pop();
     if (sym < 0) { out += terminals[~sym]; continue; }
+    if (++expansions > MAX_EXPANSIONS) return { valid: false, phenotype: null, used };
     const alts = rules[sym].alts;
     let alt;
     if (alts.length === 1 && !consumeUnit) {
@@ -42,4 +49,4 @@ function bitsToCodons(bits, codonBits) {
   return codons;
 }
 
-module.exports = { mapGenome, bitsToCodons };
+module.exports = { mapGenome, bitsToCodons, MAX_EXPANSIONS };

@@ -18,6 +18,7 @@ const { createDriveTrain, roundSymmetric } = require('./drive-train');
 
 const FIXED = 1024; // fixed-point units per cm (a power of two: conversions to cm are exact)
 const MILLI = 1000; // heading units per degree
+const NO_TARGET = Symbol('no colour asked yet');
 const FULL_TURN = 360 * MILLI;
 const SKIN_CM = 1 / 64; // a blocked robot stops this far short of the wall
 const BUMP_RANGE_CM = 2 * SKIN_CM; // the bumper is pressed when the wall is this close ahead
@@ -49,7 +50,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const readings = floor.palette.map((colour) => readingOf(colour, profile));
   const paletteNames = readings.map((rgb) => classifier.classify(rgb));
   const matchCache = new Map(); // target -> Uint8Array over palette indices (noise-free readings)
-  let lastTarget = null;
+  // Not null: a run-time colour that names nothing (`:c` = 1e309) arrives as null and must get its own row.
+  let lastTarget = NO_TARGET;
   let lastRow = null;
   const radius = profile.bodyRadiusCm;
   const noise = profile.noise;

@@ -12,6 +12,7 @@ const { PRESSED } = require('./motion-codes');
 const { getArena } = require('./arenas');
 const { createDriveTrain } = require('./drive-train');
 const { headingSinceStart } = require('./odometer');
+const { MAX_STEPS } = require('./limits');
 
 // Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
 const MOVE = 1;
@@ -294,7 +295,7 @@ function frameOf(world, action, step, event) {
 }
 
 function normaliseOptions({ steps = 300, seed = 0, omega = 1 }) {
-  if (!Number.isInteger(steps) || steps < 0) throw new RangeError(`steps must be a whole number >= 0, got ${steps}`);
+  if (!Number.isInteger(steps) || steps < 0 || steps > MAX_STEPS) throw new RangeError(`steps must be a whole number in [0, ${MAX_STEPS}], got ${steps}`);
   if (!Number.isInteger(seed)) throw new RangeError(`seed must be a whole number, got ${seed}`);
   if (!(omega > 0)) throw new RangeError(`omega must be a positive number, got ${omega}`);
   return { steps, seed, omega };

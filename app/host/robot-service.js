@@ -10,6 +10,7 @@ const { createNxtRobot } = require('../../nxt-bridge/robot');
 const { listRegistered } = require('../../nxt-bridge/emulator/registry-node');
 const { createEmulatedTransport } = require('../../nxt-bridge/transports/emulated');
 const { createTwin } = require('../../nxt-bridge/emulator/twin');
+const { describeJsonError } = require('../../lang/json-problem');
 const { createWorld } = require('../../sim/world');
 const { makeProfile } = require('../../sim/profile');
 const { parseArenaText } = require('../../sim/arenas');
@@ -32,7 +33,7 @@ function parseJsonField(method, field, text) {
   try {
     return JSON.parse(text);
   } catch (err) {
-    throw new HostError(`${method}: '${field}' is not JSON (${err.message})`);
+    throw new HostError(`${method}: '${field}' is ${describeJsonError(text, err).text}`);
   }
 }
 

@@ -6,7 +6,9 @@ const { parseArgs, UsageError } = require('../args');
 const { parse } = require('../../lang');
 const { astToWorkspace } = require('../../blocks/convert');
 const { generateNxc } = require('../../nxc/generate');
+const { stringifyDeep } = require('../../blocks/deep-json');
 const { readInput } = require('../../blocks/read-input-node');
+const { MAX_STEPS } = require('../../sim/limits');
 
 const summary = 'a behaviour program as Blockly workspace JSON (or --nxc: NXC for the NXT)';
 
@@ -15,7 +17,7 @@ const OPTIONS = {
   program: { type: 'string', arg: 'file|-', help: 'the behaviour program ('-': read it from stdin)' },
   json: { type: 'boolean', default: false, help: 'the workspace JSON on one line' },
   nxc: { type: 'boolean', default: false, help: 'print NXC source for the NXT instead' },
-  steps: { type: 'integer', min: 1, help: 'with --nxc: how many steps the NXT program runs' },
+  steps: { type: 'integer', min: 1, max: MAX_STEPS, help: 'with --nxc: how many steps the NXT program runs' },
 };
 
 async function run(argv, io) {
@@ -32,7 +34,7 @@ async function run(argv, io) {
     return 0;
   }
   const workspace = astToWorkspace(ast);
-  io.stdout((options.json ? JSON.stringify(workspace) : JSON.stringify(workspace, null, 2)) + '\n');
+  io.stdout(stringifyDeep(workspace, options.json ? 0 : 2) + '\n');
   return 0;
 }
 

@@ -7,7 +7,7 @@ const { parseArgs, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
-const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
+const { loadGrammar, readable, prepareOutDir, writeResults } = require('../../evolver/files-node');
 const { sampleGrammar, sampleProblems } = require('../../evolver/grammar-sample');
 const { SHARED_OPTIONS, withHelp } = require('../evolver-options');
 const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
@@ -73,6 +73,7 @@ async function run(argv, io) {
   const grammar = options.toolbox ? require('../../blocks/level-grammar').levelGrammar(options.toolbox).grammar : loadGrammar(grammarArg(options.grammar));
   const settings = { ...settingsFrom(options), grammar, fitness };
   if (options.start) settings.startPrograms = [(await programArg(options.start, io)).text];
+  if (options.out) prepareOutDir(options.out);
   const runs = settings.runs || 1;
   const onProgress = options.json ? undefined : (e) => {
     if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`);

@@ -6,7 +6,7 @@ const { parseArgs, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { explore } = require('../../evolver/explore');
 const { createNodePool } = require('../../evolver/pool-node');
-const { loadGrammar, readable, writeResults } = require('../../evolver/files-node');
+const { loadGrammar, readable, prepareOutDir, writeResults } = require('../../evolver/files-node');
 const { SHARED_OPTIONS } = require('../evolver-options');
 const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 
@@ -35,6 +35,7 @@ async function run(argv, io) {
   const settings = { ...settingsFrom(options), samples: options.samples, fitness, angleRange: angleRange(options['angle-range']) };
   if (options.grammar) settings.grammar = loadGrammar(grammarArg(options.grammar));
   else settings.program = (await programArg(options.program, io)).text;
+  if (options.out) prepareOutDir(options.out);
   const onProgress = options.json ? undefined : (e) => io.stderr(`\r${e.done}/${e.samples} programs, ${e.evaluations} distinct, best ${e.best === null ? '–' : e.best.toFixed(1)}\x1b[K`);
   const result = await runInterruptible((signal) => explore(settings, { onProgress, signal, makePool: createNodePool }));
   const view = {

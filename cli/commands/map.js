@@ -4,6 +4,7 @@
 const { parseArgs, UsageError } = require('../args');
 const { loadGrammar } = require('../../evolver/files-node');
 const { mapGenome } = require('../../evolver/mapper');
+const { describeJsonError } = require('../../lang/json-problem');
 
 const summary = 'map genomes (JSON on stdin) to phenotypes with a grammar';
 
@@ -20,7 +21,7 @@ function parseGenomes(text) {
   try {
     genomes = JSON.parse(text);
   } catch (err) {
-    throw new UsageError(`stdin: expected a JSON array of genomes (arrays of whole numbers): ${err.message}`);
+    throw new UsageError(`stdin: expected a JSON array of genomes (arrays of whole numbers); it is ${describeJsonError(text, err).text}`);
   }
   if (!Array.isArray(genomes)) throw new UsageError('stdin: expected a JSON array of genomes, e.g. [[3, 14, 15], [9, 2]]');
   genomes.forEach((g, i) => {

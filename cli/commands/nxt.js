@@ -2,6 +2,7 @@
 // `evobot nxt <list|info|run|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
 const { parseArgs, formatUsage, UsageError } = require('../args');
 const { arenaArg, programArg } = require('../inputs');
+const { MAX_STEPS } = require('../../sim/limits');
 
 const summary = 'LEGO NXT: list, info, run a program tethered, drive, emulate a brick on a pty';
 
@@ -20,7 +21,7 @@ const INFO_OPTIONS = { ...TARGET, ...JSON_OPTION };
 const RUN_OPTIONS = {
   ...TARGET,
   program: { type: 'string', arg: 'file|-', help: "the behaviour program ('-': read it from stdin)" },
-  steps: { type: 'integer', default: 300, min: 0, help: 'how many steps the run lasts' },
+  steps: { type: 'integer', default: 300, min: 0, max: MAX_STEPS, help: 'how many steps the run lasts' },
   seed: { type: 'integer', default: 0, help: 'picks the arena start pose and the random numbers' },
   arena: { type: 'string', arg: 'name|file', help: 'the arena the robot stands in (start pose, goal colour)' },
   goal: { type: 'string', default: 'marker', choices: ['marker', 'colour', 'none'], help: 'how goal-reached? is sensed' },

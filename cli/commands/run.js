@@ -6,6 +6,7 @@ const { parseArgs, UsageError } = require('../args');
 const { arenaArg, programArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
+const { MAX_STEPS } = require('../../sim/limits');
 const { makeProfile } = require('../../sim/profile');
 
 const summary = 'run a behaviour program in an arena (counters, fitness, visits, path)';
@@ -37,7 +38,7 @@ const synopsis = 'evobot run --arena <name|file> --program <file|-> [options]';
 const OPTIONS = {
   arena: { type: 'string', arg: 'name|file', help: "a built-in arena ('evobot arenas') or an arena JSON file" },
   program: { type: 'string', arg: 'file|-', help: "the behaviour program ('-': read it from stdin)" },
-  steps: { type: 'integer', default: 300, min: 0, help: 'how many steps the episode lasts' },
+  steps: { type: 'integer', default: 300, min: 0, max: MAX_STEPS, help: 'how many steps the episode lasts' },
   seed: { type: 'integer', default: 0, help: 'picks the start pose and the random numbers' },
   omega: { type: 'number', default: 1, help: 'the codelength fitness weight' },
   json: { type: 'boolean', default: false, help: 'print one JSON document on stdout' },

@@ -50,7 +50,7 @@ describe('worker pool', () => {
 
   test('a worker failure rejects with the message, and a phenotype the language refuses is invalid', async () => {
     await expect(createNodePool({ workers: 1, fitness: { kind: 'custom', module: '/nonexistent/fitness.js', arenas: ['maze1'] } }))
-      .rejects.toThrow(/Cannot find module/);
+      .rejects.toThrow("fitness module '/nonexistent/fitness.js': cannot load it: no such file");
     const pool = await createNodePool({ workers: 1, fitness: { kind: 'maze', arenas: ['maze1'] } });
     try {
       const [r] = await pool.evaluate([{ phenotype: 'ifelse [ forward' }]);
