@@ -1,7 +1,8 @@
 'use strict';
 // `npm run web [-- --port N] [--projects DIR]`: serves the renderer to a browser on
 // 127.0.0.1 and exposes the host API (app/host/handlers.js) over a WebSocket at /host.
-// Only this machine can connect, and only pages this server served (checked by Host and Origin).
+// Only this machine can connect, only pages this server served (checked by Host and Origin), and
+// only with the secret token of this start (app/web/start-token.js), which the printed address carries.
 const http = require('http');
 const os = require('os');
 const path = require('path');
@@ -12,6 +13,7 @@ const { createHandlers, dispatch, errorPayload } = require('../host/handlers');
 const { createRobotService } = require('../host/robot-service');
 const { buildRenderer, RENDERER_DIR } = require('./build-renderer');
 const { serveStatic } = require('./static-files');
+const { createStartToken } = require('./start-token');
 
 const VERSION = require('../../package.json').version;
 const EXAMPLES_DIR = path.join(__dirname, '..', '..', 'examples');
@@ -30,10 +32,12 @@ function ownHosts(port) {
   return [`127.0.0.1:${port}`, `localhost:${port}`];
 }
 
+const pathOf = (req) => String(req.url).split('?')[0];
+
 function attachHostSocket(server, handlers, isOwn, robot) {
   const wss = new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 * 1024 });
   server.on('upgrade', (req, socket, head) => {
-    if (req.url !== '/host' || !isOwn(req, true)) {
+    if (pathOf(req) !== '/host' || !isOwn(req, true)) {
       socket.end('HTTP/1.1 403 Forbidden\r\nConnection: close\r\n\r\n');
       return;
     }
@@ -68,7 +72,8 @@ function serveConnection(ws, handlers) {
 }
 
 /**
- * @returns {Promise<{url: string, port: number, close: () => Promise<void>}>}
+ * @returns {Promise<{url: string, port: number, token: string, close: () => Promise<void>}>}
+ *   url: the address to open, with this start's secret token
  */
 async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), build = true } = {}) {
   if (build) await buildRenderer();
@@ -76,8 +81,9 @@ async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), b
   const robot = createRobotService();
   const handlers = createHandlers({ store, examplesDir: EXAMPLES_DIR, shell: 'web', version: VERSION, robot });
   let allowed = [];
+  let secret = null;
   const isOwn = (req, requireOrigin) => {
-    if (!allowed.includes(req.headers.host)) return false;
+    if (!allowed.includes(req.headers.host) || !secret.carries(req)) return false;
     const origin = req.headers.origin;
     if (origin === undefined) return !requireOrigin;
     return allowed.some((h) => origin === `http://${h}`);
@@ -85,10 +91,11 @@ async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), b
   const server = http.createServer((req, res) => {
     if (!isOwn(req, false) || (req.method !== 'GET' && req.method !== 'HEAD')) {
       res.writeHead(403, { 'Content-Type': 'text/plain; charset=utf-8', ...SECURITY_HEADERS });
-      res.end('Forbidden\n');
+      res.end('Forbidden: open the address `npm run web` printed (it carries this start\'s secret token)\n');
       return;
     }
-    serveStatic(RENDERER_DIR, req, res, SECURITY_HEADERS);
+    const cookie = secret.cookieFor(req);
+    serveStatic(RENDERER_DIR, req, res, cookie ? { ...SECURITY_HEADERS, 'Set-Cookie': cookie } : SECURITY_HEADERS);
   });
   const wss = attachHostSocket(server, handlers, isOwn, robot);
   await new Promise((resolve, reject) => {
@@ -97,9 +104,11 @@ async function startWebHost({ port = 8080, projectsDir = defaultProjectsDir(), b
   });
   const actualPort = server.address().port;
   allowed = ownHosts(actualPort);
+  secret = createStartToken(actualPort);
   return {
-    url: `http://127.0.0.1:${actualPort}/`,
+    url: `http://127.0.0.1:${actualPort}/?token=${secret.token}`,
     port: actualPort,
+    token: secret.token,
     close: () => new Promise((resolve) => {
       robot.close();
       for (const client of wss.clients) client.terminate();

@@ -1,6 +1,7 @@
 'use strict';
 // The web host's guards, over real sockets: it serves only its renderer folder, only to
-// itself (Host header), and the host API only to pages it served (Origin).
+// itself (Host header), the host API only to pages it served (Origin), and nothing to anyone
+// without this start's secret token (the printed address's query, then a cookie).
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -20,7 +21,9 @@ afterAll(async () => {
   fs.rmSync(projectsDir, { recursive: true, force: true });
 });
 
-function get(urlPath, headers = {}) {
+const withToken = () => ({ Cookie: `evobot-token-${host.port}=${host.token}` });
+
+function get(urlPath, headers = withToken()) {
   return new Promise((resolve, reject) => {
     const req = http.request({ host: '127.0.0.1', port: host.port, path: urlPath, headers }, (res) => {
       let body = '';
@@ -32,9 +35,9 @@ function get(urlPath, headers = {}) {
   });
 }
 
-function connect(origin) {
+function connect(origin, headers = withToken()) {
   return new Promise((resolve) => {
-    const ws = new WebSocket(`ws://127.0.0.1:${host.port}/host`, { origin });
+    const ws = new WebSocket(`ws://127.0.0.1:${host.port}/host`, { origin, headers });
     ws.on('open', () => resolve({ ws, opened: true }));
     ws.on('unexpected-response', (_req, res) => resolve({ opened: false, status: res.statusCode }));
     ws.on('error', () => resolve({ opened: false }));
@@ -64,13 +67,37 @@ describe('web host', () => {
   });
 
   test('refuses requests addressed to another host name (DNS rebinding)', async () => {
-    expect((await get('/', { Host: 'evil.example:80' })).status).toBe(403);
-    expect((await get('/', { Origin: 'http://evil.example' })).status).toBe(403);
+    expect((await get('/', { ...withToken(), Host: 'evil.example:80' })).status).toBe(403);
+    expect((await get('/', { ...withToken(), Origin: 'http://evil.example' })).status).toBe(403);
   });
 
   test('refuses a WebSocket from another origin, or without one', async () => {
     expect(await connect('http://evil.example')).toEqual({ opened: false, status: 403 });
     expect((await connect(undefined)).opened).toBe(false);
+  });
+
+  test('the printed address carries a secret: without it (or with another) nothing is served', async () => {
+    expect(host.url).toBe(`http://127.0.0.1:${host.port}/?token=${host.token}`);
+    expect(host.token).toMatch(/^[\w-]{32}$/);
+    const bare = await get('/', {});
+    expect(bare.status).toBe(403);
+    expect(bare.body).toContain('open the address `npm run web` printed');
+    expect((await get('/?token=guessed', {})).status).toBe(403);
+    expect((await get('/', { Cookie: `evobot-token-${host.port}=${'x'.repeat(32)}` })).status).toBe(403);
+    const own = `http://127.0.0.1:${host.port}`;
+    expect(await connect(own, {})).toEqual({ opened: false, status: 403 });
+    expect(await connect(own, { Cookie: `evobot-token-${host.port}=wrong` })).toEqual({ opened: false, status: 403 });
+  });
+
+  test('the first load with the token sets an HttpOnly, SameSite=Strict cookie the page then uses', async () => {
+    const first = await get(`/?token=${host.token}`, {});
+    expect(first.status).toBe(200);
+    const [cookie] = first.headers['set-cookie'];
+    expect(cookie).toBe(`evobot-token-${host.port}=${host.token}; HttpOnly; SameSite=Strict; Path=/`);
+    expect((await get('/index.html', { Cookie: cookie.split(';')[0] })).status).toBe(200);
+    const { ws, opened } = await connect(`http://127.0.0.1:${host.port}`, { Cookie: cookie.split(';')[0] });
+    expect(opened).toBe(true);
+    ws.close();
   });
 
   test('answers host calls from its own origin, with clear errors for bad ones', async () => {

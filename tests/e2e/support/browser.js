@@ -27,7 +27,8 @@ function describeInBrowser(name, body) {
 }
 
 /**
- * Starts `node app/web/server.js --port 0` and resolves when it prints its address.
+ * Starts `node app/web/server.js --port 0` and resolves when it prints its address (with the
+ * start's secret token: every test opens `url` as a person opens the printed address).
  * @returns {Promise<{url: string, child: import('child_process').ChildProcess, stop: () => Promise<void>}>}
  */
 function startWebHost(projectsDir) {
@@ -38,7 +39,7 @@ function startWebHost(projectsDir) {
     let output = '';
     const onData = (data) => {
       output += data;
-      const match = /Evobot Studio: (http:\/\/127\.0\.0\.1:\d+\/)/.exec(output);
+      const match = /Evobot Studio: (http:\/\/127\.0\.0\.1:\d+\/\?token=[\w-]+)/.exec(output);
       if (match) {
         child.stdout.off('data', onData);
         resolve({ url: match[1], child, stop: () => stopChild(child) });
