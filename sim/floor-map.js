@@ -49,7 +49,8 @@ function createFloorMap(arena) {
   const cells = new Uint8Array(cols * rows).fill(indexOf(arena.floor));
   const outside = indexOf(arena.boundary ? arena.boundary.colour : arena.floor);
   const layers = [...arena.regions, ...(arena.goal ? [arena.goal] : []), ...arena.walls, ...arena.obstacles];
-  if (palette.length + layers.length > 255) throw new Error(`arena ${arena.name} has more than 255 colours`);
+  // A cell holds a byte; the validator allows 255 distinct colours, this guards arenas built in code.
+  if (new Set([...palette, ...layers.map((s) => s.colour)]).size > 256) throw new Error(`arena ${arena.name} has more than 256 colours`);
 
   for (const shape of layers) {
     const colour = indexOf(shape.colour);

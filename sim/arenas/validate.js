@@ -6,6 +6,7 @@ const { ArenaError } = require('../errors');
 const { DEFAULT_PROFILE } = require('../profile');
 const { canonicalColourName } = require('../../lang/colours');
 const { describeJsonError } = require('../../lang/json-problem');
+const { ARENA } = require('../limits');
 
 const FORMAT = 'evobot-arena';
 const VERSION = 1;
@@ -64,16 +65,18 @@ function checkerFor(fileName) {
   return check;
 }
 
+const coordinate = (check, value, path) => check.number(value, path, { min: -ARENA.maxCoordinateCm, max: ARENA.maxCoordinateCm });
+
 function validateShape(check, shape, path, defaultColour) {
   check.object(shape, path);
   const colour = shape.colour === undefined ? defaultColour : check.colour(shape.colour, `${path}.colour`);
   if (shape.shape === 'rect') {
     return {
       shape: 'rect',
-      x: check.number(shape.x, `${path}.x`),
-      y: check.number(shape.y, `${path}.y`),
-      w: check.number(shape.w, `${path}.w`, { positive: true }),
-      h: check.number(shape.h, `${path}.h`, { positive: true }),
+      x: coordinate(check, shape.x, `${path}.x`),
+      y: coordinate(check, shape.y, `${path}.y`),
+      w: check.number(shape.w, `${path}.w`, { positive: true, max: ARENA.maxCoordinateCm }),
+      h: check.number(shape.h, `${path}.h`, { positive: true, max: ARENA.maxCoordinateCm }),
       colour,
     };
   }
@@ -85,7 +88,7 @@ function validateShape(check, shape, path, defaultColour) {
       points: points.map((point, i) => {
         const where = `${path}.points[${i}]`;
         if (!Array.isArray(point) || point.length !== 2) check.fail(where, `expected [x, y], got ${describe(point)}`);
-        return [check.number(point[0], `${where}[0]`), check.number(point[1], `${where}[1]`)];
+        return [coordinate(check, point[0], `${where}[0]`), coordinate(check, point[1], `${where}[1]`)];
       }),
       colour,
     };
@@ -116,6 +119,7 @@ function validateGrid(check, rows, width, height) {
 function validateStart(check, value, arena) {
   const starts = check.list(value, 'start');
   if (starts.length === 0) check.fail('start', 'expected at least one start pose');
+  if (starts.length > ARENA.maxStarts) check.fail('start', `expected at most ${ARENA.maxStarts} start poses, got ${starts.length}`);
   const maxX = arena.kind === 'grid' ? arena.width - 1 : arena.width;
   const maxY = arena.kind === 'grid' ? arena.height - 1 : arena.height;
   return starts.map((pose, i) => {
@@ -125,7 +129,7 @@ function validateStart(check, value, arena) {
     const start = {
       x: check.number(pose.x, `${path}.x`, { integer, min: 0, max: maxX }),
       y: check.number(pose.y, `${path}.y`, { integer, min: 0, max: maxY }),
-      heading: pose.heading === undefined ? 0 : check.number(pose.heading, `${path}.heading`),
+      heading: pose.heading === undefined ? 0 : check.number(pose.heading, `${path}.heading`, { min: -ARENA.maxHeading, max: ARENA.maxHeading }),
     };
     if (arena.kind === 'grid') {
       if (start.heading % 90 !== 0) check.fail(`${path}.heading`, `expected a multiple of 90 on a grid, got ${start.heading}`);
@@ -133,6 +137,18 @@ function validateStart(check, value, arena) {
     }
     return start;
   });
+}
+
+/** What the simulator can hold: shapes, polygon points and distinct colours (sim/limits.js). */
+function checkSizes(check, arena) {
+  const shapes = [...arena.regions, ...arena.walls, ...arena.obstacles, ...(arena.goal ? [arena.goal] : [])];
+  if (shapes.length > ARENA.maxShapes) {
+    check.fail('', `expected at most ${ARENA.maxShapes} shapes (regions, walls, obstacles and goal), got ${shapes.length}`);
+  }
+  const points = shapes.reduce((n, s) => n + (s.points ? s.points.length : 0), 0);
+  if (points > ARENA.maxPolygonPoints) check.fail('', `expected at most ${ARENA.maxPolygonPoints} polygon points in all, got ${points}`);
+  const colours = new Set([arena.floor, ...(arena.boundary ? [arena.boundary.colour] : []), ...shapes.map((s) => s.colour)]);
+  if (colours.size > ARENA.maxColours) check.fail('', `expected at most ${ARENA.maxColours} different colours, got ${colours.size}`);
 }
 
 /**
@@ -162,9 +178,9 @@ function validateArena(doc, fileName = 'arena') {
     title: doc.title === undefined ? name : check.string(doc.title, 'title'),
     description: doc.description === undefined ? '' : check.string(doc.description, 'description'),
     kind: doc.kind,
-    width: check.number(doc.width, 'width', { positive: true, integer: grid }),
-    height: check.number(doc.height, 'height', { positive: true, integer: grid }),
-    cellSize: check.number(doc.cellSize, 'cellSize', { positive: true }),
+    width: check.number(doc.width, 'width', { positive: true, integer: grid, max: grid ? ARENA.maxGridSide : ARENA.maxSideCm }),
+    height: check.number(doc.height, 'height', { positive: true, integer: grid, max: grid ? ARENA.maxGridSide : ARENA.maxSideCm }),
+    cellSize: check.number(doc.cellSize, 'cellSize', { positive: true, min: ARENA.minCellSizeCm, max: ARENA.maxCellSizeCm }),
     floor: doc.floor === undefined ? DEFAULT_COLOURS.floor : check.colour(doc.floor, 'floor'),
     boundary: null,
     wrap: false,
@@ -189,6 +205,7 @@ function validateArena(doc, fileName = 'arena') {
   } else if (doc.grid !== undefined) {
     check.fail('grid', 'only a "grid" arena has a grid');
   }
+  checkSizes(check, arena);
   arena.start = validateStart(check, doc.start, arena);
   return arena;
 }
