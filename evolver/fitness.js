@@ -7,6 +7,7 @@ const { createEvaluator } = require('../sim/episode');
 const { MAX_STEPS } = require('../sim/limits');
 const { codelength } = require('../sim/metrics');
 const { makeProfile } = require('../sim/profile');
+const { profileProblem } = require('../sim/profile-check');
 const { visitsKey } = require('./top');
 const { SettingsError } = require('./errors');
 
@@ -38,6 +39,8 @@ function resolveFitnessSpec(input) {
   if (!(typeof spec.omega === 'number' && spec.omega > 0 && Number.isFinite(spec.omega))) throw new SettingsError('omega', `must be a positive number, got ${JSON.stringify(spec.omega)}`);
   if (!Number.isInteger(spec.seeds) || spec.seeds < 1 || spec.seeds > 1000) throw new SettingsError('seeds', `must be a whole number in [1, 1000], got ${JSON.stringify(spec.seeds)}`);
   if (!['listing', 'eq5.1'].includes(spec.codelengthForm)) throw new SettingsError('codelengthForm', `must be 'listing' or 'eq5.1', got ${JSON.stringify(spec.codelengthForm)}`);
+  const profileIssue = profileProblem(spec.profile);
+  if (profileIssue) throw new SettingsError(`profile${profileIssue.path ? `.${profileIssue.path}` : ''}`, `must be ${profileIssue.expected}, got ${JSON.stringify(profileIssue.value)}`);
   if (spec.kind === 'custom' && !spec.module && typeof spec.score !== 'function') {
     throw new SettingsError('fitness', "'custom' needs a module (a file exporting score(result, context)) or a score function");
   }

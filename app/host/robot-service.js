@@ -13,6 +13,8 @@ const { createTwin } = require('../../nxt-bridge/emulator/twin');
 const { describeJsonError } = require('../../lang/json-problem');
 const { createWorld } = require('../../sim/world');
 const { makeProfile } = require('../../sim/profile');
+const { profileProblem } = require('../../sim/profile-check');
+const { visible } = require('../../lang/visible-text');
 const { parseArenaText } = require('../../sim/arenas');
 const { parse } = require('../../lang');
 const { HostError } = require('./validate');
@@ -48,12 +50,12 @@ function arenaFrom(method, text) {
 
 function profileFrom(method, text) {
   if (text === undefined) return makeProfile();
-  try {
-    return makeProfile(parseJsonField(method, 'profile', text));
-  } catch (err) {
-    if (err instanceof HostError) throw err;
-    throw new HostError(`${method}: the robot profile is not valid (${err.message})`, 'bad-profile');
+  const overrides = parseJsonField(method, 'profile', text);
+  const problem = profileProblem(overrides);
+  if (problem) {
+    throw new HostError(`${method}: the robot profile is not valid: ${problem.path || 'profile'}: expected ${problem.expected}, got ${visible(String(JSON.stringify(problem.value))).slice(0, 40)}`, 'bad-profile');
   }
+  return makeProfile(overrides);
 }
 
 /** The start pose of a run: the arena's start (chosen by seed, as the simulator does). */
@@ -135,23 +137,27 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     const arena = p.arena === undefined ? null : arenaFrom('robot.connect', p.arena);
     const opened = await openLink(p, profile, arena);
     const goal = p.goal || defaultGoal(opened.kind, opened.path);
-    // Odometry starts where the simulator's robot starts, so the ghost and the simulated path share a frame.
-    const robot = createNxtRobot(opened.link, {
-      profile, pollMs: p.pollMs || 10, goal,
-      goalColour: (arena && arena.goal && arena.goal.colour) || 'yellow',
-      startPose: arena ? startPoseOf(arena, p.seed || 0) : undefined,
-    });
-    const own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile, goal };
-    session = own;
-    wire(robot, own);
+    // From here on the link is open (an emulated brick is running): any failure closes it, so
+    // nothing is left answering, polling or timing out after the error was reported.
+    let own = null;
     try {
+      // Odometry starts where the simulator's robot starts, so the ghost and the simulated path share a frame.
+      const robot = createNxtRobot(opened.link, {
+        profile, pollMs: p.pollMs || 10, goal,
+        goalColour: (arena && arena.goal && arena.goal.colour) || 'yellow',
+        startPose: arena ? startPoseOf(arena, p.seed || 0) : undefined,
+      });
+      own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile, goal };
+      session = own;
+      wire(robot, own);
       await robot.start();
+      own.battery = await robot.battery();
     } catch (err) {
-      session = null;
+      if (own && session === own) session = null;
       await opened.link.close('start failed').catch(() => {});
       throw new HostError(`connected to ${opened.path}, but the NXT did not answer as expected: ${err.message}`, 'start-failed');
     }
-    robot.startMonitoring(MONITOR_MS);
+    own.robot.startMonitoring(MONITOR_MS);
     return own;
   }
 
@@ -187,8 +193,7 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     async connect(p) {
       if (session) await disconnect();
       const s = await startRobot(p);
-      const battery = await s.robot.battery();
-      const status = { path: s.path, kind: s.kind, goal: s.goal, battery, pose: s.robot.pose };
+      const status = { path: s.path, kind: s.kind, goal: s.goal, battery: s.battery, pose: s.robot.pose };
       emit('robot.connected', status);
       return status;
     },

@@ -12,6 +12,21 @@ class HostError extends Error {
 }
 
 const MAX_TEXT_BYTES = 8 * 1024 * 1024;
+
+/** Whether a string's UTF-8 form fits in `max` bytes (the limit is on bytes: 8 Mi × 'é' is 16 MiB). */
+function fitsUtf8(s, max) {
+  if (s.length > max) return false;
+  if (s.length * 3 <= max) return true;
+  let bytes = 0;
+  for (let i = 0; i < s.length; i++) {
+    const c = s.charCodeAt(i);
+    if (c < 0x80) bytes += 1;
+    else if (c < 0x800) bytes += 2;
+    else if (c >= 0xd800 && c < 0xdc00 && i + 1 < s.length && (s.charCodeAt(i + 1) & 0xfc00) === 0xdc00) { bytes += 4; i++; } else bytes += 3;
+    if (bytes > max) return false;
+  }
+  return true;
+}
 const UI_LANGUAGES = ['en', 'de', 'fr'];
 
 /** A project file name relative to the projects folder: no folders, no dot files. */
@@ -22,7 +37,7 @@ function isProjectName(value) {
 
 const CHECKS = {
   string: (v) => typeof v === 'string' && v.length <= 1000,
-  text: (v) => typeof v === 'string' && v.length <= MAX_TEXT_BYTES,
+  text: (v) => typeof v === 'string' && fitsUtf8(v, MAX_TEXT_BYTES),
   boolean: (v) => typeof v === 'boolean',
   projectName: isProjectName,
   hash: (v) => v === null || (typeof v === 'string' && /^[0-9a-f]{40}$/.test(v)),
@@ -40,7 +55,7 @@ const CHECKS = {
 
 const EXPECTED = {
   string: 'a string of at most 1000 characters',
-  text: 'a string of at most 8 MiB',
+  text: 'a text of at most 8 MiB (in UTF-8)',
   boolean: 'true or false',
   projectName: 'a file name ending in .evobot, without folders',
   hash: 'a content hash from an earlier read, or null',
@@ -83,4 +98,4 @@ function checkParams(method, schema, params) {
   return clean;
 }
 
-module.exports = { HostError, checkParams, isProjectName, UI_LANGUAGES };
+module.exports = { HostError, checkParams, isProjectName, UI_LANGUAGES, MAX_TEXT_BYTES };

@@ -3,7 +3,9 @@
 // one versioned JSON document. Pure (no DOM, no Node): the renderer reads and writes it.
 
 const { describeJsonError } = require('../../lang/json-problem');
-const { builtInNames } = require('../../sim/arenas');
+const { visible } = require('../../lang/visible-text');
+const { builtInNames, validateArena } = require('../../sim/arenas');
+const { profileProblem } = require('../../sim/profile-check');
 const { defaultEvolution, evolutionFieldProblem, savedGalleryProblem, EVOLUTION_RULES } = require('./evolve/settings');
 
 const PROJECT_FORMAT = 'evobot-project';
@@ -53,7 +55,7 @@ const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v)
 
 function expect(ok, fileName, field, what, value) {
   if (!ok) {
-    const got = value === undefined ? 'nothing' : JSON.stringify(value).slice(0, 40);
+    const got = value === undefined ? 'nothing' : Number.isNaN(value) ? 'NaN' : visible(String(JSON.stringify(value)).slice(0, 40));
     throw new ProjectError(`${fileName}: ${field}: expected ${what}, got ${got}`);
   }
 }
@@ -74,6 +76,15 @@ function readEvolution(section, fileName) {
   const galleryProblem = savedGalleryProblem(evolution.gallery);
   if (galleryProblem) expect(false, fileName, `evolution.gallery${galleryProblem.path}`, galleryProblem.what, galleryProblem.value);
   return evolution;
+}
+
+function customArena(arena, fileName) {
+  try {
+    return validateArena(arena, `${fileName}: arena.custom`);
+  } catch (err) {
+    if (err && err.userFacing) throw new ProjectError(err.message);
+    throw err;
+  }
 }
 
 /**
@@ -101,17 +112,20 @@ function parseProjectText(text, fileName = 'project') {
   const workspace = data.program.workspace === undefined ? null : data.program.workspace;
   expect(workspace === null || isObject(workspace), fileName, 'program.workspace', 'a Blockly workspace object or null', workspace);
   expect(isObject(data.arena), fileName, 'arena', 'an object', data.arena);
-  expect(typeof data.arena.name === 'string' && data.arena.name !== '', fileName, 'arena.name', 'an arena name', data.arena.name);
-  const custom = data.arena.custom === undefined ? null : data.arena.custom;
-  expect(custom === null || isObject(custom), fileName, 'arena.custom', 'an arena object or null', custom);
+  expect(typeof data.arena.name === 'string' && data.arena.name !== '' && data.arena.name.length <= 100, fileName, 'arena.name', 'an arena name', data.arena.name);
+  const given = data.arena.custom === undefined ? null : data.arena.custom;
+  expect(given === null || isObject(given), fileName, 'arena.custom', 'an arena object or null', given);
+  // The arena travels into the simulator: it passes the arena validator like any arena file.
+  const custom = given === null ? null : customArena(given, fileName);
   // An edited or imported arena travels inside the project; a bare name must be a built-in one.
   expect(custom !== null || builtInNames().includes(data.arena.name), fileName, 'arena.name',
     `a built-in arena (${builtInNames().join(', ')}) or the arena itself in arena.custom`, data.arena.name);
   const run = { ...base.run, ...(isObject(data.run) ? data.run : {}) };
   expect(Number.isInteger(run.steps) && run.steps >= 1 && run.steps <= 100000, fileName, 'run.steps', 'a whole number from 1 to 100000', run.steps);
-  expect(Number.isInteger(run.seed) && run.seed >= 0, fileName, 'run.seed', 'a whole number ≥ 0', run.seed);
+  expect(Number.isInteger(run.seed) && run.seed >= 0 && run.seed <= 2147483647, fileName, 'run.seed', 'a whole number from 0 to 2147483647', run.seed);
   const profile = data.profile === undefined ? {} : data.profile;
-  expect(isObject(profile), fileName, 'profile', 'an object of robot profile settings', profile);
+  const profileIssue = profileProblem(profile);
+  if (profileIssue) expect(false, fileName, `profile${profileIssue.path ? `.${profileIssue.path}` : ''}`, profileIssue.expected, profileIssue.value);
   const evolution = readEvolution(data.evolution, fileName);
   const view = { ...base.view, ...(isObject(data.view) ? data.view : {}) };
   for (const key of Object.keys(base.view)) {

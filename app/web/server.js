@@ -11,6 +11,7 @@ const { parseArgs, UsageError } = require('../../cli/args');
 const { createProjectStore } = require('../host/project-store');
 const { createHandlers, dispatch, errorPayload } = require('../host/handlers');
 const { createRobotService } = require('../host/robot-service');
+const { MAX_TEXT_BYTES } = require('../host/validate');
 const { buildRenderer, RENDERER_DIR } = require('./build-renderer');
 const { serveStatic } = require('./static-files');
 const { createStartToken } = require('./start-token');
@@ -34,14 +35,20 @@ function ownHosts(port) {
 
 const pathOf = (req) => String(req.url).split('?')[0];
 
+// The largest call: a text of MAX_TEXT_BYTES, each byte escaped in JSON (`\u0001` is 6), plus the
+// envelope. Anything larger is refused by ws, which closes that connection (code 1009).
+const MAX_MESSAGE_BYTES = 6 * MAX_TEXT_BYTES + 64 * 1024;
+
 function attachHostSocket(server, handlers, isOwn, robot) {
-  const wss = new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 * 1024 });
+  const wss = new WebSocketServer({ noServer: true, maxPayload: MAX_MESSAGE_BYTES });
   server.on('upgrade', (req, socket, head) => {
     if (pathOf(req) !== '/host' || !isOwn(req, true)) {
       socket.end('HTTP/1.1 403 Forbidden\r\nConnection: close\r\n\r\n');
       return;
     }
     wss.handleUpgrade(req, socket, head, (ws) => {
+      // Without a listener, a frame over maxPayload (or any protocol error) would throw and end the process.
+      ws.on('error', () => ws.terminate());
       serveConnection(ws, handlers);
       // Robot events go to every page; when the last page closes the robot's motors coast.
       const detach = robot.attach((event, data) => ws.readyState === ws.OPEN && ws.send(JSON.stringify({ event, data })));

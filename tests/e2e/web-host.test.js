@@ -100,6 +100,28 @@ describe('web host', () => {
     ws.close();
   });
 
+  test('a text limit counts UTF-8 bytes: 8 Mi × é (16 MiB) is refused with a message, the host lives on', async () => {
+    const { ws } = await connect(`http://127.0.0.1:${host.port}`);
+    const save = (text, id) => call(ws, { id, method: 'projects.write', params: { name: 'big.evobot', text, baseHash: null } });
+    const tooBig = await save('é'.repeat(8 * 1024 * 1024), 1);
+    expect(tooBig.error).toMatchObject({ code: 'bad-request', message: "projects.write: 'text' must be a text of at most 8 MiB (in UTF-8)" });
+    expect((await save('é'.repeat(4 * 1024 * 1024 + 1), 2)).error.message).toContain('at most 8 MiB');
+    const fits = await save(`{"x":"${'é'.repeat(4 * 1024 * 1024 - 8)}"}`, 3);
+    expect(fits.error === undefined || fits.error.code !== 'bad-request').toBe(true);
+    ws.close();
+  });
+
+  test('a frame over the payload limit closes only that connection (1009), never the host', async () => {
+    const { ws } = await connect(`http://127.0.0.1:${host.port}`);
+    const closed = new Promise((resolve) => ws.on('close', (code) => resolve(code)));
+    ws.on('error', () => {});
+    ws.send(Buffer.alloc(49 * 1024 * 1024 + 128 * 1024, 0x20));
+    expect(await closed).toBe(1009);
+    const again = await connect(`http://127.0.0.1:${host.port}`);
+    expect((await call(again.ws, { id: 1, method: 'app.info', params: {} })).result.shell).toBe('web');
+    again.ws.close();
+  });
+
   test('answers host calls from its own origin, with clear errors for bad ones', async () => {
     const { ws, opened } = await connect(`http://127.0.0.1:${host.port}`);
     expect(opened).toBe(true);
