@@ -60,9 +60,12 @@ function startApp() {
     document.title = `${state.dirty ? '● ' : ''}${doc.project.title} – Evobot Studio`;
   }
 
-  const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: document.querySelector('.arena-stage'), devicePixelRatio: window.devicePixelRatio || 1,
-    maxHeight: () => Math.max(240, window.innerHeight * 0.5),
+  const arenaStage = document.querySelector('.arena-stage');
+  const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: arenaStage, devicePixelRatio: window.devicePixelRatio || 1,
+    maxHeight: () => arenaStage.clientHeight - 8, // the stage takes the room the controls leave (styles.css)
   });
+  // Controls that wrap or a counter more change the stage's room without a window resize.
+  if (typeof ResizeObserver === 'function') new ResizeObserver(() => arenaView.refit()).observe(arenaStage);
   const showFlags = () => ({
     trail: $('show-trail').checked, heatmap: $('show-heatmap').checked,
     sensors: $('show-sensors').checked, legend: $('show-legend').checked,

@@ -123,7 +123,8 @@ describeInBrowser('Evobot Studio in a browser', () => {
     await page.getByRole('dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
     expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze3');
     await runToEnd(page);
-    const expected = evobotRun('maze3', fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8'));
+    const steps = await page.evaluate(() => window.evobotStudio.doc.project.run.steps); // the example's own budget
+    const expected = evobotRun('maze3', fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8'), steps);
     expectCountersToMatch(await counters(page), expected);
     expect(await pixelsOfLayer(page, 'show-heatmap')).toBeGreaterThan(500);
     expect(await pixelsOfLayer(page, 'show-trail')).toBeGreaterThan(200);

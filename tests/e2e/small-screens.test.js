@@ -1,0 +1,81 @@
+'use strict';
+// School laptops are 1024-1366 px wide (issue 12, point 5): in every language the page is no
+// wider than the window, nothing overlaps, and the main actions are on screen, unclipped.
+const fs = require('fs');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+
+jest.setTimeout(90000);
+
+const SIZES = [[1024, 768], [1280, 720], [1366, 768]];
+const LANGUAGES = ['en', 'de', 'fr'];
+// The top bar's and the arena's main actions, the project's name and its save state.
+const MAIN = ['#project-name', '#btn-new', '#btn-open', '#btn-save', '#btn-save-as', '#btn-examples', '#btn-lessons',
+  '#btn-contrast', '#level-select', '#language-select', '#btn-arena-pick', '#btn-run', '#btn-step', '#btn-stop', '#btn-reset',
+  '#btn-evolve', '#btn-connect'];
+
+/** Every problem of the layout as a sentence (an empty list when it is right). */
+function layoutProblems(selectors) {
+  const problems = [];
+  const root = document.documentElement;
+  if (root.scrollWidth > root.clientWidth) problems.push(`the page is ${root.scrollWidth}px wide in a ${root.clientWidth}px window`);
+  const boxes = [];
+  for (const selector of selectors) {
+    const el = document.querySelector(selector);
+    if (!el) continue; // a part another point adds later (the Lessons button)
+    const box = el.getBoundingClientRect();
+    if (box.width < 24 || box.height < 12) problems.push(`${selector} is squeezed to ${Math.round(box.width)}×${Math.round(box.height)}`);
+    if (box.left < 0 || box.top < 0 || box.right > innerWidth || box.bottom > innerHeight) {
+      problems.push(`${selector} is off screen at ${Math.round(box.left)},${Math.round(box.top)}-${Math.round(box.right)},${Math.round(box.bottom)}`);
+    }
+    if (el.scrollWidth > el.clientWidth + 1) problems.push(`${selector}'s words are cut off (${el.scrollWidth} > ${el.clientWidth})`);
+    // Nothing lies over it: the middle of its box is itself (or inside it).
+    const hit = document.elementFromPoint(box.left + box.width / 2, box.top + box.height / 2);
+    if (!hit || !(el === hit || el.contains(hit))) problems.push(`${selector} is covered by ${hit ? hit.id || hit.className || hit.tagName : 'nothing'}`);
+    boxes.push([selector, box]);
+  }
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = i + 1; j < boxes.length; j++) {
+      const [a, p] = boxes[i];
+      const [b, q] = boxes[j];
+      if (p.left < q.right - 1 && q.left < p.right - 1 && p.top < q.bottom - 1 && q.top < p.bottom - 1) problems.push(`${a} overlaps ${b}`);
+    }
+  }
+  return problems;
+}
+
+let projectsDir;
+let host;
+let browser;
+
+describeInBrowser('small screens in every language', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('at 1024×768, 1280×720 and 1366×768 nothing overlaps, nothing scrolls sideways, the main actions show', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    const found = [];
+    for (const [width, height] of SIZES) {
+      await page.setViewportSize({ width, height });
+      for (const language of LANGUAGES) {
+        await page.locator('#language-select').selectOption(language);
+        // Two animation frames: the relabelled, resized page has been laid out and drawn.
+        await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+        for (const problem of await page.evaluate(layoutProblems, MAIN)) found.push(`${width}×${height} ${language}: ${problem}`);
+      }
+    }
+    expect(found).toEqual([]);
+    // The arena picture keeps a useful size in the room left to it.
+    expect((await page.locator('#arena-canvas').boundingBox()).height).toBeGreaterThan(200);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
