@@ -8,7 +8,9 @@ const { compile } = require('../lang');
 const { NETLOGO_NUMBERS, COLOUR_NAMES, colourNameOfNumber } = require('../lang/colours');
 const { makeProfile } = require('../sim/profile');
 const { createDriveTrain } = require('../sim/drive-train');
-const { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime } = require('./runtime');
+const {
+  NxcError, header, spinRuntime, stepRuntime, FINISH_RUNTIME, SENSOR_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime,
+} = require('./runtime');
 
 const DEFAULT_STEPS = 300;
 
@@ -26,7 +28,13 @@ function positive(profile, key) {
   return value;
 }
 
-function hardware(profile) {
+const GOALS = ['colour', 'marker', 'none'];
+
+function hardware(profile, { goal, goalColour }) {
+  if (!GOALS.includes(goal)) throw new NxcError(`the goal must be one of ${GOALS.join(', ')}, got '${goal}'`);
+  if (goal === 'colour' && colourIndex(goalColour) < 0) {
+    throw new NxcError(`the goal colour must be one of ${COLOUR_NAMES.join(', ')}, got '${goalColour}'`);
+  }
   const left = port(profile, 'leftMotor', /^[ABC]$/, 'A, B or C');
   const right = port(profile, 'rightMotor', /^[ABC]$/, 'A, B or C');
   if (left === right) throw new NxcError(`robot profile: ports.leftMotor and ports.rightMotor are both '${left}'`);
@@ -50,7 +58,20 @@ function hardware(profile) {
     turnAngle: positive(profile, 'turnAngleDeg'),
     obstacleCm: positive(profile, 'obstacleThresholdCm'),
     tolerance: profile.colourToleranceRgb,
+    // Sync turn ratio +100 runs MotorOne (the lower port) backwards: a left spin when that is the left wheel.
+    leftSpinRatio: left < right ? 100 : -100,
+    goal,
+    goalColour,
+    goalColourIndex: colourIndex(goalColour),
   };
+}
+
+/** The goal marker is a switch on S2: no sensor of the profile may sit there. */
+function checkGoalMarker(hw) {
+  if (hw.goal !== 'marker') return;
+  for (const key of ['touch', 'colour', 'sonar']) {
+    if (hw[key] === 'S2') throw new NxcError(`the goal marker needs S2, but the robot profile puts the ${key} sensor there`);
+  }
 }
 
 /**
@@ -216,10 +237,10 @@ class NxcWriter {
 
   sensor(e) {
     switch (e.name) {
-      case 'obstacle-ahead?': return this.value('(SensorUS(SONAR) < OBSTACLE_CM)', true, true);
+      case 'obstacle-ahead?': return this.call('obstacle_ahead', []);
       case 'bumped?': return this.value('(Sensor(TOUCH) != 0)', true, true);
-      case 'distance': return this.value('SensorUS(SONAR)', true);
-      case 'moving?': return this.value('(MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE)', true, true);
+      case 'distance': return this.call('read_distance', []);
+      case 'moving?': return this.value('(moved != 0)', false, true);
       case 'colour-ahead?': {
         this.uses.add('colour');
         // A colour known now (a name, or a NetLogo number such as the thesis's 55) is looked up now.
@@ -235,13 +256,11 @@ class NxcWriter {
       // The brick has no food sensor: grid worlds exist only in the simulator.
       case 'food-ahead?': return this.value('0');
       case 'heading': return this.call('heading_now', []);
-      case 'tacho': return this.value('tacho_total');
+      case 'tacho': return this.call('tacho_now', []);
       // A program on the brick has no Bluetooth link that could fail: nothing to report.
       case 'error?': return this.value('0');
-      // The mazes mark their goal with a yellow floor patch; on the robot that is the test.
-      case 'goal-reached?':
-        this.uses.add('colour');
-        return this.call('colour_matches', [this.value(String(colourIndex('yellow')))]);
+      // The goal test of the run (options.goal): the colour sensor on the goal's colour by default.
+      case 'goal-reached?': return this.call('goal_now', []);
       default: throw new NxcError(`the NXT has no sensor for '${e.name}'`);
     }
   }
@@ -257,8 +276,10 @@ class NxcWriter {
     const outer = this.pending;
     this.pending = [];
     const pad = '  '.repeat(indent);
-    const code = this.statementCode(s, indent, pad);
-    const before = this.pending.map((line) => `${pad}${line}\n`).join('');
+    // Each statement's first line names its line in the behaviour program, for nbc's messages.
+    const tag = s.loc ? ` // line ${s.loc.line}` : '';
+    const code = this.statementCode(s, indent, pad).replace('\n', `${tag}\n`);
+    const before = this.pending.map((line) => `${pad}${line}${tag}\n`).join('');
     this.pending = outer;
     return before + code;
   }
@@ -339,32 +360,43 @@ class NxcWriter {
 /**
  * @param {object} program a Program AST (docs/language.md)
  * @param {object} [profile] a robot profile (defaults as the NXT 2.0 kit)
- * @param {{steps?: number}} [options] the step budget (default 300, as the thesis's real-robot runs)
+ * @param {{steps?: number, goal?: 'colour'|'marker'|'none', goalColour?: string}} [options] the step
+ *   budget (default 300, as the thesis's real-robot runs) and how the run's goal is sensed after each
+ *   step and by goal-reached? (default the colour sensor on yellow, the mazes' goal patch; 'marker':
+ *   the emulator's S2 goal marker, as `evobot nxt run`)
  * @returns {string} NXC source
  */
-function generateNxc(program, profile, { steps = DEFAULT_STEPS } = {}) {
+function generateNxc(program, profile, { steps = DEFAULT_STEPS, goal = 'colour', goalColour = 'yellow' } = {}) {
   compile(program); // the language's own checks: unknown words, arity, malformed nodes
   if (!Number.isInteger(steps) || steps < 1) throw new NxcError(`the step budget must be a whole number of at least 1, got ${steps}`);
   const fullProfile = makeProfile(profile || {});
-  const hw = hardware(fullProfile);
+  const hw = hardware(fullProfile, { goal, goalColour });
+  checkGoalMarker(hw);
   const writer = new NxcWriter(program, hw);
+  if (goal === 'colour') writer.uses.add('colour');
   const procedures = orderProcedures(program).map((p) => writer.procedure(p));
   const main = writer.loop('true', program.body, 1);
   const globals = [...writer.uses].filter((u) => u.startsWith('global:')).map((u) => u.slice('global:'.length));
   const parts = [header(hw, steps)];
   if (globals.length) parts.push(globals.map((name) => `float ${writer.globals(name)} = 0;`).join('\n') + '\n');
-  parts.push(spinRuntime(hw), STEP_RUNTIME);
+  parts.push(spinRuntime(hw));
+  if (writer.uses.has('colour')) parts.push(colourRuntime(fullProfile, hw));
+  parts.push(SENSOR_RUNTIME, FINISH_RUNTIME, stepRuntime(hw, goal));
   if (writer.uses.has('divide')) parts.push(DIVIDE_RUNTIME);
   if (writer.uses.has('random')) parts.push(RANDOM_RUNTIME);
-  if (writer.uses.has('colour')) parts.push(colourRuntime(fullProfile, hw));
   parts.push(...procedures);
+  const marker = goal === 'marker' ? '  SetSensorTouch(GOAL_MARKER);\n' : '';
   parts.push(`task main() {
   SetSensorTouch(TOUCH);
-  SetSensorLowspeed(SONAR);
+${marker}  SetSensorLowspeed(SONAR);
   SetSensorColorFull(COLOUR_SENSOR);
+  if (goal_now()) {
+    goal = 1;
+    finish();
+  }
 ${main}}
 `);
   return parts.join('\n');
 }
 
-module.exports = { generateNxc, NxcError };
+module.exports = { generateNxc, NxcError, GOALS };

@@ -3,8 +3,10 @@
 // budget and the actions (one function each), and the helpers a program includes only
 // when it needs them (division, random numbers, colour matching).
 const { NETLOGO_NUMBERS, COLOUR_NAMES } = require('../lang/colours');
+const { RESULT_FILE } = require('./result-file');
 
 const BEEP_HZ = 880;
+const GOAL_MARKER_PORT = 'S2'; // the emulator's goal marker switch (docs/nxt.md)
 const BEEP_MS = 200;
 
 class NxcError extends Error {
@@ -33,13 +35,28 @@ function header(hw, steps) {
     `#define LEFT_MOTOR ${hw.left}`,
     `#define RIGHT_MOTOR ${hw.right}`,
     `#define MOTORS ${hw.both}`,
+    `#define LEFT_SPIN_RATIO ${hw.leftSpinRatio} // the sync turn ratio that spins left (MotorOne is the lower port)`,
+    ...goalConstants(hw),
+    `#define RESULT_FILE "${RESULT_FILE}"`,
     '',
     'long steps = 0;',
+    'long moves = 0;',
+    'long turns = 0;',
+    'long obstacles = 0; // steps in which obstacle-ahead? saw an obstacle',
+    'long bumps = 0;',
+    'long goal = 0;',
+    'long obstacle_seen = 0; // during this step',
+    'long moved = 0; // moving?: the last action was a move the bumper did not end',
     'long turn_milli = 0; // the intended turn since the start, milli-degrees (within one full turn when that is exact)',
     'long spin_done = 0; // whole spin degrees of each wheel so far (right wheel forwards = left)',
-    'long tacho_total = 0; // mean wheel rotation so far (the tacho reporter)',
     '',
   ].join('\n');
+}
+
+function goalConstants(hw) {
+  if (hw.goal === 'marker') return [`#define GOAL_MARKER ${GOAL_MARKER_PORT} // the emulator's goal marker switch`];
+  if (hw.goal === 'colour') return [`#define GOAL_COLOUR ${hw.goalColourIndex} // the goal's colour (${hw.goalColour})`];
+  return [];
 }
 
 // The spin of a turn, in whole wheel degrees, is the simulator's (sim/drive-train.js): the
@@ -120,85 +137,209 @@ long heading_now() {
 `;
 }
 
-const STEP_RUNTIME = `// One step of the budget; when it is spent the program ends, as in the simulator.
+// The step loop, the counters and the actions. Moves and turns are NxtRobot's
+// (nxt-bridge/robot.js): one synchronised, tacho-limited move of both wheels to the drive
+// train's whole degrees, so the brick ends where the simulator ends; the counters are the
+// simulator's (sim/episode.js), written to RESULT_FILE when the program ends.
+function stepRuntime(hw, goal) {
+  return `${goalRuntime(goal)}
+// One step of the budget, taken as an action starts; when the budget is spent the program ends.
 void take_step() {
-  if (steps >= STEP_BUDGET) {
-    Off(MOTORS);
-    Stop(true);
-  }
+  if (steps >= STEP_BUDGET) finish();
   steps++;
+}
+
+// After each step, as the simulator counts: an obstacle seen during the step, then the goal.
+void end_step() {
+  if (obstacle_seen) obstacles++;
+  obstacle_seen = 0;
+  if (goal_now()) {
+    goal = 1;
+    finish();
+  }
 }
 
 // A pass or loop iteration that performed no action still costs a step.
 void idle_if_no_action(long mark) {
-  if (steps == mark) take_step();
+  if (steps == mark) {
+    take_step();
+    end_step();
+  }
 }
 
-// After a motor action: the mean of the two wheels' rotation (reset before the action), rounded
-// half away from zero (integer division truncates toward zero), as NxtRobot's tacho.
-void count_wheels() {
-  long sum = MotorRotationCount(LEFT_MOTOR) + MotorRotationCount(RIGHT_MOTOR);
-  if (sum >= 0) tacho_total += (sum + 1) / 2;
-  else tacho_total += (sum - 1) / 2;
+// A synchronised move of both wheels by limit degrees (turn: the sync turn ratio, 0 straight,
+// 100 or -100 on the spot), started in one millisecond; the bumper ends it when watch_bumper is set.
+void sync_move(long power, long limit, long turn, long watch_bumper) {
+  if (limit <= 0) return;
+  SetOutput(MOTORS, Power, power, OutputMode, OUT_MODE_MOTORON + OUT_MODE_BRAKE + OUT_MODE_REGULATED,
+    RegMode, OUT_REGMODE_SYNC, TurnRatio, turn, RunState, OUT_RUNSTATE_RUNNING, TachoLimit, limit,
+    UpdateFlags, UF_UPDATE_MODE + UF_UPDATE_SPEED + UF_UPDATE_TACHO_LIMIT + UF_UPDATE_RESET_BLOCK_COUNT);
+  // The bumper is read once the wheels turn (from the next ms), as NxtRobot's first poll reads it.
+  do {
+    Wait(1);
+    if (watch_bumper && Sensor(TOUCH) != 0) {
+      coast();
+      return;
+    }
+  } while (MotorRunState(LEFT_MOTOR) != OUT_RUNSTATE_IDLE || MotorRunState(RIGHT_MOTOR) != OUT_RUNSTATE_IDLE);
+}
+
+// After a move: what the front bumper feels is the bump, and ends moving?.
+void moved_and_felt(long feel) {
+  moves++;
+  long pressed = 0;
+  if (feel) pressed = Sensor(TOUCH) != 0;
+  if (pressed) bumps++;
+  moved = !pressed;
 }
 
 void act_move(long degrees) {
   take_step();
-  ResetRotationCount(MOTORS);
-  RotateMotorEx(MOTORS, POWER, degrees, 0, true, true);
-  count_wheels();
+  long power = POWER;
+  if (degrees < 0) power = -POWER;
+  sync_move(power, abs(degrees), 0, degrees > 0);
+  moved_and_felt(degrees > 0);
+  end_step();
 }
 
 // Spin on the spot: positive degrees turn left (right wheel forward, left wheel back).
 void act_turn(float robotDegrees) {
   take_step();
   long wheel = spin_step(round_half_up(robotDegrees * 1000));
-  long target = abs(wheel);
-  if (target == 0) return;
-  ResetRotationCount(MOTORS);
-  if (wheel > 0) {
-    OnFwd(RIGHT_MOTOR, POWER);
-    OnRev(LEFT_MOTOR, POWER);
-  } else {
-    OnRev(RIGHT_MOTOR, POWER);
-    OnFwd(LEFT_MOTOR, POWER);
-  }
-  until (abs(MotorRotationCount(RIGHT_MOTOR)) >= target);
-  Off(MOTORS);
-  count_wheels();
+  long ratio = LEFT_SPIN_RATIO;
+  if (wheel < 0) ratio = -LEFT_SPIN_RATIO;
+  sync_move(POWER, abs(wheel), ratio, 0);
+  turns++;
+  moved = 0;
+  end_step();
 }
 
 void act_stop() {
   take_step();
-  Off(MOTORS);
+  coast();
+  moved = 0;
+  end_step();
 }
 
 void act_forward_until_bump() {
   take_step();
-  ResetRotationCount(MOTORS);
-  OnFwdSync(MOTORS, POWER, 0);
-  until (Sensor(TOUCH) != 0 || abs(MotorRotationCount(LEFT_MOTOR)) >= MAX_RUN_DEGREES);
-  Off(MOTORS);
-  count_wheels();
+  sync_move(POWER, MAX_RUN_DEGREES, 0, 1);
+  moved_and_felt(1);
+  end_step();
 }
 
-// terminate: the motors coast and the program ends here.
+// terminate: the motors coast and the program ends after this step.
 void act_terminate() {
   take_step();
-  Float(MOTORS);
-  Stop(true);
+  coast();
+  moved = 0;
+  end_step();
+  finish();
 }
 
 void act_wait(float ms) {
   take_step();
   long duration = ms;
   if (duration > 0) Wait(duration);
+  moved = 0;
+  end_step();
 }
 
 void act_beep() {
   take_step();
   PlayTone(${BEEP_HZ}, ${BEEP_MS});
   Wait(${BEEP_MS});
+  moved = 0;
+  end_step();
+}
+`;
+}
+
+// The goal test after each step (and goal-reached?): the emulator's S2 goal marker, the colour
+// sensor seeing the goal's colour, or never (as NxtRobot's goal option).
+function goalRuntime(goal) {
+  const test = {
+    marker: 'return Sensor(GOAL_MARKER) != 0;',
+    colour: 'return colour_matches(GOAL_COLOUR) != 0;',
+    none: 'return 0;',
+  }[goal];
+  return `long goal_now() {
+  ${test}
+}
+`;
+}
+
+// The finish: motors coast and the counters go to RESULT_FILE (one "name value" line each), read
+// back by \`evobot nxt run --on-brick\` (result-file.js).
+const FINISH_RUNTIME = `// Both wheels coast, in the same millisecond.
+void coast() {
+  SetOutput(MOTORS, Power, 0, OutputMode, OUT_MODE_COAST, RegMode, OUT_REGMODE_IDLE, RunState, OUT_RUNSTATE_IDLE,
+    UpdateFlags, UF_UPDATE_MODE + UF_UPDATE_SPEED);
+}
+
+void write_result() {
+  string text = "goal " + NumToStr(goal) + "\\nsteps " + NumToStr(steps) + "\\nmoves " + NumToStr(moves);
+  text += "\\nturns " + NumToStr(turns) + "\\nobstacles " + NumToStr(obstacles) + "\\nbumps " + NumToStr(bumps);
+  text += "\\nleft " + NumToStr(MotorRotationCount(LEFT_MOTOR)) + "\\nright " + NumToStr(MotorRotationCount(RIGHT_MOTOR));
+  text += "\\nspin " + NumToStr(spin_done) + "\\n";
+  unsigned int size = StrLen(text);
+  byte handle;
+  unsigned int count;
+  DeleteFile(RESULT_FILE);
+  if (CreateFile(RESULT_FILE, size, handle) == LDR_SUCCESS) {
+    WriteString(handle, text, count);
+    CloseFile(handle);
+  }
+}
+
+void finish() {
+  coast();
+  write_result();
+  Stop(true);
+}
+`;
+
+// The ultrasonic distance in cm (255: no echo) from a single-shot ping, as NxtRobot reads it:
+// continuous mode refreshes only every ~50 ms and could answer from before the last move ended.
+const SENSOR_RUNTIME = `long sonar_exchange(byte tx[], byte rxLength) {
+  byte ready;
+  long status = LowspeedWrite(SONAR, rxLength, tx);
+  if (status != NO_ERR) return status;
+  status = LowspeedStatus(SONAR, ready);
+  while (status == STAT_COMM_PENDING) {
+    Wait(1);
+    status = LowspeedStatus(SONAR, ready);
+  }
+  return status;
+}
+
+long read_distance() {
+  byte ping[] = {0x02, 0x41, 0x01};
+  byte ask[] = {0x02, 0x42};
+  byte echo[];
+  for (int attempt = 0; attempt < 3; attempt++) {
+    if (sonar_exchange(ping, 0) == NO_ERR && sonar_exchange(ask, 1) == NO_ERR) {
+      if (LowspeedRead(SONAR, 1, echo) == NO_ERR) return echo[0];
+    }
+  }
+  return 255;
+}
+
+// obstacle-ahead?, counted once per step as the simulator counts it.
+long obstacle_ahead() {
+  if (read_distance() < OBSTACLE_CM) {
+    obstacle_seen = 1;
+    return 1;
+  }
+  return 0;
+}
+
+// tacho: the two wheels' mean rotation since the program started (the firmware zeroes RotationCount
+// at the start), rounded half away from zero, as NxtRobot's.
+long tacho_now() {
+  long sum = MotorRotationCount(LEFT_MOTOR) + MotorRotationCount(RIGHT_MOTOR);
+  if (sum >= 0) return (sum + 1) / 2;
+  return (sum - 1) / 2;
 }
 `;
 
@@ -288,4 +429,4 @@ int colour_index_of_number(float n) {
 `;
 }
 
-module.exports = { NxcError, header, spinRuntime, STEP_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime };
+module.exports = { NxcError, header, spinRuntime, stepRuntime, FINISH_RUNTIME, SENSOR_RUNTIME, DIVIDE_RUNTIME, RANDOM_RUNTIME, colourRuntime };

@@ -8,6 +8,7 @@ const { CommandType, Status: S, ColourNumber, Limits, ModuleId, Property, Output
 const { createOutputs, PORTS: OUTPUTS } = require('./motors');
 const { createInputs, PORTS: INPUTS } = require('./inputs');
 const { createFileStore } = require('./files');
+const { createVm } = require('./vm/vm');
 
 const DEFAULT_ADDRESS = [0x00, 0x16, 0x53, 0x0a, 0x0b, 0x0c]; // LEGO's OUI 00:16:53
 const FIRMWARE_1_29 = { protocolMinor: 0x7c, protocolMajor: 1, firmwareMinor: 0x1d, firmwareMajor: 1 };
@@ -48,6 +49,7 @@ const NOTHING_ATTACHED = Object.freeze({
  * @param {number} [options.timeScale] brick ms per wall ms when a host runs the brick faster than real
  *   time: the sleep timer then counts wall time, so a client's keep-alive rhythm still works
  * @param {function(Uint8Array)} [options.onReply] called with each reply telegram (unframed)
+ * @param {number} [options.instructionsPerMs] the VM's instruction budget per ms (vm/vm.js)
  */
 function createFirmware(options = {}) {
   const {
@@ -60,6 +62,8 @@ function createFirmware(options = {}) {
   let lastKeepAlive = 0;
   let asleep = false;
   let program = null;
+  let vm = null; // the running executable's VM, while `program` runs
+  let lastRun = null; // how the last program ended: {fileName, status: 'done'|'stopped'|'error'|'aborted', message}
   let soundLevel = 3;
   const queue = [];
   const sounds = [];
@@ -122,12 +126,12 @@ function createFirmware(options = {}) {
       resetDevices();
       program = fileName;
       mailboxes.forEach((box) => { box.length = 0; });
+      activate(fileName);
       return ok();
     },
     stopProgram() {
       if (!program) return fail(S.NO_ACTIVE_PROGRAM);
-      program = null;
-      resetDevices();
+      endProgram('aborted', 'stopped by STOPPROGRAM');
       return ok();
     },
     playSoundFile({ fileName, loop }) {
@@ -282,6 +286,33 @@ function createFirmware(options = {}) {
     pollCommand: ({ buffer }) => ok({ buffer, count: 0 }),
   };
 
+  function readWholeFile(fileName) {
+    const open = files.openRead(fileName);
+    const { data } = files.read(open.handle, open.fileSize);
+    files.close(open.handle);
+    return data;
+  }
+
+  // The VM loads the executable as the firmware activates it; a file it cannot run ends the
+  // program at once (a real brick shows "File error!"), which lastRun reports.
+  function activate(fileName) {
+    try {
+      vm = createVm(readWholeFile(fileName), {
+        outputs, inputs, files, sounds, now: () => now, instructionsPerMs: options.instructionsPerMs, seed: options.seed,
+      });
+    } catch (err) {
+      if (!err.userFacing) throw err;
+      endProgram('error', err.message);
+    }
+  }
+
+  function endProgram(status, message) {
+    lastRun = { fileName: program, status, message };
+    program = null;
+    vm = null;
+    resetDevices();
+  }
+
   /** Executes one telegram now; returns the reply telegram, or null when none is due (§1.3, §9.2–9.3). */
   function execute(telegram) {
     let request;
@@ -314,6 +345,10 @@ function createFirmware(options = {}) {
     outputs.tick();
     if (twin.afterTick) twin.afterTick(outputs, now);
     inputs.tick();
+    if (vm && !asleep) {
+      vm.tick();
+      if (vm.ended) endProgram(vm.ended.status, vm.ended.message);
+    }
     const telegram = queue.shift();
     if (telegram && !asleep) {
       const reply = execute(telegram);
@@ -336,6 +371,8 @@ function createFirmware(options = {}) {
     get queued() { return queue.length; },
     get asleep() { return asleep; },
     get program() { return program; },
+    /** How the last program ended (null before the first ends): {fileName, status, message}. */
+    get lastRun() { return lastRun; },
     sounds,
     outputs,
     /** Places a file in flash directly (as if uploaded), e.g. a program for STARTPROGRAM. */

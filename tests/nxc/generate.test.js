@@ -97,8 +97,8 @@ describe('what the NXC says', () => {
   test('Table 3.1 words: heading and tacho from the runtime, error? never on the brick, terminate coasts and ends', () => {
     const nxc = nxcOf('if error? [ beep ] if heading > tacho [ terminate ]');
     expect(nxc).toMatch(/if \(0 != 0\) \{\n\s*act_beep\(\);/);
-    expect(nxc).toMatch(/if \(heading_now\(\) > tacho_total\) \{\n\s*act_terminate\(\);/);
-    expect(nxc).toMatch(/void act_terminate\(\) \{\n {2}take_step\(\);\n {2}Float\(MOTORS\);\n {2}Stop\(true\);/);
+    expect(nxc).toMatch(/if \(heading_now\(\) > tacho_now\(\)\) \{\n\s*act_terminate\(\);/);
+    expect(nxc).toMatch(/void act_terminate\(\) \{\n {2}take_step\(\);\n {2}coast\(\);\n {2}moved = 0;\n {2}end_step\(\);\n {2}finish\(\);/);
   });
 
   test('the step budget bounds the program', () => {
@@ -127,8 +127,9 @@ describe('what the NXC says', () => {
   });
 
   test('only the helpers a program needs are included', () => {
-    const plain = nxcOf('forward');
+    const plain = nxcOf('forward', undefined, { goal: 'marker' });
     expect(plain).not.toContain('colour_matches');
+    expect(nxcOf('forward')).toContain('colour_matches(GOAL_COLOUR)'); // the goal test needs the colour sensor
     expect(plain).not.toContain('safe_div');
     expect(nxcOf('set x 1 / 0')).toContain('float safe_div');
   });

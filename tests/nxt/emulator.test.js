@@ -4,6 +4,7 @@ const { createHarness } = require('./support/brick-harness');
 const { frame } = require('../../nxt-bridge/framing');
 const { bytes, hex } = require('./support/hex');
 const { SensorType, SensorMode, ModuleId, Status } = require('../../nxt-bridge/constants');
+const IDLE_RXE = require('fs').readFileSync(require('path').join(__dirname, 'fixtures/idle.rxe')); // runs until stopped
 
 const motorB = (power, limit, extra = {}) => ({
   port: 1, power, mode: 5, regulationMode: 1, turnRatio: 0, runState: 0x20, tachoLimit: limit, ...extra,
@@ -236,8 +237,10 @@ describe('programs, mailboxes and files (§2, §3, §9.8)', () => {
     expect(Array.from(h.call('read', { handle: r.handle, count: 5 }).values.data)).toEqual([0, 1, 2, 3, 4]);
     expect(h.call('getDeviceInfo').values.freeFlash).toBe(122112 - 200);
     expect(h.call('startProgram', { fileName: 'missing.rxe' }).statusName).toBe('ILLEGAL_VALUE');
+    // The firmware accepts any existing file, then fails to activate one that is no executable.
     expect(h.call('startProgram', { fileName: 'hello.rxe' }).ok).toBe(true);
-    expect(h.call('getCurrentProgramName').values.fileName).toBe('hello.rxe');
+    expect(h.call('getCurrentProgramName').statusName).toBe('NO_ACTIVE_PROGRAM');
+    expect(h.fw.lastRun).toMatchObject({ fileName: 'hello.rxe', status: 'error', message: expect.stringMatching(/not an NXT executable/) });
   });
   test('a file written past its declared size is discarded at CLOSE', () => {
     const h = createHarness();
@@ -250,7 +253,7 @@ describe('programs, mailboxes and files (§2, §3, §9.8)', () => {
     const h = createHarness();
     expect(hex(h.raw(bytes('00 01')))).toBe('02 01 EC');
     expect(h.call('messageWrite', { inbox: 0, message: 'x' }).statusName).toBe('NO_ACTIVE_PROGRAM');
-    h.fw.storeFile('run.rxe', [1]);
+    h.fw.storeFile('run.rxe', IDLE_RXE);
     h.call('startProgram', { fileName: 'run.rxe' });
     expect(h.raw(bytes('00 09 00 02 68 69')).at(-1)).toBe(Status.ILLEGAL_VALUE); // no terminating NUL
     expect(h.call('messageWrite', { inbox: 20, message: 'x' }).statusName).toBe('ILLEGAL_MAILBOX');
@@ -262,7 +265,7 @@ describe('programs, mailboxes and files (§2, §3, §9.8)', () => {
   });
   test('program start resets motors, counters and sensor types (§7.5)', () => {
     const h = createHarness();
-    h.fw.storeFile('run.rxe', [1]);
+    h.fw.storeFile('run.rxe', IDLE_RXE);
     h.call('setOutputState', motorB(100, 0), { reply: false });
     h.call('setInputMode', { port: 0, sensorType: SensorType.SWITCH, sensorMode: 0 });
     h.fw.advance(50);

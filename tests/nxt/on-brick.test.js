@@ -1,0 +1,83 @@
+'use strict';
+// Issue 10's proof: a program compiled by the real nbc, uploaded with the system commands and run
+// by the emulated NXT's VM (nxt-bridge/emulator/vm/) ends as `evobot run` ends: the same counters
+// and the twin's end pose on the simulator's, for every example and seeded random programs, in
+// the mazes, the colour arena and on the line track. All on virtual brick time.
+const fs = require('fs');
+const path = require('path');
+const lang = require('../../lang');
+const { runEpisode } = require('../../sim/episode');
+const { randomProgram } = require('../../lang/testing/random-ast');
+const { generateNxc } = require('../../nxc/generate');
+const { compileNxc, findNbc } = require('../../nxc/compile-node');
+const { uploadFile, runOnBrick, readWhole } = require('../../nxt-bridge/on-brick');
+const { createVirtualBrick } = require('./support/virtual-brick');
+
+const EXAMPLES = path.join(__dirname, '../../examples');
+const example = (file) => lang.parse(fs.readFileSync(path.join(EXAMPLES, file), 'utf8'), { source: file });
+// The brick's `random` is its own generator, not the simulator's stream, and its colour sensor
+// reads where `colour-ahead?` looks (docs/nxt.md): the random programs are drawn without either.
+// They must drive and look, or they would test little.
+const sameOnBoth = (ast) => !/"type":"Random"|"name":"colour"/.test(JSON.stringify(ast));
+const drivesAndLooks = (ast) => /"name":"forward"/.test(JSON.stringify(ast)) && /obstacle-ahead\?|bumped\?|colour-ahead\?/.test(JSON.stringify(ast));
+function compilesForBrick(ast) {
+  try {
+    generateNxc(ast);
+    return true;
+  } catch (err) {
+    if (err.name !== 'NxcError') throw err;
+    return false; // recursion: the simulator's only
+  }
+}
+
+function randomPrograms(count, from) {
+  const out = [];
+  for (let seed = from; out.length < count; seed++) {
+    const ast = randomProgram(seed);
+    if (sameOnBoth(ast) && drivesAndLooks(ast) && compilesForBrick(ast)) out.push([seed, ast]);
+  }
+  return out;
+}
+const ARENA_OF = {
+  'maze1-solution.txt': 'maze1', 'maze2-solution.txt': 'maze2', 'maze3-solution.txt': 'maze3',
+  'line-follower.txt': 'line', 'listing-5-5.txt': 'colour', 'listing-5-7.txt': 'colour',
+  'subsumption-roamer.txt': 'colour', 'santa-fe-ant.txt': 'maze2',
+};
+const POSE_CM = 0.05;
+const HEADING_DEG = 0.05;
+const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
+
+const cases = [
+  ...fs.readdirSync(EXAMPLES).filter((f) => f.endsWith('.txt')).sort().map((f) => [f, example(f), ARENA_OF[f] || 'maze1', 300]),
+  ...randomPrograms(4, 1).map(([seed, ast], i) => [`randomProgram(${seed})`, ast, ['maze1', 'maze3', 'colour', 'line'][i], 100]),
+];
+
+const nbc = findNbc();
+const maybe = nbc.found ? describe : describe.skip;
+if (!nbc.found && process.env.CI) throw new Error('nbc is not installed: .ci/run must install the Debian package nbc');
+
+maybe('a program on the brick ends as `evobot run` ends', () => {
+  test('every example on its arena, and random programs (counters, end pose, uploaded bytes)', async () => {
+    const seen = [];
+    for (const [name, program, arena, steps] of cases) {
+      const brick = createVirtualBrick({ arena });
+      const sim = runEpisode({ program, arena, profile: brick.profile, steps });
+      const rxe = compileNxc(generateNxc(program, brick.profile, { steps, goal: 'marker' }));
+      await uploadFile(brick.link, 'evobot.rxe', rxe);
+      expect(Buffer.from(await readWhole(brick.link, 'evobot.rxe')).equals(rxe)).toBe(true);
+      const out = await runOnBrick(brick.link, 'evobot.rxe', { sleep: brick.sleep, pollMs: 100 });
+      const counters = (r) => [r.goalReached, r.steps, r.moves, r.turns, r.obstaclesDetected, r.bumps];
+      expect([name, arena, counters({ ...out, goalReached: out.goal === 1, obstaclesDetected: out.obstacles })])
+        .toEqual([name, arena, counters(sim)]);
+      const [x, y, heading] = sim.path[sim.path.length - 1];
+      const { pose } = brick.world;
+      expect([name, Math.hypot(pose.x - x, pose.y - y) < POSE_CM, angleDiff(pose.heading, heading) < HEADING_DEG]).toEqual([name, true, true]);
+      expect(brick.firmware.lastRun).toMatchObject({ fileName: 'evobot.rxe', status: 'stopped' });
+      seen.push(out);
+    }
+    // The comparison covers runs that reach the goal, bump, turn and see obstacles (it tests something).
+    expect(seen.some((r) => r.goal === 1)).toBe(true);
+    expect(seen.some((r) => r.bumps > 0)).toBe(true);
+    expect(seen.some((r) => r.obstacles > 0)).toBe(true);
+  }, 240000);
+});
