@@ -57,7 +57,7 @@ function startGenomes(grammar, programs, s) {
 
 /**
  * @param {Object} settings {grammar, fitness: spec or kind, workers, startPrograms, ...GA settings}
- * @param {{onProgress?, signal?, makePool?: function({workers, fitness}): Promise<pool>}} hooks
+ * @param {{onProgress?, signal?, makePool?: function({workers, fitness, terminals}): Promise<pool>}} hooks
  */
 async function evolve(settings, { onProgress, signal, makePool = createPool } = {}) {
   const grammar = resolveGrammar(settings.grammar);
@@ -65,7 +65,7 @@ async function evolve(settings, { onProgress, signal, makePool = createPool } = 
   const spec = resolveFitnessSpec(typeof settings.fitness === 'string' ? { kind: settings.fitness } : settings.fitness || {});
   const workers = resolveWorkers(settings.workers);
   const seedGenomes = startGenomes(grammar, settings.startPrograms, s);
-  const pool = await makePool({ workers, fitness: spec });
+  const pool = await makePool({ workers, fitness: spec, terminals: grammar.terminals });
   let result;
   try {
     result = await runSearch(grammar, s, { evaluate: (jobs) => pool.evaluate(jobs), onProgress, signal, seedGenomes });

@@ -9,6 +9,7 @@ const { codelength } = require('../sim/metrics');
 const { makeProfile } = require('../sim/profile');
 const { profileProblem } = require('../sim/profile-check');
 const { visitsKey } = require('./top');
+const { createTerminalTokens } = require('./terminal-tokens');
 const { SettingsError } = require('./errors');
 
 const KINDS = ['maze', 'codelength', 'food', 'custom'];
@@ -48,11 +49,34 @@ function resolveFitnessSpec(input) {
 }
 
 /**
- * @param {Object} spec resolved or partial fitness spec
- * @param {{loadModule?: function(string): Object}} glue loads a custom fitness module (Node: require)
- * @returns {function(string, {seed?}): {fitness, key, visits} | {invalid: string}}
+ * Phenotype → program: from the job's terminals when the grammar's terminal table was given
+ * (the tokenizer's work done once per terminal, not per program), else by parsing the text.
+ * Both give the same program (tests/evolver/terminal-tokens.test.js); a phenotype that does not
+ * parse is re-read as text, so its error names its real line and column.
  */
-function createFitness(input, { loadModule } = {}) {
+function createProgramReader(terminals) {
+  const joiner = terminals ? createTerminalTokens(terminals) : null;
+  return function read(phenotype, job) {
+    const tokens = joiner && job.terminals ? joiner.tokensOf(job.terminals) : null;
+    if (tokens) {
+      try {
+        return lang.parseTokens(tokens, { source: 'phenotype' });
+      } catch (err) {
+        if (!(err && err.userFacing)) throw err;
+      }
+    }
+    return lang.parse(phenotype, { source: 'phenotype' });
+  };
+}
+
+/**
+ * @param {Object} spec resolved or partial fitness spec
+ * @param {{loadModule?: function(string): Object, terminals?: string[]}} glue loadModule loads a
+ *   custom fitness module (Node: require); terminals: the grammar's terminal table, for jobs
+ *   that carry their derivation's terminals
+ * @returns {function(string, {seed?, terminals?}): {fitness, key, visits} | {invalid: string}}
+ */
+function createFitness(input, { loadModule, terminals } = {}) {
   const spec = resolveFitnessSpec(input);
   const profile = makeProfile(spec.profile);
   const score = spec.kind === 'custom' ? customScore(spec, loadModule) : SCORES[spec.kind];
@@ -63,11 +87,12 @@ function createFitness(input, { loadModule } = {}) {
       episodes.push({ arena, seed, run: createEvaluator({ arena, profile, steps: spec.steps, seed, omega: spec.omega }) });
     }
   }
+  const read = createProgramReader(terminals);
   return function evaluate(phenotype, job = {}) {
     let compiled;
     let program;
     try {
-      program = lang.parse(phenotype, { source: 'phenotype' });
+      program = read(phenotype, job);
       compiled = lang.compile(program);
     } catch (err) {
       if (err && err.userFacing) return { invalid: err.message };

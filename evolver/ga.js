@@ -17,9 +17,11 @@ const yieldToEventLoop = typeof setImmediate === 'function'
 
 const byFitness = (a, b) => (a.fitness === null ? (b.fitness === null ? 0 : 1) : b.fitness === null ? -1 : b.fitness - a.fitness);
 
+// An individual keeps its derivation's terminals until it is evaluated: the evaluator builds
+// the program from them instead of re-reading the phenotype's text.
 function makeIndividual(grammar, genome, s) {
-  const m = mapGenome(grammar, genome, { maxWraps: s.maxWraps, consumeUnit: s.consumeUnit });
-  return { genome, phenotype: m.phenotype, used: m.used, fitness: null };
+  const m = mapGenome(grammar, genome, { maxWraps: s.maxWraps, consumeUnit: s.consumeUnit, withTerminals: true });
+  return { genome, phenotype: m.phenotype, used: m.used, fitness: null, terminals: m.valid ? m.terminals : null };
 }
 
 /**
@@ -30,12 +32,14 @@ async function evaluatePopulation(individuals, ctx, generation) {
   const jobs = [];
   const waiting = new Map();
   individuals.forEach((ind, index) => {
+    const terminals = ind.terminals;
+    ind.terminals = null;
     if (ind.phenotype === null) return;
     const known = ctx.cache ? ctx.cache.get(ind.phenotype) : undefined;
     if (known !== undefined) { ind.fitness = known; return; }
     if (waiting.has(ind.phenotype)) { waiting.get(ind.phenotype).push(ind); return; }
     waiting.set(ind.phenotype, [ind]);
-    jobs.push({ phenotype: ind.phenotype, seed: deriveSeed(ctx.seed, ctx.run, generation, index) });
+    jobs.push({ phenotype: ind.phenotype, seed: deriveSeed(ctx.seed, ctx.run, generation, index), terminals });
   });
   if (jobs.length === 0) return;
   const results = await ctx.evaluate(jobs, { run: ctx.run, generation });

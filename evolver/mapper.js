@@ -11,21 +11,28 @@ const MAX_EXPANSIONS = 20000;
 /**
  * @param {import('./grammar').Grammar} grammar
  * @param {ArrayLike<number>} genome non-negative integer codons
- * @param {{maxWraps?: number, consumeUnit?: boolean}} options
- * @returns {{valid: boolean, phenotype: string|null, used: number}} used = codons read (may
- *   exceed the genome's length when wrapping); an invalid mapping has phenotype null.
+ * @param {{maxWraps?: number, consumeUnit?: boolean, withTerminals?: boolean}} options
+ *   withTerminals: also list the derivation's terminals (indices into grammar.terminals, in
+ *   order), so the evolver can assemble the program's tokens without re-reading the text
+ * @returns {{valid: boolean, phenotype: string|null, used: number, terminals?: number[]}} used =
+ *   codons read (may exceed the genome's length when wrapping); an invalid mapping has phenotype null.
  */
-function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false } = {}) {
+function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false, withTerminals = false } = {}) {
   const { rules, terminals } = grammar;
   const length = genome.length;
   const limit = length * (maxWraps + 1);
   const stack = [0];
+  const derived = withTerminals ? [] : null;
   let out = '';
   let used = 0;
   let expansions = 0;
   while (stack.length) {
     const sym = stack.pop();
-    if (sym < 0) { out += terminals[~sym]; continue; }
+    if (sym < 0) {
+      out += terminals[~sym];
+      if (derived) derived.push(~sym);
+      continue;
+    }
     if (++expansions > MAX_EXPANSIONS) return { valid: false, phenotype: null, used };
     const alts = rules[sym].alts;
     let alt;
@@ -38,7 +45,7 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false } = {}) 
     }
     for (let k = alt.length - 1; k >= 0; k--) stack.push(alt[k]);
   }
-  return { valid: true, phenotype: out, used };
+  return derived ? { valid: true, phenotype: out, used, terminals: derived } : { valid: true, phenotype: out, used };
 }
 
 /** Cuts a bit string into codons of `codonBits` bits (the last one may be shorter): jGE's genome form. */

@@ -17,8 +17,8 @@ function spawnThread() {
 }
 
 /** createPool with worker_threads; custom fitness modules are loaded with require. */
-function createNodePool({ workers = 0, fitness }) {
-  return createPool({ workers, fitness, spawn: spawnThread, loadModule: (file) => require(path.resolve(file)) });
+function createNodePool({ workers = 0, fitness, terminals }) {
+  return createPool({ workers, fitness, terminals, spawn: spawnThread, loadModule: (file) => require(path.resolve(file)) });
 }
 
 module.exports = { createNodePool };

@@ -12,9 +12,9 @@ function userError(message, userFacing) {
   return err;
 }
 
-function createLocalPool(fitness, loadModule) {
+function createLocalPool(fitness, terminals, loadModule) {
   const handle = createWorkerCore({ loadModule });
-  const ready = handle({ type: 'init', fitness });
+  const ready = handle({ type: 'init', fitness, terminals });
   if (ready.type === 'error') throw userError(ready.message, ready.userFacing);
   return {
     size: 0,
@@ -45,21 +45,22 @@ function connect(channel) {
     channel.post(msg);
   });
   return {
-    init: (fitness) => request({ type: 'init', id: 0, fitness }, 0),
+    init: (fitness, terminals) => request({ type: 'init', id: 0, fitness, terminals }, 0),
     evaluate: (jobs) => { const id = nextId++; return request({ type: 'evaluate', id, jobs }, id).then((m) => m.results); },
     terminate: () => channel.terminate(),
   };
 }
 
 /**
- * @param {{workers?: number, fitness: Object, spawn?: function(): Object, loadModule?: function}} options
+ * @param {{workers?: number, fitness: Object, terminals?: string[], spawn?: function(): Object, loadModule?: function}} options
+ *   terminals: the grammar's terminal table, for jobs that carry their derivation's terminals
  */
-async function createPool({ workers = 0, fitness, spawn, loadModule }) {
-  if (!workers) return createLocalPool(fitness, loadModule);
+async function createPool({ workers = 0, fitness, terminals, spawn, loadModule }) {
+  if (!workers) return createLocalPool(fitness, terminals, loadModule);
   if (typeof spawn !== 'function') throw new Error('createPool: workers > 0 needs a spawn() for this platform');
   const members = Array.from({ length: workers }, () => connect(spawn()));
   try {
-    await Promise.all(members.map((m) => m.init(fitness)));
+    await Promise.all(members.map((m) => m.init(fitness, terminals)));
   } catch (err) {
     await Promise.all(members.map((m) => m.terminate()));
     throw err;

@@ -1,8 +1,9 @@
 'use strict';
 // The message protocol of an evaluation worker, shared by the worker_threads glue
 // (worker-node.js) and the Web Worker glue (worker-web.js):
-//   {type:'init', id, fitness: spec}         → {type:'ready', id}
-//   {type:'evaluate', id, jobs:[{phenotype}]} → {type:'results', id, results:[{fitness, key} | {invalid}]}
+//   {type:'init', id, fitness: spec, terminals?: grammar.terminals}  → {type:'ready', id}
+//   {type:'evaluate', id, jobs:[{phenotype, seed, terminals?}]}    → {type:'results', id, results:[{fitness, key} | {invalid}]}
+// A job's `terminals` (its derivation's terminal indices) let the worker skip re-reading the text.
 //   any failure                              → {type:'error', id, message, userFacing}
 const { createFitness } = require('./fitness');
 
@@ -16,7 +17,7 @@ function createWorkerCore({ loadModule } = {}) {
   return function handle(msg) {
     try {
       if (msg.type === 'init') {
-        evaluate = createFitness(msg.fitness, { loadModule });
+        evaluate = createFitness(msg.fitness, { loadModule, terminals: msg.terminals });
         return { type: 'ready', id: msg.id };
       }
       if (msg.type === 'evaluate') {

@@ -1,7 +1,7 @@
 'use strict';
 // The behaviour language: parse text to the AST, print it back, compile it, run it.
 // See docs/language.md for the AST and the machine contract.
-const { parse } = require('./parser');
+const { parse, parseTokens } = require('./parser');
 const { print, printExpr } = require('./printer');
 const { compile } = require('./compiler');
 const { createMachine, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP } = require('./machine');
@@ -9,5 +9,5 @@ const { LangError } = require('./errors');
 const { disassemble } = require('./disassemble');
 
 module.exports = {
-  parse, print, printExpr, compile, createMachine, disassemble, LangError, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP,
+  parse, parseTokens, print, printExpr, compile, createMachine, disassemble, LangError, MAX_CALL_DEPTH, MAX_CALLS_PER_STEP,
 };

@@ -24,9 +24,9 @@ function plural(n, word) {
 }
 
 class Parser {
-  constructor(text, source) {
+  constructor(tokens, source) {
     this.source = source;
-    this.tokens = tokenize(text, source);
+    this.tokens = tokens;
     this.pos = 0;
     this.procedures = this.collectProcedures();
     this.lastStatement = null;
@@ -433,7 +433,16 @@ class Parser {
 /** Parses behaviour-language text; throws LangError (userFacing) with line, col and expected. */
 function parse(text, { source } = {}) {
   if (typeof text !== 'string') throw new TypeError('parse(text): text must be a string');
-  return new Parser(text, source).parseProgram();
+  return new Parser(tokenize(text, source), source).parseProgram();
 }
 
-module.exports = { parse };
+/**
+ * Parses a token list that `tokenize` would give for some text (ending with an 'eof' token),
+ * e.g. one the evolver assembled from its grammar's pre-tokenized terminals. The tokens are
+ * only read (each word's meaning is remembered on it), so a list may share token objects.
+ */
+function parseTokens(tokens, { source } = {}) {
+  return new Parser(tokens, source).parseProgram();
+}
+
+module.exports = { parse, parseTokens };

@@ -147,4 +147,4 @@ function wordToken(raw, line, col, fail) {
   return { type: 'word', text: raw, word: canonicalWord(raw), meaning: undefined, line, col }; // meaning: filled in by the parser
 }
 
-module.exports = { tokenize };
+module.exports = { tokenize, isSpace };
