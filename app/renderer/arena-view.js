@@ -1,9 +1,10 @@
 'use strict';
 // The arena canvas: sized to its stage, crisp on high-density screens, redrawn from the
 // replay's current frame through the shared drawScene (the same picture `evobot run --png` makes).
-const { drawScene } = require('../../sim/draw');
+const { drawScene, drawLegend } = require('../../sim/draw');
 
 const MAX_CSS_WIDTH = 720;
+const LEGEND_CSS_HEIGHT = 50;
 
 function extentOf(arena) {
   return { width: arena.width, height: arena.height };
@@ -28,23 +29,46 @@ function visitsUpTo(arena, result, step) {
 }
 
 /**
- * @param {{canvas, stage, devicePixelRatio?: number, maxHeight?: () => number}} options
+ * @param {{canvas, stage, devicePixelRatio?: number, maxHeight?: () => number,
+ *          legend?: {canvas: HTMLCanvasElement, words: () => Object}}} options
  *   maxHeight: the tallest the picture may be (css px), so tall arenas leave the controls visible
+ *   legend: a canvas under the picture for the heatmap's legend (never over the arena, where it
+ *     would hide a start or a goal), with its words in the UI language
  */
-function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () => Infinity }) {
+function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () => Infinity, legend = null }) {
   const ctx = canvas.getContext('2d');
   let scene = null;
+  let shownLegend = false;
+
+  const legendShown = () => Boolean(legend && scene && scene.show.legend && scene.show.heatmap);
 
   function fit() {
     if (!scene) return;
+    shownLegend = legendShown();
+    const legendHeight = shownLegend ? LEGEND_CSS_HEIGHT : 0;
     const { width, height } = extentOf(scene.arena);
-    const available = Math.min(MAX_CSS_WIDTH, stage.clientWidth - 8 || MAX_CSS_WIDTH, maxHeight() * (width / height));
+    const available = Math.min(MAX_CSS_WIDTH, stage.clientWidth - 8 || MAX_CSS_WIDTH, (maxHeight() - legendHeight) * (width / height));
     const cssWidth = Math.max(160, Math.floor(available));
     const cssHeight = Math.round(cssWidth * (height / width));
     canvas.style.width = `${cssWidth}px`;
     canvas.style.height = `${cssHeight}px`;
     canvas.width = Math.round(cssWidth * devicePixelRatio);
     canvas.height = Math.round(cssHeight * devicePixelRatio);
+    if (!legend) return;
+    legend.canvas.hidden = !shownLegend;
+    legend.canvas.style.width = `${cssWidth}px`;
+    legend.canvas.style.height = `${LEGEND_CSS_HEIGHT}px`;
+    legend.canvas.width = canvas.width;
+    legend.canvas.height = Math.round(LEGEND_CSS_HEIGHT * devicePixelRatio);
+  }
+
+  function drawLegendStrip(maxCount) {
+    const strip = legend.canvas.getContext('2d');
+    strip.setTransform(1, 0, 0, 1, 0, 0);
+    strip.clearRect(0, 0, legend.canvas.width, legend.canvas.height);
+    const inset = 4 * devicePixelRatio;
+    const box = { x: inset, y: inset, width: legend.canvas.width - 2 * inset, height: legend.canvas.height - 3 * inset }; // room for the tick labels under the bar
+    drawLegend(strip, box, { maxCount, words: legend.words(), emptyScale: true });
   }
 
   function draw() {
@@ -59,13 +83,14 @@ function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () =
       frame = replay.episode.frames[replay.index];
       result = replay.finished ? full : { ...full, visits: visitsUpTo(arena, full, frame.step) };
     }
-    drawScene(ctx, { arena, profile, result, frame, pixelRatio: devicePixelRatio, show: { ...show, robot: true } });
+    const { maxCount } = drawScene(ctx, { arena, profile, result, frame, pixelRatio: devicePixelRatio, show: { ...show, robot: true } });
+    if (shownLegend) drawLegendStrip(maxCount);
   }
 
   return {
     /** @param {{arena, profile, show, replay}} next  replay: {episode, index, finished} */
     show(next) {
-      const resized = !scene || scene.arena !== next.arena;
+      const resized = !scene || scene.arena !== next.arena || (legend && Boolean(next.show.legend && next.show.heatmap) !== shownLegend);
       scene = next;
       if (resized) fit();
       draw();
@@ -74,7 +99,21 @@ function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () =
       fit();
       draw();
     },
-    toBlob: () => new Promise((resolve) => canvas.toBlob(resolve, 'image/png')),
+    /** The picture as shown: the arena, and under it the legend when it is shown. */
+    toBlob() {
+      let picture = canvas;
+      if (shownLegend) {
+        picture = canvas.ownerDocument.createElement('canvas');
+        picture.width = canvas.width;
+        picture.height = canvas.height + legend.canvas.height;
+        const out = picture.getContext('2d');
+        out.fillStyle = '#ffffff';
+        out.fillRect(0, 0, picture.width, picture.height);
+        out.drawImage(canvas, 0, 0);
+        out.drawImage(legend.canvas, 0, canvas.height);
+      }
+      return new Promise((resolve) => picture.toBlob(resolve, 'image/png'));
+    },
   };
 }
 

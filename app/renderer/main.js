@@ -63,6 +63,7 @@ function startApp() {
   const arenaStage = document.querySelector('.arena-stage');
   const arenaView = createArenaView({ canvas: $('arena-canvas'), stage: arenaStage, devicePixelRatio: window.devicePixelRatio || 1,
     maxHeight: () => arenaStage.clientHeight - 8, // the stage takes the room the controls leave (styles.css)
+    legend: { canvas: $('arena-legend'), words: () => ({ visitsLog: t('legendVisitsLog'), visitsLinear: t('legendVisitsLinear'), none: t('legendNone') }) },
   });
   // Controls that wrap or a counter more change the stage's room without a window resize.
   if (typeof ResizeObserver === 'function') new ResizeObserver(() => arenaView.refit()).observe(arenaStage);

@@ -6,6 +6,8 @@ const { fontOf } = require('./shapes');
 const { cellsOf } = require('./arena-layer');
 
 const TEXT = '#1b1b1b';
+// The legend's words; the IDE passes them in the UI language.
+const ENGLISH_WORDS = Object.freeze({ visitsLog: 'Visits per cell (log scale)', visitsLinear: 'Visits per cell (linear scale)', none: 'none' });
 
 /** The smallest of 1, 2, 5, 10, 20, 50 … that cuts `span` into at most `parts` parts. */
 function niceStep(span, parts) {
@@ -73,14 +75,14 @@ function drawColourBar(ctx, x, y, width, height) {
 }
 
 /** The "not visited" swatch, the colour bar and its ticks, from box.x over `width` px. */
-function drawScaleSection(ctx, box, width, fontPx, { maxCount, scale }) {
+function drawScaleSection(ctx, box, width, fontPx, { maxCount, scale, words }) {
   const barLeft = box.x + fontPx * 5.5;
   const barWidth = width - (barLeft - box.x) - fontPx;
   const barTop = box.y + fontPx * 1.6;
   const barHeight = fontPx * 1.2;
   ctx.fillStyle = TEXT;
   ctx.font = fontOf(fontPx, 'bold');
-  ctx.fillText(`Visits per cell (${scale === 'log' ? 'log scale' : 'linear scale'})`, box.x, box.y + fontPx);
+  ctx.fillText(scale === 'log' ? words.visitsLog : words.visitsLinear, box.x, box.y + fontPx);
   ctx.fillStyle = '#ffffff';
   ctx.fillRect(box.x, barTop, fontPx * 1.6, barHeight);
   ctx.strokeStyle = TEXT;
@@ -88,7 +90,7 @@ function drawScaleSection(ctx, box, width, fontPx, { maxCount, scale }) {
   ctx.strokeRect(box.x + 0.5, barTop + 0.5, fontPx * 1.6 - 1, barHeight - 1);
   ctx.fillStyle = TEXT;
   ctx.font = fontOf(fontPx * 0.9);
-  ctx.fillText('none', box.x + fontPx * 1.9, barTop + barHeight * 0.8);
+  ctx.fillText(words.none, box.x + fontPx * 1.9, barTop + barHeight * 0.8);
   drawColourBar(ctx, barLeft, barTop, barWidth, barHeight);
   ctx.fillStyle = TEXT;
   ctx.textAlign = 'center';
@@ -121,14 +123,15 @@ function drawCounters(ctx, counters, left, top, width, fontPx) {
 
 /**
  * Draws the legend into box {x, y, width, height} (canvas px): the colour scale when there are
- * visits (`maxCount` > 0 labels its top) and the `counters`, a list of [label, value], on the right.
+ * visits (`maxCount` > 0 labels its top; `emptyScale` draws it unlabelled before any run) and the
+ * `counters`, a list of [label, value], on the right. `words` are its texts (English by default).
  */
-function drawLegend(ctx, box, { maxCount, scale = 'log', counters = [] }) {
+function drawLegend(ctx, box, { maxCount, scale = 'log', counters = [], words = ENGLISH_WORDS, emptyScale = false }) {
   const fontPx = Math.max(10, box.height / 4.2); // the box's height sets the text size
   const countersWidth = counters.length > 0 ? Math.min(box.width * 0.45, fontPx * 24) : 0;
   ctx.save();
   ctx.textBaseline = 'alphabetic';
-  if (maxCount > 0) drawScaleSection(ctx, box, box.width - countersWidth, fontPx, { maxCount, scale });
+  if (maxCount > 0 || emptyScale) drawScaleSection(ctx, box, box.width - countersWidth, fontPx, { maxCount, scale, words: { ...ENGLISH_WORDS, ...words } });
   // Without a colour scale the counters move to the left edge, where the eye starts reading.
   const countersLeft = maxCount > 0 ? box.x + box.width - countersWidth : box.x;
   if (counters.length > 0) drawCounters(ctx, counters, countersLeft, box.y, countersWidth, fontPx);

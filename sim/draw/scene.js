@@ -2,15 +2,15 @@
 // drawScene: the whole arena picture onto any Canvas2D context (a browser canvas or
 // @napi-rs/canvas). It only calls methods of the context it is given: no DOM, no Node.
 // Layers, bottom to top: floor and colour regions, heatmap, walls and grid cells, trail, robot,
-// sensors, legend — so the heatmap tints the floor but never hides a wall, and the trail stays on top.
+// sensors — so the heatmap tints the floor but never hides a wall, and the trail stays on top.
+// The legend is never drawn over the arena (it would hide a start or a goal): callers put
+// drawLegend in a strip of its own beside the picture (the IDE's view, `evobot run --png`).
 const { DEFAULT_PROFILE } = require('../profile');
-const { drawFloor, drawStructure, cellsOf } = require('./arena-layer');
+const { drawFloor, drawStructure } = require('./arena-layer');
 const { drawHeatmap } = require('./heatmap-layer');
 const { drawTrail } = require('./trail-layer');
 const { drawRobot } = require('./robot-layer');
 const { drawSensors } = require('./sensors-layer');
-const { drawLegend } = require('./legend');
-const { traceRoundedRect } = require('./shapes');
 const { arenaExtent, createTransform, fitTransform } = require('./transform');
 const { pathUpTo, currentPose, visitedCells } = require('./poses');
 
@@ -28,49 +28,6 @@ function clipToArena(ctx, arena, transform) {
   ctx.beginPath();
   ctx.rect(corner.x, corner.y, transform.toCanvasLength(extent.width), transform.toCanvasLength(extent.height));
   ctx.clip();
-}
-
-/** The goal's bounding box in canvas px (a shape, or the grid's `G` cells), or null. */
-function goalBox(arena, transform) {
-  let points = cellsOf(arena, 'G').flatMap(([col, row]) => [[col, row], [col + 1, row + 1]]);
-  if (arena.goal?.shape === 'rect') points = [[arena.goal.x, arena.goal.y], [arena.goal.x + arena.goal.w, arena.goal.y + arena.goal.h]];
-  else if (arena.goal?.shape === 'polygon') points = arena.goal.points;
-  if (points.length === 0) return null;
-  const canvas = points.map(([x, y]) => transform.worldToCanvas(x, y));
-  const xs = canvas.map((p) => p.x);
-  const ys = canvas.map((p) => p.y);
-  return { x0: Math.min(...xs), y0: Math.min(...ys), x1: Math.max(...xs), y1: Math.max(...ys) };
-}
-
-/** The card's place: the bottom right, unless the goal is there; then another corner. */
-function legendCardBox(arena, transform, width, height) {
-  const extent = arenaExtent(arena);
-  const inset = transform.px(14); // clear of the boundary wall
-  const topLeft = transform.worldToCanvas(0, 0);
-  const bottomRight = transform.worldToCanvas(extent.width, extent.height);
-  const goal = goalBox(arena, transform);
-  const candidates = [
-    { x: bottomRight.x - width - inset, y: bottomRight.y - height - inset },
-    { x: topLeft.x + inset, y: bottomRight.y - height - inset },
-    { x: bottomRight.x - width - inset, y: topLeft.y + inset },
-    { x: topLeft.x + inset, y: topLeft.y + inset },
-  ];
-  const clear = (c) => !goal || c.x > goal.x1 || c.x + width < goal.x0 || c.y > goal.y1 || c.y + height < goal.y0;
-  const place = candidates.find(clear) || candidates[0];
-  return { ...place, width, height };
-}
-
-/** A legend on a white card in a corner of the arena, for views without a margin of their own. */
-function drawLegendCard(ctx, arena, transform, maxCount, heatmapScale) {
-  const px = transform.px;
-  const width = Math.min(transform.toCanvasLength(arenaExtent(arena).width) - px(16), px(420));
-  const box = legendCardBox(arena, transform, width, px(58));
-  ctx.save();
-  traceRoundedRect(ctx, box.x - px(6), box.y - px(4), box.width + px(12), box.height + px(8), px(6));
-  ctx.fillStyle = 'rgba(255, 255, 255, 0.88)';
-  ctx.fill();
-  ctx.restore();
-  drawLegend(ctx, box, { maxCount, scale: heatmapScale });
 }
 
 /**
@@ -96,7 +53,6 @@ function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show 
   if (layers.robot && pose) drawRobot(ctx, arena, profile, pose, transform);
   if (layers.sensors && frame && pose) drawSensors(ctx, arena, profile, pose, frame, transform);
   ctx.restore();
-  if (layers.legend && layers.heatmap && result?.visits) drawLegendCard(ctx, arena, transform, maxCount, heatmapScale);
   return { transform, maxCount };
 }
 

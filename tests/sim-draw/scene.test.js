@@ -91,13 +91,12 @@ describe('drawScene: heatmap', () => {
     expect(near(probe(52, 5), TABLE.green)).toBe(true);
   });
 
-  test('the legend card keeps clear of the goal', () => {
-    const { ctx } = makeCanvas(400, 200);
-    drawScene(ctx, { arena: testArena(), result: { visits }, scale: SCALE, show: { ...NO_ROBOT, legend: true } });
-    expect(near(pixelAt(ctx, 84 * SCALE, 34 * SCALE), TABLE.yellow)).toBe(true);
-    const bar = [];
-    for (let x = 100; x < 380; x += 4) bar.push(pixelAt(ctx, x, 40));
-    expect(bar.some((p) => near(p, heatmapColour(0.5), 12))).toBe(true); // its colour bar, top right
+  test('the legend is never painted over the arena (it has a strip of its own)', () => {
+    const withLegend = makeCanvas(400, 200).ctx;
+    const without = makeCanvas(400, 200).ctx;
+    drawScene(withLegend, { arena: testArena(), result: { visits }, scale: SCALE, show: { ...NO_ROBOT, legend: true } });
+    drawScene(without, { arena: testArena(), result: { visits }, scale: SCALE, show: { ...NO_ROBOT, legend: false } });
+    expect(Buffer.from(withLegend.getImageData(0, 0, 400, 200).data).equals(Buffer.from(without.getImageData(0, 0, 400, 200).data))).toBe(true);
   });
 
   test('show.heatmap false leaves the floor bare', () => {
