@@ -1,10 +1,10 @@
 'use strict';
-// `evobot nxt <list|info|run|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
+// `evobot nxt <list|info|run|upload|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
 const { parseArgs, formatUsage, UsageError } = require('../args');
 const { arenaArg, programArg } = require('../inputs');
 const { MAX_STEPS } = require('../../sim/limits');
 
-const summary = 'LEGO NXT: list, info, run a program tethered, drive, emulate a brick on a pty';
+const summary = 'LEGO NXT: list, info, run a program tethered or on the brick, upload, drive, emulate a brick on a pty';
 
 const TARGET = {
   port: { type: 'string', arg: 'path', help: 'the serial port (e.g. /dev/rfcomm0, or an emulator\'s pty)' },
@@ -28,6 +28,20 @@ const RUN_OPTIONS = {
   'goal-colour': { type: 'string', default: 'yellow', help: 'with --goal colour: the goal region\'s colour' },
   poll: { type: 'integer', default: 10, min: 1, help: 'ms between two status polls while a move runs' },
   'send-spacing': { type: 'integer', default: 5, min: 0, help: 'least ms between two commands sent' },
+  'on-brick': { type: 'boolean', default: false, help: 'upload the program (compiled by nbc) and run it on the brick, no cable in the loop' },
+  'on-brick-poll': { type: 'integer', default: 200, min: 1, help: 'with --on-brick: ms between two "still running?" polls' },
+  rxe: { type: 'string', arg: 'F.rxe', help: 'with --on-brick: run this executable instead of compiling --program' },
+  'file-name': { type: 'string', arg: 'name.rxe', help: 'with --on-brick: the program\'s file name on the brick' },
+  ...JSON_OPTION,
+};
+const UPLOAD_OPTIONS = {
+  ...TARGET,
+  program: RUN_OPTIONS.program,
+  rxe: { type: 'string', arg: 'F.rxe', help: 'upload this executable (instead of compiling --program with nbc)' },
+  steps: { type: 'integer', default: 300, min: 1, max: MAX_STEPS, help: 'with --program: how many steps the program runs' },
+  goal: RUN_OPTIONS.goal,
+  'goal-colour': RUN_OPTIONS['goal-colour'],
+  'file-name': { type: 'string', arg: 'name.rxe', help: 'the file name on the brick (default: the program\'s, 15 characters at most)' },
   ...JSON_OPTION,
 };
 const DRIVE_OPTIONS = { ...TARGET, ...JSON_OPTION };
@@ -44,7 +58,7 @@ const EMULATE_OPTIONS = {
   battery: { type: 'integer', default: 7800, min: 0, max: 65535, help: 'battery millivolts it reports' },
   seed: { type: 'integer', default: 0, help: 'picks the start pose and the noise' },
 };
-const SUBCOMMANDS = { list, info, run: runProgram, drive, emulate };
+const SUBCOMMANDS = { list, info, run: runProgram, upload, drive, emulate };
 
 function userError(message) {
   return Object.assign(new Error(message), { userFacing: true });
@@ -119,19 +133,36 @@ const degrees = (h) => ((Math.round(h) % 360) + 360) % 360;
 
 function outcomeText(o) {
   return [
-    `steps      ${o.steps}${o.stopped ? ' (stopped)' : ''}`,
-    `goal       ${o.goalReached ? 'reached' : 'not reached'}`,
-    `moves      ${o.moves}`,
-    `turns      ${o.turns}`,
-    `obstacles  ${o.obstaclesDetected} steps with an obstacle detected`,
-    `bumps      ${o.bumps}`,
-    `fitness    maze ${o.fitness.maze}`,
+    ...require('../nxt-programs').counterLines(o),
     `pose       x ${o.pose.x.toFixed(1)} cm, y ${o.pose.y.toFixed(1)} cm, heading ${degrees(o.pose.heading)}° (odometry)`,
   ].join('\n') + '\n';
 }
 
+async function withLink(options, fn) {
+  const { connect } = require('../../nxt-bridge/connect-node');
+  const { link } = await connect(targetOf(options), { sendSpacingMs: options['send-spacing'] || 0, replyTimeoutMs: options.timeout });
+  try {
+    return await fn(link);
+  } finally {
+    if (!link.closed) await link.close('done');
+  }
+}
+
+async function upload(argv, io) {
+  const { options } = parseArgs(argv, UPLOAD_OPTIONS);
+  const programs = require('../nxt-programs');
+  const done = await withLink(options, (link) => programs.upload(link, options, io, readProgram));
+  io.stdout(options.json ? `${JSON.stringify(done)}\n` : `${done.fileName}: ${done.bytes} bytes written and verified; ${done.freeFlash} bytes of flash free\n`);
+  return 0;
+}
+
 async function runProgram(argv, io) {
   const { options } = parseArgs(argv, RUN_OPTIONS);
+  if (options['on-brick']) {
+    const programs = require('../nxt-programs');
+    return withLink(options, (link) => programs.runUploaded(link, options, io, readProgram));
+  }
+  if (options.rxe || options['file-name']) throw new UsageError('--rxe and --file-name only apply with --on-brick');
   if (!options.program) throw new UsageError('--program <file> is required');
   const program = await readProgram(options.program, io);
   const robotOptions = { goal: options.goal, goalColour: options['goal-colour'], pollMs: options.poll };
@@ -264,7 +295,8 @@ async function emulate(argv, io) {
 const SUBCOMMAND_USAGE = [
   ['list [--bluetooth] [--json]', 'serial ports and emulators, with the names of the bricks that answer; Bluetooth devices nearby', LIST_OPTIONS],
   ['info --port P|--name N|--address A [options]', 'name, firmware, battery, free flash', INFO_OPTIONS],
-  ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal', RUN_OPTIONS],
+  ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal; --on-brick: upload it and run it on the brick', RUN_OPTIONS],
+  ['upload --port P|--name N --program F | --rxe F.rxe [options]', 'compile (nbc) and write a program to the brick, verified by reading it back', UPLOAD_OPTIONS],
   ['drive --port P|--name N [options]', 'keyboard driving (or Table 3.1 commands on stdin)', DRIVE_OPTIONS],
   ['emulate [options]', 'an emulated NXT on a pty, until Ctrl-C', EMULATE_OPTIONS],
 ];
@@ -278,7 +310,7 @@ async function run(argv, io) {
     return 0;
   }
   if (!SUBCOMMANDS[sub]) {
-    throw new UsageError(`${sub ? `unknown subcommand '${sub}'` : 'a subcommand is needed'}: list, info, run, drive or emulate`);
+    throw new UsageError(`${sub ? `unknown subcommand '${sub}'` : 'a subcommand is needed'}: list, info, run, upload, drive or emulate`);
   }
   return SUBCOMMANDS[sub](rest, io);
 }

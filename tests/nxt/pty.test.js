@@ -165,6 +165,29 @@ withPty('the evobot nxt CLI', () => {
     expect(fs.existsSync(info.path)).toBe(false); // the emulator removed its links
   }, 240000);
 
+  // Issue 10: the same run with the program on the brick: uploaded, started, its result file read.
+  const nbcFound = require('../../nxc/compile-node').findNbc().found;
+  (nbcFound ? test : test.skip)('nxt upload + nxt run --on-brick: the Maze III solution runs on the emulated VM with evobot run\'s counters', async () => {
+    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '100']);
+    const program = path.join(ROOT, 'examples/maze3-solution.txt');
+    try {
+      const uploaded = await evobot(['nxt', 'upload', '--port', info.path, '--program', program, '--goal', 'marker', '--json']);
+      expect(uploaded.code).toBe(0);
+      expect(JSON.parse(uploaded.stdout)).toMatchObject({ fileName: 'maze3-solution.rxe' });
+      const [onBrick, simulated] = await Promise.all([
+        evobot(['nxt', 'run', '--port', info.path, '--program', program, '--on-brick', '--on-brick-poll', '50', '--json', '--timeout', '10000']),
+        evobot(['run', '--arena', 'maze3', '--program', program, '--json']),
+      ]);
+      expect(onBrick.stderr).toBe('');
+      expect(onBrick.code).toBe(0);
+      const fields = ({ goalReached, steps, maxSteps, moves, turns, obstaclesDetected, bumps, fitness }) =>
+        ({ goalReached, steps, maxSteps, moves, turns, obstaclesDetected, bumps, maze: fitness.maze });
+      expect(fields(JSON.parse(onBrick.stdout))).toEqual(fields(JSON.parse(simulated.stdout)));
+    } finally {
+      await stopCli(child);
+    }
+  }, 240000);
+
   async function playMazeIII(info) {
     expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
