@@ -67,9 +67,18 @@ function createArenaEditorModel(arena, { validate }) {
     get canRedo() { return future.length > 0; },
     snapPoint,
 
-    /** Adds a rectangle dragged from one corner to the other (snapped); a zero-size one is ignored. */
+    /**
+     * Adds a rectangle dragged from one corner to the other (snapped); a zero-size one is ignored.
+     * A wall dragged along a straight line is a thin wall, one grid cell thick.
+     */
     addRect(layer, from, to, colour) {
       const rect = normalisedRect(snapPoint(from), snapPoint(to));
+      if (layer === 'walls' && (rect.w === 0) !== (rect.h === 0)) {
+        const across = rect.w === 0 ? ['x', 'w', doc.width] : ['y', 'h', doc.height];
+        const [at, size, limit] = across;
+        rect[size] = Math.min(grid(), limit);
+        rect[at] = Math.min(rect[at], limit - rect[size]); // a line on the far edge grows inwards
+      }
       if (rect.w === 0 || rect.h === 0) return null;
       const shape = { shape: 'rect', ...rect, ...(colour ? { colour } : {}) };
       commit(() => {

@@ -78,4 +78,35 @@ describeInBrowser('small screens in every language', () => {
     expect(errors).toEqual([]);
     await page.close();
   });
+
+  test('the arena editor fits the dialog at 1024×768, and a straight-line wall drag draws a thin wall', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await page.locator('#btn-arena-pick').click();
+    await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
+    await page.getByRole('button', { name: 'Edit arena' }).click();
+    const canvas = page.locator('.editor-canvas');
+    await canvas.waitFor();
+    const fits = await page.evaluate(() => {
+      const body = document.querySelector('#dialog .body');
+      const box = document.querySelector('.editor-canvas').getBoundingClientRect();
+      const frame = body.getBoundingClientRect();
+      return { scrolls: body.scrollHeight > body.clientHeight, inside: box.top >= frame.top && box.bottom <= frame.bottom };
+    });
+    expect(fits).toEqual({ scrolls: false, inside: true });
+    // A drag along a straight line, left to right: one thin wall, one grid cell thick.
+    const box = await canvas.boundingBox();
+    const y = box.y + box.height * 0.3;
+    await page.mouse.move(box.x + box.width * 0.3, y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.7, y, { steps: 6 });
+    await page.mouse.up();
+    await page.getByRole('button', { name: 'Use this arena' }).click();
+    const { walls, cellSize } = await page.evaluate(() => window.evobotStudio.doc.project.arena.custom);
+    expect(walls).toHaveLength(1);
+    expect(walls[0].h).toBe(cellSize);
+    expect(walls[0].w).toBeGreaterThan(cellSize * 5);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
 });
