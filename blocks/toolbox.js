@@ -7,7 +7,7 @@ const { shadowInputs } = require('./shadows');
 const { PRIMITIVE_BLOCKS, STRUCTURE_BLOCKS } = require('./words');
 const { searchBlockTypes } = require('./search');
 
-const LEVELS = ['beginner', 'expert'];
+const { LEVELS } = require('./levels');
 
 // The beginner's handful: drive, turn, look ahead, decide, repeat.
 const BEGINNER_BLOCKS = new Set([

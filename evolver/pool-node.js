@@ -1,12 +1,12 @@
 'use strict';
 // Node glue for the worker pool: evaluation workers are worker_threads running worker-node.js.
 const path = require('path');
-const { Worker } = require('worker_threads');
 const { createPool } = require('./pool');
 
 const WORKER_FILE = path.join(__dirname, 'worker-node.js');
 
 function spawnThread() {
+  const { Worker } = require('worker_threads'); // loaded only when a search asks for workers
   const worker = new Worker(WORKER_FILE);
   return {
     post: (msg) => worker.postMessage(msg),

@@ -8,10 +8,9 @@ const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, readable, prepareOutDir, writeResults } = require('../../evolver/files-node');
-const { sampleGrammar, sampleProblems } = require('../../evolver/grammar-sample');
 const { SHARED_OPTIONS, withHelp } = require('../evolver-options');
 const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
-const { LEVELS } = require('../../blocks/toolbox');
+const { LEVELS } = require('../../blocks/levels');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 const synopsis = 'evobot evolve (--grammar <file|name> | --toolbox beginner|expert) --arena <name|file>[,...] --fitness maze|codelength|food|custom [options]';
@@ -55,6 +54,7 @@ function contractView(result) {
 
 /** Why no program was found: the grammar derives none the language accepts, or the search was too short. */
 function nothingValid(grammar, grammarName, evaluations) {
+  const { sampleGrammar, sampleProblems } = require('../../evolver/grammar-sample'); // only when a search found nothing
   const found = `no valid program was found in ${evaluations} evaluations with grammar '${grammarName}'`;
   const sample = sampleGrammar(grammar);
   if (sample.parsed > 0) return `${found} (try more generations or a larger population)`;
