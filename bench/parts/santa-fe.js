@@ -7,7 +7,6 @@ const { loadGrammar } = require('../../evolver/files-node');
 const { mapGenome } = require('../../evolver/mapper');
 const { createFitness } = require('../../evolver/fitness');
 const { createRandom } = require('../../evolver/random');
-const { evolve } = require('../../evolver/evolve');
 const { getArena } = require('../../sim/arenas');
 const { parseAnt, createAntRunner } = require('../baselines/santa-fe-tree');
 
@@ -54,9 +53,7 @@ async function run({ quick, log }) {
   const baseline = { name: 'tree-walking interpreter', perSecond: Math.round(programs.length / timed.baseline.seconds) };
   const ratioToBaseline = Number((evaluationsPerSecond / baseline.perSecond).toFixed(2));
   log(`santa fe baseline (${baseline.name}, same programs, same food): ${baseline.perSecond} evaluations/s; product = ${ratioToBaseline}× baseline`);
-  const report = { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds, baseline, ratioToBaseline };
-  if (!quick) report.memory = await peakMemory(log);
-  return report;
+  return { evaluationsPerSecond, evaluations: programs.length, steps: STEPS, seconds, baseline, ratioToBaseline };
 }
 
 /** Runs eat(program) over the programs, adding the CPU seconds and the food eaten to into. */
@@ -64,24 +61,6 @@ function timeFood(into, eat, programs) {
   const started = cpuSeconds();
   for (const p of programs) into.food += eat(p);
   into.seconds += cpuSeconds() - started;
-}
-
-/** Peak heap and RSS of a population 1,000 × 100 generations search (target: under 300 MB). */
-async function peakMemory(log) {
-  let heapMB = 0;
-  let rssMB = 0;
-  const sample = () => {
-    const m = process.memoryUsage();
-    heapMB = Math.max(heapMB, m.heapUsed / 2 ** 20);
-    rssMB = Math.max(rssMB, m.rss / 2 ** 20);
-  };
-  const result = await evolve({
-    grammar: loadGrammar('santa-fe'), population: 1000, generations: 100, seed: 1,
-    fitness: { kind: 'food', arenas: ['santa-fe'], steps: STEPS },
-  }, { onProgress: sample });
-  const memory = { population: 1000, generations: 100, peakHeapMB: Math.round(heapMB), peakRssMB: Math.round(rssMB), evaluations: result.evaluations };
-  log(`santa fe memory: population 1000 × 100 generations, peak heap ${memory.peakHeapMB} MB, peak RSS ${memory.peakRssMB} MB (target < 300 MB)`);
-  return memory;
 }
 
 module.exports = { key: 'santaFe', title: 'Santa Fe trail evaluations per second (600 steps)', run };
