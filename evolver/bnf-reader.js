@@ -7,7 +7,8 @@
 // `GE_RANGE:N` as a whole alternative means `0 | 1 | ... | N-1`; `\n`, `\t` are escapes.
 const { GrammarError } = require('./errors');
 
-const NONTERMINAL = /<[^>|\s]+>/y;
+// A name holds no '<': otherwise each '<' of a run of them would scan the rest of the text (quadratic).
+const NONTERMINAL = /<[^<>|\s]+>/y;
 const RULE_ARROW = /[ \t\r\n]*::=/y;
 const GE_RANGE = /^GE_RANGE:(\S*)$/;
 // GE_RANGE expands to one alternative per number: this many in all keeps a grammar's tables small
@@ -64,7 +65,7 @@ function tokenize(text, source) {
       }
       // `<x` with no `>` is a non-terminal left open, not text ('<' before a digit or a space stays
       // literal, as in a comparison); quoting it is how to mean the text.
-      const open = /^<([A-Za-z][^>|\s]*)/.exec(text.slice(i, i + 200));
+      const open = /^<([A-Za-z][^<>|\s]*)/.exec(text.slice(i, i + 200));
       if (open) {
         throw new GrammarError(`expected '>' to close the non-terminal <${open[1]} (to mean the text, quote it: '<${open[1]}')`,
           { source, ...at });

@@ -18,6 +18,8 @@ class Compiler {
     this.code = [];
     this.numbers = [];
     this.strings = [];
+    // value → index in numbers / strings: a lookup per constant, not a scan (100,000 `set` lines).
+    this.interned = new Map([[this.numbers, new Map()], [this.strings, new Map()]]);
     this.nodes = [];
     this.actions = []; // frozen {name, arg, node} for actions with a fixed argument
     this.dynamicActions = []; // {name, node}: the machine owns one mutable copy of each
@@ -45,8 +47,12 @@ class Compiler {
   grow(n) { this.depth += n; this.maxDepth = Math.max(this.maxDepth, this.depth); }
 
   intern(list, value) {
-    let i = list.indexOf(value);
-    if (i < 0) i = list.push(value) - 1;
+    const index = this.interned.get(list);
+    let i = index.get(value);
+    if (i === undefined) {
+      i = list.push(value) - 1;
+      index.set(value, i);
+    }
     return i;
   }
 
@@ -61,7 +67,8 @@ class Compiler {
   // ---- storage ----
 
   variable(name) {
-    if (this.scope && this.scope.params.includes(name)) return -1 - this.scope.params.indexOf(name);
+    const param = this.scope ? this.scope.paramSlots.get(name) : undefined;
+    if (param !== undefined) return -1 - param;
     if (!this.globals.has(name)) this.globals.set(name, this.globalSlots++);
     return this.globals.get(name);
   }
@@ -100,7 +107,7 @@ class Compiler {
   }
 
   compileProcedure(proc) {
-    this.scope = { params: proc.params, slots: proc.params.length, marks: 0 };
+    this.scope = { params: proc.params, paramSlots: new Map(proc.params.map((p, i) => [p, i])), slots: proc.params.length, marks: 0 };
     const entry = this.here();
     this.statements(proc.body);
     this.emit(OP.RET);

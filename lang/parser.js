@@ -84,10 +84,12 @@ class Parser {
         throw this.fail(nameToken, `procedure '${name}' is already defined at line ${first.line}, col ${first.col}`, 'a new procedure name');
       }
       const params = [];
+      const seen = new Set(); // a Set, not params.includes: 40,000 parameters must not cost 40,000²
       for (let j = i + 2; this.tokens[j].type === 'var'; j++) {
         const param = this.tokens[j].word;
-        if (params.includes(param)) throw this.fail(this.tokens[j], `procedure '${name}' has two parameters named :${param}`, 'a new parameter name');
+        if (seen.has(param)) throw this.fail(this.tokens[j], `procedure '${name}' has two parameters named :${param}`, 'a new parameter name');
         params.push(param);
+        seen.add(param);
       }
       procedures.set(name, { name, params, loc: this.loc(this.tokens[i]) });
     }

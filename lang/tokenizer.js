@@ -35,6 +35,7 @@ function tokenize(text, source) {
   let line = 1;
   let lineStart = 0;
   const fail = (detail, col, expected) => new LangError(detail, { line, col, expected, source });
+  const prefixedWordEnd = createPrefixedWords(text);
 
   while (i < text.length) {
     const code = text.charCodeAt(i);
@@ -74,7 +75,7 @@ function tokenize(text, source) {
       throw fail(`unexpected character '${ch}'`, col, 'a word, a number, an operator or a bracket');
     }
     const start = i;
-    i = startsNumber(text, i) ? numberEnd(text, i) : prefixedWordEnd(text, i, wordEnd(text, i));
+    i = startsNumber(text, i) ? numberEnd(text, i) : prefixedWordEnd(i);
     tokens.push(wordToken(text.slice(start, i), line, col, fail));
   }
   tokens.push({ type: 'eof', text: 'end of program', line, col: i - lineStart + 1 });
@@ -83,11 +84,27 @@ function tokenize(text, source) {
 
 // Terminals joined without a space (ROBOT::FORWARDROBOT::LEFT, from a grammar that leaves the
 // space out) are two words: a word ends where another ROBOT:: prefix begins.
-const INNER_PREFIX = /[^:]robot::/i;
+// A run of word characters is scanned once, with all its cuts: re-scanning the rest of the run for
+// each of its words would be quadratic in a long run (a megabyte of ROBOT::FORWARD without spaces).
+const INNER_PREFIX = /[^:]robot::/gi;
 
-function prefixedWordEnd(text, start, end) {
-  const cut = text.slice(start, end).search(INNER_PREFIX);
-  return cut < 0 ? end : start + cut + 1;
+function createPrefixedWords(text) {
+  let runEnd = -1;
+  let cuts = [];
+  let next = 0;
+  /** Where the word starting at `start` ends. */
+  return function prefixedWordEnd(start) {
+    if (start >= runEnd) {
+      runEnd = wordEnd(text, start);
+      cuts = [];
+      next = 0;
+      const run = text.slice(start, runEnd);
+      INNER_PREFIX.lastIndex = 0;
+      for (let m = INNER_PREFIX.exec(run); m; m = INNER_PREFIX.exec(run)) cuts.push(start + m.index + 1);
+    }
+    while (next < cuts.length && cuts[next] <= start) next++;
+    return next < cuts.length ? cuts[next] : runEnd;
+  };
 }
 
 const WORD_RUN = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]*/uy;

@@ -44,8 +44,13 @@ function editDistance(a, b) {
   return previous[b.length];
 }
 
+// Hints are for typed words: a longer one gets none, so a hint costs at most 64² per known word
+// (1,000 procedure names of a thousand letters each would otherwise take seconds).
+const MAX_HINT_LENGTH = 64;
+
 /** The known word closest to `word`, or null when nothing is close enough to be a likely typo. */
 function closestWord(word, known) {
+  if (word.length > MAX_HINT_LENGTH) return null;
   const allowed = Math.max(1, Math.floor(word.length / 3));
   let best = null;
   let bestDistance = allowed + 1;
