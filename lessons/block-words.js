@@ -4,10 +4,15 @@
 const { toolboxBlockTypes, wordForBlockType } = require('../blocks');
 
 const wordsOfType = (type) => [].concat(wordForBlockType(type) ?? []);
-// Helpers that only hold a value or a name: offered whenever the blocks that take them are.
 const isPlaceholder = (word) => /^<.+>$/.test(word) || word.startsWith(':');
-const ALWAYS = new Set(['evobot_program', 'math_number', 'evobot_colour_pick', 'logic_boolean']);
-const COMES_WITH = { variables_get: 'set', procedures_callnoreturn: 'to' };
+// Helpers that hold a value or a name come with the blocks that take them.
+const COMES_WITH = {
+  evobot_colour_pick: ['colour-ahead?', 'colour', 'set', '='],
+  logic_boolean: ['if', 'ifelse', 'while', 'and', 'or', 'not', 'set'],
+  math_number: ['repeat', 'wait', 'set', 'random', '+', '-', '*', '/', '<', '>', '=', '<=', '>=', '!='],
+  variables_get: ['set'],
+  procedures_callnoreturn: ['to'],
+};
 
 let known = null;
 /** Every word a block stands for, in toolbox order. */
@@ -19,8 +24,14 @@ function blockWords() {
 /** The toolbox block types that a list of allowed words offers (value helpers and the program block included). */
 function allowedBlockTypes(words) {
   const allowed = new Set(words);
-  return toolboxBlockTypes('expert').filter((type) => ALWAYS.has(type)
-    || (COMES_WITH[type] ? allowed.has(COMES_WITH[type]) : wordsOfType(type).some((w) => allowed.has(w))));
+  return toolboxBlockTypes('expert').filter((type) => type === 'evobot_program'
+    || (COMES_WITH[type] ? COMES_WITH[type].some((w) => allowed.has(w)) : wordsOfType(type).some((w) => allowed.has(w))));
 }
 
-module.exports = { blockWords, allowedBlockTypes };
+/** The words of the blocks a toolbox level offers (a challenge that allows "the whole toolbox"). */
+function levelWords(level) {
+  const words = new Set(toolboxBlockTypes(level).flatMap(wordsOfType));
+  return blockWords().filter((w) => words.has(w));
+}
+
+module.exports = { blockWords, allowedBlockTypes, levelWords };

@@ -301,10 +301,30 @@ function parseAnyDocument(text, file) {
   });
 }
 
+/** A normalised setting back as file fields (the inverse of validateSetting, defaults left out). */
+function settingDocument(setting) {
+  const out = { arena: setting.arena.custom || setting.arena.name, steps: setting.steps, seed: setting.seed };
+  if (setting.blocks) out.blocks = [...setting.blocks];
+  if (setting.program) out.program = setting.program;
+  if (setting.workspace) out.workspace = setting.workspace;
+  if (setting.locked) out.locked = true;
+  if (Object.keys(setting.profile).length) out.profile = setting.profile;
+  return out;
+}
+
+/** A normalised challenge back as a challenge file's document (a hand-in carries it). */
+function challengeDocument(challenge) {
+  return {
+    format: 'evobot-challenge', version: VERSION, title: challenge.title, goal: challenge.goal,
+    ...(challenge.author ? { author: challenge.author } : {}),
+    start: settingDocument(challenge.start), success: challenge.success, stars: challenge.stars,
+  };
+}
+
 /** A text in a language, falling back to English. */
 const textIn = (text, language) => (text ? text[language] || text.en : '');
 
 module.exports = {
   LessonError, validateLesson, validateChallenge, validateHandIn, validateSetting: (value, file = 'setting') => validateSetting(checkerFor(file), value, '', file),
-  parseDocument, parseAnyDocument, textIn, LANGUAGES, VERSION,
+  parseDocument, parseAnyDocument, challengeDocument, textIn, LANGUAGES, VERSION,
 };

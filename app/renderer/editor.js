@@ -8,6 +8,8 @@ const {
 } = require('../../blocks');
 const { carryComments } = require('../../blocks/carry-comments');
 
+const { restrictToolbox } = require('./lessons/toolbox-filter');
+
 const MEDIA_PATH = 'dist/media/';
 
 /**
@@ -19,6 +21,8 @@ function createEditor({ Blockly, container, onChange }) {
   let settings = { level: 'beginner', language: 'en', highContrast: false };
   // The toolbox filter being typed: a level or language switch rebuilds the toolbox with it.
   let toolboxQuery = '';
+  // A lesson's or challenge's blocks (types): while set, the toolbox offers only these, whatever the level.
+  let allowedTypes = null;
   // The workspace as last reported or loaded: Blockly also fires change events for its own
   // loads and re-renders, so an edit is a change of this serialized form.
   let lastJson = '';
@@ -81,12 +85,16 @@ function createEditor({ Blockly, container, onChange }) {
     setLanguage(language) {
       settings = { ...settings, language };
       quietly(() => switchLanguage(Blockly, workspace, language, { level: settings.level }));
-      if (toolboxQuery) api.filterToolbox(toolboxQuery);
+      if (toolboxQuery || allowedTypes) api.filterToolbox(toolboxQuery);
     },
     setLevel(level) {
       settings = { ...settings, level };
-      if (toolboxQuery) api.filterToolbox(toolboxQuery);
-      else workspace.updateToolbox(toolbox({ level, locale: settings.language }));
+      api.filterToolbox(toolboxQuery);
+    },
+    /** Offers only these block types (a lesson's or challenge's), or the level's toolbox again (null). */
+    setAllowedBlocks(types) {
+      allowedTypes = types ? new Set(types) : null;
+      api.filterToolbox(toolboxQuery);
     },
     /** Switches the blocks' theme live (blocks/theme.js). */
     setHighContrast(highContrast) {
@@ -97,6 +105,10 @@ function createEditor({ Blockly, container, onChange }) {
     /** Shows only the level's blocks that match `query` in the toolbox; '' puts the whole toolbox back. */
     filterToolbox(query) {
       toolboxQuery = query.trim();
+      if (allowedTypes) {
+        workspace.updateToolbox(restrictToolbox(toolbox({ level: 'expert', locale: settings.language, search: toolboxQuery }), allowedTypes));
+        return;
+      }
       searchToolbox(workspace, toolboxQuery, { level: settings.level, locale: settings.language });
     },
     /**

@@ -28,6 +28,8 @@ const { createFileActions } = require('./file-actions');
 const { createArenaActions } = require('./arena-actions');
 const { mountEvolvePanel } = require('./evolve/mount');
 const { mountRobotPanel } = require('./robot/mount');
+const { mountLessons } = require('./lessons/mount');
+const { createChallenges } = require('./lessons/challenges');
 
 const $ = (id) => document.getElementById(id);
 
@@ -42,6 +44,7 @@ function startApp() {
   // The document being edited, apart from the blocks (which live in the editor).
   const doc = { project: newProject({ title: t('untitled'), arena: 'colour' }) };
   const currentArena = () => doc.project.arena.custom || getArena(doc.project.arena.name);
+  let lessons = null; // the lesson panel (app/renderer/lessons/), made once the editor exists
 
   function toast(message, isError = false) {
     const box = $('toast');
@@ -82,6 +85,17 @@ function startApp() {
     const goal = player.finished && player.episode.result.goalReached;
     message.className = `arena-message${goal ? ' goal' : ''}`;
     message.textContent = goal ? t('goalReachedMsg') : (player.finished ? t('finishedMsg', { steps: player.episode.result.steps }) : '');
+    // Each Run that reaches the end is one try for the lesson (a redraw of the end is not).
+    if (player.finished && player.endings !== renderArena.endings && lessons) lessons.runFinished(lessonRun(player.episode.result));
+    renderArena.endings = player.endings;
+  }
+
+  /** A finished run as the lesson checks read it (lessons/checks.js). */
+  function lessonRun(result, { onRobot = false } = {}) {
+    return {
+      result, program: completeProgram({ quiet: true }), onRobot, profile: doc.project.profile,
+      arena: currentArena(), sensorOffsetCm: makeProfile(doc.project.profile).sensorOffsetCm,
+    };
   }
 
   function showRunError(text) {
@@ -339,7 +353,7 @@ function startApp() {
   });
 
   loadProject(doc.project);
-  fileActions.recover();
+  const recovering = Promise.resolve(fileActions.recover());
 
   // The robot panel (app/renderer/robot/, docs/robot-panel.md): Connect opens it; Play on robot runs the workspace's program.
   const robot = mountRobotPanel({
@@ -350,11 +364,30 @@ function startApp() {
       doc.project = { ...doc.project, profile };
       programChanged();
     },
+    onPlayed: (outcome) => lessons.runFinished(lessonRun(outcome, { onRobot: !outcome.stopped })),
   });
   $('language-select').addEventListener('change', () => robot.relabel());
 
+  // Lessons and challenges (docs/lessons.md): the Lessons button, the step panel over the blocks, the welcome.
+  const challenges = createChallenges({
+    dialogs, i18n, toast, snapshot, program: () => completeProgram({ quiet: true }), level: () => editor.settings.level,
+    openChallenge: () => (lessons.panel.view && lessons.panel.view.kind === 'challenge' ? lessons.panel.view.challenge : null),
+  });
+  lessons = mountLessons({
+    Blockly, i18n, dialogs, storage: localStorage, editor, button: $('btn-lessons'), container: $('blocks-region'), challenges,
+    // A lesson's or challenge's project replaces the open one; unsaved work outside a lesson is asked about first.
+    openProject: async (project) => {
+      if (!lessons.panel.view && session.state.dirty && !(await dialogs.confirm(t('discardTitle'), t('discardText'), t('discardOk')))) return false;
+      loadProject(project);
+      session.replace(snapshot());
+      return true;
+    },
+  });
+  $('language-select').addEventListener('change', () => lessons.relabel());
+  recovering.then(() => lessons.welcome());
+
   // A handle for tests and for curious teachers in the developer console.
-  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel, robotPanel: robot.panel };
+  window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel, robotPanel: robot.panel, lessons };
 }
 
 startApp();

@@ -26,13 +26,17 @@ function createPlayer({ onChange = () => {} } = {}) {
   let state = 'empty';
   let speed = 3;
   let credit = 0; // fractional frames owed at slow speeds
+  let endings = 0; // how many times a replay reached its end (each Run that finishes is one)
 
   const lastIndex = () => (episode ? episode.frames.length - 1 : -1);
   const changed = () => onChange(api);
 
   function moveTo(next) {
     index = Math.min(next, lastIndex());
-    if (index >= lastIndex()) state = 'finished';
+    if (index >= lastIndex() && state !== 'finished') {
+      state = 'finished';
+      endings += 1;
+    }
     changed();
   }
 
@@ -43,6 +47,8 @@ function createPlayer({ onChange = () => {} } = {}) {
     get speed() { return speed; },
     get frame() { return episode && index >= 0 ? episode.frames[index] : null; },
     get finished() { return state === 'finished'; },
+    /** Counts the replays that reached the end: a new count is a Run (or stepping) that finished. */
+    get endings() { return endings; },
 
     /** @param {{frames: object[], result: object}} next */
     load(next) {

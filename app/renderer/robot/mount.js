@@ -13,10 +13,11 @@ const { createCalibration } = require('./calibration');
 /**
  * @param {{host, i18n, button: HTMLElement, container: HTMLElement, arenaCanvas: HTMLCanvasElement,
  *   program: () => object|null, setting: () => {arena, profile, steps, seed},
- *   saveProfile: (overrides: object) => void}} deps  saveProfile: the project's new robot profile overrides
+ *   saveProfile: (overrides: object) => void, onPlayed?: (outcome: object) => void}} deps  saveProfile: the project's
+ *   new robot profile overrides; onPlayed: each finished Play on robot (the lesson checks read it)
  * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened
  */
-function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting, saveProfile }) {
+function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting, saveProfile, onPlayed }) {
   const doc = container.ownerDocument;
   const words = createRobotWords(i18n);
   const root = doc.createElement('section');
@@ -44,7 +45,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     },
   });
   const panel = createRobotPanel({
-    root, host, t: words.t, ghost, program, print, setting,
+    root, host, t: words.t, ghost, program, print, setting, onPlayed,
     onButtons: (s) => {
       connected = s.connected;
       calibration.refresh(s.busy);

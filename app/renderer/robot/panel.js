@@ -23,8 +23,9 @@ const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
  * @param {(ast: object) => string} deps.print AST → program text
  * @param {() => {arena, profile, steps, seed}} deps.setting the project's arena, profile overrides and run settings
  * @param {(s: {busy: boolean, connected: boolean}) => void} [deps.onButtons] after the buttons were enabled or disabled (the calibration's follow)
+ * @param {(outcome: object) => void} [deps.onPlayed] after each play that ended with an outcome
  */
-function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, onButtons = () => {} }) {
+function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {} }) {
   const $ = (id) => root.querySelector(`#${id}`);
   const doc = root.ownerDocument;
   const series = createSeries(120);
@@ -295,6 +296,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     try {
       const outcome = await host.call('robot.play', { program: print(ast), steps, seed });
       showOutcome(outcome, await simulated);
+      onPlayed(outcome);
       log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
     } catch (err) {
       $('rb-play-message').textContent = err.code === 'goal-at-start' ? t('rbGoalAtStart') : t('rbRunFailed', { message: err.message });

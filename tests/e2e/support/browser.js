@@ -59,13 +59,26 @@ function stopChild(child, signal = 'SIGTERM') {
   });
 }
 
+// The welcome screen of a first start (docs/lessons.md) is a modal dialog: pages start as if it had
+// been seen, unless a test asks for it with newPage({welcome: true}) / newContext({welcome: true}).
+function markWelcomed() {
+  if (!localStorage.getItem('evobot.lessons')) localStorage.setItem('evobot.lessons', JSON.stringify({ welcomed: true }));
+}
+
 async function launchBrowser() {
   const { chromium } = require('playwright-core');
-  return chromium.launch({
+  const browser = await chromium.launch({
     executablePath: CHROMIUM,
     headless: true,
     args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
   });
+  const newContext = browser.newContext.bind(browser); // newPage makes its context through this too
+  browser.newContext = async ({ welcome = false, ...options } = {}) => {
+    const context = await newContext(options);
+    if (!welcome) await context.addInitScript(markWelcomed);
+    return context;
+  };
+  return browser;
 }
 
 function tempProjectsDir() {
@@ -73,8 +86,8 @@ function tempProjectsDir() {
 }
 
 /** A new page on the app, with its console errors collected (a test can assert there are none). */
-async function openApp(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+async function openApp(browser, url, { welcome = false, viewport = { width: 1400, height: 900 } } = {}) {
+  const page = await browser.newPage({ viewport, welcome });
   page.setDefaultTimeout(10000);
   const errors = [];
   page.on('pageerror', (err) => errors.push(err.message));

@@ -19,6 +19,21 @@ describe('replay player', () => {
     expect(player.index).toBe(2);
   });
 
+  test('endings counts each replay that reaches the end, not each redraw of it (a lesson try per Run)', () => {
+    const player = createPlayer();
+    player.load(episode(3));
+    player.setSpeed(SPEEDS.length - 1); // all at once
+    player.play();
+    player.tick();
+    expect([player.state, player.endings]).toEqual(['finished', 1]);
+    player.tick();
+    player.step();
+    expect(player.endings).toBe(1);
+    player.play(); // Run again from the end: a new try
+    player.tick();
+    expect([player.state, player.endings]).toEqual(['finished', 2]);
+  });
+
   test('normal speed shows one frame per tick; slow motion waits several ticks', () => {
     const player = createPlayer();
     player.load(episode(10));
