@@ -10,6 +10,8 @@ const { closestWord } = require('./words');
 const COMPARISONS = new Set(['<', '>', '=', '<=', '>=', '!=']);
 // Deeper nesting than this is surely a mistake, and would otherwise overflow the JS stack.
 const MAX_NESTING = 200;
+
+const startsLikeAName = (word) => word[0] !== '-';
 const ARG_WORDS = { degrees: 'a number of degrees', ms: 'a number of milliseconds', colour: 'a colour (a name like green or a NetLogo number like 55)' };
 
 function describe(token) {
@@ -66,6 +68,11 @@ class Parser {
     return this.fail(token, `expected ${what}, found ${describe(token)}`, what);
   }
 
+  // `_0` and `—` spell '-0' and '-': printed canonically they would read as a number or an operator.
+  badName(token, what) {
+    return this.fail(token, `'${token.text}' can't be the name of ${what}: a name starts with a letter (this one reads as '${token.word}')`, 'a name that starts with a letter');
+  }
+
   // ---- procedures (pre-scan: names and parameter counts) ----
 
   collectProcedures() {
@@ -79,6 +86,7 @@ class Parser {
       if (clash) {
         throw this.fail(nameToken, `'${nameToken.text}' is a built-in ${clash.kind === 'keyword' ? 'word' : clash.kind}; pick another name for the procedure`, 'a procedure name');
       }
+      if (!startsLikeAName(name)) throw this.badName(nameToken, 'a procedure');
       if (procedures.has(name)) {
         const first = procedures.get(name).loc;
         throw this.fail(nameToken, `procedure '${name}' is already defined at line ${first.line}, col ${first.col}`, 'a new procedure name');
@@ -295,6 +303,7 @@ class Parser {
     if (builtIn(nameToken.word)) {
       throw this.fail(nameToken, `'${nameToken.text}' is a built-in word and can't be a variable name`, 'a variable name');
     }
+    if (!startsLikeAName(nameToken.word)) throw this.badName(nameToken, 'a variable');
     this.advance();
     if (!this.startsExpression(this.peek())) throw this.expected(this.peek(), `a value for ${nameToken.word}`);
     return { type: 'Set', name: nameToken.word, value: this.parseExpression(), loc: this.loc(token) };

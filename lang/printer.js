@@ -11,7 +11,7 @@ const NOT_LEVEL = 3;
 const PRIMARY_LEVEL = 7;
 
 function formatNumber(value) {
-  return String(value);
+  return Object.is(value, -0) ? '-0' : String(value); // String(-0) is '0'
 }
 
 /** Text of an expression placed where operators below `min` would need parentheses. */

@@ -5,7 +5,8 @@
 const { LangError } = require('./errors');
 const { canonicalWord } = require('./words');
 
-const WORD_CHAR = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]/u;
+// Combining marks (\p{M}) belong to the word they follow: 'İ' lower-cases to 'i' + U+0307.
+const WORD_CHAR = /[\p{L}\p{M}\p{N}_\-?:.\u2010-\u2015\u2212]/u;
 const NUMBER = /^(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?$/i;
 const TWO_CHAR_OPS = new Set(['<=', '>=', '!=', '<>']);
 const ONE_CHAR_OPS = new Set(['+', '-', '*', '/', '<', '>', '=']);
@@ -107,7 +108,7 @@ function createPrefixedWords(text) {
   };
 }
 
-const WORD_RUN = /[\p{L}\p{N}_\-?:.\u2010-\u2015\u2212]*/uy;
+const WORD_RUN = /[\p{L}\p{M}\p{N}_\-?:.\u2010-\u2015\u2212]*/uy;
 
 function wordEnd(text, i) {
   WORD_RUN.lastIndex = i + 1;
@@ -152,7 +153,10 @@ function wordToken(raw, line, col, fail) {
     if (!NUMBER.test(unsigned)) {
       throw fail(`'${raw}' is not a number`, col, 'a number such as 90, 9.9 or -5');
     }
-    return { type: 'number', text: raw, value: Number(raw), line, col };
+    const value = Number(raw);
+    // 1e999 would be Infinity, which no text can write back: the printer's round trip needs finite numbers.
+    if (!Number.isFinite(value)) throw fail(`'${raw}' is too large a number`, col, 'a number below 1e308');
+    return { type: 'number', text: raw, value, line, col };
   }
   if (raw[0] === ':') {
     const name = canonicalWord(raw.slice(1));
