@@ -9,6 +9,9 @@ const WORDS = {
   ENOTDIR: 'a part of the path is not a folder',
   ENAMETOOLONG: 'the path is too long',
   ELOOP: 'too many symbolic links in the path',
+  ENOSPC: 'the disk is full',
+  EDQUOT: 'the disk quota is used up',
+  EROFS: 'the folder is read-only',
 };
 
 function fileProblem(err) {

@@ -2,21 +2,42 @@
 // The projects folder: project files, the recent-files list and the autosave slot.
 // Node only (the host side of both shells). The store never parses projects; it guards the
 // files themselves: a save names the content hash it started from, and a file that changed
-// (or was damaged) since then is not overwritten unless the user said so.
+// (or was damaged) since then is not overwritten unless the user said so. Saves of one file are
+// serialised, so two tabs saving at once cannot both pass the check and one lose its edit; the
+// recent list is a convenience, so failing to write it never fails a save or an open.
 const fs = require('fs/promises');
 const path = require('path');
 const { HostError } = require('./validate');
-const { writeFileAtomic, contentHash, readTextOrNull } = require('./atomic-file');
+const { writeFileAtomic, sweepTempFiles, contentHash, readTextOrNull } = require('./atomic-file');
+const { fileProblem } = require('../../lang/file-problem');
 
 const RECENT_FILE = '.evobot-recent.json';
 const AUTOSAVE_FILE = '.evobot-autosave.json';
 const MAX_RECENT = 10;
 
+/** Runs tasks one after another per key (a file name): each waits for the one before it. */
+function createKeyedQueue() {
+  const tails = new Map();
+  return function serially(key, task) {
+    const run = (tails.get(key) || Promise.resolve()).then(task, task);
+    const tail = run.catch(() => {});
+    tails.set(key, tail);
+    tail.then(() => { if (tails.get(key) === tail) tails.delete(key); });
+    return run;
+  };
+}
+
 function createProjectStore(root) {
   const fileOf = (name) => path.join(root, name);
+  const serially = createKeyedQueue();
+  let swept = false;
 
   async function ensureRoot() {
     await fs.mkdir(root, { recursive: true });
+    if (!swept) {
+      swept = true;
+      await sweepTempFiles(root); // left by a save that was killed (kill -9, power cut)
+    }
   }
 
   async function list() {
@@ -45,15 +66,22 @@ function createProjectStore(root) {
    */
   async function write(name, text, baseHash, overwrite) {
     await ensureRoot();
-    const current = await readTextOrNull(fileOf(name));
-    if (current !== null && !overwrite && contentHash(current) !== baseHash) {
-      throw new HostError(
-        baseHash === null
-          ? `A project called '${name}' already exists.`
-          : `'${name}' was changed outside this window since you opened it.`,
-        'conflict');
-    }
-    await writeFileAtomic(fileOf(name), text);
+    // The check and the rename as one step per file: no other save of it can come between.
+    await serially(name, async () => {
+      const current = await readTextOrNull(fileOf(name));
+      if (current !== null && !overwrite && contentHash(current) !== baseHash) {
+        throw new HostError(
+          baseHash === null
+            ? `A project called '${name}' already exists.`
+            : `'${name}' was changed outside this window since you opened it.`,
+          'conflict');
+      }
+      try {
+        await writeFileAtomic(fileOf(name), text);
+      } catch (err) {
+        throw new HostError(`'${name}' could not be saved: ${fileProblem(err)}. The file on disk is as it was.`, 'save-failed');
+      }
+    });
     await touchRecent(name);
     return { name, hash: contentHash(text) };
   }
@@ -69,9 +97,12 @@ function createProjectStore(root) {
     }
   }
 
-  async function touchRecent(name) {
-    const names = [name, ...(await readRecent()).filter((n) => n !== name)].slice(0, MAX_RECENT);
-    await writeFileAtomic(fileOf(RECENT_FILE), JSON.stringify(names));
+  /** Puts a name first in the recent list; a list that cannot be written (a read-only folder, a full disk) stays as it was. */
+  function touchRecent(name) {
+    return serially(RECENT_FILE, async () => {
+      const names = [name, ...(await readRecent()).filter((n) => n !== name)].slice(0, MAX_RECENT);
+      await writeFileAtomic(fileOf(RECENT_FILE), JSON.stringify(names));
+    }).catch(() => {});
   }
 
   async function recent() {

@@ -75,7 +75,7 @@ describe('host handler table', () => {
     ['projects.read', { name: '.hidden.evobot' }, "'name' must be a file name ending in .evobot"],
     ['projects.read', { name: 'a.txt' }, "'name' must be a file name ending in .evobot"],
     ['projects.read', {}, "projects.read: 'name' is missing"],
-    ['projects.write', { name: 'a.evobot', text: 1, baseHash: null }, "'text' must be a string"],
+    ['projects.write', { name: 'a.evobot', text: 1, baseHash: null }, "'text' must be a text of at most 8 MiB (in UTF-8)"],
     ['projects.write', { name: 'a.evobot', text: 'x', baseHash: 'nope' }, "'baseHash' must be a content hash"],
     ['projects.list', { extra: 1 }, "projects.list: unknown parameter 'extra'"],
     ['projects.list', [], 'projects.list: params must be an object'],
