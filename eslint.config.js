@@ -20,7 +20,7 @@ module.exports = [
     },
   },
   {
-    files: ['app/renderer/**/*.js', 'blocks/**/*.js', 'sim/draw/**/*.js'],
+    files: ['app/renderer/**/*.js', 'blocks/**/*.js', 'sim/draw/**/*.js', 'bench/ui.js'],
     languageOptions: { globals: { ...globals.browser, ...globals.node } },
   },
   {

@@ -104,4 +104,4 @@ async function screenshot(page, name) {
   return file;
 }
 
-module.exports = { describeInBrowser, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT };
+module.exports = { describeInBrowser, chromiumAvailable, CHROMIUM, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT };
