@@ -66,6 +66,14 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
     await page.locator('#btn-arena-pick').click();
     await page.getByRole('dialog').getByRole('button', { name: 'Maze I', exact: true }).click();
     await typeProgram(FOLLOWER);
+    // The teacher locks the if-else (its context menu), and hands the program out as the starter.
+    const box = await page.evaluate(() => {
+      const block = window.evobotStudio.editor.workspace.getAllBlocks(false).find((b) => b.type === 'evobot_ifelse');
+      const r = block.getSvgRoot().getBoundingClientRect();
+      return { x: r.left + 12, y: r.top + 12 };
+    });
+    await page.mouse.click(box.x, box.y, { button: 'right' });
+    await page.getByRole('menuitem', { name: 'Lock for evolution' }).click();
     await lessonsMenu('Make this a challenge…');
     const form = page.getByRole('dialog', { name: 'Make this a challenge' });
     await form.locator('#mc-title').fill('Out of Maze I');
@@ -76,10 +84,11 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
     await form.locator('#mc-two').fill('150');
     await form.locator('#mc-three').fill('80');
     await form.locator('#mc-no-bumps').check();
+    await form.locator('#mc-starter').check();
     files.challenge = await download(() => form.getByRole('button', { name: 'Save the challenge file' }).click());
     expect(path.basename(files.challenge)).toBe('out-of-maze-i.challenge.json');
     const challenge = validateChallenge(JSON.parse(fs.readFileSync(files.challenge, 'utf8')), files.challenge);
-    expect(challenge.start).toMatchObject({ arena: { name: 'maze1' }, steps: 300, blocks: ['ifelse', 'obstacle-ahead?', 'right', 'forward'], program: null });
+    expect(challenge.start).toMatchObject({ arena: { name: 'maze1' }, steps: 300, blocks: ['ifelse', 'obstacle-ahead?', 'right', 'forward'], program: `${FOLLOWER}\n` });
     expect(challenge.stars).toEqual({ two: [{ kind: 'steps', atMost: 150 }], three: [{ kind: 'steps', atMost: 80 }, { kind: 'bumps', atMost: 0 }] });
   });
 
@@ -93,6 +102,9 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
       expect(await page.locator('#lesson-panel #ls-text').textContent()).toBe('Find the yellow goal without bumping.');
       const starChecks = await page.locator('#lesson-panel .ls-stars li').allTextContents();
       expect(starChecks).toEqual(['○Use only the blocks in the toolbox', '○Reach the goal', '○Take at most 150 steps', '○Take at most 80 steps', '○Never bump into anything']);
+      // The teacher's starter, its locked block locked.
+      const locked = await page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(false).filter((b) => !b.isShadow()).map((b) => [b.type, b.isMovable()]).sort());
+      expect(locked).toEqual([['evobot_forward', false], ['evobot_ifelse', false], ['evobot_obstacle_ahead', false], ['evobot_program', true], ['evobot_right', false]]);
       const toolbox = await page.evaluate(() => window.evobotStudio.editor.workspace.options.languageTree.contents.flatMap((c) => c.contents || []).map((b) => b.type).sort());
       expect(toolbox).toEqual(['evobot_forward', 'evobot_ifelse', 'evobot_obstacle_ahead', 'evobot_program', 'evobot_right', 'evobot_right_by', 'logic_boolean']);
       await typeProgram(program);

@@ -7,7 +7,7 @@ const { builtInLessons } = require('../../../lessons/builtin');
 const { parseAnyDocument, textIn } = require('../../../lessons/format');
 const { evaluateChecks, gradeRun } = require('../../../lessons/checks');
 const { allowedBlockTypes } = require('../../../lessons/block-words');
-const { setLocked } = require('../evolve/locks');
+const { setLocked, LOCK_MARK } = require('../evolve/locks');
 const { createLessonPanel } = require('./panel');
 const { createProgress } = require('./progress');
 const { projectFromSetting } = require('./setting-project');
@@ -50,6 +50,8 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
 
   async function startSetting(setting, title) {
     if (!(await openProject(projectFromSetting(setting, title)))) return false;
+    // Blocks a teacher locked (their lock mark is saved with the blocks) cannot be moved or deleted.
+    for (const block of editor.workspace.getAllBlocks(false)) if (block.data === LOCK_MARK) setLocked(block, true);
     if (setting.locked) {
       for (const block of editor.workspace.getTopBlocks(false)) {
         // The program block stays movable; what is in it (and every other stack) is locked.
