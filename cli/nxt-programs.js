@@ -7,9 +7,7 @@ const path = require('path');
 const { UsageError } = require('./args');
 const { generateNxc } = require('../nxc/generate');
 const { compileNxc } = require('../nxc/compile-node');
-const { uploadFile, runOnBrick, stopOnBrick, fileNameError } = require('../nxt-bridge/on-brick');
-const { mazeFitness } = require('../sim/metrics');
-const { makeProfile } = require('../sim/profile');
+const { uploadFile, runOnBrick, stopOnBrick, fileNameError, outcomeOf } = require('../nxt-bridge/on-brick');
 
 const BAR = 30;
 
@@ -44,24 +42,6 @@ async function upload(link, options, io, readProgram) {
   const bad = fileNameError(fileName);
   if (bad) throw new UsageError(`--file-name: ${bad}`);
   return uploadFile(link, fileName, bytes, { onProgress: options.json ? undefined : progressBar(io, fileName) });
-}
-
-/** The result file's counters as `evobot run` reports them. */
-function outcomeOf(result, maxSteps) {
-  if (result.steps === undefined) return { stopped: true, maxSteps };
-  const profile = makeProfile();
-  const counters = {
-    goalReached: result.goal === 1, steps: result.steps, maxSteps, moves: result.moves, turns: result.turns,
-    obstaclesDetected: result.obstacles, bumps: result.bumps,
-  };
-  const turned = (result.spin * profile.wheelDiameterMm) / profile.trackWidthMm; // spin wheel degrees → robot degrees
-  return {
-    ...counters,
-    stopped: result.stopped,
-    fitness: { maze: mazeFitness(counters) },
-    wheels: { left: result.left, right: result.right },
-    heading: ((Math.round(turned) % 360) + 360) % 360,
-  };
 }
 
 /** The counters' lines of a robot run's report (tethered or on the brick). */
@@ -106,4 +86,4 @@ async function runUploaded(link, options, io, readProgram) {
   }
 }
 
-module.exports = { upload, runUploaded, outcomeOf, brickName, counterLines };
+module.exports = { upload, runUploaded, brickName, counterLines };

@@ -8,6 +8,8 @@ const { Status, Limits, OutputPort, OutputMode, RunState } = require('./constant
 const { NxtStatusError } = require('./codec');
 const { NxtLinkError } = require('./errors');
 const { RESULT_FILE, parseResultFile } = require('../nxc/result-file');
+const { mazeFitness } = require('../sim/metrics');
+const { makeProfile } = require('../sim/profile');
 
 const USB_FILE_BLOCK = 60; // one 64-byte USB transfer holds a WRITE of 60 data bytes
 const READ_BLOCK = 118; // READ replies beyond 122 bytes switch the brick to extended mode (§3)
@@ -125,4 +127,24 @@ async function runOnBrick(link, fileName, { pollMs = 200, timeoutMs = 30 * 60 * 
   return { ...parseResultFile(text), stopped };
 }
 
-module.exports = { uploadFile, runOnBrick, stopOnBrick, readWhole, fileNameError };
+/**
+ * The result file's counters as `evobot run` reports them (sim/episode.js field names), with the
+ * wheels' RotationCount and the heading the turns gave; {stopped: true} when the program was stopped.
+ */
+function outcomeOf(result, maxSteps, profile = makeProfile()) {
+  if (result.steps === undefined) return { stopped: true, maxSteps };
+  const counters = {
+    goalReached: result.goal === 1, steps: result.steps, maxSteps, moves: result.moves, turns: result.turns,
+    obstaclesDetected: result.obstacles, bumps: result.bumps,
+  };
+  const turned = (result.spin * profile.wheelDiameterMm) / profile.trackWidthMm; // spin wheel degrees → robot degrees
+  return {
+    ...counters,
+    stopped: result.stopped,
+    fitness: { maze: mazeFitness(counters) },
+    wheels: { left: result.left, right: result.right },
+    heading: ((Math.round(turned) % 360) + 360) % 360,
+  };
+}
+
+module.exports = { uploadFile, runOnBrick, stopOnBrick, readWhole, fileNameError, outcomeOf };

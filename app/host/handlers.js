@@ -52,6 +52,10 @@ function createHandlers({ store, examplesDir, shell, version, robot = createRobo
     'robot.stop': { params: {}, run: () => robot.stop() },
     'robot.play': { params: { program: 'text', steps: 'steps', seed: 'seed?' }, run: (p) => robot.play(p) },
     'robot.errors': { params: {}, run: () => robot.errors() },
+    // Programs that live on the brick (docs/robot-panel.md): compiled by nbc on this host.
+    'robot.download': { params: { program: 'text', steps: 'steps' }, run: (p) => robot.download(p) },
+    'robot.runOnBrick': { params: { program: 'text', steps: 'steps' }, run: (p) => robot.runOnBrick(p) },
+    'nxc.compile': { params: { program: 'text', steps: 'steps', profile: 'text?', goal: 'goalMode?' }, run: (p) => robot.compile(p) },
   };
 }
 

@@ -18,9 +18,14 @@ const { visible } = require('../../lang/visible-text');
 const { parseArenaText } = require('../../sim/arenas');
 const { parse } = require('../../lang');
 const { HostError } = require('./validate');
+const { generateNxc } = require('../../nxc/generate');
+const { compileNxc } = require('../../nxc/compile-node');
+const { uploadFile, runOnBrick, stopOnBrick, outcomeOf } = require('../../nxt-bridge/on-brick');
 
 const MONITOR_MS = 250;
 const EMULATED_NAME = 'Emulated NXT';
+const BRICK_FILE = 'evobot.rxe'; // "Download to robot" puts the program here (the brick's menu lists it as evobot)
+const ON_BRICK_POLL_MS = 200;
 
 /** What each drive command does on the robot (thesis Table 3.1 names). */
 const DRIVE = {
@@ -75,10 +80,27 @@ function defaultGoal(kind, path) {
 /**
  * @param {{connectBrick?: typeof connect, listPorts?: typeof listBricks}} [deps] for tests
  */
+/** A workspace program compiled by nbc for the brick; nbc's problems become HostErrors. */
+function executable(method, text, { steps, profile, goal, goalColour }) {
+  let program;
+  try {
+    program = parse(text, { source: 'the workspace program' });
+  } catch (err) {
+    throw new HostError(`${method}: ${err.message}`, 'bad-program');
+  }
+  try {
+    return compileNxc(generateNxc(program, profile, { steps, goal, goalColour }), { nbc: process.env.EVOBOT_NBC || 'nbc' });
+  } catch (err) {
+    if (!err.userFacing) throw err;
+    throw new HostError(`${method}: ${err.message}`, err.code === 'NBC_MISSING' ? 'nbc-missing' : 'compile-failed');
+  }
+}
+
 function createRobotService({ connectBrick = connect, listPorts = listBricks } = {}) {
   const clients = new Set();
   let session = null; // {robot, link, path, name, kind, profile, emulator}
   let playing = null; // the outcome promise of a running program
+  let stopOnBrickRequested = false; // robot.stop while a program runs on the brick
 
   function emit(event, data) {
     for (const send of clients) send(event, data);
@@ -141,13 +163,14 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     // nothing is left answering, polling or timing out after the error was reported.
     let own = null;
     try {
+      const goalColour = (arena && arena.goal && arena.goal.colour) || 'yellow';
       // Odometry starts where the simulator's robot starts, so the ghost and the simulated path share a frame.
       const robot = createNxtRobot(opened.link, {
         profile, pollMs: p.pollMs || 10, goal,
-        goalColour: (arena && arena.goal && arena.goal.colour) || 'yellow',
+        goalColour,
         startPose: arena ? startPoseOf(arena, p.seed || 0) : undefined,
       });
-      own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile, goal };
+      own = { robot, link: opened.link, path: opened.path, kind: opened.kind, profile, goal, goalColour };
       session = own;
       wire(robot, own);
       await robot.start();
@@ -159,6 +182,28 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     }
     own.robot.startMonitoring(MONITOR_MS);
     return own;
+  }
+
+  // Downloads and on-brick runs own the link: the monitors pause, and a run counts as playing.
+  async function onBrick(s, work) {
+    s.robot.stopMonitoring();
+    const job = work();
+    playing = job;
+    try {
+      return await job;
+    } finally {
+      playing = null;
+      if (session === s) s.robot.startMonitoring(MONITOR_MS);
+    }
+  }
+
+  async function upload(s, p) {
+    const rxe = executable('robot.download', p.program, { steps: p.steps, profile: s.profile, goal: s.goal, goalColour: s.goalColour });
+    try {
+      return await uploadFile(s.link, BRICK_FILE, rxe, { onProgress: (progress) => emit('robot.upload', progress) });
+    } catch (err) {
+      throw new HostError(`robot.download: ${err.message}`, err.code === 'NO_SPACE' ? 'no-space' : 'upload-failed');
+    }
   }
 
   async function disconnect() {
@@ -220,11 +265,46 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
       return { interrupted: Boolean(result && result.interrupted), pose };
     },
 
-    /** Both motors coast; a running move or program stops after its current step. */
+    /** Both motors coast; a running move or program stops after its current step (on the brick: STOPPROGRAM). */
     async stop() {
       const s = requireSession('robot.stop');
+      stopOnBrickRequested = true;
       await s.robot.stop();
       return { stopped: true };
+    },
+
+    /** Compiles the program (nbc) and writes it to the brick as evobot.rxe, verified; robot.upload events report progress. */
+    async download(p) {
+      const s = requireIdle('robot.download');
+      return onBrick(s, () => upload(s, p));
+    },
+
+    /**
+     * Downloads the program, runs it on the brick with no cable in the loop (STARTPROGRAM, then a
+     * poll every 200 ms until it ends) and returns its result file's counters as robot.play's outcome.
+     */
+    async runOnBrick(p) {
+      const s = requireIdle('robot.runOnBrick');
+      return onBrick(s, async () => {
+        await upload(s, p);
+        stopOnBrickRequested = false;
+        try {
+          const result = await runOnBrick(s.link, BRICK_FILE, { pollMs: ON_BRICK_POLL_MS, shouldStop: () => stopOnBrickRequested });
+          const outcome = outcomeOf(result, p.steps, s.profile);
+          emit('robot.done', outcome);
+          return outcome;
+        } catch (err) {
+          if (!s.link.closed) await stopOnBrick(s.link).catch(() => {});
+          throw new HostError(`robot.runOnBrick: ${err.message}`, err.code === 'CLOSED' ? 'disconnected' : 'run-failed');
+        }
+      });
+    },
+
+    /** The workspace program as an .rxe (base64) for "Save .rxe" in the NXC view. */
+    async compile(p) {
+      const profile = profileFrom('nxc.compile', p.profile);
+      const rxe = executable('nxc.compile', p.program, { steps: p.steps, profile, goal: p.goal || 'colour', goalColour: 'yellow' });
+      return { base64: rxe.toString('base64'), bytes: rxe.length };
     },
 
     async play(p) {

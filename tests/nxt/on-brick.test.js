@@ -12,6 +12,7 @@ const { generateNxc } = require('../../nxc/generate');
 const { compileNxc, findNbc } = require('../../nxc/compile-node');
 const { uploadFile, runOnBrick, readWhole } = require('../../nxt-bridge/on-brick');
 const { createVirtualBrick } = require('./support/virtual-brick');
+const { instructionsOf } = require('../../nxt-bridge/emulator/vm/vm');
 
 const EXAMPLES = path.join(__dirname, '../../examples');
 const example = (file) => lang.parse(fs.readFileSync(path.join(EXAMPLES, file), 'utf8'), { source: file });
@@ -48,7 +49,9 @@ const HEADING_DEG = 0.05;
 const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
 
 const cases = [
-  ...fs.readdirSync(EXAMPLES).filter((f) => f.endsWith('.txt')).sort().map((f) => [f, example(f), ARENA_OF[f] || 'maze1', 300]),
+  // The maze solutions for the full budget (Maze III reaches its goal at step 292), the rest for 150 steps.
+  ...fs.readdirSync(EXAMPLES).filter((f) => f.endsWith('.txt')).sort()
+    .map((f) => [f, example(f), ARENA_OF[f] || 'maze1', /^maze\d-solution/.test(f) ? 300 : 150]),
   ...randomPrograms(4, 1).map(([seed, ast], i) => [`randomProgram(${seed})`, ast, ['maze1', 'maze3', 'colour', 'line'][i], 100]),
 ];
 
@@ -63,6 +66,7 @@ maybe('a program on the brick ends as `evobot run` ends', () => {
       const brick = createVirtualBrick({ arena });
       const sim = runEpisode({ program, arena, profile: brick.profile, steps });
       const rxe = compileNxc(generateNxc(program, brick.profile, { steps, goal: 'marker' }));
+      expect([name, instructionsOf(rxe).missing]).toEqual([name, []]); // every instruction, run or not, is one the VM has
       await uploadFile(brick.link, 'evobot.rxe', rxe);
       expect(Buffer.from(await readWhole(brick.link, 'evobot.rxe')).equals(rxe)).toBe(true);
       const out = await runOnBrick(brick.link, 'evobot.rxe', { sleep: brick.sleep, pollMs: 100 });

@@ -174,7 +174,7 @@ function createIoMap({ outputs, inputs, now }) {
     };
   }
 
-  /** Program end: the VM's view starts afresh with the modules (which the firmware resets). */
+  /** The end of the VM's ms: type and mode changes reach the Input module (as its next pass sees them). */
   function endOfMs() {
     for (let port = 0; port < INPUTS; port++) inputPort(port);
   }

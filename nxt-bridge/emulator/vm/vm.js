@@ -215,4 +215,28 @@ function createVm(file, env) {
   };
 }
 
-module.exports = { createVm, VmRefusal, IMPLEMENTED_OPCODES, DEFAULT_INSTRUCTIONS_PER_MS };
+/**
+ * Every instruction of an executable, decoded without running it: the opcodes and syscalls it uses,
+ * and those of them the VM does not implement (what `nbc` emits is measured with this).
+ */
+function instructionsOf(file) {
+  const program = readRxe(file);
+  const opcodes = new Set();
+  const syscalls = new Set();
+  for (const clump of program.clumps) {
+    for (let at = clump.codeStart; at < clump.codeEnd;) {
+      const ins = decodeAt(program.code, at);
+      opcodes.add(ins.op);
+      if (ins.op === Op.SYSCALL) syscalls.add(ins.args[0]);
+      at += ins.words;
+    }
+  }
+  const syscallTable = createSyscalls({});
+  const missing = [
+    ...[...opcodes].filter((op) => !HANDLERS[op]).map((op) => OP_NAMES[op] || `opcode ${op}`),
+    ...[...syscalls].filter((id) => !syscallTable.implemented().includes(id)).map((id) => syscallTable.name(id)),
+  ];
+  return { opcodes, syscalls, missing };
+}
+
+module.exports = { createVm, instructionsOf, VmRefusal, IMPLEMENTED_OPCODES, DEFAULT_INSTRUCTIONS_PER_MS };
