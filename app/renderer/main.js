@@ -17,6 +17,7 @@ const { createEditor } = require('./editor');
 const { renameWorkspaceChrome } = require('./blockly-chrome');
 const { createCodeView } = require('./code-view');
 const { createNxcView } = require('./nxc-view');
+const { downloadBlob } = require('./download');
 const { createArenaView } = require('./arena-view');
 const { createRunControls } = require('./run-controls');
 const { createSimChannel } = require('./sim-channel');
@@ -157,7 +158,13 @@ function startApp() {
       programChanged();
     },
   });
-  const nxcView = createNxcView({ pre: $('code-nxc'), profile: () => makeProfile(doc.project.profile) });
+  const nxcView = createNxcView({
+    pre: $('code-nxc'), profile: () => makeProfile(doc.project.profile), host, t, toast,
+    save: (blob, fileName) => downloadBlob(document, blob, fileName),
+    setting: () => ({ title: doc.project.title, steps: doc.project.run.steps, profile: doc.project.profile }),
+  });
+  $('btn-save-nxc').addEventListener('click', () => nxcView.saveNxc());
+  $('btn-save-rxe').addEventListener('click', () => nxcView.saveRxe());
 
   /**
    * The blocks' program, or null while a block is unfinished (an empty slot): then the text
@@ -251,6 +258,7 @@ function startApp() {
       $(other).setAttribute('aria-selected', 'false');
       $(panel).hidden = false;
       $(otherPanel).hidden = true;
+      $('nxc-actions').hidden = panel !== 'code-nxc';
     });
   }
 

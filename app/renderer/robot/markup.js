@@ -77,6 +77,10 @@ const PANEL_HTML = `
       <button type="button" id="rb-play" class="big go" data-rb-i18n-aria="rbPlay" disabled><span data-rb-i18n="rbPlay"></span></button>
       <button type="button" id="rb-stop" class="big stop" data-rb-i18n-aria="rbStop" disabled><span data-rb-i18n="rbStop"></span></button>
     </div>
+    <div class="rb-buttons rb-on-brick">
+      <button type="button" id="rb-download" data-rb-i18n-aria="rbDownload" disabled><span data-rb-i18n="rbDownload"></span></button>
+      <button type="button" id="rb-run-brick" class="go" data-rb-i18n-aria="rbRunOnBrick" disabled><span data-rb-i18n="rbRunOnBrick"></span></button>
+    </div>
     <p id="rb-play-message" class="rb-play-message" role="status"></p>
     <table id="rb-outcome" class="rb-outcome" hidden>
       <caption data-rb-i18n="rbOutcome"></caption>

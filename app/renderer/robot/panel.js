@@ -118,6 +118,8 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     $('rb-disconnect').disabled = !on;
     $('rb-reset').disabled = !on || state.playing || !state.lastRequest;
     $('rb-play').disabled = !on || state.playing || state.driving;
+    $('rb-download').disabled = !on || state.playing || state.driving;
+    $('rb-run-brick').disabled = !on || state.playing || state.driving;
     $('rb-stop').disabled = !on;
     $('rb-print').disabled = !on || state.playing || state.driving;
     for (const button of root.querySelectorAll('[data-drive]')) {
@@ -274,12 +276,43 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     $('rb-play-message').textContent = `${outcome.goalReached ? t('rbGoalReached') : t('rbGoalNot')}. ${summary}`;
   }
 
-  async function play() {
+  /** The workspace program, or null (said in the panel) when there is none to run. */
+  function runnableProgram() {
     const ast = program();
     if (!ast || (ast.body.length === 0 && ast.procedures.length === 0)) {
       $('rb-play-message').textContent = t('rbNoProgram');
-      return;
+      return null;
     }
+    return ast;
+  }
+
+  function onBrickProblem(err, word) {
+    const message = err.code === 'nbc-missing' ? t('rbNeedNbc') : t(word, { message: err.message });
+    $('rb-play-message').textContent = message;
+    addError(err.message);
+  }
+
+  // "Download to robot": compiled by nbc on the host, written to the brick and read back.
+  async function download() {
+    const ast = runnableProgram();
+    if (!ast) return;
+    state.playing = true;
+    refreshButtons();
+    try {
+      const done = await host.call('robot.download', { program: print(ast), steps: setting().steps });
+      $('rb-play-message').textContent = t('rbDownloaded', { file: done.fileName, bytes: done.bytes });
+      log(t('rbDownloaded', { file: done.fileName, bytes: done.bytes }));
+    } catch (err) {
+      onBrickProblem(err, 'rbDownloadFailed');
+    } finally {
+      state.playing = false;
+      refreshButtons();
+    }
+  }
+
+  async function play({ method = 'robot.play' } = {}) {
+    const ast = runnableProgram();
+    if (!ast) return;
     const { arena, profile, steps, seed } = setting();
     state.playing = true;
     state.counts = { turns: 0, bumps: 0 };
@@ -294,13 +327,19 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
       return result;
     }, () => null);
     try {
-      const outcome = await host.call('robot.play', { program: print(ast), steps, seed });
+      // On the brick the program runs alone: the counters come from its result file at the end.
+      if (method === 'robot.runOnBrick') $('rb-play-message').textContent = t('rbRunningOnBrick');
+      const outcome = await host.call(method, method === 'robot.play' ? { program: print(ast), steps, seed } : { program: print(ast), steps });
       showOutcome(outcome, await simulated);
       onPlayed(outcome);
       log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
     } catch (err) {
-      $('rb-play-message').textContent = err.code === 'goal-at-start' ? t('rbGoalAtStart') : t('rbRunFailed', { message: err.message });
-      addError(err.message);
+      if (err.code === 'goal-at-start') {
+        $('rb-play-message').textContent = t('rbGoalAtStart');
+        addError(err.message);
+      } else {
+        onBrickProblem(err, 'rbRunFailed');
+      }
     } finally {
       state.playing = false;
       monitor('moving', yesNo(false));
@@ -326,6 +365,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
   host.on('robot.pose', (pose) => state.connected && showPose(pose));
   host.on('robot.battery', (b) => state.connected && showBattery(b));
   host.on('robot.step', (step) => state.connected && onStep(step));
+  host.on('robot.upload', ({ sent, total }) => { if (state.connected) $('rb-play-message').textContent = t('rbDownloading', { sent, total }); });
   host.on('robot.error', ({ message }) => addError(message));
   host.on('robot.disconnected', onDisconnected);
   host.on('disconnected', () => onDisconnected({ reason: 'the Evobot Studio host went away', expected: false }));
@@ -348,7 +388,9 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     if (!state.lastRequest) return;
     connect({ ...state.lastRequest.request, profile: JSON.stringify(setting().profile || {}) }, state.lastRequest.target);
   });
-  $('rb-play').addEventListener('click', play);
+  $('rb-play').addEventListener('click', () => play());
+  $('rb-download').addEventListener('click', download);
+  $('rb-run-brick').addEventListener('click', () => play({ method: 'robot.runOnBrick' }));
   $('rb-stop').addEventListener('click', () => drive('stop'));
   $('rb-print').addEventListener('click', printState);
   $('rb-clear-log').addEventListener('click', () => $('rb-log').replaceChildren());

@@ -112,6 +112,37 @@ describe('robot panel', () => {
     expect(s.$('rb-play').disabled).toBe(false);
   });
 
+  test('Run on robot (no cable) downloads and runs on the brick: its counters beside the simulator\'s', async () => {
+    const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.runOnBrick': async () => {
+      s.hub.emit('robot.upload', { sent: 118, total: 4858 });
+      expect(s.$('rb-play-message').textContent).toBe('Downloading to the robot… 118 of 4858 bytes');
+      return OUTCOME;
+    } } });
+    await connectByPort(s);
+    expect(s.$('rb-run-brick').disabled).toBe(false);
+    s.$('rb-run-brick').click();
+    expect(s.$('rb-run-brick').disabled).toBe(true);
+    for (let i = 0; i < 5; i++) await flush();
+    expect(s.calls.find((c) => c.method === 'robot.runOnBrick').params).toEqual({ program: 'forward\nleft\n', steps: 12 });
+    expect(s.root.querySelector('[data-outcome="turns"]').textContent).toBe('turns44');
+    expect(s.$('rb-play-message').textContent).toBe('goal reached. The robot did the same as the simulator.');
+  });
+
+  test('Download to robot says where the program is; without nbc it says how to install it', async () => {
+    const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.download': { fileName: 'evobot.rxe', bytes: 4858, freeFlash: 100000 } } });
+    await connectByPort(s);
+    s.$('rb-download').click();
+    for (let i = 0; i < 3; i++) await flush();
+    expect(s.$('rb-play-message').textContent).toBe('evobot.rxe is on the robot (4858 bytes); start it from the brick’s menu.');
+    const missing = Object.assign(new Error('robot.download: nbc not found: install nbc (Debian: apt-get install nbc) …'), { code: 'nbc-missing' });
+    const t = setup({ answers: { 'robot.connect': CONNECTED, 'robot.download': missing } });
+    await connectByPort(t);
+    t.$('rb-download').click();
+    for (let i = 0; i < 3; i++) await flush();
+    expect(t.$('rb-play-message').textContent).toBe(WORDS.en.rbNeedNbc);
+    expect(t.$('rb-download').disabled).toBe(false);
+  });
+
   test('an unexpected disconnect says so, lists the error and disables the robot buttons', async () => {
     const s = setup({ answers: { 'robot.connect': CONNECTED } });
     await connectByPort(s);
