@@ -133,6 +133,26 @@ describeInBrowser('lessons in the browser', () => {
     await list.getByRole('button', { name: 'Cancel' }).click();
   });
 
+  test('lesson 7: Play on robot with the emulated NXT passes the step (the robot check and the goal)', async () => {
+    await page.getByRole('button', { name: 'Lessons', exact: true }).click();
+    await page.getByRole('dialog', { name: 'Lessons' }).getByRole('button', { name: /^7\. Play it on the robot/ }).click();
+    await page.waitForFunction(() => window.evobotStudio.lessons.panel.view?.lesson.id === 'play-on-the-robot');
+    await run(); // the simulator reaches the goal, but that is not a play on the robot
+    expect(await view()).toMatchObject({ passed: false, failures: 1 });
+    expect(await page.locator('#lesson-panel li[data-kind="robot"]').getAttribute('class')).toBe('ls-fail');
+    await page.getByRole('button', { name: 'Connect', exact: true }).click();
+    const robot = page.getByRole('region', { name: 'Robot', exact: true });
+    await robot.locator('input[name="rb-how"][value="emulated"]').check();
+    await robot.locator('#rb-speed').selectOption('20');
+    await robot.getByRole('button', { name: 'Connect', exact: true }).click();
+    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to Try without a robot.');
+    await robot.getByRole('button', { name: 'Play on robot' }).click();
+    await page.waitForFunction(() => window.evobotStudio.lessons.panel.view.passed, null, { timeout: 60000 });
+    expect(await page.locator('#lesson-panel li.ls-pass').count()).toBe(2);
+    await robot.getByRole('button', { name: 'Disconnect' }).click();
+    await robot.getByRole('button', { name: 'Close' }).click();
+  });
+
   test('a teacher\'s lesson file opens from disk; a broken one is refused naming file and field', async () => {
     const dir = tempProjectsDir();
     const good = path.join(dir, 'my-square.json');
