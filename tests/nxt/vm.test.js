@@ -5,7 +5,7 @@ const fs = require('fs');
 const path = require('path');
 const { readRxe } = require('../../nxt-bridge/emulator/vm/rxe-reader');
 const { createVirtualBrick } = require('./support/virtual-brick');
-const { uploadFile, runOnBrick } = require('../../nxt-bridge/on-brick');
+const { uploadFile, runOnBrick, readWhole } = require('../../nxt-bridge/on-brick');
 
 const IDLE = fs.readFileSync(path.join(__dirname, 'fixtures/idle.rxe')); // task main() { while (true) Wait(1000); }
 
@@ -34,6 +34,21 @@ describe('the executable file', () => {
 });
 
 describe('running on the emulated brick', () => {
+  test('arithmetic, arrays and strings compute as the firmware\'s C does (fixtures/arith.nxc)', async () => {
+    const brick = createVirtualBrick({ arena: 'maze1' });
+    await uploadFile(brick.link, 'arith.rxe', fs.readFileSync(path.join(__dirname, 'fixtures/arith.rxe')));
+    await brick.link.call('startProgram', { fileName: 'arith.rxe' });
+    await brick.sleep(200);
+    expect(brick.firmware.lastRun).toMatchObject({ status: 'done' }); // every clump finished
+    const text = new TextDecoder().decode(await readWhole(brick.link, 'vmtest.txt'));
+    expect(text.split(' ')).toEqual([
+      '-3', '-1', '7', '-5', // -7 / 2 and -7 % 2 truncate toward zero; negation; xor
+      '0', '1', '7', '-2', // an unsigned int wraps; 4000000000 > 1 compares unsigned; abs; a float stored into a long truncates
+      '7.5', '4', '0.31', // NUMTOSTRING of floats: "%.2f" without trailing zeros; sqrt
+      '193', '293', 'ell', '-17', '2', // REPLACE, ARRSUBSET (length then elements), STRSUBSET, mixed arithmetic
+    ]);
+  });
+
   test('an opcode the VM does not run ends the program with its name, clump and code word', async () => {
     const brick = createVirtualBrick({ arena: 'maze1' });
     await uploadFile(brick.link, 'bad.rxe', withFirstWord(IDLE, 0x400b)); // OP_LSL: firmware 1.29 has no shifts
