@@ -21,6 +21,7 @@ const { HostError } = require('./validate');
 const { generateNxc } = require('../../nxc/generate');
 const { compileNxc } = require('../../nxc/compile-node');
 const { uploadFile, runOnBrick, stopOnBrick, outcomeOf } = require('../../nxt-bridge/on-brick');
+const { isAllowedDevicePath } = require('./device-path');
 
 const MONITOR_MS = 250;
 const EMULATED_NAME = 'Emulated NXT';
@@ -132,6 +133,9 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     }
     const target = p.port ? { port: p.port } : p.name ? { name: p.name } : null;
     if (!target) throw new HostError('robot.connect: give a port, a brick name, or emulate: true', 'bad-request');
+    if (p.port && !isAllowedDevicePath(p.port, listRegistered().map((e) => e.path))) {
+      throw new HostError(`could not connect to port ${p.port}: it is neither a serial port nor an emulated NXT running here (see 'evobot nxt list')`, 'bad-port');
+    }
     const linkOptions = { replyTimeoutMs: p.timeoutMs || 1000 };
     if (p.sendSpacingMs !== undefined) linkOptions.sendSpacingMs = p.sendSpacingMs;
     try {

@@ -2,6 +2,8 @@
 // Parameter checks for the host API: every method declares the shape of its params here,
 // so both transports (Electron IPC and the WebSocket) refuse bad calls in one place.
 
+const { isProjectName } = require('../project-names');
+
 class HostError extends Error {
   constructor(message, code = 'bad-request') {
     super(message);
@@ -29,12 +31,6 @@ function fitsUtf8(s, max) {
 }
 const UI_LANGUAGES = ['en', 'de', 'fr'];
 
-/** A project file name relative to the projects folder: no folders, no dot files. */
-function isProjectName(value) {
-  return typeof value === 'string' && value.length <= 120 &&
-    /^[^/\\:*?"<>|\0.][^/\\:*?"<>|\0]*\.evobot$/.test(value);
-}
-
 const CHECKS = {
   string: (v) => typeof v === 'string' && v.length <= 1000,
   text: (v) => typeof v === 'string' && fitsUtf8(v, MAX_TEXT_BYTES),
@@ -57,7 +53,7 @@ const EXPECTED = {
   string: 'a string of at most 1000 characters',
   text: 'a text of at most 8 MiB (in UTF-8)',
   boolean: 'true or false',
-  projectName: 'a file name ending in .evobot, without folders',
+  projectName: 'a file name ending in .evobot, without folders, control or bidi characters, and not a name Windows reserves (CON, NUL, COM1, …)',
   hash: 'a content hash from an earlier read, or null',
   steps: 'a whole number from 1 to 100000',
   seed: 'a whole number from 0 to 2147483647',

@@ -6,6 +6,7 @@ const { describeJsonError } = require('../../lang/json-problem');
 const { visible } = require('../../lang/visible-text');
 const { builtInNames, validateArena } = require('../../sim/arenas');
 const { profileProblem } = require('../../sim/profile-check');
+const { RESERVED_WINDOWS } = require('../project-names');
 const { defaultEvolution, evolutionFieldProblem, savedGalleryProblem, EVOLUTION_RULES } = require('./evolve/settings');
 
 const PROJECT_FORMAT = 'evobot-project';
@@ -147,7 +148,8 @@ function parseProjectText(text, fileName = 'project') {
 /** A file name for a title: letters, digits, spaces and dashes, ending in .evobot. */
 function fileNameFor(title) {
   const stem = String(title).trim().replace(/[^\p{L}\p{N} _-]+/gu, '').replace(/\s+/g, ' ').trim().slice(0, 80);
-  return `${stem || 'Untitled'}.evobot`;
+  // 'Con' is a fine title but not a file Windows can make.
+  return `${stem || 'Untitled'}${RESERVED_WINDOWS.test(stem) ? ' project' : ''}.evobot`;
 }
 
 module.exports = {

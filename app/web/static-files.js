@@ -1,5 +1,5 @@
 'use strict';
-// Serves the renderer folder (and nothing outside it) over HTTP.
+// Serves the renderer folder (and nothing outside it, not even through a symlink) over HTTP.
 const fs = require('fs');
 const path = require('path');
 
@@ -33,9 +33,20 @@ function resolveStatic(root, urlPath) {
   return file.startsWith(path.resolve(root) + path.sep) ? file : null;
 }
 
+/** The file itself when it and every link on its way stay inside root; null for a symlink out. */
+function insideRoot(root, file) {
+  try {
+    const real = fs.realpathSync(file);
+    return real.startsWith(fs.realpathSync(root) + path.sep) ? real : null;
+  } catch {
+    return null; // missing
+  }
+}
+
 function serveStatic(root, req, res, headers) {
-  const file = resolveStatic(root, req.url);
-  if (!file || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+  const named = resolveStatic(root, req.url);
+  const file = named && insideRoot(root, named);
+  if (!file || !fs.statSync(file).isFile()) {
     res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8', ...headers });
     res.end('Not found\n');
     return;

@@ -1,0 +1,93 @@
+'use strict';
+// Issue 15, point 11: robot.connect opens only serial ports and our own emulators; static files
+// never follow a symlink out of the served folder; project names carry no control or bidi
+// characters and no name Windows reserves.
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { isAllowedDevicePath } = require('../../app/host/device-path');
+const { createRobotService } = require('../../app/host/robot-service');
+const { serveStatic } = require('../../app/web/static-files');
+const { checkParams } = require('../../app/host/validate');
+const { fileNameFor } = require('../../app/renderer/project-format');
+
+describe('device paths', () => {
+  test.each([
+    ['/dev/ttyUSB0', true], ['/dev/ttyACM1', true], ['/dev/rfcomm0', true], ['/dev/cu.NXT-DevB', true], ['/dev/tty.NXT', true],
+    ['COM3', true], ['\\\\.\\COM12', true],
+    ['/dev/sda', false], ['/etc/passwd', false], ['/dev/mem', false], ['/dev/tty', false], ['/dev/ttyS0/../sda', false],
+    ['ttyUSB0', false], ['/dev/pts/3', false], ['', false],
+  ])('%s → %s', (device, allowed) => {
+    expect(isAllowedDevicePath(device, [])).toBe(allowed);
+  });
+
+  test("a running emulator's pty is allowed by its registered path only", () => {
+    expect(isAllowedDevicePath('/dev/pts/7', ['/dev/pts/7'])).toBe(true);
+    expect(isAllowedDevicePath('/dev/pts/8', ['/dev/pts/7'])).toBe(false);
+  });
+
+  test('a serial-looking symlink to something else is not a serial port', () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-dev-'));
+    const link = path.join(dir, 'ttyUSB9');
+    fs.symlinkSync('/etc/hostname', link);
+    expect(isAllowedDevicePath(link, [])).toBe(false);
+    fs.rmSync(dir, { recursive: true, force: true });
+  });
+
+  test('robot.connect refuses any other path before opening it', async () => {
+    const opened = [];
+    const service = createRobotService({ connectBrick: async (target) => { opened.push(target); throw new Error('not here'); } });
+    await expect(service.connect({ port: '/etc/shadow' })).rejects.toMatchObject({
+      code: 'bad-port', message: "could not connect to port /etc/shadow: it is neither a serial port nor an emulated NXT running here (see 'evobot nxt list')",
+    });
+    expect(opened).toEqual([]);
+  });
+});
+
+describe('static files and symlinks', () => {
+  function served(root, url) {
+    return new Promise((resolve) => {
+      const res = {
+        status: 0,
+        writeHead(status) { this.status = status; },
+        end() { resolve(this.status); },
+        on() {}, once() {}, emit() {}, write() { return true; },
+      };
+      // A 200 pipes a read stream into res: resolve on the head instead.
+      const writeHead = res.writeHead;
+      res.writeHead = function head(status) { writeHead.call(this, status); if (status === 200) resolve(200); };
+      serveStatic(root, { url }, res, {});
+    });
+  }
+
+  test('a symlink out of the folder is not found; one inside it is served', async () => {
+    const outside = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-secret-'));
+    fs.writeFileSync(path.join(outside, 'secret.txt'), 'private');
+    const root = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-root-'));
+    fs.writeFileSync(path.join(root, 'index.html'), '<p>app</p>');
+    fs.symlinkSync(path.join(outside, 'secret.txt'), path.join(root, 'leak.txt'));
+    fs.symlinkSync(outside, path.join(root, 'media'));
+    fs.symlinkSync(path.join(root, 'index.html'), path.join(root, 'alias.html'));
+    expect(await served(root, '/leak.txt')).toBe(404);
+    expect(await served(root, '/media/secret.txt')).toBe(404);
+    expect(await served(root, '/alias.html')).toBe(200);
+    expect(await served(root, '/index.html')).toBe(200);
+    fs.rmSync(root, { recursive: true, force: true });
+    fs.rmSync(outside, { recursive: true, force: true });
+  });
+});
+
+describe('project names', () => {
+  const write = (name) => () => checkParams('projects.write', { name: 'projectName' }, { name });
+  test.each([['CON.evobot'], ['nul.evobot'], ['Com1.evobot'], ['lpt9.backup.evobot'], ['evil\u202Egod.evobot'], ['tab\there.evobot'], ['bell\u0007.evobot'], ['zero\u200Bwidth.evobot']])('%j is refused', (name) => {
+    expect(write(name)).toThrow(/projects\.write: 'name' must be a file name ending in \.evobot, without folders, control or bidi characters, and not a name Windows reserves/);
+  });
+  test.each([['Console.evobot'], ['Mein Roboter.evobot'], ['Über-İnsan.evobot'], ['com10.evobot']])('%j is fine', (name) => {
+    expect(write(name)()).toEqual({ name });
+  });
+  test('a title that is a reserved name still gets a file name', () => {
+    expect(fileNameFor('Con')).toBe('Con project.evobot');
+    expect(fileNameFor('nul')).toBe('nul project.evobot');
+    expect(fileNameFor('evil\u202Egod')).toBe('evilgod.evobot');
+  });
+});
