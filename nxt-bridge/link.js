@@ -90,20 +90,20 @@ function createLink(transport, options = {}) {
     return run;
   }
 
-  async function write(telegram) {
+  async function write(telegram, timeoutMs) {
     if (closed) throw closedError(closed);
     await pace();
     lastSend = Date.now();
     stats.sent += 1;
-    await writeOrClose(usb ? usbTransfer(telegram) : frame(telegram));
+    await writeOrClose(usb ? usbTransfer(telegram) : frame(telegram), timeoutMs);
   }
 
   // A failed write means the device is gone: the link closes, as if the port had reported it. So
   // does a write that never completes (a device that stopped reading): no send may hang.
-  async function writeOrClose(bytes) {
+  async function writeOrClose(bytes, timeoutMs = replyTimeoutMs) {
     let timer;
     const stuck = new Promise((_, reject) => {
-      timer = setTimeout(() => reject(new Error(`a write did not complete within ${replyTimeoutMs} ms`)), replyTimeoutMs);
+      timer = setTimeout(() => reject(new Error(`a write did not complete within ${timeoutMs} ms`)), timeoutMs);
     });
     try {
       await Promise.race([transport.write(bytes), stuck]);
@@ -133,7 +133,7 @@ function createLink(transport, options = {}) {
     });
     reply.catch(() => {}); // it may fail while the write is still going; the caller gets it below
     try {
-      await write(telegram);
+      await write(telegram, timeoutMs); // a request's own timeout covers its write too (file transfers ask for more)
     } catch (err) {
       clearTimeout(waiting && waiting.timer);
       waiting = null;

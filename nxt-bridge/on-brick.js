@@ -14,6 +14,8 @@ const { makeProfile } = require('../sim/profile');
 const USB_FILE_BLOCK = 60; // one 64-byte USB transfer holds a WRITE of 60 data bytes
 const READ_BLOCK = 118; // READ replies beyond 122 bytes switch the brick to extended mode (§3)
 const realSleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+// File commands write to flash and move the largest telegrams: they get longer than a link's usual wait.
+const FILE_TIMEOUT = { timeoutMs: 5000 };
 
 function fileNameError(fileName) {
   if (!/^[^\\/:*?"<>|]{1,15}\.[A-Za-z0-9]{1,3}$/.test(fileName) || fileName.length > Limits.FILE_NAME_FIELD - 1) {
@@ -35,7 +37,7 @@ async function readWhole(link, fileName) {
   try {
     for (let at = 0; at < open.fileSize;) {
       const count = Math.min(READ_BLOCK, open.fileSize - at);
-      const r = await link.request('read', { handle: open.handle, count });
+      const r = await link.request('read', { handle: open.handle, count }, FILE_TIMEOUT);
       if (!r.ok && r.status !== Status.END_OF_FILE) throw new NxtStatusError('read', r.status);
       out.set(r.values.data.subarray(0, count), at);
       at += count;
@@ -60,14 +62,14 @@ async function uploadFile(link, fileName, bytes, { usb = false, onProgress = () 
   if (data.length > available) {
     throw new NxtLinkError(`${fileName} needs ${data.length} bytes of flash, the brick has ${available} free: delete files on the brick first`, 'NO_SPACE');
   }
-  if (old !== null) await link.call('delete', { fileName });
-  const { handle } = await link.call('openWrite', { fileName, fileSize: data.length });
+  if (old !== null) await link.call('delete', { fileName }, FILE_TIMEOUT);
+  const { handle } = await link.call('openWrite', { fileName, fileSize: data.length }, FILE_TIMEOUT);
   const block = usb ? USB_FILE_BLOCK : Limits.BT_FILE_BLOCK;
   try {
     onProgress({ sent: 0, total: data.length });
     for (let at = 0; at < data.length; at += block) {
       const chunk = data.subarray(at, at + block);
-      const { count } = await link.call('write', { handle, data: chunk });
+      const { count } = await link.call('write', { handle, data: chunk }, FILE_TIMEOUT);
       if (count !== chunk.length) throw new NxtLinkError(`the brick took ${count} of ${chunk.length} bytes of ${fileName}`, 'SHORT_WRITE');
       onProgress({ sent: at + chunk.length, total: data.length });
     }
