@@ -7,15 +7,41 @@ const { parse, print } = require('../../lang');
 const TYPING_PAUSE_MS = 700;
 
 /**
+ * A parse error in the UI language: its place ("line 3, col 5") and the common problems have
+ * catalogue words (parseError_<kind>); any other keeps the parser's English detail.
+ */
+function parseErrorText(err, t) {
+  const where = err.line ? t('parseAt', { line: err.line, col: err.col }) : '';
+  const detail = err.detail || err.message;
+  const kinds = [
+    ['unknownWordGuess', /^unknown word '([^']+)'; did you mean '([^']+)'\?$/, ['word', 'guess']],
+    ['unknownWord', /^unknown word '([^']+)'$/, ['word']],
+    ['unclosed', /^expected '\]' to close the '\[' at line (\d+), col (\d+), found (.+)$/, ['line', 'col', 'found']],
+    ['unopened', /^'\]' without a matching '\['$/, []],
+  ];
+  for (const [kind, pattern, names] of kinds) {
+    const match = pattern.exec(detail);
+    if (!match) continue;
+    const vars = Object.fromEntries(names.map((name, i) => [name, match[i + 1]]));
+    if (vars.found) vars.found = t(vars.found === 'end of program' ? 'parseFoundEnd' : 'parseFoundOther', { found: vars.found });
+    return `${where}${t(`parseError_${kind}`, vars)}`;
+  }
+  return `${where}${detail}`;
+}
+
+/**
  * @param {{textarea: HTMLTextAreaElement, status: HTMLElement, t: Function,
  *          onProgram: (ast) => void}} options  onProgram receives a parsed AST
  */
 function createCodeView({ textarea, status, t, onProgram }) {
   let timer = null;
   let shownText = '';
+  // The status as a function of the UI's words, so a language switch rewords it.
+  let statusWords = () => '';
 
-  function showStatus(message, isError) {
-    status.textContent = message;
+  function showStatus(words, isError) {
+    statusWords = words;
+    status.textContent = words();
     status.classList.toggle('error', isError);
     textarea.classList.toggle('error', isError);
     textarea.setAttribute('aria-invalid', String(isError));
@@ -30,11 +56,11 @@ function createCodeView({ textarea, status, t, onProgram }) {
       ast = parse(text);
     } catch (err) {
       if (!err.userFacing) throw err;
-      showStatus(`${t('textError')}: ${err.message}`, true);
+      showStatus(() => t('textErrorLine', { error: parseErrorText(err, t) }), true);
       return;
     }
     shownText = text;
-    showStatus(t('textOk'), false);
+    showStatus(() => t('textOk'), false);
     onProgram(ast);
   }
 
@@ -56,12 +82,17 @@ function createCodeView({ textarea, status, t, onProgram }) {
       const text = print(ast);
       shownText = text;
       if (textarea.value !== text) textarea.value = text;
-      showStatus('', false);
+      showStatus(() => '', false);
     },
     /** The blocks cannot be read as a program right now (an unfinished block). */
     showProblem(message) {
+      statusWords = () => message;
       status.textContent = message;
       status.classList.add('error');
+    },
+    /** Rewords the status line after a language switch. */
+    relabel() {
+      status.textContent = statusWords();
     },
     get text() { return textarea.value; },
     /** Applies pending typing at once (before a run or a save). */

@@ -3,18 +3,16 @@
 // (text), data-i18n-aria (aria-label) and data-i18n-title (tooltip), so one call relabels
 // the whole page. Blockly's words are switched by the editor.
 
-const CATALOGUES = {
-  en: require('./msg/en.json'),
-  de: require('./msg/de.json'),
-  fr: require('./msg/fr.json'),
-};
+const { CATALOGUES } = require('./catalogues');
+const { formatMessage } = require('./message-format');
+
 const LANGUAGES = Object.keys(CATALOGUES);
 
 function createI18n(language = 'en') {
   let current = CATALOGUES[language] ? language : 'en';
   const t = (key, vars = {}) => {
     const text = CATALOGUES[current][key] ?? CATALOGUES.en[key] ?? key;
-    return typeof text === 'string' ? text.replace(/\{(\w+)\}/g, (_, name) => String(vars[name] ?? '')) : text;
+    return typeof text === 'string' ? formatMessage(text, vars, current) : text;
   };
   return {
     t,

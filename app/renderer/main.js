@@ -278,6 +278,7 @@ function startApp() {
     editor.setLanguage(i18n.language);
     renameWorkspaceChrome(Blockly, editor.workspace);
     runControls.relabel();
+    codeView.relabel();
     renderArena(runControls.player);
     arenaActions.showCurrent();
     showDocumentState(session.state);

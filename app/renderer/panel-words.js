@@ -1,16 +1,20 @@
 'use strict';
-// Words of a panel that keeps its own en/de/fr catalogue (evolve, robot) and follows the app's
-// language live. Elements opt in with data-<prefix>-i18n (text) and data-<prefix>-i18n-aria (accessible name).
+// Words of a panel (evolve, robot) that follows the app's language live. They are messages of the
+// app's one set of catalogues (app/renderer/msg/*.json), formatted like every other message
+// (message-format.js: placeholders and plural rules). Elements opt in with data-<prefix>-i18n
+// (text) and data-<prefix>-i18n-aria (accessible name).
+const { CATALOGUES } = require('./catalogues');
+const { formatMessage } = require('./message-format');
 
 /**
- * @param {Object<string, Object<string, string>>} catalogues language -> key -> text ('{name}' placeholders)
- * @param {{language: string}} i18n the app's i18n
+ * @param {{language: string}} i18n the app's i18n (only its language is read)
  * @param {string} prefix the panel's attribute prefix, e.g. 'ev'
  */
-function createPanelWords(catalogues, i18n, prefix) {
+function createPanelWords(i18n, prefix) {
   const t = (key, vars = {}) => {
-    const text = (catalogues[i18n.language] || catalogues.en)[key] ?? catalogues.en[key] ?? key;
-    return typeof text === 'string' ? text.replace(/\{(\w+)\}/g, (_, name) => String(vars[name] ?? '')) : text;
+    const language = CATALOGUES[i18n.language] ? i18n.language : 'en';
+    const text = CATALOGUES[language][key] ?? CATALOGUES.en[key] ?? key;
+    return typeof text === 'string' ? formatMessage(text, vars, language) : text;
   };
   const textAttr = `data-${prefix}-i18n`;
   const ariaAttr = `data-${prefix}-i18n-aria`;
@@ -23,4 +27,11 @@ function createPanelWords(catalogues, i18n, prefix) {
   };
 }
 
-module.exports = { createPanelWords };
+/** The messages whose keys match `pattern`, per language (a panel's part of the catalogues). */
+function catalogueSlice(pattern) {
+  return Object.fromEntries(Object.entries(CATALOGUES).map(([language, catalogue]) => [
+    language, Object.fromEntries(Object.entries(catalogue).filter(([key]) => pattern.test(key))),
+  ]));
+}
+
+module.exports = { createPanelWords, catalogueSlice };

@@ -34,7 +34,6 @@ function createRunControls({ sim, buttons, speedInput, speedLabel, t, request, o
     buttons.run.setAttribute('aria-label', playing ? t('pause') : t('run'));
     buttons.run.querySelector('[data-i18n]').textContent = playing ? t('pause') : t('run');
     buttons.run.classList.toggle('playing', playing);
-    buttons.run.setAttribute('aria-pressed', String(playing));
     buttons.stop.disabled = !(playing || player.state === 'paused');
     buttons.reset.disabled = player.state === 'empty' || player.state === 'ready';
     buttons.step.disabled = player.state === 'finished';

@@ -22,7 +22,7 @@ jest.setTimeout(180000);
 const SAME_WORD = {
   de: ['Arena', 'Text', 'Pause', 'Fitness', 'Population', 'Mutation', 'OK', 'Start', 'Name', 'Linux', 'Windows', 'macOS', 'orange', 'cyan', 'magenta'],
   fr: ['Expert', 'Pause', 'Population', 'Mutation', 'Obstacles', 'obstacles', 'Obstacle', 'Fitness', 'fitness', 'OK', 'distance', 'angle', 'Robot', 'robot',
-    'Port', 'Stop', 'Variables', 'Linux', 'Windows', 'macOS', 'orange', 'turquoise', 'cyan', 'violet', 'magenta'],
+    'Port', 'Variables', 'Linux', 'Windows', 'macOS', 'orange', 'turquoise', 'cyan', 'violet', 'magenta'],
 };
 
 // Data, not words: the same in every language (the brand, the languages' own names, file names,

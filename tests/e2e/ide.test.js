@@ -110,10 +110,10 @@ describeInBrowser('Evobot Studio in a browser', () => {
   });
 
   test('names its regions and controls for screen readers', async () => {
-    for (const name of ['Blocks', 'Arena', 'Gallery']) await expect(page.getByRole('region', { name, exact: true }).count()).resolves.toBe(1);
-    for (const name of ['Run', 'Step', 'Reset', 'Stop', 'Evolve', 'Connect']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
+    for (const name of ['Blocks', 'Arena', 'Evolve and robot']) await expect(page.getByRole('region', { name, exact: true }).count()).resolves.toBe(1);
+    for (const name of ['Run', 'Step', 'Reset', 'Stop', 'Evolve', 'Connect a robot']) await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
     // The robot panel is live: Connect opens it rather than saying "coming soon".
-    const connect = page.getByRole('button', { name: 'Connect', exact: true });
+    const connect = page.getByRole('button', { name: 'Connect a robot', exact: true });
     await expect(connect.isDisabled()).resolves.toBe(false);
     await expect(connect.getAttribute('aria-expanded')).resolves.toBe('false');
   });

@@ -60,6 +60,13 @@ function mountEvolvePanel({ Blockly, editor, i18n, button, container, program, u
   });
   installLocking(Blockly, editor.workspace, { t });
   root.querySelector('#ev-close').addEventListener('click', () => panel.close());
+  // Esc leaves the panel, and the keyboard goes back to the button that opened it.
+  root.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || event.defaultPrevented) return;
+    event.preventDefault();
+    panel.close();
+    button.focus();
+  });
   button.disabled = false;
   button.removeAttribute('aria-disabled');
   button.addEventListener('click', () => (root.hidden ? panel.open() : panel.close()));

@@ -10,7 +10,7 @@ const MONITORS = [
 ];
 
 const DRIVE_BUTTONS = [
-  ['forward', 'rbForward', '▲'], ['left', 'rbLeft', '◀'], ['stop', 'rbStop', '■'], ['right', 'rbRight', '▶'],
+  ['forward', 'rbForward', '▲'], ['left', 'rbLeft', '◀'], ['stop', 'rbDriveStop', '■'], ['right', 'rbRight', '▶'],
   ['backward', 'rbBackward', '▼'], ['forward-until-bump', 'rbUntilBump', '⇡'],
 ];
 

@@ -75,6 +75,13 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     button.setAttribute('aria-expanded', 'false');
   };
   root.querySelector('#rb-close').addEventListener('click', close);
+  // Esc leaves the panel, and the keyboard goes back to the button that opened it.
+  root.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || event.defaultPrevented) return;
+    event.preventDefault();
+    close();
+    button.focus();
+  });
   button.disabled = false;
   button.removeAttribute('aria-disabled');
   button.removeAttribute('title');

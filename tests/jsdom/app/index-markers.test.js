@@ -25,7 +25,7 @@ test('every aria-label in index.html is marked with a message that exists', () =
 test('the markers rename the page in German', () => {
   const { createI18n } = require('../../../app/renderer/i18n');
   createI18n('de').apply(document);
-  expect(document.querySelector('#btn-connect').getAttribute('aria-label')).toBe(CATALOGUES.de.connect);
+  expect(document.querySelector('#btn-connect').getAttribute('aria-label')).toBe(CATALOGUES.de.connectName);
   expect(document.querySelector('.run-controls').getAttribute('aria-label')).toBe(CATALOGUES.de.runControls);
   expect(document.querySelector('#counters').getAttribute('aria-label')).toBe(CATALOGUES.de.countersName);
 });

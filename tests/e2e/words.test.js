@@ -1,6 +1,7 @@
 'use strict';
-// The heatmap legend (issue 12, points 6 and 7): under the arena, never over its start or goal,
-// in the saved picture too, and in the UI language.
+// The arena's legend and the words around it (issue 12, points 6 and 7): the legend under the
+// arena (never over its start or goal, in the saved picture too), and every panel's words in the
+// UI language after a switch, with real plural rules.
 const fs = require('fs');
 const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
 
@@ -16,7 +17,7 @@ async function pickArena(page, title) {
   await page.getByRole('dialog').getByRole('button', { name: title, exact: true }).click();
 }
 
-describeInBrowser('the heatmap legend', () => {
+describeInBrowser('the legend and the words', () => {
   beforeAll(async () => {
     projectsDir = tempProjectsDir();
     host = await startWebHost(projectsDir);
@@ -69,6 +70,40 @@ describeInBrowser('the heatmap legend', () => {
     expect(await page.evaluate(() => window.arenaTexts.filter((text) => /Visits|none/.test(text)))).toEqual([]);
     await page.locator('#language-select').selectOption('de');
     expect(await page.evaluate(() => window.legendTexts.slice(-12))).toContain('Besuche pro Feld (logarithmisch)');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test('the text status and parser errors follow a language switch; counts use plural rules', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    await page.locator('#code-text').fill('forwrd');
+    await page.locator('#code-text').blur();
+    const status = page.locator('#code-status');
+    await expect(status.textContent()).resolves.toBe("Text problem: line 1, col 1: unknown word 'forwrd'; did you mean 'forward'?");
+    await page.locator('#language-select').selectOption('de');
+    await expect(status.textContent()).resolves.toBe('Problem im Text: Zeile 1, Spalte 1: unbekanntes Wort „forwrd“; meintest du „forward“?');
+    await page.locator('#language-select').selectOption('fr');
+    await expect(status.textContent()).resolves.toMatch(/^Problème dans le texte : ligne 1, col\. 1 : mot inconnu « forwrd »/);
+
+    // A gallery of one card: "1 behaviour", not "1 behaviours"; two: the plural.
+    // (the saved cards replay first, so the count shows once they have)
+    const galleryCount = async (count) => {
+      const before = await page.locator('#ev-gallery-count').textContent();
+      await page.evaluate((n) => {
+        const { loadProject, doc } = window.evobotStudio;
+        const card = { phenotype: 'forward', score: 1, found: null };
+        const gallery = { kind: 'evolve', goal: 'codelength', grammarLabel: 'maze', seed: 0, replay: { arenas: ['colour'], steps: 50, seed: 0, fitness: 'codelength' },
+          top: Array.from({ length: n }, () => card), bottom: [] };
+        loadProject({ ...doc.project, evolution: { ...doc.project.evolution, gallery } });
+      }, count);
+      await page.waitForFunction((old) => !['', old].includes(document.getElementById('ev-gallery-count').textContent), before);
+      return page.locator('#ev-gallery-count').textContent();
+    };
+    await page.locator('#language-select').selectOption('en');
+    expect(await galleryCount(1)).toBe('1 behaviour');
+    expect(await galleryCount(2)).toBe('2 behaviours, best first');
+    await page.locator('#language-select').selectOption('de');
+    expect(await galleryCount(1)).toBe('1 Verhalten');
     expect(errors).toEqual([]);
     await page.close();
   });
