@@ -105,18 +105,20 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
   }
 
   /** At start: bring back the autosaved work, or begin a fresh document. */
+  /** Reopens the autosaved project, if any; resolves whether it did. */
   async function recover() {
     try {
       const recovered = await session.recover();
       if (recovered) {
         loadProject(recovered.project);
         if (recovered.wasDirty) toast(t('recovered'));
-        return;
+        return true;
       }
     } catch (err) {
       report(err);
     }
     session.replace(snapshot());
+    return false;
   }
 
   return { newProject, open, save, saveAs, examples, recover, openNamed };

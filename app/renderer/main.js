@@ -373,7 +373,7 @@ function startApp() {
       doc.project = { ...doc.project, profile };
       programChanged();
     },
-    onPlayed: (outcome) => lessons.runFinished(lessonRun(outcome, { onRobot: !outcome.stopped })),
+    onPlayed: (outcome, played) => lessons.runFinished({ ...lessonRun(outcome, { onRobot: !outcome.stopped }), program: played }),
   });
   $('language-select').addEventListener('change', () => robot.relabel());
 
@@ -393,7 +393,7 @@ function startApp() {
     },
   });
   $('language-select').addEventListener('change', () => lessons.relabel());
-  recovering.then(() => lessons.welcome());
+  recovering.then((recovered) => lessons.started(recovered));
 
   // A handle for tests and for curious teachers in the developer console.
   window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel, robotPanel: robot.panel, lessons };

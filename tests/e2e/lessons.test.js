@@ -124,8 +124,9 @@ describeInBrowser('lessons in the browser', () => {
     await page.waitForFunction(() => window.evobotStudio.lessons.panel.view.lesson.id === 'follow-the-line');
 
     await page.reload();
-    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.lessons);
-    expect(await page.getByRole('dialog', { name: 'Welcome to Evobot Studio!' }).count()).toBe(0); // only on the first start
+    // The lesson left open is open again at its step; the welcome was only for the first start.
+    await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.lessons.panel.view?.lesson.id === 'follow-the-line');
+    expect(await page.getByRole('dialog', { name: 'Welcome to Evobot Studio!' }).count()).toBe(0);
     await page.getByRole('button', { name: 'Lessons', exact: true }).click();
     const list = page.getByRole('dialog', { name: 'Lessons' });
     expect(await list.getByRole('button', { name: /^✓ 2\. Walls/ }).textContent()).toContain('3 of 3 steps done');

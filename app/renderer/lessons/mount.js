@@ -48,15 +48,19 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
     editor.resize();
   }
 
+  /** Blocks locked by a teacher or a lesson (the lock mark is saved with the blocks) cannot be moved or deleted. */
+  function relock() {
+    for (const block of editor.workspace.getAllBlocks(false)) if (block.data === LOCK_MARK) setLocked(block, true);
+  }
+
   async function startSetting(setting, title) {
     if (!(await openProject(projectFromSetting(setting, title)))) return false;
-    // Blocks a teacher locked (their lock mark is saved with the blocks) cannot be moved or deleted.
-    for (const block of editor.workspace.getAllBlocks(false)) if (block.data === LOCK_MARK) setLocked(block, true);
+    relock();
     if (setting.locked) {
       for (const block of editor.workspace.getTopBlocks(false)) {
         // The program block stays movable; what is in it (and every other stack) is locked.
-        if (block.type === 'evobot_program') block.getChildren(false).forEach((child) => setLocked(child, true));
-        else setLocked(block, true);
+        const locked = block.getDescendants(false).filter((b) => b !== block || block.type !== 'evobot_program');
+        locked.forEach((b) => setLocked(b, true));
       }
     }
     editor.setAllowedBlocks(setting.blocks ? allowedBlockTypes(setting.blocks) : null);
@@ -71,6 +75,26 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
     const setting = resume ? settingOf(lesson, index) : step.start;
     if (setting && !(await startSetting(setting, textIn(lesson.title, i18n.language)))) return;
     progress.at(lesson.id, index);
+    progress.setOpen(lessons.includes(lesson) ? lesson.id : null); // a teacher's file cannot be reopened by itself
+    panel.showLesson(lesson, index);
+    layoutChanged();
+  }
+
+  /**
+   * The app starts again: a built-in lesson that was open opens again at its step, on the
+   * restored project when there is one (the child's work), else on the step's starting project.
+   */
+  async function resume(recovered) {
+    const lesson = lessons.find((l) => l.id === progress.open);
+    if (!lesson) return;
+    const index = progress.resumeAt(lesson.id, lesson.steps.length);
+    if (!recovered) {
+      await showStep(lesson, index, { resume: true });
+      return;
+    }
+    const setting = settingOf(lesson, index);
+    editor.setAllowedBlocks(setting && setting.blocks ? allowedBlockTypes(setting.blocks) : null);
+    relock();
     panel.showLesson(lesson, index);
     layoutChanged();
   }
@@ -81,6 +105,7 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
 
   async function startChallenge(challenge) {
     if (!(await startSetting(challenge.start, textIn(challenge.title, i18n.language)))) return;
+    progress.setOpen(null);
     panel.showChallenge(challenge);
     layoutChanged();
   }
@@ -101,6 +126,7 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
 
   function close() {
     panel.close();
+    progress.setOpen(null);
     editor.setAllowedBlocks(null);
     layoutChanged();
   }
@@ -108,7 +134,7 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
   /** A finished Run or Play on robot: the step's checks, or the challenge's stars. */
   function runFinished(run) {
     const { view } = panel;
-    if (!view) return;
+    if (!view || !run.program) return; // no panel open, or the blocks are mid-edit
     if (view.kind === 'lesson') {
       const outcomes = evaluateChecks(view.lesson.steps[view.index].checks, run);
       if (panel.lessonResult(outcomes)) progress.passed(view.lesson.id, view.index);
@@ -157,9 +183,12 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
   }
   button.addEventListener('click', chooseLesson);
 
-  /** The first start: a welcome that leads into lesson 1. */
-  async function welcome() {
-    if (progress.welcomed) return;
+  /** The app has started (`recovered`: with the autosaved project): the welcome on a first start, else the lesson left open. */
+  async function started(recovered) {
+    if (progress.welcomed) {
+      await resume(recovered);
+      return;
+    }
     progress.markWelcomed();
     const start = await dialogs.open({
       title: t('lessons.welcomeTitle'),
@@ -174,7 +203,7 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
   }
 
   return {
-    panel, runFinished, welcome, startLesson, startChallenge, openFile, close, lessons, progress,
+    panel, runFinished, started, startLesson, startChallenge, openFile, close, lessons, progress,
     relabel: () => panel.relabel(),
   };
 }

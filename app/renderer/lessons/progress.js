@@ -1,19 +1,23 @@
 'use strict';
 // What a child has done in the lessons, remembered in the browser (localStorage) like the other
-// preferences: which steps of which lesson passed, where they were, and whether the welcome
-// screen has been shown. A damaged entry counts as no progress.
+// preferences: which steps of which lesson passed, where they were, which lesson was open, and
+// whether the welcome screen has been shown. A damaged entry counts as no progress.
 const PROGRESS_KEY = 'evobot.lessons';
 
 function load(storage) {
   try {
     const saved = JSON.parse(storage.getItem(PROGRESS_KEY) || '{}');
     if (saved && typeof saved === 'object' && !Array.isArray(saved)) {
-      return { welcomed: saved.welcomed === true, lessons: saved.lessons && typeof saved.lessons === 'object' ? saved.lessons : {} };
+      return {
+        welcomed: saved.welcomed === true,
+        open: typeof saved.open === 'string' ? saved.open : null,
+        lessons: saved.lessons && typeof saved.lessons === 'object' ? saved.lessons : {},
+      };
     }
   } catch {
     // fall through: no progress
   }
-  return { welcomed: false, lessons: {} };
+  return { welcomed: false, open: null, lessons: {} };
 }
 
 /** @param {Storage} storage */
@@ -28,6 +32,12 @@ function createProgress(storage) {
     get welcomed() { return state.welcomed; },
     markWelcomed() {
       state = { ...state, welcomed: true };
+      save();
+    },
+    /** The id of the lesson whose panel was open when the app was left (null: none). */
+    get open() { return state.open; },
+    setOpen(id) {
+      state = { ...state, open: id };
       save();
     },
     /** {done: step indexes passed, at: the step last open} */

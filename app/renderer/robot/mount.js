@@ -13,7 +13,7 @@ const { createCalibration } = require('./calibration');
 /**
  * @param {{host, i18n, button: HTMLElement, container: HTMLElement, arenaCanvas: HTMLCanvasElement,
  *   program: () => object|null, setting: () => {arena, profile, steps, seed},
- *   saveProfile: (overrides: object) => void, onPlayed?: (outcome: object) => void}} deps  saveProfile: the project's
+ *   saveProfile: (overrides: object) => void, onPlayed?: (outcome: object, program: object) => void}} deps  saveProfile: the project's
  *   new robot profile overrides; onPlayed: each finished Play on robot (the lesson checks read it)
  * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened
  */

@@ -23,7 +23,7 @@ const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
  * @param {(ast: object) => string} deps.print AST → program text
  * @param {() => {arena, profile, steps, seed}} deps.setting the project's arena, profile overrides and run settings
  * @param {(s: {busy: boolean, connected: boolean}) => void} [deps.onButtons] after the buttons were enabled or disabled (the calibration's follow)
- * @param {(outcome: object) => void} [deps.onPlayed] after each play that ended with an outcome
+ * @param {(outcome: object, program: object) => void} [deps.onPlayed] after each play that ended with an outcome (and the program played)
  */
 function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {} }) {
   const $ = (id) => root.querySelector(`#${id}`);
@@ -331,7 +331,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
       if (method === 'robot.runOnBrick') $('rb-play-message').textContent = t('rbRunningOnBrick');
       const outcome = await host.call(method, method === 'robot.play' ? { program: print(ast), steps, seed } : { program: print(ast), steps });
       showOutcome(outcome, await simulated);
-      onPlayed(outcome);
+      onPlayed(outcome, ast);
       log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
     } catch (err) {
       if (err.code === 'goal-at-start') {

@@ -26,8 +26,9 @@ test('progress: steps passed and where the child was survive a new start; damage
   progress.passed('walls', 0);
   progress.passed('walls', 0);
   progress.at('walls', 1);
+  progress.setOpen('walls');
   const again = createProgress(storage);
-  expect([again.welcomed, again.of('walls')]).toEqual([true, { done: [0], at: 1 }]);
+  expect([again.welcomed, again.open, again.of('walls')]).toEqual([true, 'walls', { done: [0], at: 1 }]);
   expect(again.resumeAt('walls', 3)).toBe(1);
   again.passed('walls', 1);
   again.passed('walls', 2);
