@@ -96,8 +96,8 @@ describe('what the NXC says', () => {
 
   test('Table 3.1 words: heading and tacho from the runtime, error? never on the brick, terminate coasts and ends', () => {
     const nxc = nxcOf('if error? [ beep ] if heading > tacho [ terminate ]');
-    expect(nxc).toMatch(/if \(0 != 0\) \{\n\s*act_beep\(\);/);
-    expect(nxc).toMatch(/if \(heading_now\(\) > tacho_now\(\)\) \{\n\s*act_terminate\(\);/);
+    expect(nxc).toMatch(/if \(0 != 0\) \{ \/\/ line 1\n\s*act_beep\(\); \/\/ line 1\n/);
+    expect(nxc).toMatch(/if \(heading_now\(\) > tacho_now\(\)\) \{ \/\/ line 1\n\s*act_terminate\(\); \/\/ line 1\n/);
     expect(nxc).toMatch(/void act_terminate\(\) \{\n {2}take_step\(\);\n {2}coast\(\);\n {2}moved = 0;\n {2}end_step\(\);\n {2}finish\(\);/);
   });
 
@@ -118,12 +118,12 @@ describe('what the NXC says', () => {
 
   test('a call never sits inside another call (nbc refuses nesting)', () => {
     const nxc = nxcOf('wait random random 9');
-    expect(nxc).toMatch(/float (value_\d+) = random_below\(9\);\n\s*float (value_\d+) = random_below\(\1\);\n\s*act_wait\(\2\);/);
+    expect(nxc).toMatch(/float (value_\d+) = random_below\(9\); \/\/ line 1\n\s*float (value_\d+) = random_below\(\1\); \/\/ line 1\n\s*act_wait\(\2\); \/\/ line 1\n/);
   });
 
   test('a while condition that needs temporaries is recomputed on every iteration', () => {
     const nxc = nxcOf('while colour-ahead? :c [forward]');
-    expect(nxc).toMatch(/while \(true\) \{\n\s*float (value_\d+) = colour_index_of_number\(v_c\);\n\s*if \(!\(colour_matches\(\1\) != 0\)\) break;/);
+    expect(nxc).toMatch(/while \(true\) \{ \/\/ line 1\n\s*float (value_\d+) = colour_index_of_number\(v_c\);\n\s*if \(!\(colour_matches\(\1\) != 0\)\) break;/);
   });
 
   test('only the helpers a program needs are included', () => {
