@@ -3,6 +3,7 @@
 //  [GA options] [--json] [--out dir]`: Grammatical Evolution of behaviour programs.
 // Without --json: a live progress line on stderr, then the best program in readable form.
 // Ctrl-C stops after the current generation and still reports what was found.
+const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { evolve } = require('../../evolver/evolve');
@@ -11,6 +12,7 @@ const { loadGrammar, readable, prepareOutDir, writeResults } = require('../../ev
 const { SHARED_OPTIONS, withHelp } = require('../evolver-options');
 const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
 const { LEVELS } = require('../../blocks/levels');
+const { historyCsv } = require('../../evolver/results-csv');
 
 const summary = 'evolve a behaviour program with Grammatical Evolution';
 const synopsis = 'evobot evolve (--grammar <file|name> | --toolbox beginner|expert) --arena <name|file>[,...] --fitness maze|codelength|food|custom [options]';
@@ -32,6 +34,7 @@ const OPTIONS = {
   }),
   start: { type: 'string', arg: 'file', help: 'a program to seed the first population with' },
   toolbox: { type: 'string', choices: LEVELS, help: "evolve with the app's grammar of that toolbox level instead of --grammar" },
+  csv: { type: 'string', arg: 'file', help: 'also write the history as CSV: one row per run × generation (best, mean, invalid), the settings in columns' },
 };
 
 function progressLine(e) {
@@ -83,6 +86,9 @@ async function run(argv, io) {
   if (options.out) {
     writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar || `${options.toolbox} toolbox`, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
+  }
+  if (options.csv) {
+    fs.writeFileSync(options.csv, historyCsv(result.history, { settings, fitness, grammar: options.grammar || `${options.toolbox} toolbox` }));
   }
   if (options.json) io.stdout(JSON.stringify(contractView(result)) + '\n');
   else io.stderr('\n');

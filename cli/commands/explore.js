@@ -2,6 +2,7 @@
 // `evobot explore (--grammar <file|name> | --program <file>) [--samples N] [--angle-range lo,hi]
 //  [--arena colour] [--fitness codelength] [--json] [--out dir]`: random search ranked by
 // fitness (codelength by default), the thesis's Interesting-Behaviours model.
+const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { explore } = require('../../evolver/explore');
@@ -9,6 +10,7 @@ const { createNodePool } = require('../../evolver/pool-node');
 const { loadGrammar, readable, prepareOutDir, writeResults } = require('../../evolver/files-node');
 const { SHARED_OPTIONS } = require('../evolver-options');
 const { settingsFrom, fitnessFrom, runInterruptible } = require('../../evolver/cli-options');
+const { exploreCsv } = require('../../evolver/results-csv');
 
 const summary = 'random search for interesting behaviours, ranked by codelength';
 const synopsis = 'evobot explore (--grammar <file|name> | --program <file|->) [--samples N] [--angle-range lo,hi] [options]';
@@ -18,6 +20,7 @@ const OPTIONS = {
   program: { type: 'string', arg: 'file|-', help: "vary the angles of this program ('-': read it from stdin)" },
   samples: { type: 'number', default: 1000, help: 'how many programs to try' },
   'angle-range': { type: 'string', arg: 'lo,hi', help: 'with --program: the range angles are drawn from (default 1,360)' },
+  csv: { type: 'string', arg: 'file', help: 'also write the ranked behaviours as CSV (list, rank, score, program), the settings in columns' },
 };
 
 function angleRange(text) {
@@ -46,6 +49,9 @@ async function run(argv, io) {
   if (options.out) {
     writeResults({ dir: options.out, result: { ...view, best: result.top[0] || null, top: result.top, bottom: result.bottom },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });
+  }
+  if (options.csv) {
+    fs.writeFileSync(options.csv, exploreCsv(result, { settings, fitness, grammar: options.grammar || `angles of ${options.program}` }));
   }
   if (options.json) {
     io.stdout(JSON.stringify(view) + '\n');

@@ -2,6 +2,7 @@
 // What a teacher takes away: the gallery as one PNG sheet and as JSON, and the whole run
 // (settings, history, results) so it can be reproduced with the same seed.
 const { drawBehaviour, formatScore } = require('./gallery');
+const { historyCsv, exploreCsv } = require('../../../evolver/results-csv');
 
 const CELL = 180;
 const COLUMNS = 5;
@@ -49,4 +50,14 @@ function runJson(job, result, gallery) {
   return jsonBlob({ kind: job.kind, goal: job.goal, grammar: job.grammarLabel, settings: job.settings, replay: job.replay, result, top: strip(gallery.top), bottom: strip(gallery.bottom) });
 }
 
-module.exports = { galleryFileName, gallerySheet, galleryJson, runJson };
+/**
+ * For a spreadsheet: an evolution's history (run × generation) or an exploration's ranked
+ * behaviours, the settings in columns (evolver/results-csv.js, as `evobot evolve --csv`).
+ */
+function resultsCsv(job, result, gallery) {
+  const setting = { settings: job.settings, fitness: job.settings.fitness, grammar: job.grammarLabel };
+  const text = job.kind === 'explore' ? exploreCsv(gallery, setting) : historyCsv(result.history, setting);
+  return new Blob([text], { type: 'text/csv' });
+}
+
+module.exports = { galleryFileName, gallerySheet, galleryJson, runJson, resultsCsv };

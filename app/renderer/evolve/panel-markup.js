@@ -69,6 +69,7 @@ const PANEL_HTML = `
       <button type="button" id="ev-export-sheet" disabled data-ev-i18n="evExportSheet">Save gallery picture</button>
       <button type="button" id="ev-export-json" disabled data-ev-i18n="evExportJson">Save gallery (JSON)</button>
       <button type="button" id="ev-export-run" disabled data-ev-i18n="evExportRun">Save the whole run</button>
+      <button type="button" id="ev-export-csv" disabled data-ev-i18n="evExportCsv">Save results (CSV)</button>
     </div>
     <ol id="ev-top" class="ev-cards"></ol>
     <h4 class="ev-least-head" data-ev-i18n="evLeast" hidden>Least interesting</h4>

@@ -14,7 +14,7 @@ const { drawFitnessChart, drawHistogram } = require('./chart');
 const { renderCards, formatScore, savedGallery, replaySavedGallery } = require('./gallery');
 const { createReplayView } = require('./replay-view');
 const { renderCompare } = require('./compare');
-const { galleryFileName, gallerySheet, galleryJson, runJson } = require('./export');
+const { galleryFileName, gallerySheet, galleryJson, runJson, resultsCsv } = require('./export');
 
 const SCORE_WORD = { maze: 'evScoreMaze', codelength: 'evScoreCodelength', food: 'evScoreFood' };
 const GOAL_WORD = { reach: 'evGoalReach', interesting: 'evGoalInteresting', food: 'evGoalFood' };
@@ -284,6 +284,7 @@ function createEvolvePanel(deps) {
     $('ev-gallery-count').textContent = state.gallery ? t('evGalleryCount', { n: top.length }) : '';
     for (const id of ['ev-export-sheet', 'ev-export-json']) $(id).disabled = top.length === 0;
     $('ev-export-run').disabled = top.length === 0 || !state.result; // a gallery reopened from a project has no run
+    $('ev-export-csv').disabled = top.length === 0 || !state.result;
     const histogram = $('ev-histogram');
     histogram.hidden = !state.job || state.job.kind !== 'explore';
     if (!histogram.hidden) {
@@ -406,6 +407,7 @@ function createEvolvePanel(deps) {
   $('ev-export-sheet').addEventListener('click', download(() => gallerySheet(root.ownerDocument, state.gallery, { scoreName: scoreName() }), 'png'));
   $('ev-export-json').addEventListener('click', download(() => galleryJson(state.job, state.gallery), 'gallery.json'));
   $('ev-export-run').addEventListener('click', download(() => runJson(state.job, state.result, state.gallery), 'run.json'));
+  $('ev-export-csv').addEventListener('click', download(() => resultsCsv(state.job, state.result, state.gallery), 'results.csv'));
 
   chooseGoal();
   setMode('evolve');

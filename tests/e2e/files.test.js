@@ -1,0 +1,101 @@
+'use strict';
+// Files in and out of the browser version (issue 12, points 11 and 12): results as CSV for a
+// spreadsheet from the gallery and from the CLI.
+const fs = require('fs');
+const path = require('path');
+const { execFileSync } = require('child_process');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
+
+jest.setTimeout(120000);
+
+let projectsDir;
+let host;
+let browser;
+
+/** A CSV text as rows of fields (quotes and commas inside quotes kept). */
+function parseCsv(text) {
+  const rows = [];
+  let row = [];
+  let field = '';
+  let quoted = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i];
+    if (quoted) {
+      if (c === '"' && text[i + 1] === '"') { field += '"'; i++; } else if (c === '"') quoted = false; else field += c;
+    } else if (c === '"') quoted = true;
+    else if (c === ',') { row.push(field); field = ''; } else if (c === '\n') { row.push(field); rows.push(row); row = []; field = ''; } else field += c;
+  }
+  return rows;
+}
+
+/** Rows as objects keyed by the header. */
+function records(text) {
+  const [header, ...rows] = parseCsv(text);
+  return rows.map((r) => Object.fromEntries(header.map((name, i) => [name, r[i]])));
+}
+
+async function downloadText(page, button) {
+  const [download] = await Promise.all([page.waitForEvent('download'), button.click()]);
+  return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
+}
+
+async function setExpert(page, values) {
+  const details = page.locator('#ev-expert');
+  if (!(await details.evaluate((d) => d.open))) await details.locator('summary').click();
+  for (const [key, value] of Object.entries(values)) await page.locator(`#ev-${key}`).fill(String(value));
+}
+
+describeInBrowser('files in and out', () => {
+  beforeAll(async () => {
+    projectsDir = tempProjectsDir();
+    host = await startWebHost(projectsDir);
+    browser = await launchBrowser();
+  });
+
+  afterAll(async () => {
+    if (browser) await browser.close();
+    if (host) await host.stop();
+    fs.rmSync(projectsDir, { recursive: true, force: true });
+  });
+
+  test('the gallery saves the evolution history and the explore results as CSV, like `evobot evolve --csv`', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    page.setDefaultTimeout(60000);
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
+    await page.getByText('Do something interesting').click();
+    await setExpert(page, { runs: 2, generations: 2, population: 6, seed: 1 });
+    await page.locator('#ev-go').click();
+    await page.waitForFunction(() => !window.evobotStudio.evolvePanel.state.running && window.evobotStudio.evolvePanel.state.result);
+    const history = await downloadText(page, page.getByRole('button', { name: 'Save results (CSV)' }));
+    expect(history.name).toMatch(/\.csv$/);
+    const rows = records(history.text);
+    // One row per run × generation (generation 0 is the first population), the settings in columns.
+    expect(rows.map((r) => `${r.run}:${r.generation}`)).toEqual(['1:0', '1:1', '1:2', '2:0', '2:1', '2:2']);
+    for (const r of rows) {
+      expect(r).toMatchObject({ population: '6', generations: '2', runs: '2', seed: '1', fitness: 'codelength', arenas: 'colour' });
+      expect(Number(r.best)).toBeGreaterThanOrEqual(Number(r.mean));
+      expect(Number.isInteger(Number(r.invalid))).toBe(true);
+    }
+
+    await page.locator('#ev-mode-explore').click();
+    await page.locator('#ev-samples').fill('12');
+    await page.locator('#ev-go').click();
+    await page.waitForFunction(() => !window.evobotStudio.evolvePanel.state.running && window.evobotStudio.evolvePanel.state.job.kind === 'explore'
+      && window.evobotStudio.evolvePanel.state.result);
+    const explored = records((await downloadText(page, page.getByRole('button', { name: 'Save results (CSV)' }))).text);
+    expect(explored.length).toBeGreaterThan(0);
+    expect(explored[0]).toMatchObject({ list: 'top', rank: '1', samples: '12', fitness: 'codelength' });
+    expect(explored[0].program.length).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await page.close();
+
+    // The CLI writes the same table.
+    const csv = path.join(projectsDir, 'history.csv');
+    execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), 'evolve', '--grammar', 'maze', '--arena', 'maze1', '--fitness', 'maze',
+      '--runs', '2', '--generations', '1', '--population', '6', '--csv', csv, '--json'], { encoding: 'utf8' });
+    const cli = records(fs.readFileSync(csv, 'utf8'));
+    expect(cli.map((r) => `${r.run}:${r.generation}`)).toEqual(['1:0', '1:1', '2:0', '2:1']);
+    expect(Object.keys(cli[0]).slice(0, 5)).toEqual(['run', 'generation', 'best', 'mean', 'invalid']);
+    expect(cli[0]).toMatchObject({ population: '6', fitness: 'maze', arenas: 'maze1', grammar: 'maze' });
+  });
+});
