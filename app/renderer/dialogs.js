@@ -60,10 +60,11 @@ function createDialogs(dialog, t) {
     element: (...args) => element(doc, ...args),
     /** Any dialog: body(finish) builds its content; buttons [{label, primary?, value()}]. */
     open,
-    /** A list of choices: [{label, detail?, value}] in sections [{heading?, items}]. */
-    choose(title, sections, emptyText) {
+    /** A list of choices: [{label, detail?, value}] in sections [{heading?, items}]; `buttons` add others beside Cancel. */
+    choose(title, sections, emptyText, buttons = []) {
       return open({
         title,
+        buttons,
         body: (finish) => {
           const parts = sections.filter((s) => s.items.length > 0).map((s) => element(doc, 'section', {}, [
             ...(s.heading ? [element(doc, 'h3', { text: s.heading })] : []),
@@ -78,8 +79,11 @@ function createDialogs(dialog, t) {
         },
       });
     },
-    /** A one-line text question; resolves the trimmed text or null. */
-    ask(title, label, value) {
+    /**
+     * A one-line text question; resolves the trimmed text or null. `others` are more buttons
+     * [{label, value}] that resolve {choice: value, text} (e.g. "Download" beside Save).
+     */
+    ask(title, label, value, others = []) {
       let input;
       return open({
         title,
@@ -93,7 +97,10 @@ function createDialogs(dialog, t) {
           });
           return element(doc, 'label', {}, [element(doc, 'div', { text: label }), input]);
         },
-        buttons: [{ label: t('ok'), primary: true, value: () => input.value.trim() || null }],
+        buttons: [
+          ...others.map((b) => ({ label: b.label, value: () => ({ choice: b.value, text: input.value.trim() }) })),
+          { label: t('ok'), primary: true, value: () => input.value.trim() || null },
+        ],
         focus: '#dialog-input',
       });
     },

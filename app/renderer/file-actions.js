@@ -1,14 +1,14 @@
 'use strict';
 // New, Open, Save, Save as, Examples and crash recovery, as the user sees them: dialogs,
 // confirmations before losing edits, and clear messages for files that cannot be opened.
-const { fileNameFor } = require('./project-format');
+const { fileNameFor, parseProjectText, serializeProject } = require('./project-format');
 const { exampleTitle, projectFromExample } = require('./examples');
 
 /**
  * @param {{t, has: (key) => boolean, language: () => string}} deps.t, deps.has, deps.language the UI's words
  *   (has: whether a message exists) and language (for dates)
  */
-function createFileActions({ host, session, dialogs, t, has, language, toast, snapshot, loadProject, setTitle, arenaNames, blankProject }) {
+function createFileActions({ host, session, dialogs, t, has, language, toast, snapshot, loadProject, setTitle, arenaNames, blankProject, pickFile, download }) {
   /** True when there is nothing unsaved, or the user agreed to leave it. */
   async function mayDiscard() {
     if (!session.state.dirty) return true;
@@ -36,14 +36,37 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
     }
   }
 
+  /**
+   * A project file from this computer (picked or dropped), not from the projects folder: it opens
+   * as a new, unsaved document (Save asks for a name), so no file there is ever written over.
+   */
+  async function openFile(file) {
+    if (!(await mayDiscard())) return;
+    try {
+      loadProject(parseProjectText(await file.text(), file.name));
+      session.replace(snapshot());
+      toast(t('openedMsg', { name: file.name }));
+    } catch (err) {
+      report(err);
+    }
+  }
+
+  const FROM_COMPUTER = Symbol('from this computer');
+
   async function open() {
     if (!(await mayDiscard())) return;
     const [recent, all] = await Promise.all([host.call('projects.recent'), host.call('projects.list')]);
     const name = await dialogs.choose(t('openTitle'), [
       { heading: t('recent'), items: recent.map((n) => ({ label: n.replace(/\.evobot$/, ''), value: n })) },
       { heading: t('allProjects'), items: all.map((f) => ({ label: f.name.replace(/\.evobot$/, ''), detail: new Date(f.modified).toLocaleString(language()), value: f.name })) },
-    ], t('noProjects'));
-    if (name) await openNamed(name);
+    ], t('noProjects'), [{ label: t('openFromComputer'), value: () => FROM_COMPUTER }]);
+    if (name === FROM_COMPUTER) pickFile();
+    else if (name) await openNamed(name);
+  }
+
+  /** The project as a file for this computer (a download; Electron asks where). */
+  function downloadProject(title) {
+    download(new Blob([serializeProject(snapshot())], { type: 'application/json' }), fileNameFor(title));
   }
 
   async function writeAs(name) {
@@ -61,7 +84,13 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
   }
 
   async function saveAs() {
-    const title = await dialogs.ask(t('saveAsTitle'), t('projectName'), snapshot().title);
+    const answer = await dialogs.ask(t('saveAsTitle'), t('projectName'), snapshot().title, [{ label: t('downloadProject'), value: 'download' }]);
+    if (answer && answer.choice === 'download') {
+      if (answer.text) setTitle(answer.text);
+      downloadProject(answer.text || snapshot().title);
+      return;
+    }
+    const title = answer;
     if (!title) return;
     setTitle(title);
     try {
@@ -121,7 +150,7 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
     return false;
   }
 
-  return { newProject, open, save, saveAs, examples, recover, openNamed };
+  return { newProject, open, openFile, save, saveAs, examples, recover, openNamed };
 }
 
 module.exports = { createFileActions };

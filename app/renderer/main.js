@@ -227,6 +227,8 @@ function startApp() {
     snapshot, loadProject,
     setTitle: (title) => { doc.project = { ...doc.project, title }; },
     arenaNames: builtIn.map((a) => a.name),
+    pickFile: () => $('project-file').click(),
+    download: (blob, name) => downloadBlob(document, blob, name),
     // A new project keeps the built-in arena in use; an edited one belongs to its own project.
     blankProject: () => newProject({ title: t('untitled'), ...(doc.project.arena.custom ? {} : { arena: doc.project.arena.name }) }),
   });
@@ -313,6 +315,22 @@ function startApp() {
   $('btn-arena-import').addEventListener('click', arenaActions.importFile);
   $('btn-arena-export').addEventListener('click', arenaActions.exportFile);
   host.on('menu', (command) => commands[command] && commands[command]());
+  // Projects from this computer: the Open dialog's file picker, or a .evobot file dropped on the window.
+  $('project-file').addEventListener('change', () => {
+    const file = $('project-file').files[0];
+    $('project-file').value = ''; // the same file picked again opens again
+    if (file) fileActions.openFile(file);
+  });
+  const droppedProject = (event) => [...((event.dataTransfer && event.dataTransfer.files) || [])].find((f) => /\.evobot$/i.test(f.name));
+  window.addEventListener('dragover', (event) => {
+    if (event.dataTransfer && [...event.dataTransfer.types].includes('Files')) event.preventDefault();
+  });
+  window.addEventListener('drop', (event) => {
+    const file = droppedProject(event);
+    if (!file) return;
+    event.preventDefault();
+    fileActions.openFile(file);
+  });
   host.on('disconnected', () => toast(t('hostLost'), true));
   window.addEventListener('keydown', (event) => {
     if (!(event.ctrlKey || event.metaKey) || window.evobotHost) return; // Electron's menu has these

@@ -1,6 +1,7 @@
 'use strict';
-// Files in and out of the browser version (issue 12, points 11 and 12): results as CSV for a
-// spreadsheet from the gallery and from the CLI.
+// Files in and out of the browser version (issue 12, points 11 and 12): projects opened from this
+// computer (picked or dropped) and downloaded to it, and results as CSV for a spreadsheet from the
+// gallery and from the CLI.
 const fs = require('fs');
 const path = require('path');
 const { execFileSync } = require('child_process');
@@ -97,5 +98,43 @@ describeInBrowser('files in and out', () => {
     expect(cli.map((r) => `${r.run}:${r.generation}`)).toEqual(['1:0', '1:1', '2:0', '2:1']);
     expect(Object.keys(cli[0]).slice(0, 5)).toEqual(['run', 'generation', 'best', 'mean', 'invalid']);
     expect(cli[0]).toMatchObject({ population: '6', fitness: 'maze', arenas: 'maze1', grammar: 'maze' });
+  });
+
+  test('opens a project from this computer (picked or dropped) and downloads projects, arenas and the NXC', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    const project = (title, text) => JSON.stringify({ format: 'evobot-project', version: 1, title, program: { text, workspace: null }, arena: { name: 'maze2', custom: null } });
+    await page.getByRole('button', { name: 'Open…' }).click();
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'Open from this computer…' }).click()]);
+    await chooser.setFiles({ name: 'homework.evobot', mimeType: 'application/json', buffer: Buffer.from(project('Homework', 'forward\nright\n')) });
+    await page.waitForFunction(() => document.getElementById('project-name').textContent === 'Homework');
+    expect(await page.locator('#code-text').inputValue()).toBe('forward\nright\n');
+    // Not bound to a file of the projects folder: Save will ask for a name.
+    expect(await page.evaluate(() => window.evobotStudio.session.state.fileName)).toBe(null);
+
+    // Dropped on the window.
+    await page.evaluate((text) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([text], 'dropped.evobot', { type: 'application/json' }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }, project('Dropped', 'left\n'));
+    const discard = page.getByRole('button', { name: 'Continue without saving' });
+    await page.waitForFunction(() => document.querySelector('dialog[open]') || document.getElementById('project-name').textContent === 'Dropped');
+    if (await discard.count()) await discard.click();
+    await page.waitForFunction(() => document.getElementById('project-name').textContent === 'Dropped');
+    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze2');
+
+    // Save as… offers the download: the same project file.
+    await page.getByRole('button', { name: 'Save as…' }).click();
+    await page.getByRole('textbox', { name: 'Project name' }).fill('For home');
+    const downloaded = await downloadText(page, page.getByRole('button', { name: 'Download to this computer' }));
+    expect(downloaded.name).toBe('For home.evobot');
+    expect(JSON.parse(downloaded.text)).toMatchObject({ format: 'evobot-project', title: 'For home', program: { text: 'left\n' }, arena: { name: 'maze2' } });
+    // The arena and the robot code download too.
+    expect((await downloadText(page, page.getByRole('button', { name: 'Export arena' }))).name).toBe('maze2.json');
+    await page.getByRole('tab', { name: 'NXC (robot code)' }).click();
+    const nxc = await downloadText(page, page.getByRole('button', { name: 'Save .nxc' }));
+    expect(nxc.text).toMatch(/task main/);
+    expect(errors).toEqual([]);
+    await page.close();
   });
 });
