@@ -2,7 +2,11 @@
 // School laptops are 1024-1366 px wide (issue 12, point 5): in every language the page is no
 // wider than the window, nothing overlaps, and the main actions are on screen, unclipped.
 const fs = require('fs');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+const path = require('path');
+const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
+
+// The docs' screenshots are refreshed on request (UPDATE_SCREENSHOTS=1); otherwise they go to test-artifacts/.
+const SCREENSHOTS = process.env.UPDATE_SCREENSHOTS ? path.join(ROOT, 'docs', 'screenshots') : path.join(ROOT, 'test-artifacts');
 
 jest.setTimeout(90000);
 
@@ -106,6 +110,32 @@ describeInBrowser('small screens in every language', () => {
     expect(walls).toHaveLength(1);
     expect(walls[0].h).toBe(cellSize);
     expect(walls[0].w).toBeGreaterThan(cellSize * 5);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test('a maze solution run at 1024×768 in German and at 1440×900 in English: the goal, counters and legend in view', async () => {
+    const { page, errors } = await openApp(browser, host.url);
+    fs.mkdirSync(SCREENSHOTS, { recursive: true });
+    for (const [width, height, language, examples, file] of [[1024, 768, 'de', 'Beispiele', 'ide-1024x768-de.png'], [1440, 900, 'en', 'Examples', 'ide-1440x900-en.png']]) {
+      await page.setViewportSize({ width, height });
+      await page.locator('#language-select').selectOption(language);
+      await page.getByRole('button', { name: examples, exact: true }).click();
+      await page.getByRole('dialog').waitFor();
+      const discard = page.locator('dialog[open] footer .primary');
+      if (await page.locator('dialog[open] #dialog-title').textContent() !== examples) await discard.click();
+      await page.getByRole('dialog').getByRole('button', { name: /maze3-solution\.txt/ }).click();
+      await page.locator('#speed-input').fill('6');
+      await page.locator('#btn-run').click();
+      await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+      await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
+      const inView = await page.evaluate(() => ['#arena-message', '#counters', '#arena-legend', '#btn-evolve'].every((selector) => {
+        const box = document.querySelector(selector).getBoundingClientRect();
+        return box.height > 0 && box.top >= 0 && box.bottom <= innerHeight && box.right <= innerWidth;
+      }));
+      expect({ width, inView }).toEqual({ width, inView: true });
+      await page.screenshot({ path: path.join(SCREENSHOTS, file) });
+    }
     expect(errors).toEqual([]);
     await page.close();
   });
