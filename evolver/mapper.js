@@ -22,15 +22,13 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false, withTer
   const length = genome.length;
   const limit = length * (maxWraps + 1);
   const stack = [0];
-  const derived = withTerminals ? [] : null;
-  let out = '';
+  const derived = []; // the terminals, in order
   let used = 0;
   let expansions = 0;
   while (stack.length) {
     const sym = stack.pop();
     if (sym < 0) {
-      out += terminals[~sym];
-      if (derived) derived.push(~sym);
+      derived.push(~sym);
       continue;
     }
     if (++expansions > MAX_EXPANSIONS) return { valid: false, phenotype: null, used };
@@ -45,7 +43,12 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false, withTer
     }
     for (let k = alt.length - 1; k >= 0; k--) stack.push(alt[k]);
   }
-  return derived ? { valid: true, phenotype: out, used, terminals: derived } : { valid: true, phenotype: out, used };
+  // Joined once at the end: a flat string, cheaper for the phenotype cache to hash and compare
+  // than the chain of ~100 concatenations that `+=` would leave.
+  const pieces = new Array(derived.length);
+  for (let k = 0; k < derived.length; k++) pieces[k] = terminals[derived[k]];
+  const phenotype = pieces.join('');
+  return withTerminals ? { valid: true, phenotype, used, terminals: derived } : { valid: true, phenotype, used };
 }
 
 /** Cuts a bit string into codons of `codonBits` bits (the last one may be shorter): jGE's genome form. */

@@ -30,11 +30,7 @@ function programs() {
   return [...fromExamples, ...Object.entries(MIXES)].map(([name, text]) => ({ name, compiled: lang.compile(lang.parse(text, { source: name })) }));
 }
 
-// CPU time of this process: on a shared machine other work inflates wall time, not this.
-function cpuSeconds(since) {
-  const used = process.cpuUsage(since);
-  return (used.user + used.system) / 1e6;
-}
+const { cpuSeconds } = require('../measure');
 
 /** Episodes (one per start, round and round) and the CPU and wall seconds they took. */
 function timeEpisodes(evaluators, compiled, minSeconds) {

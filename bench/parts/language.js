@@ -21,11 +21,7 @@ function makeSense() {
   };
 }
 
-// CPU time of this process: other work on a shared machine inflates wall time, not this.
-function cpuSeconds(since) {
-  const used = process.cpuUsage(since);
-  return (used.user + used.system) / 1e6;
-}
+const { cpuSeconds } = require('../measure');
 
 function measure(compiled, episodes) {
   const machine = createMachine(compiled, { sense: makeSense(), random: Math.random });

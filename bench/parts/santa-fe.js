@@ -1,6 +1,7 @@
 'use strict';
 // Santa Fe trail evaluations per second: distinct random programs from the classic GE grammar,
-// each parsed, compiled and run for 600 steps (the Langdon & Poli / DEAP / GEVA budget).
+// each turned into a program as the evolver does (from its derivation's terminals, no text
+// round trip), compiled and run for 600 steps (the Langdon & Poli / DEAP / GEVA budget).
 // Baseline, measured in the same run on the same programs: a plain tree-walking ant
 // (bench/baselines/santa-fe-tree.js), parsing each program and walking its tree.
 const { loadGrammar } = require('../../evolver/files-node');
@@ -10,32 +11,32 @@ const { createRandom } = require('../../evolver/random');
 const { getArena } = require('../../sim/arenas');
 const { parseAnt, createAntRunner } = require('../baselines/santa-fe-tree');
 
+const { cpuSeconds } = require('../measure');
+
 const STEPS = 600;
 
-// CPU time of this process, not wall time: the machine is shared, so wall time measures the others.
-const cpuSeconds = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
-
-function distinctPrograms(count, seed) {
-  const grammar = loadGrammar('santa-fe');
+/** Distinct programs as the evolver hands them to its evaluator: {phenotype, terminals}. */
+function distinctPrograms(grammar, count, seed) {
   const random = createRandom(seed);
-  const programs = new Set();
+  const programs = new Map();
   for (let tries = 0; programs.size < count && tries < count * 50; tries++) {
     const genome = Array.from({ length: 10 + random.int(60) }, () => random.int(256));
-    const { phenotype } = mapGenome(grammar, genome, { maxWraps: 10 });
-    if (phenotype !== null) programs.add(phenotype);
+    const { phenotype, terminals } = mapGenome(grammar, genome, { maxWraps: 10, withTerminals: true });
+    if (phenotype !== null && !programs.has(phenotype)) programs.set(phenotype, { phenotype, terminals });
   }
-  return [...programs];
+  return [...programs.values()];
 }
 
 const CHUNKS = 4; // the product and the baseline take turns over quarters of the programs
 
 async function run({ quick, log }) {
   const count = quick ? 2000 : 20000;
-  const all = distinctPrograms(2 * count, 1);
-  const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS });
+  const grammar = loadGrammar('santa-fe');
+  const all = distinctPrograms(grammar, 2 * count, 1);
+  const evaluate = createFitness({ kind: 'food', arenas: ['santa-fe'], steps: STEPS }, { terminals: grammar.terminals });
   const walk = createAntRunner(getArena('santa-fe'));
-  const treeWalk = (p) => walk(parseAnt(p), STEPS);
-  const product = (p) => evaluate(p).fitness;
+  const treeWalk = (p) => walk(parseAnt(p.phenotype), STEPS);
+  const product = (p) => evaluate(p.phenotype, p).fitness;
   // An untimed pass of each over other programs warms the JIT.
   for (const p of all.slice(count)) { product(p); treeWalk(p); }
   const programs = all.slice(0, count);

@@ -6,8 +6,7 @@
 const { evolve } = require('../../evolver/evolve');
 const { loadGrammar } = require('../../evolver/files-node');
 
-// CPU time of this process, not wall time: the machine is shared, so wall time measures the others.
-const cpuSeconds = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
+const { cpuSeconds } = require('../measure');
 
 const ROWS = [
   { runs: 5, generations: 10, population: 100, thesisSeconds: 24.63 },
