@@ -3,7 +3,7 @@
 // parser or from blocks, so the compiler also checks it and reports bad nodes as LangErrors.
 const { OP } = require('./opcodes');
 const { errorAt, sourceOf } = require('./errors');
-const { primitive } = require('./primitives');
+const { primitive, wordIndex, IDLE_WORD } = require('./primitives');
 const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
 
 const BINARY_OPCODES = {
@@ -61,7 +61,7 @@ class Compiler {
   node(node) { return this.nodes.push(node) - 1; }
 
   idle(node) {
-    return this.idles.push(Object.freeze({ name: 'idle', arg: undefined, node })) - 1;
+    return this.idles.push(Object.freeze({ name: 'idle', word: IDLE_WORD, arg: undefined, node })) - 1;
   }
 
   // ---- storage ----
@@ -196,12 +196,12 @@ class Compiler {
     if (!stmt.arg && entry.arg && !entry.arg.optional) throw errorAt(stmt, `'${stmt.name}' needs an argument (${entry.arg.kind})`);
     if (!stmt.arg || stmt.arg.type === 'Number') {
       const arg = stmt.arg ? stmt.arg.value : undefined;
-      const index = this.actions.push(Object.freeze({ name: stmt.name, arg, node: stmt })) - 1;
+      const index = this.actions.push(Object.freeze({ name: stmt.name, word: wordIndex(stmt.name), arg, node: stmt })) - 1;
       return this.emit(OP.ACT, index);
     }
     this.expression(stmt.arg);
     this.grow(-1);
-    return this.emit(OP.ACT_ARG, this.dynamicActions.push({ name: stmt.name, node: stmt }) - 1);
+    return this.emit(OP.ACT_ARG, this.dynamicActions.push({ name: stmt.name, word: wordIndex(stmt.name), node: stmt }) - 1);
   }
 
   repeat(stmt) {

@@ -37,7 +37,7 @@ function createMachine(compiled, { sense, random } = {}) {
   if (typeof sense !== 'function') throw new TypeError('createMachine: sense(name, arg) must be a function');
   const rng = random || (() => { throw errorAt(compiled.program, "this program uses 'random' but the machine was given no random()", { source: compiled.source }); });
   const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
-  const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, arg: 0, node: a.node }));
+  const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, word: a.word, arg: 0, node: a.node }));
   const budgetIdle = idles[0]; // the whole program's idle
   // The evolver makes a machine per episode, most for programs without variables or procedures:
   // those share one empty array instead of allocating (nothing ever reads or writes it).

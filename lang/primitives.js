@@ -13,19 +13,20 @@
 //             uses profile[profileDefault]; `example` is the value a new block starts with
 //   returns   reporters only: 'boolean' | 'number' | 'colour'
 //   nxtlogo   the NXTLogo command of thesis table 3.1 it stands for (documentation, NXT dispatch)
+//   counts    actions only: the episode counter the action feeds, 'moves' | 'turns' (eq. 4.2's T)
 //   evolve    false for words the toolbox grammar never offers to evolution: `terminate` would
 //             end every episode it reaches, and `error?` is always false in the simulator
 
 const degrees = Object.freeze({ kind: 'degrees', optional: true, example: 90, profileDefault: 'turnAngleDeg' });
 
 const PRIMITIVES = Object.freeze([
-  { name: 'forward', aliases: ['move', 'fd'], action: true, category: 'motion', arg: null, nxtlogo: 'forward' },
-  { name: 'backward', aliases: ['back', 'bk'], action: true, category: 'motion', arg: null, nxtlogo: 'backward' },
-  { name: 'left', aliases: ['turn-left', 'lt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-left' },
-  { name: 'right', aliases: ['turn-right', 'rt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-right' },
-  { name: 'turn-around', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'turn-right 180' },
+  { name: 'forward', counts: 'moves', aliases: ['move', 'fd'], action: true, category: 'motion', arg: null, nxtlogo: 'forward' },
+  { name: 'backward', counts: 'moves', aliases: ['back', 'bk'], action: true, category: 'motion', arg: null, nxtlogo: 'backward' },
+  { name: 'left', counts: 'turns', aliases: ['turn-left', 'lt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-left' },
+  { name: 'right', counts: 'turns', aliases: ['turn-right', 'rt'], action: true, category: 'motion', arg: degrees, nxtlogo: 'turn-right' },
+  { name: 'turn-around', counts: 'turns', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'turn-right 180' },
   { name: 'stop', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'stop' },
-  { name: 'forward-until-bump', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'forward-until-bump' },
+  { name: 'forward-until-bump', counts: 'moves', aliases: [], action: true, category: 'motion', arg: null, nxtlogo: 'forward-until-bump' },
   { name: 'wait', aliases: [], action: true, category: 'control', arg: { kind: 'ms', optional: false, example: 500 }, nxtlogo: null },
   { name: 'beep', aliases: [], action: true, category: 'sound', arg: null, nxtlogo: null },
   { name: 'terminate', aliases: ['end-program'], action: true, category: 'control', arg: null, nxtlogo: 'terminate', evolve: false },
@@ -69,9 +70,23 @@ function primitiveNamed(name) {
   return entry;
 }
 
+// An action's `word` (compiler.js): its index in PRIMITIVES, so a robot's loop finds the
+// implementation by array index rather than by name. The machine's `idle` is IDLE_WORD.
+const wordOf = new Map(PRIMITIVES.map((entry, index) => [entry.name, index]));
+const IDLE_WORD = PRIMITIVES.length;
+
+/** The index in PRIMITIVES of a canonical name; throws for a name not in the table. */
+function wordIndex(name) {
+  const index = wordOf.get(name);
+  if (index === undefined) throw new Error(`no primitive named '${name}'`);
+  return index;
+}
+
 /** Every word the parser knows for primitives: names and aliases. */
 function primitiveWords() {
   return [...byWord.keys()];
 }
 
-module.exports = { PRIMITIVES, ACTION_NAMES, REPORTER_NAMES, KEYWORDS, primitive, primitiveNamed, primitiveWords };
+module.exports = {
+  PRIMITIVES, ACTION_NAMES, REPORTER_NAMES, KEYWORDS, IDLE_WORD, primitive, primitiveNamed, primitiveWords, wordIndex,
+};

@@ -1,13 +1,13 @@
 'use strict';
-// NxtRobot: the Robot interface on a tethered NXT with the stock firmware. The same language
-// machine that drives the simulator drives the brick: each action becomes direct commands (tacho-
+// NxtRobot: the Robot interface on a tethered NXT with the stock firmware. The same program loop
+// that drives the simulator drives the brick: each action becomes direct commands (tacho-
 // limited synchronised moves, spins by angle from the robot profile), the sensors are refreshed
 // between actions, and the pose comes from RotationCount odometry. Pure: runs in Node and the app.
 const lang = require('../lang');
 const { makeProfile } = require('../sim/profile');
 const { createColourClassifier } = require('../sim/colour-sensor');
-const { mazeFitness } = require('../sim/metrics');
-const { createRng } = require('../sim/rng');
+const { runProgramAsync, BUMP } = require('../sim/run-program');
+const { checkPrimitiveMap } = require('../lang/robot-contract');
 const { createDriveTrain, MILLI } = require('../sim/drive-train');
 const { headingSinceStart, meanWheelDeg } = require('../sim/odometer');
 const { OutputPort, OutputMode, RegulationMode, RunState, SensorType, SensorMode, Property } = require('./constants');
@@ -18,9 +18,6 @@ const { NxtLinkError, closedError } = require('./errors');
 
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 const GOAL_MARKER_PORT = 1; // S2: the emulator's goal marker (docs/nxt.md)
-const PROGRAM_SEED_SALT = 0x5bd1e995; // as the simulator's episode runner: `random` gets its own stream
-const MOVES = new Set(['forward', 'backward', 'forward-until-bump']);
-const TURNS = new Set(['left', 'right', 'turn-around']);
 
 function sensorsUsed(node, found = new Set()) {
   if (Array.isArray(node)) node.forEach((n) => sensorsUsed(n, found));
@@ -232,56 +229,100 @@ function createNxtRobot(link, options = {}) {
     return wanted;
   }
 
+  // What a program run reads, refreshed after every action (the machine senses synchronously).
+  let wanted = null;
+  let snap = null;
+  let runStart = null; // heading and tacho count from here, as the simulator's from its start pose
+  let errorsBefore = 0;
+  let lastMoved = false;
+  let onStepOf = () => {};
+
+  /** A move that ends with the front bumper's feel: the bump, and the end of `moving?`. */
+  async function moveStep(move, feelsBump) {
+    await move();
+    // As the simulator counts (sim/sim-robot.js): what the front bumper feels after the move is
+    // the bump, and ends `moving?` (the wheels slip against a wall, so odometry cannot tell).
+    const bumped = feelsBump && (await pressed());
+    lastMoved = !bumped;
+    return bumped;
+  }
+
+  /** Any other action (and idle): nothing the bumper counts, and `moving?` is false after it. */
+  async function stillStep(act) {
+    await act;
+    lastMoved = false;
+    return false;
+  }
+
+  /** A turn's angle as the simulator takes it: a variable holding no number turns by nothing. */
+  function angleOf(deg) {
+    const angle = deg === undefined ? profile.turnAngleDeg : Number(deg);
+    return Number.isFinite(angle) ? angle : 0;
+  }
+
+  // The language's primitives on the tethered brick (lang/robot-contract.js).
+  const primitives = checkPrimitiveMap({
+    forward: () => moveStep(() => drive(profile.stepLengthCm), true),
+    backward: () => moveStep(() => drive(-profile.stepLengthCm), false),
+    left: (deg) => stillStep(turn(angleOf(deg))),
+    right: (deg) => stillStep(turn(-angleOf(deg))),
+    'turn-around': () => stillStep(turn(180)),
+    stop: () => stillStep(coast()),
+    'forward-until-bump': () => moveStep(forwardUntilBump, true),
+    wait: (ms) => stillStep(sleep(Math.max(0, Number(ms) || 0))),
+    beep: () => stillStep(link.send('playTone', { frequencyHz: 880, durationMs: 100 })),
+    terminate: () => stillStep(coast()), // the motors coast and the run ends; the link stays
+    'obstacle-ahead?': () => snap.distanceCm < profile.obstacleThresholdCm,
+    'bumped?': () => snap.bumped,
+    distance: () => snap.distanceCm,
+    'colour-ahead?': (target) => classifier.matches([snap.colour.r, snap.colour.g, snap.colour.b], target),
+    colour: () => snap.colour.name,
+    'moving?': () => lastMoved,
+    heading: () => headingSinceStart(runStart.heading, snap.heading),
+    // RotationCount: on a real robot the wheels slip against a wall, so after a bump this
+    // reads more than the simulator's, whose wheels stop with the body (docs/nxt.md).
+    tacho: () => meanWheelDeg(snap.wheels.left - runStart.wheels.left, snap.wheels.right - runStart.wheels.right),
+    'error?': () => errorsReported > errorsBefore,
+    'food-ahead?': () => false,
+    'goal-reached?': () => snap.goalReached,
+  }, 'the NXT');
+
+  // The robot the program loop (sim/run-program.js) drives.
+  const programRobot = {
+    primitives,
+    idle: () => stillStep(undefined), // a step passes
+    interrupted() {
+      if (closed) throw closedError(closed);
+      return stopRequested;
+    },
+    async afterStep(step, action, event) {
+      snap = await snapshot(wanted);
+      onStepOf({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: (event & BUMP) !== 0, sensors: snap });
+    },
+  };
+
   /**
-   * Plays a program tethered: the same counters as `evobot run` (sim/episode.js).
+   * Plays a program tethered: the same loop and counters as `evobot run` (sim/run-program.js).
    * @param {object} program a Program AST
    * @param {{steps?: number, seed?: number, onStep?: function(object)}} [opts]
    */
   async function run(program, { steps = 300, seed = 0, onStep = () => {} } = {}) {
     const compiled = lang.compile(program);
-    const wanted = wantedFor(sensorsUsed(program));
-    const rng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
-    const threshold = profile.obstacleThresholdCm;
-    let snap = await snapshot(wanted);
+    wanted = wantedFor(sensorsUsed(program));
+    snap = await snapshot(wanted);
     // On the goal already (a second run without moving the robot back) the run would "succeed" in 0 steps.
     if (snap.goalReached) {
       throw new NxtLinkError('the goal is already reached before step 1: put the robot back on the arena\'s start and play again (an emulated brick: restart `evobot nxt emulate`; the app\'s "try without a robot" brick: Reset)', 'GOAL_AT_START');
     }
-    const start = snap; // heading and tacho count from here, as the simulator's from its start pose
-    const errorsBefore = errorsReported;
-    let stopped = false;
-    let obstacleSeen = false;
-    let lastMoved = false;
-    const machine = lang.createMachine(compiled, {
-      random: rng.next,
-      sense(name, arg) {
-        switch (name) {
-          case 'obstacle-ahead?': {
-            const seen = snap.distanceCm < threshold;
-            if (seen) obstacleSeen = true;
-            return seen;
-          }
-          case 'distance': return snap.distanceCm;
-          case 'bumped?': return snap.bumped;
-          case 'colour-ahead?': return classifier.matches([snap.colour.r, snap.colour.g, snap.colour.b], arg);
-          case 'colour': return snap.colour.name;
-          case 'moving?': return lastMoved;
-          case 'food-ahead?': return false;
-          case 'goal-reached?': return snap.goalReached;
-          case 'heading': return headingSinceStart(start.heading, snap.heading);
-          // RotationCount: on a real robot the wheels slip against a wall, so after a bump this
-          // reads more than the simulator's, whose wheels stop with the body (docs/nxt.md).
-          case 'tacho': return meanWheelDeg(snap.wheels.left - start.wheels.left, snap.wheels.right - start.wheels.right);
-          case 'error?': return errorsReported > errorsBefore;
-          default: throw new NxtLinkError(`the NXT has no sensor '${name}'`, 'NO_SENSOR');
-        }
-      },
-    });
-    const counters = { steps: 0, moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0 };
+    runStart = snap;
+    errorsBefore = errorsReported;
+    lastMoved = false;
+    onStepOf = onStep;
     stopRequested = false;
     running = true;
+    let outcome;
     try {
-      await playSteps();
+      outcome = await runProgramAsync(compiled, programRobot, { steps, seed });
     } catch (err) {
       // Safety: whatever went wrong, the motors coast if the link still works, and the user is told.
       report(err);
@@ -290,69 +331,17 @@ function createNxtRobot(link, options = {}) {
     } finally {
       running = false;
     }
+    const { goalReached, moves, turns, obstaclesDetected, bumps, stopped, maze } = outcome;
     return {
-      goalReached: Boolean(snap.goalReached),
-      ...counters,
-      stopped,
-      fitness: { maze: mazeFitness({ maxSteps: steps, ...counters, goalReached: Boolean(snap.goalReached) }) },
-      pose: odometry.pose,
+      goalReached, steps: outcome.steps, moves, turns, obstaclesDetected, bumps, stopped, fitness: { maze }, pose: odometry.pose,
     };
-
-    async function playSteps() {
-      for (let step = 1; step <= steps && !snap.goalReached; step++) {
-        if (closed) throw closedError(closed);
-        if (stopRequested) { stopped = true; break; }
-        obstacleSeen = false;
-        const action = machine.next();
-        let bumped = false;
-        await perform(action);
-        if (MOVES.has(action.name)) {
-          counters.moves += 1;
-          // As the simulator counts (sim/episode.js): what the front bumper feels after the move is
-          // the bump, and ends `moving?` (the wheels slip against a wall, so odometry cannot tell).
-          bumped = action.name !== 'backward' && (await pressed());
-          lastMoved = !bumped;
-        } else {
-          lastMoved = false;
-          if (TURNS.has(action.name)) counters.turns += 1;
-        }
-        if (bumped) counters.bumps += 1;
-        if (obstacleSeen) counters.obstaclesDetected += 1;
-        counters.steps = step;
-        snap = await snapshot(wanted);
-        onStep({ step, action: action.name, arg: action.arg, node: action.node, pose: odometry.pose, bump: bumped, sensors: snap });
-        if (action.name === 'terminate') break; // the motors coast (perform) and the run ends; the link stays
-      }
-    }
-  }
-
-  /** A turn's angle as the simulator takes it: a variable holding no number turns by nothing. */
-  function angleOf(action) {
-    const angle = action.arg === undefined ? profile.turnAngleDeg : Number(action.arg);
-    return Number.isFinite(angle) ? angle : 0;
-  }
-
-  async function perform(action) {
-    const stepCm = profile.stepLengthCm;
-    switch (action.name) {
-      case 'forward': return drive(stepCm);
-      case 'backward': return drive(-stepCm);
-      case 'forward-until-bump': return forwardUntilBump();
-      case 'left': return turn(angleOf(action));
-      case 'right': return turn(-angleOf(action));
-      case 'turn-around': return turn(180);
-      case 'stop':
-      case 'terminate': return coast();
-      case 'beep': return link.send('playTone', { frequencyHz: 880, durationMs: 100 });
-      case 'wait': return sleep(Math.max(0, Number(action.arg) || 0));
-      default: return undefined; // idle: a step passes
-    }
   }
 
   return {
     on: events.on,
     start,
     run,
+    primitives, // the language's words on this brick (lang/robot-contract.js)
     sensors: () => snapshot(null),
     // Thesis Table 3.1 (NXTLogo), one method each. A new command clears an earlier stop().
     forward: (cm = profile.stepLengthCm) => fresh(() => drive(cm)),

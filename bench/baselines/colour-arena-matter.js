@@ -9,16 +9,15 @@
 // wheel degrees of drive-train.js, the colour calibration), so both run the same episodes;
 // tests/bench/baselines.test.js checks that they count the same within a stated tolerance.
 const Matter = require('matter-js');
-const lang = require('../../lang');
+const { runProgram } = require('../../sim/run-program');
+const { checkPrimitiveMap } = require('../../lang/robot-contract');
 const { createMatterArena } = require('../../sim/matter-bodies');
 const { createDriveTrain } = require('../../sim/drive-train');
 const { readingOf, createColourClassifier } = require('../../sim/colour-sensor');
 const { codelength } = require('../../sim/metrics');
-const { createRng } = require('../../sim/rng');
 const { makeProfile } = require('../../sim/profile');
 
 const TICK_MS = 1000 / 60; // matter-js's base time step: a velocity of v moves the body v per update
-const PROGRAM_SEED_SALT = 0x5bd1e995; // the product's: a program's `random` draws the same numbers
 const RAY_RESOLUTION_CM = 0.05;
 const SUBSTEPS = 10; // 0.5 cm each: a blocked robot ends within 0.5 cm of the wall
 
@@ -38,99 +37,111 @@ function createMatterEvaluator({ arena, profile = makeProfile(), steps = 300, se
   const cols = Math.ceil(arena.width / arena.cellSize);
   const rows = Math.ceil(arena.height / arena.cellSize);
 
-  return function evaluate(compiled) {
-    const counts = new Uint32Array(cols * rows);
-    let turnMilli = 0; // the intended turn since the start heading
-    let heading = start.heading;
-    let moving = false;
-    let obstacleSeen = false;
-    const counters = { moves: 0, turns: 0, obstaclesDetected: 0, bumps: 0 };
-    Matter.Body.setPosition(robot, { x: start.x, y: start.y });
+  const counts = new Uint32Array(cols * rows);
+  let turnMilli = 0; // the intended turn since the start heading
+  let heading = start.heading;
+  let moving = false;
+  const direction = () => {
+    const rad = (heading * Math.PI) / 180;
+    return { x: Math.cos(rad), y: -Math.sin(rad) };
+  };
+  const spot = (ahead) => {
+    const d = direction();
+    const reach = profile.sensorOffsetCm + ahead;
+    // The sensor reads the 1 cm patch under its spot, as the product's does.
+    return { x: Math.floor(robot.position.x + d.x * reach) + 0.5, y: Math.floor(robot.position.y + d.y * reach) + 0.5 };
+  };
+  const readingAt = (point) => {
+    if (point.x < 0 || point.y < 0 || point.x > arena.width || point.y > arena.height) return outsideReading;
+    const under = Matter.Query.point(regions, point);
+    return under.length === 0 ? floorReading : regionReadings[regions.indexOf(under[under.length - 1])];
+  };
+  const distanceCm = () => {
+    const d = direction();
+    const from = { x: robot.position.x + d.x * profile.sensorOffsetCm, y: robot.position.y + d.y * profile.sensorOffsetCm };
+    const at = (t) => ({ x: from.x + d.x * t, y: from.y + d.y * t });
+    const max = profile.ultrasonicMaxCm;
+    if (Matter.Query.ray(visible, from, at(max)).length === 0) return max;
+    let lo = 0;
+    let hi = max;
+    while (hi - lo > RAY_RESOLUTION_CM) {
+      const mid = (lo + hi) / 2;
+      if (Matter.Query.ray(visible, from, at(mid)).length > 0) hi = mid; else lo = mid;
+    }
+    return Math.round(hi);
+  };
+  const touching = () => engine.pairs.list.some((pair) => pair.isActive && (pair.bodyA === robot || pair.bodyB === robot));
+  function drive(sign) {
+    const d = direction();
+    const v = { x: (d.x * stepCm * sign) / SUBSTEPS, y: (d.y * stepCm * sign) / SUBSTEPS };
+    let blocked = false;
+    for (let k = 0; k < SUBSTEPS && !blocked; k += 1) {
+      const before = { x: robot.position.x, y: robot.position.y };
+      Matter.Body.setVelocity(robot, v);
+      Matter.Engine.update(engine, TICK_MS);
+      blocked = touching();
+      if (blocked) Matter.Body.setPosition(robot, before);
+    }
     Matter.Body.setVelocity(robot, { x: 0, y: 0 });
-    const direction = () => {
-      const rad = (heading * Math.PI) / 180;
-      return { x: Math.cos(rad), y: -Math.sin(rad) };
-    };
-    const spot = (ahead) => {
-      const d = direction();
-      const reach = profile.sensorOffsetCm + ahead;
-      // The sensor reads the 1 cm patch under its spot, as the product's does.
-      return { x: Math.floor(robot.position.x + d.x * reach) + 0.5, y: Math.floor(robot.position.y + d.y * reach) + 0.5 };
-    };
-    const readingAt = (point) => {
-      if (point.x < 0 || point.y < 0 || point.x > arena.width || point.y > arena.height) return outsideReading;
-      const under = Matter.Query.point(regions, point);
-      return under.length === 0 ? floorReading : regionReadings[regions.indexOf(under[under.length - 1])];
-    };
-    const distanceCm = () => {
-      const d = direction();
-      const from = { x: robot.position.x + d.x * profile.sensorOffsetCm, y: robot.position.y + d.y * profile.sensorOffsetCm };
-      const at = (t) => ({ x: from.x + d.x * t, y: from.y + d.y * t });
-      const max = profile.ultrasonicMaxCm;
-      if (Matter.Query.ray(visible, from, at(max)).length === 0) return max;
-      let lo = 0;
-      let hi = max;
-      while (hi - lo > RAY_RESOLUTION_CM) {
-        const mid = (lo + hi) / 2;
-        if (Matter.Query.ray(visible, from, at(mid)).length > 0) hi = mid; else lo = mid;
-      }
-      return Math.round(hi);
-    };
-    const touching = () => engine.pairs.list.some((pair) => pair.isActive && (pair.bodyA === robot || pair.bodyB === robot));
-    function sense(name, arg) {
-      switch (name) {
-        case 'colour-ahead?': return classifier.matches(readingAt(spot(profile.stepLengthCm)), arg);
-        case 'colour': return classifier.classify(readingAt(spot(0)));
-        case 'obstacle-ahead?': {
-          const seen = distanceCm() < profile.obstacleThresholdCm;
-          if (seen) obstacleSeen = true;
-          return seen;
-        }
-        case 'distance': return distanceCm();
-        case 'moving?': return moving;
-        default: throw new Error(`the matter-js baseline has no sensor '${name}'`);
-      }
-    }
-    function drive(sign) {
-      const d = direction();
-      const v = { x: (d.x * stepCm * sign) / SUBSTEPS, y: (d.y * stepCm * sign) / SUBSTEPS };
-      let blocked = false;
-      for (let k = 0; k < SUBSTEPS && !blocked; k += 1) {
-        const before = { x: robot.position.x, y: robot.position.y };
-        Matter.Body.setVelocity(robot, v);
-        Matter.Engine.update(engine, TICK_MS);
-        blocked = touching();
-        if (blocked) Matter.Body.setPosition(robot, before);
-      }
-      Matter.Body.setVelocity(robot, { x: 0, y: 0 });
-      const pressed = sign > 0 && blocked;
-      moving = !pressed;
-      counters.moves += 1;
-      if (pressed) counters.bumps += 1;
-    }
-    function turn(deg) {
-      turnMilli += Math.round(deg * 1000);
-      heading = start.heading + driveTrain.turnDegOfSpin(driveTrain.spinWheelDeg(turnMilli));
-      moving = false;
-      counters.turns += 1;
-    }
-    const machine = lang.createMachine(compiled, { sense, random: createRng((seed ^ PROGRAM_SEED_SALT) >>> 0).next });
-    for (let step = 1; step <= steps; step += 1) {
-      obstacleSeen = false;
-      const action = machine.next();
-      const angle = action.arg === undefined ? profile.turnAngleDeg : Number(action.arg);
-      if (action.name === 'forward') drive(1);
-      else if (action.name === 'backward') drive(-1);
-      else if (action.name === 'left') turn(angle);
-      else if (action.name === 'right') turn(-angle);
-      else if (action.name === 'turn-around') turn(180);
-      else moving = false;
-      if (obstacleSeen) counters.obstaclesDetected += 1;
+    const pressed = sign > 0 && blocked;
+    moving = !pressed;
+    return pressed;
+  }
+  function turn(deg) {
+    const angle = deg === undefined ? profile.turnAngleDeg : Number(deg);
+    turnMilli += Math.round(angle * 1000);
+    heading = start.heading + driveTrain.turnDegOfSpin(driveTrain.spinWheelDeg(turnMilli));
+    moving = false;
+    return false;
+  }
+  const still = () => {
+    moving = false;
+    return false;
+  };
+  const unused = (name) => () => { throw new Error(`the matter-js baseline has no '${name}'`); };
+  // The same loop as the product's (sim/run-program.js), over this robot.
+  const baselineRobot = {
+    primitives: checkPrimitiveMap({
+      forward: () => drive(1),
+      backward: () => drive(-1),
+      left: (deg) => turn(deg),
+      right: (deg) => turn(deg === undefined ? -profile.turnAngleDeg : -Number(deg)),
+      'turn-around': () => turn(180),
+      stop: still,
+      'forward-until-bump': unused('forward-until-bump'),
+      wait: still,
+      beep: still,
+      terminate: still,
+      'obstacle-ahead?': () => distanceCm() < profile.obstacleThresholdCm,
+      'bumped?': unused('bumped?'),
+      distance: distanceCm,
+      'colour-ahead?': (target) => classifier.matches(readingAt(spot(profile.stepLengthCm)), target),
+      colour: () => classifier.classify(readingAt(spot(0))),
+      'moving?': () => moving,
+      heading: unused('heading'),
+      tacho: unused('tacho'),
+      'error?': () => false,
+      'food-ahead?': () => false,
+      'goal-reached?': () => false, // the colour arena has no goal
+    }, 'the matter-js baseline'),
+    idle: still,
+    visits: { counts },
+    markVisit() {
       const c = Math.min(cols - 1, Math.max(0, Math.floor(robot.position.x / arena.cellSize)));
       const r = Math.min(rows - 1, Math.max(0, Math.floor(robot.position.y / arena.cellSize)));
       counts[r * cols + c] += 1;
-    }
-    return { ...counters, codelength: codelength(counts) };
+      return r * cols + c;
+    },
+  };
+  return function evaluate(compiled) {
+    counts.fill(0);
+    turnMilli = 0;
+    heading = start.heading;
+    moving = false;
+    Matter.Body.setPosition(robot, { x: start.x, y: start.y });
+    Matter.Body.setVelocity(robot, { x: 0, y: 0 });
+    const { moves, turns, obstaclesDetected, bumps } = runProgram(compiled, baselineRobot, { steps, seed });
+    return { moves, turns, obstaclesDetected, bumps, codelength: codelength(counts) };
   };
 }
 

@@ -1,0 +1,31 @@
+'use strict';
+// The Robot contract: what a back-end (the simulator, the tethered NXT, the NXC generator) hands
+// the one program loop (sim/run-program.js). A robot's `primitives` maps every entry of
+// lang/primitives.js, by canonical name, to its implementation: actions take the argument
+// (undefined when left out) and may return a promise on an asynchronous robot; reporters answer
+// synchronously (the machine senses during next()). A map with a missing or an extra name is a
+// programming error, caught when the robot is made, so a new word cannot be half-wired.
+const { PRIMITIVES } = require('./primitives');
+
+const NAMES = new Set(PRIMITIVES.map((p) => p.name));
+
+/** The language's words a primitive map lacks, and the names it has that the language does not. */
+function contractGaps(map) {
+  const keys = Object.keys(map);
+  return {
+    missing: [...NAMES].filter((name) => typeof map[name] !== 'function'),
+    extra: keys.filter((key) => !NAMES.has(key)),
+  };
+}
+
+/** Throws unless `map` implements exactly the language's primitives; returns it otherwise. */
+function checkPrimitiveMap(map, backEnd) {
+  const { missing, extra } = contractGaps(map);
+  if (missing.length || extra.length) {
+    const said = [missing.length ? `lacks ${missing.join(', ')}` : '', extra.length ? `has words the language does not: ${extra.join(', ')}` : ''];
+    throw new Error(`${backEnd}'s primitive map ${said.filter(Boolean).join('; ')} (lang/primitives.js is the list)`);
+  }
+  return map;
+}
+
+module.exports = { contractGaps, checkPrimitiveMap };

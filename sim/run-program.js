@@ -1,0 +1,266 @@
+'use strict';
+// The one program loop: a compiled behaviour program, a Robot (lang/robot-contract.js) and a step
+// budget in; the counters and fitness inputs out. The simulator, the tethered NXT and the several
+// robots of one arena all run it. It is written once, as a generator: a robot call that answers
+// with an object rather than a plain value (a promise: the NXT's moves, its sensor refresh; an
+// intent: a move in an arena of several robots) is yielded, and the driver resumes the loop with
+// the answer. The sync driver (runProgram) gives the simulator a plain loop that never yields;
+// the async driver (runProgramAsync) awaits each yielded promise; arena-robots.js steps several
+// loops in lockstep.
+//
+// Lifecycle calls a robot offers besides its primitive map:
+//   idle()                  the machine's idle step: time passes (required; may answer a promise)
+// and, optionally:
+//   begin()                 before step 1
+//   interrupted()           before each step: true ends the run as stopped (the NXT's Stop button)
+//   afterStep(step, action, event)   after each action (the sim's trace, the NXT's sensor refresh)
+//   finished()              true ends the run early (a grid arena's food all eaten)
+//   visits {counts}, markVisit()     the heatmap: the cell the robot is on after each step
+//   readPoseKey(out), readState(out, at)   the robot's part of the cycle detector's state
+//   repeatTail(at, period, steps)    the tail was extrapolated: repeat recorded per-step data
+// Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator makes
+// thousands of episodes on one robot.
+const { createMachine } = require('../lang/machine');
+const { PRIMITIVES, wordIndex } = require('../lang/primitives');
+const { createRng } = require('./rng');
+const { mazeFitness, codelengthOfNonZero } = require('./metrics');
+
+// Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
+const MOVE = 1;
+const TURN = 2;
+const OBSTACLE = 4;
+const BUMP = 8;
+const PROGRAM_SEED_SALT = 0x5bd1e995; // the program's `random` draws from its own stream
+const LOOP_STATE_FIELDS = 5; // pose key (3), machine key, program's random draws; the robot's follow
+const TERMINATE = wordIndex('terminate');
+const COUNTER_BITS = { moves: MOVE, turns: TURN };
+// The event bit each action sets, by its word (its `counts` field in lang/primitives.js); idle sets none.
+const ACTION_BITS = Uint8Array.from([...PRIMITIVES, {}], (p) => (p.counts ? COUNTER_BITS[p.counts] : 0));
+
+const scratchByRobot = new WeakMap();
+const actionsByRobot = new WeakMap();
+
+/** A robot's actions by word (reporters' slots unused), with its idle at IDLE_WORD. */
+function actionsByWord(robot) {
+  let list = actionsByRobot.get(robot);
+  if (!list) {
+    list = PRIMITIVES.map((p) => (p.action ? robot.primitives[p.name] : null));
+    list.push(robot.idle);
+    actionsByRobot.set(robot, list);
+  }
+  return list;
+}
+
+function scratchFor(robot, steps) {
+  let scratch = scratchByRobot.get(robot);
+  if (!scratch || scratch.cells.length < steps + 1) {
+    scratch = {
+      cells: new Int32Array(steps + 1),
+      events: new Uint8Array(steps + 1),
+      visited: new Int32Array(steps + 1),
+      visitCounts: new Uint32Array(steps + 1),
+      totals: new Float64Array(4), // moves, turns, obstacles, bumps: tallied from the events at the end
+    };
+    scratchByRobot.set(robot, scratch);
+  }
+  return scratch;
+}
+
+function samePose(p, q) {
+  return p[0] === q[0] && p[1] === q[1] && p[2] === q[2];
+}
+
+function sameRest(p, q, fields) {
+  for (let i = 3; i < fields; i += 1) if (p[i] !== q[i]) return false;
+  return true;
+}
+
+function tally(totals, event, times) {
+  if (event & MOVE) totals[0] += times;
+  if (event & TURN) totals[1] += times;
+  if (event & OBSTACLE) totals[2] += times;
+  if (event & BUMP) totals[3] += times;
+}
+
+/**
+ * The state after `at` equals the state `period` steps earlier: the rest repeats the last
+ * period exactly. Each of its steps recurs `full` or `full + 1` times (the first `rest` of
+ * them once more), which the counters and visits take in one multiplication each.
+ */
+function extrapolate({ cells, events, totals }, counts, at, period, steps) {
+  const remaining = steps - at;
+  const full = Math.floor(remaining / period);
+  const rest = remaining % period;
+  for (let k = 0; k < period; k += 1) {
+    const s = at - period + 1 + k;
+    const times = full + (k < rest ? 1 : 0);
+    if (counts !== null) counts[cells[s]] += times;
+    tally(totals, events[s], times);
+  }
+}
+
+/** An answer still to come: a promise (the NXT), or a move the arena performs with others' (arena-robots.js). */
+function isPending(value) {
+  return value !== null && typeof value === 'object';
+}
+
+/**
+ * The loop itself (see the header). Yields only the promises robot calls answer with.
+ * @param compiled  lang.compile output
+ * @param robot     a Robot
+ * @param {{steps:number, seed:number, omega?:number, cycles?:boolean, observe?:object}} budget
+ *   cycles: detect a periodic tail and extrapolate it (the robot must offer readPoseKey and
+ *   readState; results are identical either way); observe receives {cycle: {at, period}}
+ */
+function* programLoop(compiled, robot, { steps, seed, omega = 1, cycles = false, observe }) {
+  const primitives = robot.primitives;
+  const programRng = createRng((seed ^ PROGRAM_SEED_SALT) >>> 0);
+  const obstacleAhead = primitives['obstacle-ahead?'];
+  const atGoal = primitives['goal-reached?'];
+  let obstacleSeen = false;
+  // `obstaclesDetected` counts the steps in which the program saw an obstacle ahead.
+  function sense(name, arg) {
+    if (name === 'obstacle-ahead?') {
+      const seen = obstacleAhead();
+      if (seen) obstacleSeen = true;
+      return seen;
+    }
+    return primitives[name](arg);
+  }
+  const machine = createMachine(compiled, { sense, random: programRng.next });
+  const acts = actionsByWord(robot);
+  // Looked up once: these run every step.
+  const { afterStep, finished, interrupted, markVisit, readPoseKey, readState } = robot;
+  const detectCycles = cycles && typeof robot.readPoseKey === 'function';
+  const stateFields = detectCycles ? LOOP_STATE_FIELDS + robot.stateFields : 0;
+
+  if (robot.begin) {
+    const begun = robot.begin();
+    if (isPending(begun)) yield begun;
+  }
+  const scratch = scratchFor(robot, steps);
+  const { cells, events, visited, visitCounts, totals } = scratch; // entries 1..steps are written before read
+  totals.fill(0);
+  const counts = robot.visits ? robot.visits.counts : null;
+  let visitedCount = 0; // visited[0 .. visitedCount): distinct cells, in first-visit order
+  let goalReached = Boolean(atGoal());
+  let stopped = false;
+  let used = 0; // steps the run took
+  let simulated = -1; // steps run one by one (the rest extrapolated); -1: all of them
+  // Brent's cycle detection: compare each state with a saved one, re-saving at powers of two.
+  let power = 1;
+  let lambda = 0;
+  let current = new Array(stateFields);
+  let saved = null;
+
+  // Everything the future depends on; random draws are counted, so a cycle never spans one.
+  // The pose (out[0..2]) is read every step; the rest only when the pose alone cannot tell.
+  function readRest(out) {
+    out[3] = machine.stateKey();
+    out[4] = programRng.draws();
+    readState(out, LOOP_STATE_FIELDS);
+  }
+
+  for (let step = 1; step <= steps && !goalReached; step += 1) {
+    if (interrupted && interrupted()) {
+      stopped = true;
+      break;
+    }
+    obstacleSeen = false;
+    const action = machine.next();
+    const word = action.word;
+    let bumped = acts[word](action.arg);
+    if (isPending(bumped)) bumped = yield bumped;
+    let event = ACTION_BITS[word];
+    if (bumped === true) event |= BUMP;
+    if (obstacleSeen) event |= OBSTACLE;
+    events[step] = event;
+    if (counts !== null) {
+      const cell = markVisit();
+      cells[step] = cell;
+      if (counts[cell] === 1) visited[visitedCount++] = cell;
+    }
+    if (afterStep) {
+      const after = afterStep(step, action, event);
+      if (isPending(after)) yield after;
+    }
+    used = step;
+    goalReached = Boolean(atGoal());
+    if (goalReached || word === TERMINATE || (finished && finished())) break;
+    if (!detectCycles) continue;
+    readPoseKey(current);
+    // A wandering robot rarely returns to the saved pose: most steps stop at the pose test.
+    const poseRepeats = saved !== null && samePose(current, saved);
+    if (poseRepeats) readRest(current);
+    if (poseRepeats && sameRest(current, saved, stateFields)) {
+      simulated = step;
+      if (observe) observe.cycle = { at: step, period: lambda + 1 };
+      extrapolate(scratch, counts, step, lambda + 1, steps);
+      if (robot.repeatTail) robot.repeatTail(step, lambda + 1, steps);
+      used = steps;
+      break;
+    }
+    lambda += 1;
+    if (saved === null || lambda === power) {
+      if (!poseRepeats) readRest(current);
+      const spare = saved || new Array(stateFields);
+      saved = current;
+      current = spare;
+      power *= 2;
+      lambda = 0;
+    }
+  }
+
+  if (simulated < 0) simulated = used;
+  for (let s = 1; s <= simulated; s += 1) tally(totals, events[s], 1);
+  const [moves, turns, obstacles, bumps] = totals;
+  const result = {
+    goalReached,
+    steps: used,
+    maxSteps: steps, // the budget M_s, so a reader of the result can recompute eq. 4.2
+    moves,
+    turns,
+    obstaclesDetected: obstacles,
+    bumps,
+    stopped,
+    maze: mazeFitness({ maxSteps: steps, steps: used, obstaclesDetected: obstacles, goalReached, turns }),
+    codelength: null,
+  };
+  if (counts !== null) {
+    // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
+    visited.subarray(0, visitedCount).sort(); // in place: fine, done with it
+    for (let k = 0; k < visitedCount; k += 1) visitCounts[k] = counts[visited[k]];
+    result.codelength = codelengthOfNonZero(visitCounts.subarray(0, visitedCount), counts.length, { omega });
+  }
+  return result;
+}
+
+/** Runs the loop on a synchronous robot (the simulator): one call, no promise anywhere. */
+function runProgram(compiled, robot, budget) {
+  const loop = programLoop(compiled, robot, budget);
+  const { done, value } = loop.next();
+  if (!done) {
+    loop.return();
+    throw new Error('runProgram: the robot answered with a promise; an asynchronous robot runs with runProgramAsync');
+  }
+  return value;
+}
+
+/** Runs the same loop on an asynchronous robot (the NXT): each promise it answers with is awaited. */
+async function runProgramAsync(compiled, robot, budget) {
+  const loop = programLoop(compiled, robot, budget);
+  let state = loop.next();
+  while (!state.done) {
+    let answer;
+    try {
+      answer = await state.value;
+    } catch (err) {
+      state = loop.throw(err);
+      continue;
+    }
+    state = loop.next(answer);
+  }
+  return state.value;
+}
+
+module.exports = { runProgram, runProgramAsync, programLoop, MOVE, TURN, OBSTACLE, BUMP };
