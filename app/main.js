@@ -1,16 +1,19 @@
 'use strict';
-// Electron main process, kept thin: one sandboxed window, the shared host handler table
-// behind one IPC channel, the menu, and no network at run time.
+// Electron main process, kept thin: one sandboxed window serving the renderer from app://evobot/
+// (app/app-protocol.js, with the CSP of app/csp.js), the shared host handler table behind one IPC
+// channel, the menu, and no network at run time. Every web contents, now or later, is guarded:
+// no navigation or redirect away, no new windows, no webviews, no permissions.
 const path = require('path');
-const { app, BrowserWindow, Menu, ipcMain, session } = require('electron');
+const { app, BrowserWindow, Menu, ipcMain, session, protocol } = require('electron');
 const { createProjectStore } = require('./host/project-store');
 const { createHandlers, dispatch, errorPayload } = require('./host/handlers');
 const { createRobotService } = require('./host/robot-service');
 const { buildRenderer, RENDERER_DIR } = require('./web/build-renderer');
 const { menuTemplate } = require('./menu-template');
+const { SCHEME, INDEX_URL, appResponse, isAllowedRequest } = require('./app-protocol');
 
-const INDEX_HTML = path.join(RENDERER_DIR, 'index.html');
-const INDEX_URL = require('url').pathToFileURL(INDEX_HTML).href;
+// Before ready: app:// is a standard, secure origin (workers, fetch and storage work as on https).
+protocol.registerSchemesAsPrivileged([{ scheme: SCHEME, privileges: { standard: true, secure: true, supportFetchAPI: true } }]);
 
 let mainWindow = null;
 
@@ -28,10 +31,7 @@ function createWindow() {
       spellcheck: false,
     },
   });
-  // The renderer is one local page: no navigation away and no new windows.
-  mainWindow.webContents.on('will-navigate', (event) => event.preventDefault());
-  mainWindow.webContents.setWindowOpenHandler(() => ({ action: 'deny' }));
-  mainWindow.loadFile(INDEX_HTML);
+  mainWindow.loadURL(INDEX_URL);
 }
 
 /** Only our own page, in its top frame, may call the host. */
@@ -41,12 +41,24 @@ function fromOwnPage(event) {
     frame && frame === mainWindow.webContents.mainFrame && frame.url === INDEX_URL;
 }
 
+// App-wide, for every web contents (windows, devtools, anything created later).
+app.on('web-contents-created', (_event, contents) => {
+  const refuse = (e, url) => { if (url !== INDEX_URL) e.preventDefault(); };
+  contents.on('will-navigate', refuse);
+  contents.on('will-redirect', refuse);
+  contents.on('will-attach-webview', (e) => e.preventDefault());
+  contents.setWindowOpenHandler(() => ({ action: 'deny' }));
+});
+
 app.whenReady().then(async () => {
-  // No network at run time: everything the app shows is local.
-  session.defaultSession.webRequest.onBeforeRequest((details, callback) => {
-    callback({ cancel: !/^(file|devtools|blob|data):/.test(details.url) });
+  protocol.handle(SCHEME, (request) => {
+    const { status, headers, body } = appResponse(request.url, RENDERER_DIR);
+    return new Response(body, { status, headers });
   });
+  // No network at run time: everything the app shows is its own.
+  session.defaultSession.webRequest.onBeforeRequest((details, callback) => callback({ cancel: !isAllowedRequest(details.url) }));
   session.defaultSession.setPermissionRequestHandler((_wc, _permission, callback) => callback(false));
+  session.defaultSession.setPermissionCheckHandler(() => false);
 
   await buildRenderer();
   const store = createProjectStore(path.join(app.getPath('documents'), 'Evobot Projects'));

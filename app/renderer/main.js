@@ -3,6 +3,7 @@
 // Blocks ⇄ AST ⇄ text; AST + arena → simulator messages → replay → canvas and counters;
 // the project document ⇄ host (files, autosave).
 const Blockly = require('blockly');
+require('./styles-as-links').styleElementsAsLinks(); // before Blockly writes its CSS: the CSP allows no inline styles
 const { listArenas, getArena } = require('../../sim/arenas');
 const { renderThumbnail } = require('../../sim/draw');
 const { makeProfile } = require('../../sim/profile');

@@ -15,10 +15,12 @@ const { MAX_TEXT_BYTES } = require('../host/validate');
 const { buildRenderer, RENDERER_DIR } = require('./build-renderer');
 const { serveStatic } = require('./static-files');
 const { createStartToken } = require('./start-token');
+const { CSP } = require('../csp');
 
 const VERSION = require('../../package.json').version;
 const EXAMPLES_DIR = path.join(__dirname, '..', '..', 'examples');
 const SECURITY_HEADERS = {
+  'Content-Security-Policy': CSP,
   'X-Content-Type-Options': 'nosniff',
   'X-Frame-Options': 'DENY',
   'Referrer-Policy': 'no-referrer',

@@ -43,17 +43,25 @@ function insideRoot(root, file) {
   }
 }
 
-function serveStatic(root, req, res, headers) {
-  const named = resolveStatic(root, req.url);
+/** The real path of the regular file a URL path names inside root (symlinks out refused), or null. */
+function staticFileFor(root, urlPath) {
+  const named = resolveStatic(root, urlPath);
   const file = named && insideRoot(root, named);
-  if (!file || !fs.statSync(file).isFile()) {
+  return file && fs.statSync(file).isFile() ? file : null;
+}
+
+/** The Content-Type of a served file. */
+const typeOf = (file) => TYPES[path.extname(file)] || 'application/octet-stream';
+
+function serveStatic(root, req, res, headers) {
+  const file = staticFileFor(root, req.url);
+  if (!file) {
     res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8', ...headers });
     res.end('Not found\n');
     return;
   }
-  const type = TYPES[path.extname(file)] || 'application/octet-stream';
-  res.writeHead(200, { 'Content-Type': type, 'Cache-Control': 'no-cache', ...headers });
+  res.writeHead(200, { 'Content-Type': typeOf(file), 'Cache-Control': 'no-cache', ...headers });
   fs.createReadStream(file).pipe(res);
 }
 
-module.exports = { serveStatic, resolveStatic };
+module.exports = { serveStatic, resolveStatic, staticFileFor, typeOf };

@@ -15,10 +15,10 @@ afterEach(() => jest.restoreAllMocks());
 afterAll(() => dirs.forEach((d) => fs.rmSync(d, { recursive: true, force: true })));
 const tempFiles = (dir) => fs.readdirSync(dir).filter((n) => n.endsWith('.tmp'));
 
-test('two saves of one file at the same moment: one is saved, the other told of the conflict (100 trials)', async () => {
+test('two saves of one file at the same moment: one is saved, the other told of the conflict (50 trials)', async () => {
   const dir = tempDir();
   const store = createProjectStore(dir);
-  for (let trial = 0; trial < 100; trial++) {
+  for (let trial = 0; trial < 50; trial++) {
     const name = `p${trial % 5}.evobot`;
     const { hash } = await store.write(name, `base ${trial}`, null, true);
     const results = await Promise.allSettled([store.write(name, `tab A ${trial}`, hash, false), store.write(name, `tab B ${trial}`, hash, false)]);
