@@ -8,6 +8,7 @@ const path = require('path');
 const http = require('http');
 const WebSocket = require('ws');
 const { startWebHost } = require('../../app/web/server');
+const { CSP } = require('../../app/csp');
 
 let host;
 let projectsDir;
@@ -58,6 +59,9 @@ describe('web host', () => {
     expect(page.headers['content-type']).toMatch(/text\/html/);
     expect(page.body).toMatch(/Content-Security-Policy[\s\S]*script-src 'self'/);
     expect(page.headers['x-frame-options']).toBe('DENY');
+    expect(page.headers['content-security-policy']).toBe(CSP);
+    expect(CSP).toMatch(/frame-ancestors 'none'/);
+    expect(CSP).not.toMatch(/unsafe-inline/);
   });
 
   test('serves nothing outside the renderer folder', async () => {
@@ -109,7 +113,7 @@ describe('web host', () => {
     const fits = await save(`{"x":"${'é'.repeat(4 * 1024 * 1024 - 8)}"}`, 3);
     expect(fits.error === undefined || fits.error.code !== 'bad-request').toBe(true);
     ws.close();
-  });
+  }, 120000); // tens of MiB through a socket: slow on a loaded machine, never timed
 
   test('a frame over the payload limit closes only that connection (1009), never the host', async () => {
     const { ws } = await connect(`http://127.0.0.1:${host.port}`);
@@ -120,7 +124,7 @@ describe('web host', () => {
     const again = await connect(`http://127.0.0.1:${host.port}`);
     expect((await call(again.ws, { id: 1, method: 'app.info', params: {} })).result.shell).toBe('web');
     again.ws.close();
-  });
+  }, 120000);
 
   test('answers host calls from its own origin, with clear errors for bad ones', async () => {
     const { ws, opened } = await connect(`http://127.0.0.1:${host.port}`);
