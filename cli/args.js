@@ -11,8 +11,9 @@ class UsageError extends Error {
 
 /**
  * @param {string[]} argv
- * @param {Object<string, {type:'string'|'number'|'integer'|'boolean', default?:*, min?:number, max?:number, choices?:string[]}>} spec
- *   keys are option names without the leading dashes, e.g. 'max-wraps'
+ * @param {Object<string, {type:'string'|'number'|'integer'|'boolean', default?:*, min?:number, max?:number, choices?:string[], repeat?:boolean}>} spec
+ *   keys are option names without the leading dashes, e.g. 'max-wraps'; a `repeat` option may
+ *   be given several times and parses to the array of its values (in order)
  * @returns {{options: Object, positional: string[]}}
  */
 function parseArgs(argv, spec) {
@@ -47,7 +48,9 @@ function parseArgs(argv, spec) {
       if (i + 1 >= argv.length) throw new UsageError(`--${name} needs a value`);
       value = argv[++i];
     }
-    options[name] = convert(name, def, value);
+    const converted = convert(name, def, value);
+    if (def.repeat) (options[name] = options[name] || []).push(converted);
+    else options[name] = converted;
   }
   return { options, positional };
 }

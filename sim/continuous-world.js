@@ -16,6 +16,7 @@ const { createRng } = require('./rng');
 const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
 const { createDriveTrain, roundSymmetric } = require('./drive-train');
 
+const NO_OTHERS = new Float64Array(0);
 const FIXED = 1024; // fixed-point units per cm (a power of two: conversions to cm are exact)
 const MILLI = 1000; // heading units per degree
 const NO_TARGET = Symbol('no colour asked yet');
@@ -98,6 +99,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const directions = driveTrain.fullTurnWhole > 0 ? new Float64Array(2 * driveTrain.fullTurnWhole) : null;
   const directionsKnown = directions !== null ? new Uint8Array(driveTrain.fullTurnWhole) : null;
   let directionsStart = NaN;
+  // Other robots in the same arena (sim/arena-robots.js): circles [x, y, radius, ...] in cm that
+  // the sensors see and the body cannot enter. None in a one-robot episode (the checks are skipped).
+  let others = NO_OTHERS;
+  let otherCount = 0;
 
   /** The physical heading in degrees: the start heading turned by the whole spin degrees. */
   function physicalHeading() {
@@ -172,7 +177,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     // The common case, a plain step with nothing near: the precomputed displacement. It is the
     // very number the general path below would compute (same operations, same order).
     if (xi !== freeAtXi || yi !== freeAtYi) {
-      freeHere = segments.nothingNear(xi / FIXED, yi / FIXED);
+      freeHere = segments.nothingNear(xi / FIXED, yi / FIXED) && (otherCount === 0 || clearOfOthers(xi / FIXED, yi / FIXED));
       freeAtXi = xi;
       freeAtYi = yi;
     }
@@ -199,7 +204,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     const py = yi / FIXED;
     const distance = Math.abs(wanted);
     const reach = sign > 0 ? distance + PRESS_LOOKAHEAD_CM : distance;
-    const free = segments.sweepCircle(px, py, dx, dy, radius, reach);
+    const walls = segments.sweepCircle(px, py, dx, dy, radius, reach);
+    const free = otherCount === 0 ? walls : Math.min(walls, sweepOthers(px, py, dx, dy, reach));
     const blocked = free < distance;
     const covered = blocked ? Math.max(0, free - SKIN_CM) : distance;
     const mx = roundSymmetric(covered * dx * FIXED);
@@ -276,7 +282,8 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     if (distanceCache < 0) {
       const ox = xi / FIXED + dirX * profile.sensorOffsetCm;
       const oy = yi / FIXED + dirY * profile.sensorOffsetCm;
-      const hit = segments.castRay(ox, oy, dirX, dirY, profile.ultrasonicMaxCm);
+      const wall = segments.castRay(ox, oy, dirX, dirY, profile.ultrasonicMaxCm);
+      const hit = otherCount === 0 ? wall : Math.min(wall, rayOthers(ox, oy));
       distanceCache = hit === Infinity ? profile.ultrasonicMaxCm : Math.min(profile.ultrasonicMaxCm, Math.round(hit));
     }
     if (exact || noise.distanceCm <= 0) return distanceCache;
@@ -284,7 +291,67 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function bumped() {
-    return segments.sweepCircle(xi / FIXED, yi / FIXED, dirX, dirY, radius, BUMP_RANGE_CM) < BUMP_RANGE_CM;
+    const px = xi / FIXED;
+    const py = yi / FIXED;
+    return segments.sweepCircle(px, py, dirX, dirY, radius, BUMP_RANGE_CM) < BUMP_RANGE_CM
+      || (otherCount > 0 && sweepOthers(px, py, dirX, dirY, BUMP_RANGE_CM) < BUMP_RANGE_CM);
+  }
+
+  /** The other robots' circles from now on (a Float64Array [x, y, radius, ...], count of them). */
+  function setOthers(circles, count) {
+    others = circles;
+    otherCount = count;
+    distanceCache = -1; // what the sensors saw and where the body was free no longer holds
+    freeAtXi = NaN;
+    stuckXi = NaN;
+  }
+
+  /** No other robot within a step's sweep of (px, py). */
+  function clearOfOthers(px, py) {
+    for (let k = 0; k < otherCount; k += 1) {
+      const gap = Math.hypot(others[3 * k] - px, others[3 * k + 1] - py) - others[3 * k + 2];
+      if (gap <= stepReach) return false;
+    }
+    return true;
+  }
+
+  /** How far the body at (px, py) travels along (dx, dy), up to dist, before touching another robot. */
+  function sweepOthers(px, py, dx, dy, dist) {
+    let best = dist;
+    for (let k = 0; k < otherCount; k += 1) {
+      const fx = px - others[3 * k];
+      const fy = py - others[3 * k + 1];
+      const reach = radius + others[3 * k + 2];
+      const b = fx * dx + fy * dy; // negative: heading towards it
+      const c = fx * fx + fy * fy - reach * reach;
+      if (c <= 0) {
+        if (b < 0) return 0; // touching already and pushing in
+        continue;
+      }
+      const disc = b * b - c;
+      if (b >= 0 || disc < 0) continue;
+      const t = -b - Math.sqrt(disc);
+      if (t < best) best = t;
+    }
+    return best;
+  }
+
+  /** The nearest other robot along the ultrasonic beam from (ox, oy), or Infinity. */
+  function rayOthers(ox, oy) {
+    let best = Infinity;
+    for (let k = 0; k < otherCount; k += 1) {
+      const fx = ox - others[3 * k];
+      const fy = oy - others[3 * k + 1];
+      const r = others[3 * k + 2];
+      const b = fx * dirX + fy * dirY;
+      const c = fx * fx + fy * fy - r * r;
+      if (c <= 0) return 0; // the sensor is inside the other body
+      const disc = b * b - c;
+      if (b >= 0 || disc < 0) continue;
+      const t = -b - Math.sqrt(disc);
+      if (t < best) best = t;
+    }
+    return best;
   }
 
   /** Palette index under the sensor spot, or `lookAhead` cm further along the heading. */
@@ -367,6 +434,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     saveMotion,
     restoreMotion,
     driveTrain,
+    setOthers,
     reset,
     distanceCm,
     bumped,

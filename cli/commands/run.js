@@ -1,11 +1,15 @@
 'use strict';
 // `evobot run --arena <name|file> --program <file|-> [--steps 300] [--seed N] [--omega 1] [--json] [--png out.png]`
-// Runs one episode and prints the result (the CLI contract), or a readable summary.
+// Runs one episode and prints the result (the CLI contract), or a readable summary. With
+// `--robots N` (2 to 8), N robots share the arena (sim/arena-robots.js): one --program for all
+// or one per robot, --start x,y,heading per robot (else the arena's starts in turn); --json then
+// prints {robots: [...], visits} with the one-robot fields for each robot.
 const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
 const { arenaArg, programArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
+const { runRobots, MAX_ROBOTS } = require('../../sim/arena-robots');
 const { MAX_STEPS } = require('../../sim/limits');
 const { makeProfile } = require('../../sim/profile');
 
@@ -37,7 +41,9 @@ function describe(result, arena) {
 const synopsis = 'evobot run --arena <name|file> --program <file|-> [options]';
 const OPTIONS = {
   arena: { type: 'string', arg: 'name|file', help: "a built-in arena ('evobot arenas') or an arena JSON file" },
-  program: { type: 'string', arg: 'file|-', help: "the behaviour program ('-': read it from stdin)" },
+  program: { type: 'string', arg: 'file|-', repeat: true, help: "the behaviour program ('-': read it from stdin); with --robots, once for all or once per robot" },
+  robots: { type: 'integer', default: 1, min: 1, max: MAX_ROBOTS, help: 'how many robots share the arena' },
+  start: { type: 'string', arg: 'x,y,heading', repeat: true, help: "with --robots: a robot's start pose (cm, degrees), once per robot in order" },
   steps: { type: 'integer', default: 300, min: 0, max: MAX_STEPS, help: 'how many steps the episode lasts' },
   seed: { type: 'integer', default: 0, help: 'picks the start pose and the random numbers' },
   omega: { type: 'number', default: 1, help: 'the codelength fitness weight' },
@@ -53,7 +59,9 @@ async function run(argv, io) {
   if (!(options.omega > 0)) throw new UsageError(`--omega must be greater than 0, got ${options.omega}`);
 
   const arena = arenaArg(options.arena);
-  const source = await programArg(options.program, io);
+  if (options.robots > 1 || options.start) return runSeveral(options, arena, io);
+  if (options.program.length > 1) throw new UsageError('--program is given once for one robot (several programs need --robots N)');
+  const source = await programArg(options.program[0], io);
   const program = lang.parse(source.text, { source: source.name });
   const profile = makeProfile();
   const result = runEpisode({ program, arena, profile, steps: options.steps, seed: options.seed, omega: options.omega });
@@ -67,6 +75,35 @@ async function run(argv, io) {
     }
   }
   io.stdout(options.json ? JSON.stringify(result) + '\n' : describe(result, arena));
+  return 0;
+}
+
+/** `--start x,y,heading` → a pose; heading may be left out (0). */
+function startArg(text) {
+  const parts = text.split(',').map((p) => p.trim());
+  const numbers = parts.map(Number);
+  if (parts.length < 2 || parts.length > 3 || parts.some((p) => p === '') || numbers.some((n) => !Number.isFinite(n))) {
+    throw new UsageError(`--start expects x,y or x,y,heading in cm and degrees (e.g. 30,15,0), got '${text}'`);
+  }
+  return { x: numbers[0], y: numbers[1], heading: numbers[2] || 0 };
+}
+
+async function runSeveral(options, arena, io) {
+  const n = options.robots;
+  if (options.program.length !== 1 && options.program.length !== n) {
+    throw new UsageError(`--robots ${n} takes one --program for all robots or ${n} of them, got ${options.program.length}`);
+  }
+  const starts = (options.start || []).map(startArg);
+  if (starts.length > n) throw new UsageError(`--robots ${n} takes at most ${n} --start poses, got ${starts.length}`);
+  if (options.png) throw new UsageError('--png draws one robot; leave it out with --robots');
+  const programs = [];
+  for (const file of options.program) {
+    const source = await programArg(file, io);
+    programs.push(lang.parse(source.text, { source: source.name }));
+  }
+  const robots = Array.from({ length: n }, (_, i) => ({ program: programs[programs.length === 1 ? 0 : i], start: starts[i] }));
+  const outcome = runRobots({ arena, profile: makeProfile(), robots, steps: options.steps, seed: options.seed, omega: options.omega });
+  io.stdout(options.json ? JSON.stringify(outcome) + '\n' : outcome.robots.map((r) => `${r.name} (${r.colour}), from ${r.start.x},${r.start.y},${r.start.heading}\n${describe(r, arena).replace(/^/gm, '  ')}`).join(''));
   return 0;
 }
 
