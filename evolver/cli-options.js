@@ -32,6 +32,7 @@ const FITNESS_OPTIONS = {
   'codelength-bonus': { type: 'number', help: 'added to every codelength (default 0; the thesis\'s GE runs added 500000, section 5.2.4)' },
   json: { type: 'boolean', default: false },
   out: { type: 'string' },
+  team: { type: 'number', help: 'that many copies of each program share the arena, scored together (default 1; 1 to 8, continuous arenas)' },
 };
 
 // CLI flag → settings key, for the options that pass straight through.
@@ -58,7 +59,7 @@ function fitnessFrom(options, loadArena, defaults) {
   const arenaNames = (options.arena || defaults.arena || '').split(',').filter(Boolean);
   if (arenaNames.length === 0) throw new UsageError('--arena <name|file>[,<name|file>...] is required');
   const spec = { kind, arenas: arenaNames.map(loadArena) };
-  const pass = { steps: 'steps', omega: 'omega', seeds: 'seeds', 'codelength-form': 'codelengthForm', 'codelength-bonus': 'codelengthBonus', 'fitness-module': 'module' };
+  const pass = { steps: 'steps', omega: 'omega', seeds: 'seeds', 'codelength-form': 'codelengthForm', 'codelength-bonus': 'codelengthBonus', 'fitness-module': 'module', team: 'team' };
   for (const [flag, key] of Object.entries(pass)) if (options[flag] !== undefined) spec[key] = options[flag];
   return spec;
 }

@@ -4,6 +4,8 @@
 // a plain, cloneable spec so a worker thread or a Web Worker can build the same function.
 const lang = require('../lang');
 const { createEvaluator } = require('../sim/episode');
+const { runRobots, MAX_ROBOTS } = require('../sim/arena-robots');
+const { getArena } = require('../sim/arenas');
 const { MAX_STEPS } = require('../sim/limits');
 const { codelength } = require('../sim/metrics');
 const { makeProfile } = require('../sim/profile');
@@ -27,13 +29,16 @@ const SCORES = {
  * Fills defaults and checks a fitness spec:
  * {kind, arenas: [name | arena object], steps, omega, codelengthForm: 'listing'|'eq5.1',
  *  codelengthBonus, seeds (episodes per arena, for noisy profiles), episodeSeed, profile
- *  (overrides of sim/profile.js), module (custom: a path the worker glue can load), options}
+ *  (overrides of sim/profile.js), module (custom: a path the worker glue can load), options,
+ *  team (1 to 8: that many copies of the program share each arena, sim/arena-robots.js; the
+ *  score is the mean of theirs, so a child is scored for how its copies do together)}
  */
 function resolveFitnessSpec(input) {
   const spec = {
     kind: 'maze', arenas: ['maze1'], steps: 300, omega: 1, codelengthForm: 'listing', codelengthBonus: 0,
-    seeds: 1, episodeSeed: 0, profile: {}, module: null, options: {}, ...input,
+    seeds: 1, episodeSeed: 0, profile: {}, module: null, options: {}, team: 1, ...input,
   };
+  if (!Number.isInteger(spec.team) || spec.team < 1 || spec.team > MAX_ROBOTS) throw new SettingsError('team', `must be a whole number in [1, ${MAX_ROBOTS}], got ${JSON.stringify(spec.team)}`);
   if (!KINDS.includes(spec.kind)) throw new SettingsError('fitness', `must be one of ${KINDS.join(', ')}, got ${JSON.stringify(spec.kind)}`);
   if (!Array.isArray(spec.arenas) || spec.arenas.length === 0) throw new SettingsError('arenas', 'must list at least one arena');
   if (!Number.isInteger(spec.steps) || spec.steps < 1 || spec.steps > MAX_STEPS) throw new SettingsError('steps', `must be a whole number in [1, ${MAX_STEPS}], got ${JSON.stringify(spec.steps)}`);
@@ -84,7 +89,10 @@ function createFitness(input, { loadModule, terminals } = {}) {
   for (const arena of spec.arenas) {
     for (let k = 0; k < spec.seeds; k++) {
       const seed = spec.episodeSeed + k;
-      episodes.push({ arena, seed, run: createEvaluator({ arena, profile, steps: spec.steps, seed, omega: spec.omega }) });
+      const run = spec.team === 1
+        ? createEvaluator({ arena, profile, steps: spec.steps, seed, omega: spec.omega })
+        : createTeamEvaluator(arena, profile, spec, seed);
+      episodes.push({ arena, seed, run });
     }
   }
   const read = createProgramReader(terminals);
@@ -101,12 +109,34 @@ function createFitness(input, { loadModule, terminals } = {}) {
     let sum = 0;
     let first = null;
     for (const episode of episodes) {
+      const context = { arena: episode.arena, seed: episode.seed, phenotype, program, job };
       const result = episode.run(compiled);
       if (!first) first = result;
-      sum += score(result, spec, { arena: episode.arena, seed: episode.seed, phenotype, program, job });
+      sum += result.robots ? teamScore(result, score, spec, context) : score(result, spec, context);
     }
     return { fitness: sum / episodes.length, key: visitsKey(first.visits), visits: first.visits };
   };
+}
+
+/**
+ * A team episode: `spec.team` copies of the program, starting on the arena's first start poses
+ * from the episode seed's on (the same poses a one-robot run of those seeds would use).
+ */
+function createTeamEvaluator(arenaIn, profile, spec, seed) {
+  const arena = typeof arenaIn === 'string' ? getArena(arenaIn) : arenaIn;
+  if (arena.kind !== 'continuous') throw new SettingsError('team', `a team runs in continuous arenas; '${arena.name}' is a grid arena`);
+  if (arena.start.length < spec.team) throw new SettingsError('team', `a team of ${spec.team} needs ${spec.team} start poses; arena '${arena.name}' has ${arena.start.length}`);
+  const starts = Array.from({ length: spec.team }, (_, i) => arena.start[(seed + i) % arena.start.length]);
+  return (compiled) => runRobots({
+    arena, profile, steps: spec.steps, seed, omega: spec.omega, robots: starts.map((start) => ({ program: compiled, start })),
+  });
+}
+
+/** The team's score: the mean of its robots' scores. */
+function teamScore(result, score, spec, context) {
+  let sum = 0;
+  for (const robot of result.robots) sum += score(robot, spec, context);
+  return sum / result.robots.length;
 }
 
 function customScore(spec, loadModule) {
