@@ -5,6 +5,7 @@
 // program ends when the step budget is spent. Motors, sensor ports and calibration come
 // from the robot profile (sim/profile.js), so one calibration serves sim and robot.
 const { compile } = require('../lang');
+const { checkPrimitiveMap } = require('../lang/robot-contract');
 const { NETLOGO_NUMBERS, COLOUR_NAMES, colourNameOfNumber } = require('../lang/colours');
 const { makeProfile } = require('../sim/profile');
 const { createDriveTrain } = require('../sim/drive-train');
@@ -13,6 +14,46 @@ const {
 } = require('./runtime');
 
 const DEFAULT_STEPS = 300;
+
+// ---------------------------------------------------------------- the language's words
+
+// The language's primitives on the brick (lang/robot-contract.js), as the NXC they become: an
+// action gives its statement, a reporter its value (writer.value / writer.call).
+const NXC_PRIMITIVES = checkPrimitiveMap({
+  forward: () => 'act_move(STEP_DEGREES)',
+  backward: () => 'act_move(-STEP_DEGREES)',
+  left: (w, s) => w.call('act_turn', w.turnArgs(s)).text,
+  right: (w, s) => w.call('act_turn', w.turnArgs(s).map((a) => w.value(`-(${a.text})`, a.calls))).text,
+  'turn-around': () => 'act_turn(180)',
+  stop: () => 'act_stop()',
+  'forward-until-bump': () => 'act_forward_until_bump()',
+  wait: (w, s) => w.call('act_wait', [w.expr(s.arg)]).text,
+  beep: () => 'act_beep()',
+  terminate: () => 'act_terminate()',
+  'obstacle-ahead?': (w) => w.call('obstacle_ahead', []),
+  'bumped?': (w) => w.value('(Sensor(TOUCH) != 0)', true, true),
+  distance: (w) => w.call('read_distance', []),
+  'moving?': (w) => w.value('(moved != 0)', false, true),
+  'colour-ahead?': (w, e) => {
+    w.uses.add('colour');
+    // A colour known now (a name, or a NetLogo number such as the thesis's 55) is looked up now.
+    const known = e.arg.type === 'Colour' ? e.arg.name : e.arg.type === 'Number' ? colourNameOfNumber(e.arg.value) : null;
+    const index = known ? w.value(String(colourIndex(known))) : w.call('colour_index_of_number', [w.expr(e.arg)]);
+    return w.call('colour_matches', [index]);
+  },
+  colour: (w) => {
+    w.uses.add('colour');
+    return w.value('colour_number[nearest_colour()]', true);
+  },
+  heading: (w) => w.call('heading_now', []),
+  tacho: (w) => w.call('tacho_now', []),
+  // A program on the brick has no Bluetooth link that could fail: nothing to report.
+  'error?': (w) => w.value('0'),
+  // The brick has no food sensor: grid worlds exist only in the simulator.
+  'food-ahead?': (w) => w.value('0'),
+  // The goal test of the run (options.goal): the colour sensor on the goal's colour by default.
+  'goal-reached?': (w) => w.call('goal_now', []),
+}, 'the NXC generator');
 
 // ---------------------------------------------------------------- profile → constants
 
@@ -236,33 +277,12 @@ class NxcWriter {
   }
 
   sensor(e) {
-    switch (e.name) {
-      case 'obstacle-ahead?': return this.call('obstacle_ahead', []);
-      case 'bumped?': return this.value('(Sensor(TOUCH) != 0)', true, true);
-      case 'distance': return this.call('read_distance', []);
-      case 'moving?': return this.value('(moved != 0)', false, true);
-      case 'colour-ahead?': {
-        this.uses.add('colour');
-        // A colour known now (a name, or a NetLogo number such as the thesis's 55) is looked up now.
-        const known = e.arg.type === 'Colour' ? e.arg.name : e.arg.type === 'Number' ? colourNameOfNumber(e.arg.value) : null;
-        const index = known
-          ? this.value(String(colourIndex(known)))
-          : this.call('colour_index_of_number', [this.expr(e.arg)]);
-        return this.call('colour_matches', [index]);
-      }
-      case 'colour':
-        this.uses.add('colour');
-        return this.value('colour_number[nearest_colour()]', true);
-      // The brick has no food sensor: grid worlds exist only in the simulator.
-      case 'food-ahead?': return this.value('0');
-      case 'heading': return this.call('heading_now', []);
-      case 'tacho': return this.call('tacho_now', []);
-      // A program on the brick has no Bluetooth link that could fail: nothing to report.
-      case 'error?': return this.value('0');
-      // The goal test of the run (options.goal): the colour sensor on the goal's colour by default.
-      case 'goal-reached?': return this.call('goal_now', []);
-      default: throw new NxcError(`the NXT has no sensor for '${e.name}'`);
-    }
+    return NXC_PRIMITIVES[e.name](this, e);
+  }
+
+  /** A turn's angle: the program's, or the profile's default. */
+  turnArgs(s) {
+    return s.arg ? [this.expr(s.arg)] : [this.value('TURN_ANGLE')];
   }
 
   // ---- statements ----
@@ -329,21 +349,7 @@ class NxcWriter {
   }
 
   action(s) {
-    const arg = s.arg ? [this.expr(s.arg)] : [];
-    const negated = (args) => args.map((a) => this.value(`-(${a.text})`, a.calls));
-    switch (s.name) {
-      case 'forward': return 'act_move(STEP_DEGREES)';
-      case 'backward': return 'act_move(-STEP_DEGREES)';
-      case 'left': return this.call('act_turn', arg.length ? arg : [this.value('TURN_ANGLE')]).text;
-      case 'right': return this.call('act_turn', negated(arg.length ? arg : [this.value('TURN_ANGLE')])).text;
-      case 'turn-around': return 'act_turn(180)';
-      case 'stop': return 'act_stop()';
-      case 'forward-until-bump': return 'act_forward_until_bump()';
-      case 'wait': return this.call('act_wait', arg).text;
-      case 'beep': return 'act_beep()';
-      case 'terminate': return 'act_terminate()';
-      default: throw new NxcError(`the NXT has no action '${s.name}'`);
-    }
+    return NXC_PRIMITIVES[s.name](this, s);
   }
 
   procedure(p) {
@@ -399,4 +405,4 @@ ${main}}
   return parts.join('\n');
 }
 
-module.exports = { generateNxc, NxcError, GOALS };
+module.exports = { generateNxc, NxcError, GOALS, NXC_PRIMITIVES };

@@ -8,6 +8,7 @@ const { getArena } = require('../../sim/arenas');
 const { makeProfile } = require('../../sim/profile');
 const { simRobotOf } = require('../../sim/sim-robot');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { NXC_PRIMITIVES } = require('../../nxc/generate');
 
 const quietLink = { on() {}, call: async () => ({}), send: async () => {}, sendBurst: async () => {}, close: async () => {} };
 
@@ -15,6 +16,7 @@ const backEnds = {
   'the simulator (continuous arena)': () => simRobotOf(createWorld(getArena('colour'), makeProfile())).primitives,
   'the simulator (grid arena)': () => simRobotOf(createWorld(getArena('santa-fe'), makeProfile())).primitives,
   'the tethered NXT': () => createNxtRobot(quietLink).primitives,
+  'the NXC generator': () => NXC_PRIMITIVES,
 };
 
 describe.each(Object.keys(backEnds))('%s', (name) => {
