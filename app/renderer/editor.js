@@ -7,6 +7,7 @@ const {
   themeDefinition, searchToolbox, searchWorkspace,
 } = require('../../blocks');
 const { carryComments } = require('../../blocks/carry-comments');
+const { keepPastesClear } = require('./paste-placement');
 
 const { restrictToolbox } = require('./lessons/toolbox-filter');
 
@@ -46,6 +47,13 @@ function createEditor({ Blockly, container, onChange }) {
         grid: { spacing: 24, length: 2, colour: '#e3e7f5', snap: true }, // styles.css recolours it in high contrast
       });
       setupWorkspace(Blockly, workspace);
+      keepPastesClear(Blockly, workspace);
+      // "Add Comment" gives the block an empty comment: open its bubble so the child can type at once.
+      workspace.addChangeListener((event) => {
+        if (event.type !== Blockly.Events.BLOCK_CHANGE || event.element !== 'comment' || event.oldValue !== null || event.newValue !== '') return;
+        const icon = workspace.getBlockById(event.blockId)?.getIcon(Blockly.icons.IconType.COMMENT);
+        if (icon && !icon.bubbleIsVisible()) icon.setBubbleVisible(true);
+      });
       workspace.addChangeListener((event) => {
         if (event.isUiEvent) return;
         const json = serialized();
