@@ -271,10 +271,13 @@ function goalRuntime(goal) {
 
 // The finish: motors coast and the counters go to RESULT_FILE (one "name value" line each), read
 // back by \`evobot nxt run --on-brick\` (result-file.js).
-const FINISH_RUNTIME = `// Both wheels coast, in the same millisecond.
+const FINISH_RUNTIME = `// Both wheels coast, in the same millisecond. The output module takes it on its next pass: the
+// wait lets it, or a move started in this ms would overwrite the coast (and add the unfinished
+// part of the interrupted move to its cumulative tacho goal).
 void coast() {
   SetOutput(MOTORS, Power, 0, OutputMode, OUT_MODE_COAST, RegMode, OUT_REGMODE_IDLE, RunState, OUT_RUNSTATE_IDLE,
     UpdateFlags, UF_UPDATE_MODE + UF_UPDATE_SPEED);
+  Wait(1);
 }
 
 void write_result() {

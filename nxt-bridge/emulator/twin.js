@@ -34,8 +34,12 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
   let lastRight = null;
   let segment = null; // the running motion: encoder counts and world motion state at its start
   let pushing = false; // driving forwards, a wall stops the body: the bumper is pressed against it
+  let wasRunning = false;
 
   function afterTick(outputs) {
+    const running = outputs.isRunning(left) || outputs.isRunning(right);
+    const ended = wasRunning && !running;
+    wasRunning = running;
     const l = outputs.positionOf(left);
     const r = outputs.positionOf(right);
     if (lastLeft === null) [lastLeft, lastRight] = [l, r];
@@ -57,6 +61,9 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     const code = straight !== 0 ? world.driveWheels(straight) : 0;
     if (spin !== first) world.spinWheels(spin - first);
     pushing = straight > 0 && (code & BUMPED) !== 0;
+    // A move that ended this ms ends its segment too: a program on the brick may start the next
+    // move in the very next ms (no round trip between), which must not merge into this one.
+    if (ended) segment = null;
   }
 
   const clampByte = (v) => Math.max(0, Math.min(255, Math.round(v)));

@@ -66,7 +66,14 @@ describe('NXC compiles with the real nbc', () => {
 });
 
 describe('what the NXC says', () => {
-  const nxcOf = (text, profile, options) => generateNxc(parse(text), profile, options);
+  // The statements' "// line N" tags (for nbc's messages) are left out of these structural checks.
+  const nxcOf = (text, profile, options) => generateNxc(parse(text), profile, options).replace(/ \/\/ line \d+$/gm, '');
+
+  test('each statement names its line in the behaviour program', () => {
+    const nxc = generateNxc(parse('forward\nif bumped? [\n  left 90\n]'));
+    expect(nxc).toMatch(/act_move\(STEP_DEGREES\); \/\/ line 1\n/);
+    expect(nxc).toMatch(/if \(Sensor\(TOUCH\) != 0\) \{ \/\/ line 2\n\s*act_turn\(90\); \/\/ line 3\n/);
+  });
 
   test('ports, motors and calibration come from the robot profile', () => {
     const nxc = nxcOf('forward', makeProfile({ ports: { touch: 'S2', ultrasonic: 'S1', leftMotor: 'A', rightMotor: 'C' }, stepLengthCm: 10 }));

@@ -209,8 +209,7 @@ function createDataspace(program) {
 
   return {
     toc, type, getInt, getFloat, setInt, setFloat,
-    dopeVectorOf, resize, count, elementOffset, elementSize, bytesOf, setBytes, copyWithinPool,
-    get used() { return end; },
+    dopeVectorOf, resize, count, elementOffset, bytesOf, setBytes, copyWithinPool,
   };
 }
 
@@ -230,4 +229,4 @@ const isAggregate = (t) => t === Type.ARRAY || t === Type.CLUSTER;
 const TYPE_NAMES = ['void', 'ubyte', 'sbyte', 'uword', 'sword', 'ulong', 'slong', 'array', 'cluster', 'mutex', 'float'];
 const typeName = (t) => TYPE_NAMES[t] || `type ${t}`;
 
-module.exports = { createDataspace, VmFault, isAggregate, typeName, POOL_LIMIT };
+module.exports = { createDataspace, VmFault, isAggregate };

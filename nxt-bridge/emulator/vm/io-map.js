@@ -5,12 +5,13 @@
 // is set (as the firmware's output module reads its flags), and the Input module sees a new type
 // or mode, or a request to revalidate, once per millisecond.
 const { InField, OutField, UpdateFlag, Status, OUT_FIELD_TYPES, IN_FIELD_TYPES, Type } = require('./constants');
-const { Status: ProtocolStatus } = require('../../constants');
+const { Status: ProtocolStatus, SensorType } = require('../../constants');
 const { VmFault } = require('./dataspace');
 
 const OUTPUTS = 3;
 const INPUTS = 4;
 const COLOURS = 4;
+const COLOUR_TYPES = [SensorType.COLOR_FULL, SensorType.COLOR_RED, SensorType.COLOR_GREEN, SensorType.COLOR_BLUE, SensorType.COLOR_NONE];
 
 /** A value as the field's C type stores it. */
 function asType(type, value) {
@@ -162,7 +163,7 @@ function createIoMap({ outputs, inputs, now }) {
   function colour(port) {
     if (!(port >= 0 && port < INPUTS)) return { status: Status.ERR_COMM_CHAN_INVALID };
     const shadow = inputPort(port);
-    if (![13, 14, 15, 16, 17].includes(shadow.type)) return { status: Status.ERR_COMM_CHAN_NOT_READY };
+    if (!COLOUR_TYPES.includes(shadow.type)) return { status: Status.ERR_COMM_CHAN_NOT_READY };
     const v = inputs.values(port);
     const map = inputs.ioMap();
     const view = new DataView(map.buffer, map.byteOffset, map.byteLength);

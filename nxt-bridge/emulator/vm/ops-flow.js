@@ -2,7 +2,7 @@
 // Control flow and clump scheduling opcodes (c_cmd.c cCmdInterpUnop1/Unop2/Binop): jumps and
 // branches (offsets in code words from the instruction), subroutine calls as clump hand-overs, clump
 // endings that fire dependents, mutexes, waits that rest a clump until a tick, the tick and stop.
-const { Op, Status, NOT_A_DS_ID, NOT_A_CLUMP } = require('./constants');
+const { Type, Op, Status, NOT_A_DS_ID, NOT_A_CLUMP } = require('./constants');
 const { compareWords } = require('./values');
 const { VmFault } = require('./dataspace');
 
@@ -26,7 +26,7 @@ const handlers = {
   [Op.BRTST](vm, ins) {
     const id = ins.args[1];
     const v = id === NOT_A_DS_ID ? 0 : vm.ds.getInt(id) | 0;
-    return branchIf(vm, ins, compareWords(ins.cc, v, 0, 6, 6));
+    return branchIf(vm, ins, compareWords(ins.cc, v, 0, Type.SLONG, Type.SLONG)); // tested as a signed long
   },
   [Op.STOP](vm, ins) {
     const id = ins.args[0];

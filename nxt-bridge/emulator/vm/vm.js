@@ -27,9 +27,6 @@ const HANDLERS = {
   },
 };
 
-/** The opcodes and syscalls the emulated VM executes (docs/nxt.md lists them). */
-const IMPLEMENTED_OPCODES = Object.keys(HANDLERS).map(Number).sort((a, b) => a - b);
-
 class VmRefusal extends Error {
   constructor(message) {
     super(message);
@@ -239,4 +236,4 @@ function instructionsOf(file) {
   return { opcodes, syscalls, missing };
 }
 
-module.exports = { createVm, instructionsOf, VmRefusal, IMPLEMENTED_OPCODES, DEFAULT_INSTRUCTIONS_PER_MS };
+module.exports = { createVm, instructionsOf };
