@@ -141,7 +141,7 @@ describeInBrowser('lessons in the browser', () => {
     await run(); // the simulator reaches the goal, but that is not a play on the robot
     expect(await view()).toMatchObject({ passed: false, failures: 1 });
     expect(await page.locator('#lesson-panel li[data-kind="robot"]').getAttribute('class')).toBe('ls-fail');
-    await page.getByRole('button', { name: 'Connect', exact: true }).click();
+    await page.locator('#btn-connect').click();
     const robot = page.getByRole('region', { name: 'Robot', exact: true });
     await robot.locator('input[name="rb-how"][value="emulated"]').check();
     await robot.locator('#rb-speed').selectOption('20');

@@ -67,13 +67,14 @@ function createLessonPanel({ root, t, language, label, onClose, onNext, onHandIn
       el(doc, 'p', { id: 'ls-text', text: textIn(step.text, lang) }),
       ...(step.show ? [showHint(step.show)] : []),
       ...(step.picture ? [el(doc, 'img', { className: 'ls-picture', src: step.picture, alt: '' })] : []),
+      // The hint goes above the checks, so a short panel still shows it without scrolling.
+      ...(step.hint && failures >= HINT_AFTER_FAILURES ? [el(doc, 'p', { className: 'ls-hint' }, [
+        el(doc, 'strong', { text: `${t('lessons.showHint')}: ` }), el(doc, 'span', { id: 'ls-hint', text: textIn(step.hint, lang) })])] : []),
       checkList(step.checks, outcomes),
       el(doc, 'footer', { className: 'ls-foot' }, [
         el(doc, 'p', { id: 'ls-message', className: `ls-message${passed ? ' ls-done' : ''}`, role: 'status', text: passed && last ? `${verdict} ${t('lessons.lessonDone', { title: textIn(lesson.title, lang) })}` : verdict }),
         el(doc, 'button', { type: 'button', id: 'ls-next', className: 'primary', hidden: !passed, text: t(last ? 'lessons.nextLesson' : 'lessons.next'), onclick: onNext }),
       ]),
-      ...(step.hint && failures >= HINT_AFTER_FAILURES ? [el(doc, 'p', { className: 'ls-hint' }, [
-        el(doc, 'strong', { text: `${t('lessons.showHint')}: ` }), el(doc, 'span', { id: 'ls-hint', text: textIn(step.hint, lang) })])] : []),
     ];
   }
 
