@@ -66,8 +66,7 @@ describe('NXC compiles with the real nbc', () => {
 });
 
 describe('what the NXC says', () => {
-  // The statements' "// line N" tags (for nbc's messages) are left out of these structural checks.
-  const nxcOf = (text, profile, options) => generateNxc(parse(text), profile, options).replace(/ \/\/ line \d+$/gm, '');
+  const nxcOf = (text, profile, options) => generateNxc(parse(text), profile, options);
 
   test('each statement names its line in the behaviour program', () => {
     const nxc = generateNxc(parse('forward\nif bumped? [\n  left 90\n]'));
