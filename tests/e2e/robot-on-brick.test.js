@@ -64,7 +64,8 @@ const panel = () => page.getByRole('region', { name: 'Robot', exact: true });
     // The same NXC as the CLI's, but for the line tags: the blocks' program has no text lines.
     const untagged = (text) => text.replace(/ \/\/ line \d+$/gm, '');
     expect(fs.readFileSync(await nxc.path(), 'utf8')).toBe(untagged(evobot('nxc', '--program', SOLUTION_FILE, '--steps', String(STEPS))));
-    const [rxe] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save .rxe' }).click()]);
+    // nbc runs on the host: on a loaded machine that takes seconds.
+    const [rxe] = await Promise.all([page.waitForEvent('download', { timeout: 60000 }), page.getByRole('button', { name: 'Save .rxe' }).click()]);
     expect(rxe.suggestedFilename()).toMatch(/\.rxe$/);
     const out = path.join(projectsDir, 'cli.rxe');
     evobot('compile', '--program', SOLUTION_FILE, '--steps', String(STEPS), '--out', out);
