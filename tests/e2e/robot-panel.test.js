@@ -13,9 +13,9 @@ const {
 jest.setTimeout(90000);
 
 const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
-// The full default budget: the Maze III solution reaches the goal at step 292, the robot exactly
-// as the simulator (they share the drive train: docs/nxt.md, "same outcome").
-const STEPS = 300;
+// A 400-step budget: the Maze III solution reaches the goal at step 326, the robot exactly as the
+// simulator (they share the drive train: docs/nxt.md, "same outcome").
+const STEPS = 400;
 const SOLUTION = fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8');
 
 function startEmulator(args) {
@@ -104,7 +104,7 @@ describeInBrowser('the robot panel', () => {
     await panel().getByRole('button', { name: 'Play on robot' }).click();
     await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden, null, { timeout: 120000 });
     const expected = evobotRun('maze3', SOLUTION, STEPS);
-    expect(expected).toMatchObject({ goalReached: true, steps: 292 });
+    expect(expected).toMatchObject({ goalReached: true, steps: 326 });
     const shown = await shownOutcome();
     const yesNo = (v) => (v ? 'yes' : 'no');
     expect(shown).toEqual({

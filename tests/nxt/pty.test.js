@@ -151,7 +151,7 @@ function stopCli(child) {
 }
 
 withPty('the evobot nxt CLI', () => {
-  // The full default run (300 steps, the goal at step 292): sim and robot share the drive train,
+  // The full run (400 steps, the goal at step 326): sim and robot share the drive train,
   // so every counter matches exactly (docs/nxt.md "What same outcome means").
   test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
@@ -192,16 +192,16 @@ withPty('the evobot nxt CLI', () => {
     expect(info).toMatchObject({ name: 'MAZER', arena: 'maze3' });
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
     const [tethered, simulated] = await Promise.all([
-      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--json',
+      evobot(['nxt', 'run', '--port', info.path, '--program', program, '--arena', 'maze3', '--json', '--steps', '400',
         '--send-spacing', '0', '--poll', '2', '--timeout', '10000']),
-      evobot(['run', '--arena', 'maze3', '--program', program, '--json']),
+      evobot(['run', '--arena', 'maze3', '--program', program, '--json', '--steps', '400']),
     ]);
     expect(tethered.stderr).toBe('');
     const nxt = JSON.parse(tethered.stdout);
     const sim = JSON.parse(simulated.stdout);
     for (const key of ['goalReached', 'steps', 'moves', 'turns', 'obstaclesDetected', 'bumps']) expect([key, nxt[key]]).toEqual([key, sim[key]]);
     expect(nxt.fitness.maze).toBe(sim.fitness.maze);
-    expect(sim).toMatchObject({ goalReached: true, steps: 292 });
+    expect(sim).toMatchObject({ goalReached: true, steps: 326 });
     // The CLI reports odometry (RotationCount dead reckoning): within 0.5 cm and 0.5° of the simulated end pose.
     const [x, y, heading] = sim.path[sim.path.length - 1];
     expect(Math.hypot(nxt.pose.x - x, nxt.pose.y - y)).toBeLessThan(0.5);

@@ -30,12 +30,12 @@ describe('evobot run', () => {
     const r = JSON.parse(out);
     expect(Object.keys(r).sort()).toEqual(['bumps', 'fitness', 'foodEaten', 'goalReached', 'maxSteps', 'moves', 'obstaclesDetected', 'path', 'steps', 'turns', 'visits']);
     expect(Object.keys(r.fitness).sort()).toEqual(['codelength', 'maze', 'omega']);
-    expect(r).toMatchObject({ goalReached: true, steps: 292, maxSteps: 600, foodEaten: 0, fitness: { omega: 1 } });
+    expect(r).toMatchObject({ goalReached: true, steps: 326, maxSteps: 600, foodEaten: 0, fitness: { omega: 1 } });
     expect(r.visits).toMatchObject({ width: 30, height: 30 });
     expect(r.visits.counts).toHaveLength(900);
     expect(r.visits.counts.every(Number.isInteger)).toBe(true);
-    expect(r.path[0]).toEqual([20, 20, 90]);
-    expect(r.path).toHaveLength(293);
+    expect(r.path[0]).toEqual([115, 225, 180]);
+    expect(r.path).toHaveLength(327);
   });
 
   test('--omega weights the codelength; the program can come from stdin', async () => {

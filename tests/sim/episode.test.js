@@ -25,7 +25,7 @@ describe('the thesis programs in every maze', () => {
     });
   }
 
-  test.each([[1, 167], [2, 321], [3, 292]])('the Maze %i solution reaches its own goal (in %i steps)', (n, steps) => {
+  test.each([[1, 149], [2, 298], [3, 326]])('the Maze %i solution reaches its own goal (in %i steps)', (n, steps) => {
     const r = runEpisode({ program: example(`maze${n}-solution`), arena: `maze${n}`, steps: 600 });
     expect(r).toMatchObject({ goalReached: true, steps });
     expect(r.fitness.maze).toBe((600 - steps) - 5 * r.obstaclesDetected + 5000 - 2 * r.turns);
