@@ -76,4 +76,4 @@ test.each(robotSteps)('%s: the solution, played on the emulated NXT, passes', as
   } finally {
     await rig.robot.terminate();
   }
-});
+}, 30000); // the wall follower's 102 steps in Maze I at 50× speed, on a loaded machine

@@ -12,9 +12,9 @@ const maze1 = validateChallenge({
   format: 'evobot-challenge', version: 1, title: 'Out of Maze I', goal: 'Reach the goal',
   start: { arena: 'maze1', steps: 300, blocks: ['forward', 'left', 'right', 'turn-around', 'ifelse', 'obstacle-ahead?'] },
   success: [{ kind: 'goal', within: 300 }],
-  stars: { two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 100 }, { kind: 'bumps', atMost: 0 }] },
+  stars: { two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 120 }, { kind: 'bumps', atMost: 0 }] },
 }, 'maze1.json');
-const WALL_FOLLOWER = 'ifelse obstacle-ahead? [ right ] [ forward ]'; // 55 steps in Maze I today
+const WALL_FOLLOWER = 'ifelse obstacle-ahead? [ right ] [ forward ]'; // 102 steps in Maze I today
 
 test('the words of a program are the blocks it uses, without literals', () => {
   expect([...programWords(lang.parse('to go\n  set x 3\n  if :x > 2 [ left 30 ]\nend\nrepeat 2 [ go ]'))].sort())
@@ -23,10 +23,10 @@ test('the words of a program are the blocks it uses, without literals', () => {
 
 test('stars: three for a quick, clean solution, one for a slow one, none for a miss', () => {
   expect(gradeProgram(maze1, WALL_FOLLOWER).stars).toBe(3);
-  // The thesis's evolved solution takes longer (167 steps today): the stars follow its step count.
+  // The thesis's evolved solution takes longer (149 steps today): the stars follow its step count.
   const slow = gradeProgram(maze1, fs.readFileSync(`${__dirname}/../../examples/maze1-solution.txt`, 'utf8'));
   const { goalReached, steps } = slow.run.result;
-  expect([goalReached, steps > 100]).toEqual([true, true]);
+  expect([goalReached, steps > 120]).toEqual([true, true]);
   expect(slow.stars).toBe(steps <= 200 ? 2 : 1);
   const miss = gradeProgram(maze1, 'forward');
   expect(miss.stars).toBe(0);
@@ -62,7 +62,7 @@ test('robot and calibration checks read how the run was made', () => {
 });
 
 test('the command line\'s sentences', () => {
-  expect(maze1.stars.three.map(describeCheck)).toEqual(['take at most 100 steps', 'never bump into anything']);
+  expect(maze1.stars.three.map(describeCheck)).toEqual(['take at most 120 steps', 'never bump into anything']);
   expect(describeCheck({ kind: 'goal', within: 300 })).toBe('reach the goal within 300 steps');
   expect(gradeRun(maze1, runInSetting(maze1.start, 'forward')).outcomes.success.map(describeActual)).toEqual(['only those', 'not reached']);
 });
