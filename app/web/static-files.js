@@ -61,7 +61,8 @@ function serveStatic(root, req, res, headers) {
     return;
   }
   res.writeHead(200, { 'Content-Type': typeOf(file), 'Cache-Control': 'no-cache', ...headers });
-  fs.createReadStream(file).pipe(res);
+  // A file removed between the check and the read ends this response, not the server.
+  fs.createReadStream(file).on('error', () => res.destroy()).pipe(res);
 }
 
 module.exports = { serveStatic, resolveStatic, staticFileFor, typeOf };

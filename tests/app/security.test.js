@@ -3,6 +3,7 @@
 // never follow a symlink out of the served folder; project names carry no control or bidi
 // characters and no name Windows reserves.
 const fs = require('fs');
+const http = require('http');
 const os = require('os');
 const path = require('path');
 const { isAllowedDevicePath } = require('../../app/host/device-path');
@@ -45,19 +46,17 @@ describe('device paths', () => {
 });
 
 describe('static files and symlinks', () => {
-  function served(root, url) {
-    return new Promise((resolve) => {
-      const res = {
-        status: 0,
-        writeHead(status) { this.status = status; },
-        end() { resolve(this.status); },
-        on() {}, once() {}, emit() {}, write() { return true; },
-      };
-      // A 200 pipes a read stream into res: resolve on the head instead.
-      const writeHead = res.writeHead;
-      res.writeHead = function head(status) { writeHead.call(this, status); if (status === 200) resolve(200); };
-      serveStatic(root, { url }, res, {});
-    });
+  // A real server, as the web host serves: the status of a GET.
+  async function served(root, url) {
+    const server = http.createServer((req, res) => serveStatic(root, req, res, {}));
+    await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+    try {
+      return await new Promise((resolve, reject) => {
+        http.get({ host: '127.0.0.1', port: server.address().port, path: url }, (res) => { res.resume(); res.on('end', () => resolve(res.statusCode)); }).on('error', reject);
+      });
+    } finally {
+      await new Promise((resolve) => server.close(resolve));
+    }
   }
 
   test('a symlink out of the folder is not found; one inside it is served', async () => {
