@@ -53,8 +53,8 @@ test('a setting becomes a project: arena, budget, seed, profile, starter', () =>
   expect(project).toMatchObject({ title: 'Walls', arena: { name: 'maze2', custom: null }, run: { steps: 600, seed: 2 }, profile: { turnAngleDeg: 45 }, program: { text: 'forward', workspace: null } });
 });
 
-const FOLLOWER = 'ifelse obstacle-ahead? [ right ] [ forward ]';
-const form = { title: 'Out of Maze I!', goal: 'Reach the goal', author: 'Ms Smith', kind: 'goal', amount: null, two: 200, three: 100, noBumps: true, blocks: 'mine', starter: false };
+const FOLLOWER = 'ifelse obstacle-ahead? [ right ] [ forward ]'; // 102 steps in Maze I
+const form = { title: 'Out of Maze I!', goal: 'Reach the goal', author: 'Ms Smith', kind: 'goal', amount: null, two: 200, three: 120, noBumps: true, blocks: 'mine', starter: false };
 const maze1Project = () => ({ ...newProject({ title: 'Mine', arena: 'maze1', text: FOLLOWER }), run: { steps: 300, seed: 0 } });
 
 test('Make this a challenge: the project\'s arena and budget, the program\'s blocks, star checks on steps', () => {
@@ -62,7 +62,7 @@ test('Make this a challenge: the project\'s arena and budget, the program\'s blo
   const { document, challenge, fileName } = challengeFromProject(form, { project: maze1Project(), ast, level: 'beginner' });
   expect(fileName).toBe('out-of-maze-i.challenge.json');
   expect(document.start).toEqual({ arena: 'maze1', steps: 300, seed: 0, blocks: ['ifelse', 'obstacle-ahead?', 'right', 'forward'] });
-  expect(document.stars).toEqual({ two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 100 }, { kind: 'bumps', atMost: 0 }] });
+  expect(document.stars).toEqual({ two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 120 }, { kind: 'bumps', atMost: 0 }] });
   expect(gradeProgram(challenge, FOLLOWER).stars).toBe(3);
   const surprising = challengeFromProject({ ...form, kind: 'codelength', amount: 5000, two: 6000, three: null, noBumps: false, blocks: 'level', starter: true }, { project: maze1Project(), ast, level: 'beginner' });
   expect(surprising.document.success).toEqual([{ kind: 'codelength', atLeast: 5000 }]);
