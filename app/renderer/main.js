@@ -349,6 +349,9 @@ function startApp() {
   i18n.apply(document);
   tellHostLanguage();
   editor.start({ language: preferences.language, level: preferences.level, highContrast: preferences.highContrast });
+  // Blockly's CSS comes as blob: style sheets (styles-as-links.js) that load after it measured its
+  // toolbox, which it then took for the whole column: measure again as each one arrives.
+  for (const link of document.querySelectorAll('link[rel="stylesheet"][href^="blob:"]')) link.addEventListener('load', () => editor.resize(), { once: true });
   createContrastSwitch({
     button: $('btn-contrast'), root: document.documentElement, initial: preferences.highContrast,
     onChange: (on) => {

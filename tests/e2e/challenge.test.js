@@ -69,6 +69,7 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
     // The teacher locks the if-else (its context menu), and hands the program out as the starter.
     const box = await page.evaluate(() => {
       const block = window.evobotStudio.editor.workspace.getAllBlocks(false).find((b) => b.type === 'evobot_ifelse');
+      window.evobotStudio.editor.workspace.scrollBoundsIntoView(block.getBoundingRectangle()); // as the teacher scrolls to it
       const r = block.getSvgRoot().getBoundingClientRect();
       return { x: r.left + 12, y: r.top + 12 };
     });
