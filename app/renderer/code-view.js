@@ -80,6 +80,9 @@ function createCodeView({ textarea, status, t, onProgram }) {
     showAst(ast) {
       if (timer) return;
       const text = print(ast);
+      // The blocks re-reporting the program just typed (Blockly's own change events after a
+      // load) leave "the blocks and the text agree" standing.
+      if (text === shownText && textarea.value === text) return;
       shownText = text;
       if (textarea.value !== text) textarea.value = text;
       showStatus(() => '', false);
