@@ -82,15 +82,15 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
     await form.locator('#mc-two').fill('-5');
     await form.getByRole('button', { name: 'Save the challenge file' }).click();
     expect(await form.locator('#mc-two').getAttribute('aria-invalid')).toBe('true'); // refused, the form stays
-    await form.locator('#mc-two').fill('150');
-    await form.locator('#mc-three').fill('80');
+    await form.locator('#mc-two').fill('200');
+    await form.locator('#mc-three').fill('120');
     await form.locator('#mc-no-bumps').check();
     await form.locator('#mc-starter').check();
     files.challenge = await download(() => form.getByRole('button', { name: 'Save the challenge file' }).click());
     expect(path.basename(files.challenge)).toBe('out-of-maze-i.challenge.json');
     const challenge = validateChallenge(JSON.parse(fs.readFileSync(files.challenge, 'utf8')), files.challenge);
     expect(challenge.start).toMatchObject({ arena: { name: 'maze1' }, steps: 300, blocks: ['ifelse', 'obstacle-ahead?', 'right', 'forward'], program: `${FOLLOWER}\n` });
-    expect(challenge.stars).toEqual({ two: [{ kind: 'steps', atMost: 150 }], three: [{ kind: 'steps', atMost: 80 }, { kind: 'bumps', atMost: 0 }] });
+    expect(challenge.stars).toEqual({ two: [{ kind: 'steps', atMost: 200 }], three: [{ kind: 'steps', atMost: 120 }, { kind: 'bumps', atMost: 0 }] });
   });
 
   test('pupils open it, see the goal and the stars, run and hand in', async () => {
@@ -102,7 +102,7 @@ describeInBrowser('a challenge, from the teacher to the class and back', () => {
       expect(await page.locator('#lesson-panel #ls-title').textContent()).toBe('Challenge: Out of Maze I');
       expect(await page.locator('#lesson-panel #ls-text').textContent()).toBe('Find the yellow goal without bumping.');
       const starChecks = await page.locator('#lesson-panel .ls-stars li').allTextContents();
-      expect(starChecks).toEqual(['○Use only the blocks in the toolbox', '○Reach the goal', '○Take at most 150 steps', '○Take at most 80 steps', '○Never bump into anything']);
+      expect(starChecks).toEqual(['○Use only the blocks in the toolbox', '○Reach the goal', '○Take at most 200 steps', '○Take at most 120 steps', '○Never bump into anything']);
       // The teacher's starter, its locked block locked.
       const locked = await page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(false).filter((b) => !b.isShadow()).map((b) => [b.type, b.isMovable()]).sort());
       expect(locked).toEqual([['evobot_forward', false], ['evobot_ifelse', false], ['evobot_obstacle_ahead', false], ['evobot_program', true], ['evobot_right', false]]);

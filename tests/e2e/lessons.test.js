@@ -103,7 +103,7 @@ describeInBrowser('lessons in the browser', () => {
     await screenshot(page, 'lesson-2-step-1-done');
   });
 
-  test('lesson 2 on: a typed wall follower, Maze II, then lesson 3; progress survives a reload', async () => {
+  test('lesson 2 on: a typed wall follower, Maze II with mixed turns, then lesson 3; progress survives a reload', async () => {
     await page.getByRole('button', { name: 'Next step' }).click();
     await page.waitForFunction(() => window.evobotStudio.lessons.panel.view.index === 1);
     expect(await page.locator('#code-text').inputValue()).toBe('');
@@ -117,6 +117,9 @@ describeInBrowser('lessons in the browser', () => {
     await page.getByRole('button', { name: 'Next step' }).click();
     await page.waitForFunction(() => window.evobotStudio.lessons.panel.view.index === 2);
     expect(await page.evaluate(() => [window.evobotStudio.doc.project.arena.name, window.evobotStudio.doc.project.run.steps])).toEqual(['maze2', 600]);
+    await run(); // one kind of turn does not leave Maze II
+    expect(await view()).toMatchObject({ index: 2, passed: false });
+    await typeProgram('ifelse obstacle-ahead? [ right ] [ forward ] right ifelse obstacle-ahead? [ left ] [ forward ] ifelse obstacle-ahead? [ right ] [ forward ] ifelse obstacle-ahead? [ left ] [ forward ] left');
     await run();
     expect(await view()).toMatchObject({ index: 2, passed: true });
     expect(await panelText('ls-message')).toBe('Done! Well done. You finished “2. Walls”!');
