@@ -42,10 +42,15 @@ function englishMatchers() {
   const ours = [APP.en, EVOLVE.en, ROBOT.en].flatMap(catalogueTexts).map((text) => text.trim()).filter(Boolean);
   const blockPieces = catalogueTexts(BLOCKS_EN).flatMap((text) => text.split(/%\d+|%\{BKY_\w+\}/)).map((s) => s.trim()).filter(Boolean);
   const titles = listArenas().map((arena) => arena.title);
-  return [...new Set([...ours, ...blockPieces, ...titles])].map((text) => ({
-    text,
-    pattern: new RegExp(`^${text.split(/\{\w+\}/).map(escape).join('.+')}$`, 's'),
-  }));
+  // An ICU plural ({n, plural, one {…} other {…}}) is a slot too; a text that is all slots
+  // ('{found}') has no words of its own to look for.
+  const slotted = (text) => text.replace(/\{\w+, plural,(?:[^{}]|\{[^{}]*\})*\}/g, '{n}');
+  return [...new Set([...ours, ...blockPieces, ...titles])].map(slotted)
+    .filter((text) => /\p{L}/u.test(text.replace(/\{\w+\}/g, '')))
+    .map((text) => ({
+      text,
+      pattern: new RegExp(`^${text.split(/\{\w+\}/).map(escape).join('.+')}$`, 's'),
+    }));
 }
 
 /**
