@@ -49,13 +49,13 @@ async function runToEnd() {
 
 const counter = (name) => page.locator(`#counters [data-counter="${name}"] dd`).textContent();
 
-/** The best gallery card is marked as reaching the goal, and running it in Maze I shows the same score. */
-async function expectBestReachesMaze1Goal() {
+/** The best gallery card is marked as reaching the goal, and running it in its maze shows the same score. */
+async function expectBestReachesGoal(maze) {
   const best = page.locator('#ev-top .ev-card').first();
   await expect(best.locator('.ev-goal').count()).resolves.toBe(1); // ★: reaches the goal
   const shownScore = await best.locator('.ev-score-value').textContent();
   await best.getByRole('button', { name: 'Open as blocks' }).click();
-  expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('maze1');
+  expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe(maze);
   await runToEnd();
   await expect(page.locator('#arena-message').getAttribute('class')).resolves.toMatch(/goal/);
   expect(await counter('cFitness')).toBe(shownScore);
@@ -154,17 +154,20 @@ describeInBrowser('Evolve panel in a browser', () => {
     await page.getByRole('button', { name: 'Evolve', exact: true }).click();
     await page.getByText('Reach the goal').click();
     expect(await page.locator('#ev-grammar').inputValue()).toBe('toolbox');
-    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze1']);
+    // Reach the goal starts in Maze II; the child's program is for Maze I.
+    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze2']);
+    await page.locator('input[name="ev-arena"][value="maze1"]').check();
+    await page.locator('input[name="ev-arena"][value="maze2"]').uncheck();
     await page.getByText('Keep my locked blocks, evolve the rest').click();
     await setExpert({ generations: 4, population: 12, seed: 0, workers: 2 }); // evaluation in two nested Web Workers
     await page.locator('#ev-go').click();
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.gallery && !window.evobotStudio.evolvePanel.state.running, null, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
     expect(workerUrls.filter((url) => url.endsWith('/dist/evolve-eval-worker.js'))).toHaveLength(2);
-    await expectBestReachesMaze1Goal();
+    await expectBestReachesGoal('maze1');
   });
 
-  test('Maze I, "reach the goal" from scratch with the toolbox grammar: the best program reaches the goal', async () => {
+  test('Maze II, "reach the goal" from scratch with the toolbox grammar: the best program reaches the goal', async () => {
     if (await page.locator('#evolve-panel').isVisible()) await page.getByRole('button', { name: 'Back to my blocks' }).click();
     const text = page.locator('#code-text');
     await text.fill('forward');
@@ -173,7 +176,9 @@ describeInBrowser('Evolve panel in a browser', () => {
     await page.getByRole('button', { name: 'Evolve', exact: true }).click();
     await page.getByText('Reach the goal').click();
     expect(await page.locator('#ev-grammar').inputValue()).toBe('toolbox');
-    expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['maze1']);
+    // The previous test left Maze I chosen: back to the goal's own Maze II.
+    await page.locator('input[name="ev-arena"][value="maze2"]').check();
+    await page.locator('input[name="ev-arena"][value="maze1"]').uncheck();
     await page.getByLabel('Keep my locked blocks, evolve the rest').uncheck(); // the previous test left it on
     await setExpert({ generations: 10, population: 100, seed: 1, workers: 0 });
     const previousGallery = await page.evaluateHandle(() => window.evobotStudio.evolvePanel.state.gallery);
@@ -183,7 +188,7 @@ describeInBrowser('Evolve panel in a browser', () => {
       return state.gallery && state.gallery !== previous && !state.running;
     }, previousGallery, { timeout: 120000 });
     await expect(page.locator('#ev-form-error').textContent()).resolves.toBe('');
-    await expectBestReachesMaze1Goal();
+    await expectBestReachesGoal('maze2');
   });
 
   test('Explore: random turn angles of my program, ranked by codelength, with a histogram; watch, compare two, export the gallery', async () => {

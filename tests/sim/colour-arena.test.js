@@ -8,7 +8,8 @@
 const path = require('path');
 const { loadArena } = require('../../sim/arenas/load-node');
 const { getArena } = require('../../sim/arenas');
-const { LISTINGS, randomProgramsOf, listingRank, shippedGrammarColours, visibleColours } = require('../../tools/design-worlds/colour-measure');
+const { LISTINGS, listingRank, shippedGrammarColours, visibleColours } = require('../../tools/design-worlds/colour-measure');
+const { randomProgramsOf } = require('../../tools/design-worlds/random-programs');
 
 const rebuilt = () => loadArena(path.join(__dirname, '../../tools/design-worlds/colour-arena.json'));
 

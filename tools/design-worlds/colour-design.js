@@ -12,7 +12,8 @@ const { getArena } = require('../../sim/arenas');
 const { validateArena } = require('../../sim/arenas/validate');
 const { createRandom } = require('../../evolver/random');
 const { COLOUR_NAMES } = require('../../lang/colours');
-const { LISTINGS, randomProgramsOf, codelengthScorer, shippedGrammarColours, visibleColours } = require('./colour-measure');
+const { LISTINGS, codelengthScorer, shippedGrammarColours, visibleColours } = require('./colour-measure');
+const { randomProgramsOf } = require('./random-programs');
 const { arenaText } = require('./layout');
 
 const MIN_AREA = 400; // cm²: a 20 cm square, more than the sensor needs to see a colour
@@ -71,7 +72,7 @@ function main(args) {
     const scorer = codelengthScorer(arena);
     const shares = Object.entries(listings).map(([l, compiled]) => {
       const own = scorer(compiled);
-      return samples[l].filter((p) => scorer(p) >= own).length / samples[l].length;
+      return samples[l].filter((p) => scorer(p.compiled) >= own).length / samples[l].length;
     });
     return { score: Math.max(...shares) + missing.length, shares, missing };
   }

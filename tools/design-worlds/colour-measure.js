@@ -9,11 +9,6 @@ const lang = require('../../lang');
 const { createEvaluator } = require('../../sim/episode');
 const { codelength } = require('../../sim/metrics');
 const { getArena } = require('../../sim/arenas');
-const { loadGrammar } = require('../../evolver/files-node');
-const { resolveSettings } = require('../../evolver/settings');
-const { initialGenomes } = require('../../evolver/init');
-const { mapGenome } = require('../../evolver/mapper');
-const { createRandom } = require('../../evolver/random');
 const { createFloorMap } = require('../../sim/floor-map');
 const { canonicalColourName, colourNameOfNumber } = require('../../lang/colours');
 
@@ -21,21 +16,6 @@ const STEPS = 300;
 const LISTINGS = { 'listing-5-5': 'colours-example1', 'listing-5-7': 'colours-example2' };
 
 const listingText = (name) => fs.readFileSync(path.join(__dirname, `../../examples/${name}.txt`), 'utf8');
-
-/** Distinct random programs of a shipped grammar, drawn as `evolve` draws its first population. */
-function randomProgramsOf(grammarName, count, seed) {
-  const grammar = loadGrammar(grammarName);
-  const s = resolveSettings({ seed });
-  const random = createRandom(seed);
-  const seen = new Set();
-  for (let tries = 0; seen.size < count && tries < 1000; tries++) {
-    for (const genome of initialGenomes(grammar, random, s, 50, (g) => mapGenome(grammar, g, s).phenotype)) {
-      const { phenotype } = mapGenome(grammar, genome, s);
-      if (phenotype !== null && seen.size < count) seen.add(phenotype);
-    }
-  }
-  return [...seen].map((text) => lang.compile(lang.parse(text)));
-}
 
 /** A scorer: the mean codelength of a program's runs from each of the arena's start poses. */
 function codelengthScorer(arena) {
@@ -48,7 +28,7 @@ function codelengthScorer(arena) {
 function listingRank(arena, listing, programs) {
   const score = codelengthScorer(arena);
   const own = score(lang.compile(lang.parse(listingText(listing))));
-  const above = programs.filter((p) => score(p) >= own).length;
+  const above = programs.filter((p) => score(p.compiled) >= own).length;
   return { codelength: own, above, of: programs.length, share: above / programs.length };
 }
 
@@ -93,4 +73,4 @@ function visibleColours(arena) {
   return area;
 }
 
-module.exports = { LISTINGS, STEPS, randomProgramsOf, codelengthScorer, listingRank, coloursOfGrammar, shippedGrammarColours, visibleColours };
+module.exports = { LISTINGS, STEPS, codelengthScorer, listingRank, coloursOfGrammar, shippedGrammarColours, visibleColours };

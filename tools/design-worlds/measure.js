@@ -9,11 +9,8 @@ const lang = require('../../lang');
 const { runEpisode, createEvaluator } = require('../../sim/episode');
 const { evolve } = require('../../evolver/evolve');
 const { loadGrammar } = require('../../evolver/files-node');
-const { resolveSettings } = require('../../evolver/settings');
-const { initialGenomes } = require('../../evolver/init');
-const { mapGenome } = require('../../evolver/mapper');
-const { createRandom } = require('../../evolver/random');
 const { TABLE_4_1, TABLE_4_2, TARGETS } = require('./targets');
+const { randomProgramsOf } = require('./random-programs');
 
 const MAZES = Object.keys(TABLE_4_1);
 
@@ -34,25 +31,8 @@ function rowErrors(row, maze) {
   return { steps: Math.abs(row.steps - t.steps) / t.steps, turns: Math.abs(row.turns - t.turns) / t.turns, obstacles: Math.abs(row.obstacles - t.obstacles) / t.obstacles };
 }
 
-/**
- * `count` distinct random listing-4.1 programs, drawn as `evolve` draws its first population
- * (random genomes of 15–50 codons, mapped with wrapping; a genome that does not map is skipped).
- * @returns {{text: string, compiled: object}[]}
- */
-function randomPrograms(count, seed) {
-  const grammar = loadGrammar('maze');
-  const s = resolveSettings({ seed });
-  const random = createRandom(seed);
-  const seen = new Set();
-  while (seen.size < count) {
-    const genomes = initialGenomes(grammar, random, s, 50, (g) => mapGenome(grammar, g, s).phenotype);
-    for (const genome of genomes) {
-      const { phenotype } = mapGenome(grammar, genome, s);
-      if (phenotype !== null && seen.size < count) seen.add(phenotype);
-    }
-  }
-  return [...seen].map((text) => ({ text, compiled: lang.compile(lang.parse(text)) }));
-}
+/** `count` distinct random listing-4.1 programs, as `evolve` draws its first population. */
+const randomPrograms = (count, seed) => randomProgramsOf('maze', count, seed);
 
 /** Which of the programs reach the arena's goal within the budget, and their share. */
 function goalShare(arena, programs, steps = TARGETS.steps) {

@@ -8,8 +8,10 @@ const { PARAMETERS } = require('../../../evolver/settings');
 const { builtInNames } = require('../../../sim/arenas');
 
 // Each goal in plain words, with the fitness it means and where it makes sense by default.
+// Reach the goal starts in Maze II: there generation 0 rarely holds a goal-reacher and the last
+// generation usually does (docs/table-4-1.md); in Maze I chance alone finds it too often.
 const GOALS = {
-  reach: { fitness: 'maze', arenas: ['maze1'], grammar: 'toolbox', steps: 1000 },
+  reach: { fitness: 'maze', arenas: ['maze2'], grammar: 'toolbox', steps: 1000 },
   interesting: { fitness: 'codelength', arenas: ['colour'], grammar: 'colours-example2', steps: 300 },
   food: { fitness: 'food', arenas: ['santa-fe'], grammar: 'santa-fe', steps: 600 },
 };

@@ -15,7 +15,7 @@ beforeEach(() => {
 
 test('a goal picks its arena and grammar; Evolve sends the job and shows progress as generations arrive', () => {
   root.querySelector('input[value="reach"]').click();
-  expect([...root.querySelectorAll('input[name="ev-arena"]:checked')].map((b) => b.value)).toEqual(['maze1']);
+  expect([...root.querySelectorAll('input[name="ev-arena"]:checked')].map((b) => b.value)).toEqual(['maze2']);
   expect($('ev-grammar').value).toBe('toolbox');
   expect($('ev-grammar-text').value).toMatch(/^<program> ::= <statements>/);
   expect($('ev-goal-tip').hidden).toBe(false);
@@ -154,7 +154,7 @@ describe('the panel and the project\'s evolution section', () => {
     panel.onEvolutionChange(edits);
     panel.showEvolution(chosen);
     root.querySelector('input[value="reach"]').click();
-    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ fitness: 'maze', arenas: ['maze1'], grammar: 'toolbox', grammarText: null, steps: 1000, population: 300, useLocks: true });
+    expect(edits.mock.calls.at(-1)[0]).toMatchObject({ fitness: 'maze', arenas: ['maze2'], grammar: 'toolbox', grammarText: null, steps: 1000, population: 300, useLocks: true });
     setField($('ev-duration'), '0');
     expect(edits.mock.calls.at(-1)[0]).toMatchObject({ duration: 0, generations: 5, population: 20 });
   });
