@@ -48,6 +48,16 @@ function createEditor({ Blockly, container, onChange }) {
       });
       setupWorkspace(Blockly, workspace);
       keepPastesClear(Blockly, workspace);
+      // Blockly's CSS arrives as stylesheet links (styles-as-links.js) that can finish loading after
+      // the inject measured the toolbox (then 800 px wide, the blocks pushed out of view): measure again.
+      for (const link of container.ownerDocument.querySelectorAll('link[rel="stylesheet"]')) {
+        if (link.sheet) continue;
+        link.addEventListener('load', () => {
+          const toolbox = workspace.getToolbox();
+          if (toolbox) toolbox.position();
+          Blockly.svgResize(workspace);
+        }, { once: true });
+      }
       // "Add Comment" gives the block an empty comment: open its bubble so the child can type at once.
       workspace.addChangeListener((event) => {
         if (event.type !== Blockly.Events.BLOCK_CHANGE || event.element !== 'comment' || event.oldValue !== null || event.newValue !== '') return;

@@ -39,9 +39,10 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
   /**
    * A project file from this computer (picked or dropped), not from the projects folder: it opens
    * as a new, unsaved document (Save asks for a name), so no file there is ever written over.
+   * `discardAsked`: the Open dialog (where the picker is) already asked about unsaved edits.
    */
-  async function openFile(file) {
-    if (!(await mayDiscard())) return;
+  async function openFile(file, { discardAsked = false } = {}) {
+    if (!discardAsked && !(await mayDiscard())) return;
     try {
       loadProject(parseProjectText(await file.text(), file.name));
       session.replace(snapshot());

@@ -320,7 +320,7 @@ function startApp() {
   $('project-file').addEventListener('change', () => {
     const file = $('project-file').files[0];
     $('project-file').value = ''; // the same file picked again opens again
-    if (file) fileActions.openFile(file);
+    if (file) fileActions.openFile(file, { discardAsked: true }); // the picker is the Open dialog's, which asked
   });
   const droppedProject = (event) => [...((event.dataTransfer && event.dataTransfer.files) || [])].find((f) => /\.evobot$/i.test(f.name));
   window.addEventListener('dragover', (event) => {

@@ -5,13 +5,10 @@
 const fs = require('fs');
 const path = require('path');
 const { execFileSync } = require('child_process');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
+const { describeInBrowser, useAppHost, openApp, ROOT } = require('./support/browser');
 
 jest.setTimeout(120000);
 
-let projectsDir;
-let host;
-let browser;
 
 /** A CSV text as rows of fields (quotes and commas inside quotes kept). */
 function parseCsv(text) {
@@ -47,20 +44,10 @@ async function setExpert(page, values) {
 }
 
 describeInBrowser('files in and out', () => {
-  beforeAll(async () => {
-    projectsDir = tempProjectsDir();
-    host = await startWebHost(projectsDir);
-    browser = await launchBrowser();
-  });
-
-  afterAll(async () => {
-    if (browser) await browser.close();
-    if (host) await host.stop();
-    fs.rmSync(projectsDir, { recursive: true, force: true });
-  });
+  const app = useAppHost();
 
   test('the gallery saves the evolution history and the explore results as CSV, like `evobot evolve --csv`', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     page.setDefaultTimeout(60000);
     await page.getByRole('button', { name: 'Evolve', exact: true }).click();
     await page.getByText('Do something interesting').click();
@@ -91,7 +78,7 @@ describeInBrowser('files in and out', () => {
     await page.close();
 
     // The CLI writes the same table.
-    const csv = path.join(projectsDir, 'history.csv');
+    const csv = path.join(app.projectsDir, 'history.csv');
     execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), 'evolve', '--grammar', 'maze', '--arena', 'maze1', '--fitness', 'maze',
       '--runs', '2', '--generations', '1', '--population', '6', '--csv', csv, '--json'], { encoding: 'utf8' });
     const cli = records(fs.readFileSync(csv, 'utf8'));
@@ -101,9 +88,12 @@ describeInBrowser('files in and out', () => {
   });
 
   test('opens a project from this computer (picked or dropped) and downloads projects, arenas and the NXC', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     const project = (title, text) => JSON.stringify({ format: 'evobot-project', version: 1, title, program: { text, workspace: null }, arena: { name: 'maze2', custom: null } });
     await page.getByRole('button', { name: 'Open…' }).click();
+    await page.getByRole('dialog').waitFor();
+    const discard = page.getByRole('button', { name: 'Continue without saving' }); // the search above left edits
+    if (await discard.count()) await discard.click();
     const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'Open from this computer…' }).click()]);
     await chooser.setFiles({ name: 'homework.evobot', mimeType: 'application/json', buffer: Buffer.from(project('Homework', 'forward\nright\n')) });
     await page.waitForFunction(() => document.getElementById('project-name').textContent === 'Homework');
@@ -117,7 +107,6 @@ describeInBrowser('files in and out', () => {
       transfer.items.add(new File([text], 'dropped.evobot', { type: 'application/json' }));
       window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
     }, project('Dropped', 'left\n'));
-    const discard = page.getByRole('button', { name: 'Continue without saving' });
     await page.waitForFunction(() => document.querySelector('dialog[open]') || document.getElementById('project-name').textContent === 'Dropped');
     if (await discard.count()) await discard.click();
     await page.waitForFunction(() => document.getElementById('project-name').textContent === 'Dropped');

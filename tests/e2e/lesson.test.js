@@ -7,13 +7,10 @@ const path = require('path');
 const { getArena } = require('../../sim/arenas');
 const { createGridWorld } = require('../../sim/grid-world');
 const { makeProfile } = require('../../sim/profile');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
+const { describeInBrowser, useAppHost, openApp, ROOT } = require('./support/browser');
 
 jest.setTimeout(90000);
 
-let projectsDir;
-let host;
-let browser;
 
 const state = (page) => page.evaluate(() => window.evobotStudio.session.state);
 
@@ -44,33 +41,23 @@ async function reloadAfterAutosave(page) {
 }
 
 /** A fresh page on a fresh projects folder state (each test starts where a child would). */
-async function freshApp() {
-  fs.rmSync(path.join(projectsDir, '.evobot-autosave.json'), { force: true });
-  return openApp(browser, host.url);
+async function freshApp(app) {
+  fs.rmSync(path.join(app.projectsDir, '.evobot-autosave.json'), { force: true });
+  return openApp(app.browser, app.host.url);
 }
 
 describeInBrowser('a first lesson', () => {
-  beforeAll(async () => {
-    projectsDir = tempProjectsDir();
-    host = await startWebHost(projectsDir);
-    browser = await launchBrowser();
-  });
-
-  afterAll(async () => {
-    if (browser) await browser.close();
-    if (host) await host.stop();
-    fs.rmSync(projectsDir, { recursive: true, force: true });
-  });
+  const app = useAppHost();
 
   test('an edited arena stays with its project: New falls back to a built-in arena, and a reload opens', async () => {
-    const { page, errors } = await freshApp();
+    const { page, errors } = await freshApp(app);
     await page.locator('#btn-arena-pick').click();
     await page.getByRole('dialog').getByRole('button', { name: 'Maze I', exact: true }).click();
     await page.getByRole('button', { name: 'Edit arena' }).click();
     await page.getByRole('button', { name: 'Use this arena' }).click();
     await expect(page.locator('#arena-title').textContent()).resolves.toBe('Maze I (mine)');
     await saveAs(page, 'my maze');
-    expect(JSON.parse(fs.readFileSync(path.join(projectsDir, 'my maze.evobot'), 'utf8')).arena).toMatchObject({ name: 'maze1-mine', custom: { name: 'maze1-mine' } });
+    expect(JSON.parse(fs.readFileSync(path.join(app.projectsDir, 'my maze.evobot'), 'utf8')).arena).toMatchObject({ name: 'maze1-mine', custom: { name: 'maze1-mine' } });
 
     await page.getByRole('button', { name: 'New', exact: true }).click();
     await page.waitForFunction(() => window.evobotStudio.session.state.fileName === null);
@@ -88,7 +75,7 @@ describeInBrowser('a first lesson', () => {
   });
 
   test('a restored autosave keeps its file name and saved state; Save never writes over a file it did not open', async () => {
-    const { page, errors } = await freshApp();
+    const { page, errors } = await freshApp(app);
     await saveAs(page, 'lesson1');
     await typeProgram(page, 'forward\nright');
     await reloadAfterAutosave(page);
@@ -99,12 +86,12 @@ describeInBrowser('a first lesson', () => {
     // Save writes the file it came from (the one the child chose) ...
     await page.getByRole('button', { name: 'Save', exact: true }).click();
     await page.waitForFunction(() => !window.evobotStudio.session.state.dirty);
-    expect(JSON.parse(fs.readFileSync(path.join(projectsDir, 'lesson1.evobot'), 'utf8')).program.text).toBe('forward\nright\n');
+    expect(JSON.parse(fs.readFileSync(path.join(app.projectsDir, 'lesson1.evobot'), 'utf8')).program.text).toBe('forward\nright\n');
 
     // ... and asks before replacing it when someone else changed it meanwhile.
     await typeProgram(page, 'left');
     await reloadAfterAutosave(page);
-    const other = path.join(projectsDir, 'lesson1.evobot');
+    const other = path.join(app.projectsDir, 'lesson1.evobot');
     fs.writeFileSync(other, fs.readFileSync(other, 'utf8').replace('forward\\nright', 'right\\nright'));
     await page.getByRole('button', { name: 'Save', exact: true }).click();
     await expect(page.getByRole('dialog').textContent()).resolves.toMatch(/lesson1\.evobot/);
@@ -115,7 +102,7 @@ describeInBrowser('a first lesson', () => {
   });
 
   test('every example opens with the settings that show what its name promises', async () => {
-    const { page, errors } = await freshApp();
+    const { page, errors } = await freshApp(app);
     const files = fs.readdirSync(path.join(ROOT, 'examples')).filter((f) => /\.(txt|evobot)$/.test(f));
     for (const file of files) {
       await page.getByRole('button', { name: 'Examples' }).click();
@@ -141,7 +128,7 @@ describeInBrowser('a first lesson', () => {
   });
 
   test('comments survive text edits where their block survives; a text error blocks Run and says so', async () => {
-    const { page, errors } = await freshApp();
+    const { page, errors } = await freshApp(app);
     await typeProgram(page, 'forward\nright');
     await page.waitForFunction(() => window.evobotStudio.editor.workspace.getAllBlocks(false).some((b) => b.type === 'evobot_right'));
     await page.evaluate(() => {

@@ -1,14 +1,10 @@
 'use strict';
 // Landmarks and controls a screen reader can tell apart, and panels Esc closes (issue 12, point 9);
 // Add Comment, paste and the contrast toggle as a keyboard or mouse user meets them (point 10).
-const fs = require('fs');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+const { describeInBrowser, useAppHost, openApp } = require('./support/browser');
 
 jest.setTimeout(90000);
 
-let projectsDir;
-let host;
-let browser;
 
 /** Accessible names that occur more than once among the visible landmarks and controls. */
 function repeatedNames() {
@@ -30,20 +26,10 @@ function repeatedNames() {
 }
 
 describeInBrowser('names and keys for screen readers', () => {
-  beforeAll(async () => {
-    projectsDir = tempProjectsDir();
-    host = await startWebHost(projectsDir);
-    browser = await launchBrowser();
-  });
-
-  afterAll(async () => {
-    if (browser) await browser.close();
-    if (host) await host.stop();
-    fs.rmSync(projectsDir, { recursive: true, force: true });
-  });
+  const app = useAppHost();
 
   test('landmarks and controls have unique names, Run stays a plain button, Esc closes the panels and returns focus', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     expect(await page.evaluate(repeatedNames)).toEqual([]);
     await page.locator('#btn-connect').click();
     await page.locator('#robot-panel, .robot-panel').first().waitFor();
@@ -71,7 +57,7 @@ describeInBrowser('names and keys for screen readers', () => {
   });
 
   test('Add Comment opens its bubble, a pasted block lands clear of the others, the pressed contrast toggle stays readable on hover', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     await page.locator('#code-text').fill('forward\nright\nleft');
     await page.locator('#code-text').blur();
     await page.waitForFunction(() => window.evobotStudio.editor.workspace.getAllBlocks(false).some((b) => b.type === 'evobot_left'));

@@ -3,7 +3,7 @@
 // wider than the window, nothing overlaps, and the main actions are on screen, unclipped.
 const fs = require('fs');
 const path = require('path');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp, ROOT } = require('./support/browser');
+const { describeInBrowser, useAppHost, openApp, ROOT } = require('./support/browser');
 
 // The docs' screenshots are refreshed on request (UPDATE_SCREENSHOTS=1); otherwise they go to test-artifacts/.
 const SCREENSHOTS = process.env.UPDATE_SCREENSHOTS ? path.join(ROOT, 'docs', 'screenshots') : path.join(ROOT, 'test-artifacts');
@@ -47,25 +47,12 @@ function layoutProblems(selectors) {
   return problems;
 }
 
-let projectsDir;
-let host;
-let browser;
 
 describeInBrowser('small screens in every language', () => {
-  beforeAll(async () => {
-    projectsDir = tempProjectsDir();
-    host = await startWebHost(projectsDir);
-    browser = await launchBrowser();
-  });
-
-  afterAll(async () => {
-    if (browser) await browser.close();
-    if (host) await host.stop();
-    fs.rmSync(projectsDir, { recursive: true, force: true });
-  });
+  const app = useAppHost();
 
   test('at 1024×768, 1280×720 and 1366×768 nothing overlaps, nothing scrolls sideways, the main actions show', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     const found = [];
     for (const [width, height] of SIZES) {
       await page.setViewportSize({ width, height });
@@ -84,7 +71,7 @@ describeInBrowser('small screens in every language', () => {
   });
 
   test('the arena editor fits the dialog at 1024×768, and a straight-line wall drag draws a thin wall', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     await page.setViewportSize({ width: 1024, height: 768 });
     await page.locator('#btn-arena-pick').click();
     await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
@@ -115,7 +102,7 @@ describeInBrowser('small screens in every language', () => {
   });
 
   test('a maze solution run at 1024×768 in German and at 1440×900 in English: the goal, counters and legend in view', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     fs.mkdirSync(SCREENSHOTS, { recursive: true });
     for (const [width, height, language, examples, file] of [[1024, 768, 'de', 'Beispiele', 'ide-1024x768-de.png'], [1440, 900, 'en', 'Examples', 'ide-1440x900-en.png']]) {
       await page.setViewportSize({ width, height });

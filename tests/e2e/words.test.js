@@ -3,13 +3,10 @@
 // arena (never over its start or goal, in the saved picture too), and every panel's words in the
 // UI language after a switch, with real plural rules.
 const fs = require('fs');
-const { describeInBrowser, startWebHost, launchBrowser, tempProjectsDir, openApp } = require('./support/browser');
+const { describeInBrowser, useAppHost, openApp } = require('./support/browser');
 
 jest.setTimeout(90000);
 
-let projectsDir;
-let host;
-let browser;
 
 /** Picks a built-in arena by its tile. */
 async function pickArena(page, title) {
@@ -18,20 +15,10 @@ async function pickArena(page, title) {
 }
 
 describeInBrowser('the legend and the words', () => {
-  beforeAll(async () => {
-    projectsDir = tempProjectsDir();
-    host = await startWebHost(projectsDir);
-    browser = await launchBrowser();
-  });
-
-  afterAll(async () => {
-    if (browser) await browser.close();
-    if (host) await host.stop();
-    fs.rmSync(projectsDir, { recursive: true, force: true });
-  });
+  const app = useAppHost();
 
   test('sits under the arena in Maze III, Hampton Court and Chevening, in the picture too, in the UI language', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     // What the legend strip writes (its words are drawn, so they are read where they are drawn).
     await page.evaluate(() => {
       window.legendTexts = [];
@@ -75,7 +62,7 @@ describeInBrowser('the legend and the words', () => {
   });
 
   test('the text status and parser errors follow a language switch; counts use plural rules', async () => {
-    const { page, errors } = await openApp(browser, host.url);
+    const { page, errors } = await openApp(app.browser, app.host.url);
     await page.locator('#code-text').fill('forwrd');
     await page.locator('#code-text').blur();
     const status = page.locator('#code-status');

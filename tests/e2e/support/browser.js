@@ -104,4 +104,24 @@ async function screenshot(page, name) {
   return file;
 }
 
-module.exports = { describeInBrowser, chromiumAvailable, CHROMIUM, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT };
+/**
+ * Inside a describe: one projects folder, one `npm run web` host and one Chromium for the whole
+ * file, started before its tests and stopped after them. The handles are filled in beforeAll.
+ * @returns {{projectsDir: string, host: {url: string}, browser: import('playwright-core').Browser}}
+ */
+function useAppHost() {
+  const app = {};
+  beforeAll(async () => {
+    app.projectsDir = tempProjectsDir();
+    app.host = await startWebHost(app.projectsDir);
+    app.browser = await launchBrowser();
+  });
+  afterAll(async () => {
+    if (app.browser) await app.browser.close();
+    if (app.host) await app.host.stop();
+    fs.rmSync(app.projectsDir, { recursive: true, force: true });
+  });
+  return app;
+}
+
+module.exports = { useAppHost, describeInBrowser, chromiumAvailable, CHROMIUM, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT };
