@@ -60,11 +60,12 @@ async function main(argv, io = defaultIo) {
     return name ? 0 : 2;
   }
   if (!listCommands().includes(name)) return unknownCommand(name, io);
-  if (rest.includes('--help')) {
+  const command = require(path.join(COMMANDS_DIR, name));
+  // A command with subcommands answers `--help` itself (the subcommand's usage, not all of them).
+  if (rest.includes('--help') && !command.ownHelp) {
     io.stdout(commandUsage(name));
     return 0;
   }
-  const command = require(path.join(COMMANDS_DIR, name));
   try {
     return await command.run(rest, io);
   } catch (err) {

@@ -36,7 +36,7 @@ const INT_SIZES = { u8: 1, s8: 1, bool: 1, u16: 2, s16: 2, u32: 4, s32: 4 };
 function fieldSize(kind, values) {
   if (INT_SIZES[kind]) return INT_SIZES[kind];
   const [base, n] = kind.split(':');
-  if (base === 'str' || base === 'bytes' || base === 'padded') return Number(n);
+  if (base === 'str' || base === 'name' || base === 'bytes' || base === 'padded') return Number(n);
   if (base === 'propValue' || base === 'uintRest') return values.property === Property.SLEEP_TIMEOUT ? 4 : 1;
   if (base === 'message') return 1 + messageBytes(values.message).length;
   if (base === 'lsTx') return 2 + toBytes(values.txData).length;
@@ -47,8 +47,20 @@ function toBytes(value) {
   if (value === undefined || value === null) return new Uint8Array(0);
   if (value instanceof Uint8Array) return value;
   if (Array.isArray(value)) return Uint8Array.from(value);
-  if (typeof value === 'string') return new TextEncoder().encode(value);
+  if (typeof value === 'string') return latin1Bytes(value);
   throw new CodecError(`expected bytes, got ${typeof value}`);
+}
+
+// The brick's strings are bytes: one character each, latin-1 both ways (a name the brick sent
+// comes back byte for byte).
+function latin1Bytes(text) {
+  const out = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c > 0xff) throw new CodecError(`'${text}': character ${JSON.stringify(text[i])} is not a single byte (latin-1)`);
+    out[i] = c;
+  }
+  return out;
 }
 
 function messageBytes(text) {
@@ -96,11 +108,11 @@ function encodeFields(layout, values, header) {
     const base = kind.split(':')[0];
     if (INT_SIZES[kind]) writeInt(view, offset, kind, value, name);
     else if (base === 'propValue' || base === 'uintRest') writeInt(view, offset, sizes[i] === 4 ? 'u32' : 'u8', value, name);
-    else if (base === 'str') {
+    else if (base === 'str' || base === 'name') {
+      // str: ASCIIZ, room for the NUL; name: the brick name field, which a full name fills.
+      const room = base === 'name' ? sizes[i] : sizes[i] - 1;
       const bytes = toBytes(value === undefined ? '' : value);
-      if (bytes.length > sizes[i] - 1) {
-        throw new CodecError(`field ${name}: at most ${sizes[i] - 1} bytes, got ${bytes.length} ('${value}')`);
-      }
+      if (bytes.length > room) throw new CodecError(`field ${name}: at most ${room} bytes, got ${bytes.length} ('${value}')`);
       out.set(bytes, offset);
     } else if (base === 'message') {
       const bytes = messageBytes(value);
@@ -127,16 +139,17 @@ function decodeFields(layout, bytes, start, what) {
   let offset = start;
   for (const [name, kind] of layout) {
     const [base, n, countField] = kind.split(':');
-    const need = base === 'rest' ? 0 : base === 'propValue' ? 1 : base === 'message' || base === 'lsTx' ? 2 : fieldSize(kind, {});
+    // A name may come shorter than its field (the firmware reads up to the NUL).
+    const need = base === 'rest' || base === 'name' ? 0 : base === 'propValue' || base === 'message' ? 1 : base === 'lsTx' ? 2 : fieldSize(kind, {});
     if (offset + need > bytes.length) {
       throw new CodecError(`${what}: truncated at field ${name} (telegram has ${bytes.length} bytes)`);
     }
     if (INT_SIZES[kind]) {
       values[name] = readInt(view, offset, kind);
       offset += INT_SIZES[kind];
-    } else if (base === 'str') {
+    } else if (base === 'str' || base === 'name') {
       values[name] = asciiz(bytes.subarray(offset, offset + Number(n)));
-      offset += Number(n);
+      offset = Math.min(bytes.length, offset + Number(n));
     } else if (base === 'bytes') {
       values[name] = bytes.slice(offset, offset + Number(n));
       offset += Number(n);

@@ -3,7 +3,8 @@
 // request after `type opcode`, and of the reply after `02 opcode status`. One table serves the
 // client codec and the emulator, so both sides agree byte for byte.
 //
-// Field kinds: u8 s8 u16 s16 u32 s32 bool (u8) | str:N (ASCIIZ, NUL-padded to N bytes) |
+// Field kinds: u8 s8 u16 s16 u32 s32 bool (u8) | str:N (ASCIIZ, NUL-padded to N bytes) | name:N (the
+// same, but a full-length name needs no NUL: the brick name) |
 // bytes:N (fixed) | rest (all remaining bytes) | message (size byte incl. NUL, then text + NUL) |
 // lsTx (txlen, rxlen, txdata; rxlen from the `rxLength` field) | padded:N:countField (N bytes on
 // the wire, the first <countField> meaningful) | propValue (u8, or u32 for the sleep timeout) |
@@ -52,9 +53,9 @@ const COMMANDS = [
   [D.DATALOG_READ, 'datalogRead', [['remove', 'bool']], [['size', 'u8'], ['data', 'padded:60:size']]],
   [D.DATALOG_SET_TIMES, 'datalogSetTimes', [['syncTime', 'u32']], []],
   [D.BT_GET_CONTACT_COUNT, 'btGetContactCount', [], [['count', 'u8']]],
-  [D.BT_GET_CONTACT_NAME, 'btGetContactName', [['index', 'u8']], [['deviceType', 'u8'], ['name', 'str:16']]],
+  [D.BT_GET_CONTACT_NAME, 'btGetContactName', [['index', 'u8']], [['deviceType', 'u8'], ['name', 'str:17']]],
   [D.BT_GET_CONN_COUNT, 'btGetConnCount', [], [['count', 'u8']]],
-  [D.BT_GET_CONN_NAME, 'btGetConnName', [['index', 'u8']], [['deviceType', 'u8'], ['name', 'str:16']]],
+  [D.BT_GET_CONN_NAME, 'btGetConnName', [['index', 'u8']], [['deviceType', 'u8'], ['name', 'str:17']]],
   [D.SET_PROPERTY, 'setProperty', [['property', 'u8'], ['value', 'propValue']], []],
   [D.GET_PROPERTY, 'getProperty', [['property', 'u8']], [['value', 'uintRest']]],
   [D.UPDATE_RESET_COUNT, 'updateResetCount', [['port', 'u8']], []],
@@ -80,10 +81,10 @@ const COMMANDS = [
   [S.IO_MAP_WRITE, 'ioMapWrite', [['moduleId', 'u32'], ['offset', 'u16'], ['count', 'u16'], ['data', 'rest']],
     [['moduleId', 'u32'], ['count', 'u16']]],
   [S.BOOT, 'boot', [['command', 'str:19']], [['answer', 'str:4']]],
-  [S.SET_BRICK_NAME, 'setBrickName', [['name', 'str:15']], []],
+  [S.SET_BRICK_NAME, 'setBrickName', [['name', 'name:15']], []],
   [S.BT_GET_ADDRESS, 'btGetAddress', [], [['address', 'bytes:7']]],
   [S.GET_DEVICE_INFO, 'getDeviceInfo', [],
-    [['name', 'str:15'], ['address', 'bytes:7'], ['linkQuality', 'bytes:4'], ['freeFlash', 'u32']]],
+    [['name', 'name:15'], ['address', 'bytes:7'], ['linkQuality', 'bytes:4'], ['freeFlash', 'u32']]],
   [S.DELETE_USER_FLASH, 'deleteUserFlash', [], []],
   [S.POLL_COMMAND_LENGTH, 'pollCommandLength', [['buffer', 'u8']], [['buffer', 'u8'], ['length', 'u8']]],
   [S.POLL_COMMAND, 'pollCommand', [['buffer', 'u8'], ['count', 'u8']],

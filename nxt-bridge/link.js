@@ -10,19 +10,22 @@ const { encodeRequest, decodeReply, replyKeyOf, expectOk } = require('./codec');
 const { frame, createDeframer, usbTransfer } = require('./framing');
 const { timeoutError, closedError } = require('./errors');
 const { createEmitter } = require('./emitter');
+const { systemClock } = require('./clock');
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 const BT_BURST_LIMIT = 128; // SIZE_OF_INBUF: one burst must fit the brick's receive buffer
+const RESCUE_MS = 5000;
+const RESCUE_EVERY_MS = 250;
 
 /**
  * @param {object} transport
- * @param {{replyTimeoutMs?: number, sendSpacingMs?: number, turnaroundMs?: number, usb?: boolean, probeSilence?: boolean}} [options]
+ * @param {{replyTimeoutMs?: number, sendSpacingMs?: number, turnaroundMs?: number, usb?: boolean, probeSilence?: boolean, clock?: object}} [options]
  *   sendSpacingMs: least time between two sends; turnaroundMs: least time after a reply before the next send;
- *   probeSilence (default true): after a missed reply, ask for a keep-alive and close the link if that goes unanswered too
+ *   probeSilence (default true): after a missed reply, ask for a keep-alive and close the link if that goes unanswered too;
+ *   clock: what it waits by (clock.js; default the wall clock)
  * @returns link with call(), send(), request(), close() and events 'closed', 'garbage'
  */
 function createLink(transport, options = {}) {
-  const { replyTimeoutMs = 1000, sendSpacingMs = 5, turnaroundMs = 0, usb = false, probeSilence = true } = options;
+  const { replyTimeoutMs = 1000, sendSpacingMs = 5, turnaroundMs = 0, usb = false, probeSilence = true, clock = systemClock } = options;
   const events = createEmitter();
   const deframer = createDeframer();
   let waiting = null; // {op, system, resolve, reject, timer}
@@ -48,8 +51,8 @@ function createLink(transport, options = {}) {
     }
     const w = waiting;
     waiting = null;
-    clearTimeout(w.timer);
-    lastReply = Date.now();
+    clock.clearTimeout(w.timer);
+    lastReply = clock.now();
     stats.replies += 1;
     w.resolve(reply);
   }
@@ -65,23 +68,40 @@ function createLink(transport, options = {}) {
     if (closed) return;
     closed = why;
     if (waiting) {
-      clearTimeout(waiting.timer);
+      clock.clearTimeout(waiting.timer);
       waiting.reject(closedError(why));
       waiting = null;
     }
     events.emit('closed', why);
   }
 
-  // The brick is gone: close, and let go of the port so that a reconnect can open it again.
-  function lose(why) {
+  // The brick is gone: close, and let go of the port so that a reconnect can open it again. When it
+  // went silent (rather than the port failing), first the last words (a robot's coast) go out
+  // reply-less every RESCUE_EVERY_MS for a few seconds: a brick that was only out of range stops
+  // its motors as soon as it hears again.
+  let lastWords = null;
+  async function lose(why, { silent = false } = {}) {
     shutDown(why);
-    Promise.resolve().then(() => transport.close()).catch(() => {});
+    const bytes = silent && lastWords ? lastWords.map(([name, values]) => frame(encodeRequest(name, values, { reply: false }))) : [];
+    for (let waited = 0; bytes.length && waited < RESCUE_MS; waited += RESCUE_EVERY_MS) {
+      try {
+        for (const b of bytes) await transport.write(b);
+      } catch {
+        break; // the port itself is gone: nothing can reach the brick
+      }
+      await clock.sleep(RESCUE_EVERY_MS);
+    }
+    try {
+      await transport.close();
+    } catch {
+      // already closed
+    }
   }
 
   async function pace() {
-    const now = Date.now();
+    const now = clock.now();
     const wait = Math.max(lastSend + sendSpacingMs, lastReply + turnaroundMs) - now;
-    if (wait > 0) await sleep(wait);
+    if (wait > 0) await clock.sleep(wait);
   }
 
   function enqueue(job) {
@@ -93,7 +113,7 @@ function createLink(transport, options = {}) {
   async function write(telegram, timeoutMs) {
     if (closed) throw closedError(closed);
     await pace();
-    lastSend = Date.now();
+    lastSend = clock.now();
     stats.sent += 1;
     await writeOrClose(usb ? usbTransfer(telegram) : frame(telegram), timeoutMs);
   }
@@ -103,15 +123,15 @@ function createLink(transport, options = {}) {
   async function writeOrClose(bytes, timeoutMs = replyTimeoutMs) {
     let timer;
     const stuck = new Promise((_, reject) => {
-      timer = setTimeout(() => reject(new Error(`a write did not complete within ${timeoutMs} ms`)), timeoutMs);
+      timer = clock.setTimeout(() => reject(new Error(`a write did not complete within ${timeoutMs} ms`)), timeoutMs);
     });
     try {
       await Promise.race([transport.write(bytes), stuck]);
     } catch (err) {
-      lose(err.message);
+      lose(err.message).catch(() => {});
       throw closedError(err.message);
     } finally {
-      clearTimeout(timer);
+      clock.clearTimeout(timer);
     }
   }
 
@@ -123,7 +143,7 @@ function createLink(transport, options = {}) {
     const reply = new Promise((resolve, reject) => {
       waiting = {
         op, system, resolve, reject,
-        timer: setTimeout(() => {
+        timer: clock.setTimeout(() => {
           waiting = null;
           stats.timeouts += 1;
           deframer.reset(); // whatever half frame is buffered can only be garbage now
@@ -135,7 +155,7 @@ function createLink(transport, options = {}) {
     try {
       await write(telegram, timeoutMs); // a request's own timeout covers its write too (file transfers ask for more)
     } catch (err) {
-      clearTimeout(waiting && waiting.timer);
+      clock.clearTimeout(waiting && waiting.timer);
       waiting = null;
       throw err;
     }
@@ -160,8 +180,10 @@ function createLink(transport, options = {}) {
       try {
         return await exchange(name, values, timeoutMs);
       } catch (err) {
-        if (err.code !== 'TIMEOUT' || !probeSilence || closed || (await stillAnswers())) throw err;
-        lose(`the NXT stopped answering: no reply to ${name} within ${timeoutMs} ms, nor to a keep-alive (is it switched on and in range?)`);
+        if (err.code === 'TIMEOUT' && closed) throw closedError(closed); // the port went away meanwhile: that is the cause
+        if (err.code !== 'TIMEOUT' || !probeSilence || (await stillAnswers())) throw err;
+        lose(`the NXT stopped answering: no reply to ${name} within ${timeoutMs} ms, nor to a keep-alive (is it switched on and in range?)`, { silent: true })
+          .catch(() => {});
         throw closedError(closed);
       }
     });
@@ -187,7 +209,7 @@ function createLink(transport, options = {}) {
       }
       if (closed) throw closedError(closed);
       await pace();
-      lastSend = Date.now();
+      lastSend = clock.now();
       stats.sent += commands.length;
       const burst = new Uint8Array(total);
       let at = 0;
@@ -196,6 +218,11 @@ function createLink(transport, options = {}) {
     }),
     on: events.on,
     stats,
+    clock,
+    /** Reply-less commands to keep sending for a few seconds once the brick stopped answering. */
+    setLastWords(commands) {
+      lastWords = commands;
+    },
     get closed() { return closed; },
     async close(why = 'closed by the program') {
       shutDown(why);

@@ -16,8 +16,12 @@ const { createOdometry } = require('./odometry');
 const { createEmitter } = require('./emitter');
 const { NxtLinkError, closedError } = require('./errors');
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 const GOAL_MARKER_PORT = 1; // S2: the emulator's goal marker (docs/nxt.md)
+const COAST_ALL = Object.freeze({
+  port: OutputPort.ALL, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0,
+});
+const CORRECTION_POWER = 20; // slow enough that its own run-on is a degree or two
+const CORRECTION_PASSES = 3;
 
 function sensorsUsed(node, found = new Set()) {
   if (Array.isArray(node)) node.forEach((n) => sensorsUsed(n, found));
@@ -45,6 +49,9 @@ function createNxtRobot(link, options = {}) {
     batteryLowMv = 6500,
   } = options;
   const events = createEmitter();
+  const clock = link.clock;
+  // A brick that stops answering mid-move would drive on: the link keeps telling it to coast.
+  if (link.setLastWords) link.setLastWords([['setOutputState', COAST_ALL]]);
   const classifier = createColourClassifier(profile);
   const port = (name) => {
     const p = OutputPort[profile.ports[name]];
@@ -79,8 +86,8 @@ function createNxtRobot(link, options = {}) {
 
   link.on('closed', (why) => {
     closed = why || 'closed';
-    clearInterval(keepAliveTimer);
-    clearInterval(monitorTimer);
+    clock.clearInterval(keepAliveTimer);
+    clock.clearInterval(monitorTimer);
     moving = false;
     events.emit('disconnected', { reason: why });
   });
@@ -109,14 +116,15 @@ function createNxtRobot(link, options = {}) {
     await sensors.startUltrasonic(link, sonar);
     await link.call('keepAlive');
     await updatePose();
-    keepAliveTimer = setInterval(keepAlive, keepAliveMs);
-    if (keepAliveTimer.unref) keepAliveTimer.unref();
+    keepAliveTimer = clock.setInterval(keepAlive, keepAliveMs, { unref: true });
     const b = await battery();
     events.emit('connected', { battery: b });
   }
 
   async function updatePose() {
     const w = await sensors.readWheels(link, left, right);
+    lastWheels = w;
+    if (!wheelTarget) wheelTarget = { left: w.left.rotationCount, right: w.right.rotationCount };
     const pose = odometry.update(w.left.rotationCount, w.right.rotationCount);
     events.emit('pose', pose);
     return { wheels: w, pose };
@@ -125,47 +133,113 @@ function createNxtRobot(link, options = {}) {
   async function coast() {
     // One telegram for all outputs (port 0xFF): both wheels stop in the same firmware tick, so a
     // straight move stopped by the bumper stays straight.
-    await link.send('setOutputState', {
-      port: OutputPort.ALL, power: 0, mode: OutputMode.COAST, regulationMode: 0, turnRatio: 0, runState: RunState.IDLE, tachoLimit: 0,
-    });
+    await link.send('setOutputState', COAST_ALL);
     moving = false;
   }
 
+  // Where the wheels should be (RotationCount degrees): the sum of the moves asked for, as the
+  // simulator's pose is. A move drives to these targets from wherever the wheels are, so a wheel's
+  // run-on past one move is taken off the next (and an interrupted move sets them to where it stopped).
+  let wheelTarget = null;
+  let lastWheels = null;
+  // Degrees a wheel runs on after the firmware ends a move (it coasts, §12), per power and kind of
+  // move, learnt from the moves so far: the next such move asks for that much less.
+  const runOn = new Map();
+
   /**
-   * A tacho-limited synchronised move of both wheels (§7.1, §7.2); resolves when the brick reports
-   * both idle, or when `until()` turns true or stop() is called (then the motors coast).
+   * Drives both wheels towards wheelTarget in one synchronised, tacho-limited move (§7.1, §7.2) and
+   * waits until the wheels have stopped. Every move starts from a known goal: a coast (it also
+   * ends a finished pair's synchronisation, which would otherwise end the new move at once) and
+   * UPDATERESETCOUNT (the firmware's goal is cumulative and survives a coast, §12), then the block
+   * counters (the sync error is computed from them), then both motors: one burst, so the pair starts
+   * together. Resolves {interrupted} when the brick reports both idle, or when `until()` turns true
+   * or stop() is called (then the motors coast).
    */
-  async function syncMove({ power, limit, turnRatio, until }) {
+  async function moveToTarget({ kind, until }) {
+    const outcome = await syncMove({ kind, until, speed: profile.motorPower });
+    // What the run-on left (nothing learnt yet, or a move shorter than its run-on): small moves at
+    // low power, whose own run-on is small, put the wheels on their targets.
+    for (let pass = 0; pass < CORRECTION_PASSES && !outcome.interrupted; pass++) {
+      const { along, spin } = residual();
+      if (Math.abs(spin) >= 1) await syncMove({ kind: 'spin', speed: CORRECTION_POWER });
+      else if (Math.abs(along) >= 1) await syncMove({ kind: 'straight', speed: CORRECTION_POWER });
+      else break;
+    }
+    return outcome;
+  }
+
+  // Degrees the wheels are short of their targets: along the robot, and in spin (right wheel forwards).
+  function residual() {
+    const dL = wheelTarget.left - lastWheels.left.rotationCount;
+    const dR = wheelTarget.right - lastWheels.right.rotationCount;
+    return { along: (dL + dR) / 2, spin: (dR - dL) / 2 };
+  }
+
+  async function syncMove({ kind, until, speed }) {
+    const wanted = residual()[kind === 'spin' ? 'spin' : 'along'];
+    const key = `${kind}:${speed}`;
+    const limit = Math.round(Math.abs(wanted) - (runOn.get(key) || 0));
     if (limit <= 0) return { interrupted: false };
+    const power = kind === 'spin' ? speed : Math.sign(wanted) * speed;
+    const turnRatio = kind === 'spin' ? Math.sign(wanted) * leftSpinRatio : 0;
     const drive = (p) => ['setOutputState', {
       port: p, power, mode: OutputMode.MOTOR_ON | OutputMode.REGULATED, regulationMode: RegulationMode.MOTOR_SYNC,
       turnRatio, runState: RunState.RUNNING, tachoLimit: limit,
     }];
-    // Both block counters reset (the sync error is computed from them), then both motors in one burst.
+    const start = lastWheels;
     await link.sendBurst([
+      ['setOutputState', COAST_ALL],
+      ['updateResetCount', { port: left }], ['updateResetCount', { port: right }],
       ['resetMotorPosition', { port: left, relative: true }], ['resetMotorPosition', { port: right, relative: true }],
       drive(Math.min(left, right)), drive(Math.max(left, right)),
     ]);
     moving = true;
-    const expectedMs = (limit / (Math.abs(power) / 100)) * 3 + 5000;
-    const started = Date.now();
-    for (;;) {
-      await sleep(pollMs);
-      const { wheels } = await updatePose();
-      if (stopRequested) return { interrupted: true }; // stop() has already set the motors coasting
-      if (!wheels.left.running && !wheels.right.running) break;
-      if (until && (await until())) {
-        await coast();
-        await updatePose(); // the wheels turned on between the last sample and the coast: count that too
-        return { interrupted: true };
-      }
-      if (Date.now() - started > expectedMs) {
-        await coast();
-        throw new NxtLinkError(`the move did not finish within ${Math.round(expectedMs)} ms (wheels blocked?)`, 'MOVE_TIMEOUT');
-      }
+    const stopsAt = clock.now() + (limit / (Math.abs(power) / 100)) * 3 + 5000;
+    const outcome = await followMove(kind === 'straight' && power > 0 ? until : null, stopsAt);
+    await settle();
+    if (outcome.interrupted) {
+      wheelTarget = { left: lastWheels.left.rotationCount, right: lastWheels.right.rotationCount };
+    } else {
+      const moved = kind === 'spin'
+        ? ((lastWheels.right.rotationCount - start.right.rotationCount) - (lastWheels.left.rotationCount - start.left.rotationCount)) / 2
+        : ((lastWheels.left.rotationCount - start.left.rotationCount) + (lastWheels.right.rotationCount - start.right.rotationCount)) / 2;
+      const seen = Math.abs(moved) - limit;
+      runOn.set(key, Math.max(0, runOn.has(key) ? (runOn.get(key) + seen) / 2 : seen));
     }
     moving = false;
-    return { interrupted: false };
+    return outcome;
+  }
+
+  // Polls the wheels until the brick reports both idle, the condition holds, stop() is called or
+  // the move overruns its time.
+  async function followMove(until, stopsAt) {
+    for (;;) {
+      await clock.sleep(pollMs);
+      const { wheels } = await updatePose();
+      if (stopRequested) return { interrupted: true }; // stop() has already set the motors coasting
+      if (!wheels.left.running && !wheels.right.running) return { interrupted: false };
+      if (until && (await until())) {
+        await coast();
+        return { interrupted: true };
+      }
+      if (clock.now() > stopsAt) {
+        await coast();
+        await settle();
+        wheelTarget = { left: lastWheels.left.rotationCount, right: lastWheels.right.rotationCount };
+        throw new NxtLinkError('the move did not finish in time (wheels blocked?)', 'MOVE_TIMEOUT');
+      }
+    }
+  }
+
+  // A coasting wheel runs on (§12): waits until two readings in a row agree.
+  async function settle() {
+    let before = lastWheels;
+    for (let i = 0; i < 50; i++) {
+      const { wheels } = await updatePose();
+      if (wheels.left.rotationCount === before.left.rotationCount && wheels.right.rotationCount === before.right.rotationCount) return;
+      before = wheels;
+      await clock.sleep(pollMs);
+    }
   }
 
   const pressed = () => sensors.readTouch(link, touch);
@@ -176,8 +250,10 @@ function createNxtRobot(link, options = {}) {
 
   async function drive(cm) {
     const wheelDeg = driveTrain.straightWheelDeg(cm);
+    if (wheelDeg === 0) return { interrupted: false };
+    wheelTarget = { left: wheelTarget.left + wheelDeg, right: wheelTarget.right + wheelDeg };
     // Driving forward, the bumper stops the robot (the wheels would stall at the wall).
-    return syncMove({ power: Math.sign(wheelDeg) * profile.motorPower, limit: Math.abs(wheelDeg), turnRatio: 0, until: wheelDeg > 0 ? pressed : null });
+    return moveToTarget({ kind: 'straight', until: pressed });
   }
 
   /** Spins to the whole wheel degrees of the cumulative intended turn (rounding never accumulates). */
@@ -185,11 +261,15 @@ function createNxtRobot(link, options = {}) {
     const before = driveTrain.spinWheelDeg(turnMilli);
     turnMilli += Math.round(degreesLeft * MILLI);
     const spin = driveTrain.spinWheelDeg(turnMilli) - before;
-    return syncMove({ power: profile.motorPower, limit: Math.abs(spin), turnRatio: spin >= 0 ? leftSpinRatio : -leftSpinRatio });
+    if (spin === 0) return { interrupted: false };
+    wheelTarget = { left: wheelTarget.left - spin, right: wheelTarget.right + spin };
+    return moveToTarget({ kind: 'spin' });
   }
 
   async function forwardUntilBump() {
-    return syncMove({ power: profile.motorPower, limit: driveTrain.straightWheelDeg(profile.forwardUntilBumpMaxCm), turnRatio: 0, until: pressed });
+    const wheelDeg = driveTrain.straightWheelDeg(profile.forwardUntilBumpMaxCm);
+    wheelTarget = { left: wheelTarget.left + wheelDeg, right: wheelTarget.right + wheelDeg };
+    return moveToTarget({ kind: 'straight', until: pressed });
   }
 
   /** Every sensor at once (what the panel's monitors show). */
@@ -269,7 +349,7 @@ function createNxtRobot(link, options = {}) {
     'turn-around': () => stillStep(turn(180)),
     stop: () => stillStep(coast()),
     'forward-until-bump': () => moveStep(forwardUntilBump, true),
-    wait: (ms) => stillStep(sleep(Math.max(0, Number(ms) || 0))),
+    wait: (ms) => stillStep(clock.sleep(Math.max(0, Number(ms) || 0))),
     beep: () => stillStep(link.send('playTone', { frequencyHz: 880, durationMs: 100 })),
     terminate: () => stillStep(coast()), // the motors coast and the run ends; the link stays
     'obstacle-ahead?': () => snap.distanceCm < profile.obstacleThresholdCm,
@@ -372,9 +452,9 @@ function createNxtRobot(link, options = {}) {
      * runs (they refresh the sensors themselves). The wheels are read anyway for the odometry.
      */
     startMonitoring(intervalMs = 250) {
-      clearInterval(monitorTimer);
+      clock.clearInterval(monitorTimer);
       let busy = false;
-      monitorTimer = setInterval(async () => {
+      monitorTimer = clock.setInterval(async () => {
         if (busy || moving || running || closed) return;
         busy = true;
         try {
@@ -386,10 +466,9 @@ function createNxtRobot(link, options = {}) {
         } finally {
           busy = false;
         }
-      }, intervalMs);
-      if (monitorTimer.unref) monitorTimer.unref();
+      }, intervalMs, { unref: true });
     },
-    stopMonitoring: () => clearInterval(monitorTimer),
+    stopMonitoring: () => clock.clearInterval(monitorTimer),
     /** Pops the most recent error message (thesis `get-errors`), or null. */
     getErrors: () => (errors.length ? errors.pop() : null),
     battery,
@@ -397,8 +476,8 @@ function createNxtRobot(link, options = {}) {
     get isMoving() { return moving; },
     /** Thesis `terminate`: motors coast if the link still works, then the connection closes. */
     async terminate() {
-      clearInterval(keepAliveTimer);
-      clearInterval(monitorTimer);
+      clock.clearInterval(keepAliveTimer);
+      clock.clearInterval(monitorTimer);
       stopRequested = true;
       if (!closed) {
         try {

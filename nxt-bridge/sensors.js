@@ -5,7 +5,9 @@ const { NxtStatusError } = require('./codec');
 const { adcToRgb } = require('./colour-scale');
 const { NxtLinkError } = require('./errors');
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+// LEGO's ultrasonic sensor measures about every 50 ms in continuous mode (§4); a single shot's
+// echo (255 cm and back at the speed of sound is 15 ms) is in its registers within 30 ms.
+const ULTRASONIC_ECHO_WAIT_MS = 30;
 const COLOUR_NAMES = Object.fromEntries(Object.entries(ColourNumber).map(([k, v]) => [v, k.toLowerCase()]));
 
 /** 'S1'..'S4' → 0..3, with a clear error for anything else. */
@@ -18,14 +20,14 @@ function inputPort(name) {
 /** Sets a port's type and mode, then waits until the brick reports valid data (or gives up). */
 async function configureInput(link, port, sensorType, sensorMode, { timeoutMs = 2000 } = {}) {
   await link.call('setInputMode', { port, sensorType, sensorMode });
-  const started = Date.now();
+  const started = link.clock.now();
   for (;;) {
     const v = await link.call('getInputValues', { port });
     if (v.valid) return v;
-    if (Date.now() - started > timeoutMs) {
+    if (link.clock.now() - started > timeoutMs) {
       throw new NxtLinkError(`the sensor on S${port + 1} never became ready (is it plugged in?)`, 'SENSOR_NOT_READY');
     }
-    await sleep(20);
+    await link.clock.sleep(20);
   }
 }
 
@@ -46,7 +48,7 @@ async function lsTransaction(link, port, txData, rxLength, polls) {
     const reply = await link.request('lsRead', { port });
     if (reply.ok && reply.values.bytesRead >= rxLength) return reply.values.data;
     if (!reply.ok && reply.status !== Status.PENDING_COMMUNICATION) throw new NxtStatusError('ultrasonic read', reply.status);
-    await sleep(2);
+    await link.clock.sleep(2);
   }
   throw new NxtStatusError('ultrasonic read', Status.PENDING_COMMUNICATION);
 }
@@ -61,6 +63,7 @@ async function readUltrasonic(link, port, { attempts = 3, polls = 30 } = {}) {
   for (let attempt = 0; attempt < attempts; attempt++) {
     try {
       await lsTransaction(link, port, [US.ADDRESS, US.REG_COMMAND, US.CMD_SINGLE_SHOT], 0, polls);
+      await link.clock.sleep(ULTRASONIC_ECHO_WAIT_MS); // the ping's echo takes tens of ms to be measured
       const data = await lsTransaction(link, port, [US.ADDRESS, US.REG_MEASUREMENT_0], 1, polls);
       return data[data.length - 1]; // stale bytes can pile up in the buffer: the newest is ours
     } catch (err) {
@@ -72,8 +75,17 @@ async function readUltrasonic(link, port, { attempts = 3, polls = 30 } = {}) {
 }
 
 /** Colour sensor in COLORFULL: RGB (0–255) from the Input IOMap, one round trip (§5). */
+// IO map bytes as asked for, or a clear error naming what the brick answered instead.
+async function readIoMap(link, moduleId, offset, count, what) {
+  const { data } = await link.call('ioMapRead', { moduleId, offset, count });
+  if (data.length < count) {
+    throw new NxtLinkError(`the NXT answered READ IO MAP (${what}) with ${data.length} bytes, expected ${count}`, 'BAD_REPLY');
+  }
+  return data;
+}
+
 async function readColourRgb(link, port) {
-  const { data } = await link.call('ioMapRead', { moduleId: ModuleId.INPUT, offset: 80 + 84 * port + 52, count: 29 });
+  const data = await readIoMap(link, ModuleId.INPUT, 80 + 84 * port + 52, 29, 'the colour sensor');
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   const raw = (i) => view.getUint16(8 + 2 * i, true);
   return { r: adcToRgb(raw(0)), g: adcToRgb(raw(1)), b: adcToRgb(raw(2)) };
@@ -87,7 +99,7 @@ async function readColourNumber(link, port) {
 
 /** Left and right wheel counters from the same millisecond: one Output IOMap read (§6). */
 async function readWheels(link, leftPort, rightPort) {
-  const { data } = await link.call('ioMapRead', { moduleId: ModuleId.OUTPUT, offset: 0, count: 96 });
+  const data = await readIoMap(link, ModuleId.OUTPUT, 0, 96, 'the wheels');
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   const wheel = (p) => ({
     rotationCount: view.getInt32(32 * p + 8, true),

@@ -121,7 +121,8 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
   function emulatedLink(arena, profile, { speed, seed }) {
     const world = createWorld(arena, profile, { seed });
     const twin = createTwin({ world, profile, seed });
-    const { transport } = createEmulatedTransport({ speed, firmwareOptions: { name: EMULATED_NAME, twin, devices: twin.devices } });
+    // The ideal twin (no Bluetooth delays, exact motors): a program played here ends as in the simulator.
+    const { transport } = createEmulatedTransport({ speed, firmwareOptions: { name: EMULATED_NAME, twin, devices: twin.devices, idealMotors: true } });
     return { link: createLink(transport, { sendSpacingMs: 0 }) };
   }
 

@@ -3,6 +3,7 @@
 const { parseArgs, formatUsage, UsageError } = require('../args');
 const { arenaArg, programArg } = require('../inputs');
 const { MAX_STEPS } = require('../../sim/limits');
+const { REALISTIC, realismOptions } = require('../../nxt-bridge/emulator/realism');
 
 const summary = 'LEGO NXT: list, info, run a program tethered or on the brick, upload, drive, emulate a brick on a pty';
 
@@ -50,9 +51,10 @@ const EMULATE_OPTIONS = {
   name: { type: 'string', default: 'NXT', help: 'the brick name it answers to (at most 15 characters)' },
   ...JSON_OPTION,
   speed: { type: 'number', default: 1, min: 0.1, max: 1000, help: 'how many times faster than a real NXT' },
-  latency: { type: 'number', default: 0, min: 0, help: 'ms each telegram is delayed each way (Bluetooth latency)' },
-  jitter: { type: 'number', default: 0, min: 0, help: 'up to this many ms of random extra delay' },
-  overshoot: { type: 'number', default: 0, min: 0, help: 'degrees a motor coasts past a tacho goal at power 100' },
+  ideal: { type: 'boolean', default: false, help: 'the ideal twin: no Bluetooth delays, motors that stop exactly on their goal (docs/nxt.md)' },
+  latency: { type: 'number', min: 0, help: `ms each telegram is delayed each way (Bluetooth latency; default ${REALISTIC.latencyMs}, --ideal 0)` },
+  jitter: { type: 'number', min: 0, help: `up to this many ms of random extra delay (default ${REALISTIC.jitterMs}, --ideal 0)` },
+  turnaround: { type: 'number', min: 0, help: `ms the brick takes to receive again after a reply (default ${REALISTIC.turnaroundMs}, --ideal 0)` },
   'distance-noise': { type: 'number', default: 0, min: 0, help: 'cm of ultrasonic noise' },
   'colour-noise': { type: 'number', default: 0, min: 0, help: 'noise on the colour sensor\'s RGB readings' },
   battery: { type: 'integer', default: 7800, min: 0, max: 65535, help: 'battery millivolts it reports' },
@@ -74,9 +76,17 @@ async function openRobot(options, robotOptions = {}) {
   const { connect } = require('../../nxt-bridge/connect-node');
   const { createNxtRobot } = require('../../nxt-bridge/robot');
   const { link, path } = await connect(targetOf(options), { sendSpacingMs: options['send-spacing'], replyTimeoutMs: options.timeout });
-  const robot = createNxtRobot(link, robotOptions);
-  await robot.start();
-  return { robot, link, path };
+  // Whatever the brick answers during start-up that is not what a brick should (an error status,
+  // a short IO map), the user reads one line and the port is let go, so the process ends.
+  try {
+    const robot = createNxtRobot(link, robotOptions);
+    await robot.start();
+    return { robot, link, path };
+  } catch (err) {
+    await link.close('start-up failed').catch(() => {});
+    if (err.userFacing && err.code === 'CLOSED') throw err;
+    throw userError(`the NXT on ${path} could not be set up: ${err.message}`);
+  }
 }
 
 async function list(argv, io) {
@@ -273,9 +283,10 @@ async function emulate(argv, io) {
   const profile = makeProfile();
   const world = createWorld(arena, profile, { seed: options.seed });
   const twin = createTwin({ world, profile, seed: options.seed, noise: { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] } });
+  const realism = realismOptions(options.ideal, { latencyMs: options.latency, jitterMs: options.jitter, turnaroundMs: options.turnaround });
   const emulator = await startPtyEmulator({
-    speed: options.speed, latencyMs: options.latency, jitterMs: options.jitter, seed: options.seed,
-    firmwareOptions: { name: options.name, twin, devices: twin.devices, overshootDeg: options.overshoot, batteryMv: options.battery },
+    speed: options.speed, seed: options.seed, ...realism.host,
+    firmwareOptions: { name: options.name, twin, devices: twin.devices, batteryMv: options.battery, ...realism.firmware },
   });
   const unregister = register({ path: emulator.path, name: options.name, arena: arena.name });
   io.stdout(options.json ? JSON.stringify({ path: emulator.path, name: options.name, arena: arena.name }) + '\n'
@@ -312,7 +323,12 @@ async function run(argv, io) {
   if (!SUBCOMMANDS[sub]) {
     throw new UsageError(`${sub ? `unknown subcommand '${sub}'` : 'a subcommand is needed'}: list, info, run, upload, drive or emulate`);
   }
+  if (rest.includes('--help')) {
+    const [synopsis, text, table] = SUBCOMMAND_USAGE.find(([syn]) => syn.split(' ')[0] === sub);
+    io.stdout(formatUsage(`evobot nxt ${synopsis}`, text, table));
+    return 0;
+  }
   return SUBCOMMANDS[sub](rest, io);
 }
 
-module.exports = { summary, usage: USAGE, run };
+module.exports = { summary, usage: USAGE, run, ownHelp: true };

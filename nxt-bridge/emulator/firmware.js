@@ -4,15 +4,23 @@
 // which the outputs and inputs update and at most one queued telegram is executed (§1.1).
 // Pure code: the pty host (pty-host-node.js) feeds it bytes on the wall clock, tests on their own.
 const { encodeReply, encodeStatusReply, decodeRequest, CodecError } = require('../codec');
-const { CommandType, Status: S, ColourNumber, Limits, ModuleId, Property, OutputPort } = require('../constants');
-const { createOutputs, PORTS: OUTPUTS } = require('./motors');
+const { CommandType, DirectOp, Status: S, ColourNumber, Limits, ModuleId, Property, OutputPort } = require('../constants');
+const { createOutput, PORTS: OUTPUTS, IOMAP_BYTES: OUTPUT_MAP_BYTES, Flag } = require('./output');
 const { createInputs, PORTS: INPUTS } = require('./inputs');
 const { createFileStore } = require('./files');
 const { createVm } = require('./vm/vm');
 
 const DEFAULT_ADDRESS = [0x00, 0x16, 0x53, 0x0a, 0x0b, 0x0c]; // LEGO's OUI 00:16:53
+const BT_DEVICE_TABLE = 30; // SIZE_OF_BT_DEVICE_TABLE
+const BT_CONNECT_TABLE = 4; // SIZE_OF_BT_CONNECT_TABLE (0: the incoming connection)
+const MAX_BT_IOMAP_READ = 119; // SIZE_OF_BTBUF − 9
+const MAX_BT_READ = 60000 - 6; // MAX_BT_MSG_SIZE less the reply's own bytes
+const MAX_REPLY_BYTES = 0xffff; // what a frame's 2-byte length can say
+// Direct commands that only read: with the no-reply bit the firmware does not run them (§12).
+const GETTERS = new Set(['getOutputState', 'getInputValues', 'getBatteryLevel', 'lsGetStatus', 'lsRead',
+  'getCurrentProgramName', 'messageRead', 'datalogRead', 'btGetContactCount', 'btGetContactName', 'btGetConnCount',
+  'btGetConnName', 'getProperty']);
 const FIRMWARE_1_29 = { protocolMinor: 0x7c, protocolMajor: 1, firmwareMinor: 0x1d, firmwareMajor: 1 };
-const OUTPUT_MAP_BYTES = 96; // three 32-byte OUTPUT structs (§6)
 const MAPPED_MODULES = [
   { moduleName: 'Output.mod', moduleId: ModuleId.OUTPUT, ioMapSize: OUTPUT_MAP_BYTES },
   { moduleName: 'Input.mod', moduleId: ModuleId.INPUT, ioMapSize: 416 },
@@ -44,17 +52,22 @@ const NOTHING_ATTACHED = Object.freeze({
  * @param {number} [options.batteryMv]
  * @param {{source?: object, afterTick?: function}} [options.twin] sensor source and motion hook (twin.js)
  * @param {Object<number,string>} [options.devices] input port → 'touch'|'colour'|'ultrasonic'
- * @param {number} [options.overshootDeg] coasting past a tacho goal at power 100
+ * @param {boolean} [options.idealMotors] motors that turn exactly as commanded (motor-model.js)
+ * @param {object} [options.motor] realistic motor-model parameters
+ * @param {number} [options.ultrasonicEchoMs] a single-shot ping's value is ready this long after the command
  * @param {number} [options.sleepTimeoutMs] 0 = never sleep
  * @param {number} [options.timeScale] brick ms per wall ms when a host runs the brick faster than real
  *   time: the sleep timer then counts wall time, so a client's keep-alive rhythm still works
  * @param {function(Uint8Array)} [options.onReply] called with each reply telegram (unframed)
  * @param {number} [options.instructionsPerMs] the VM's instruction budget per ms (vm/vm.js)
+ * @param {function(string, Uint8Array): Uint8Array} [options.tamper] a misbehaving brick for tests: gets each
+ *   reply with its command name and returns the reply to send instead
  */
 function createFirmware(options = {}) {
   const {
-    address = DEFAULT_ADDRESS, batteryMv = 7800, twin = {}, overshootDeg = 0, lsDelayMs = 3,
-    devices = { 0: 'touch', 2: 'colour', 3: 'ultrasonic' }, onReply = () => {}, timeScale = 1,
+    address = DEFAULT_ADDRESS, batteryMv = 7800, twin = {}, idealMotors = false, lsDelayMs = 3,
+    devices = { 0: 'touch', 2: 'colour', 3: 'ultrasonic' }, onReply = () => {}, timeScale = 1, ultrasonicEchoMs = 0,
+    tamper = (command, reply) => reply,
   } = options;
   let name = (options.name || 'NXT').slice(0, Limits.BRICK_NAME_FIELD);
   let sleepTimeoutMs = options.sleepTimeoutMs === undefined ? 600000 : options.sleepTimeoutMs;
@@ -68,11 +81,11 @@ function createFirmware(options = {}) {
   const queue = [];
   const sounds = [];
   const mailboxes = Array.from({ length: Limits.MAILBOXES }, () => []);
-  const moduleSearches = new Map();
+  let moduleSearch = null; // the loader's one module search (handle 0): {modules, next}
 
-  const outputs = createOutputs({ overshootDeg });
+  const output = createOutput({ ideal: idealMotors, motor: options.motor });
   const inputs = createInputs({
-    devices, source: twin.source || NOTHING_ATTACHED, classifyColour: twin.classifyColour || nearestColourNumber, lsDelayMs,
+    devices, source: twin.source || NOTHING_ATTACHED, classifyColour: twin.classifyColour || nearestColourNumber, lsDelayMs, ultrasonicEchoMs,
   });
   const files = createFileStore();
 
@@ -82,37 +95,22 @@ function createFirmware(options = {}) {
   const badInput = (port) => !(port >= 0 && port < INPUTS);
 
   function resetDevices() {
-    outputs.resetAll();
+    output.resetDevices();
     inputs.resetAll();
   }
 
-  function outputMap() {
-    const map = new Uint8Array(OUTPUT_MAP_BYTES);
-    const view = new DataView(map.buffer);
-    for (let port = 0; port < OUTPUTS; port++) {
-      const s = outputs.state(port);
-      const at = 32 * port;
-      view.setInt32(at, s.tachoCount, true);
-      view.setInt32(at + 4, s.blockTachoCount, true);
-      view.setInt32(at + 8, s.rotationCount, true);
-      view.setUint32(at + 12, s.tachoLimit, true);
-      map[at + 19] = s.mode;
-      view.setInt8(at + 20, s.power);
-      view.setInt8(at + 21, Math.round(outputs.speedOf(port) * 100));
-      map[at + 25] = s.runState;
-      map[at + 26] = s.regulationMode;
-      view.setInt8(at + 28, s.turnRatio);
-    }
-    return map;
+  // The loader has one module search; its handle byte is always 0, and it stays open on failure.
+  function moduleFound() {
+    const m = moduleSearch && moduleSearch.modules[moduleSearch.next];
+    if (!m) return fail(S.MODULE_NOT_FOUND, { handle: 0 });
+    moduleSearch.next += 1;
+    return ok({ handle: 0, moduleName: m.moduleName, moduleId: m.moduleId, moduleSize: 0, ioMapSize: m.ioMapSize });
   }
 
-  function moduleFound(handle, search) {
-    const m = search.modules[search.next++];
-    if (!m) {
-      moduleSearches.delete(handle);
-      return fail(S.MODULE_NOT_FOUND);
-    }
-    return ok({ handle, moduleName: m.moduleName, moduleId: m.moduleId, moduleSize: 0, ioMapSize: m.ioMapSize });
+  function ioMapOf(moduleId) {
+    if (moduleId === ModuleId.INPUT) return inputs.ioMap();
+    if (moduleId === ModuleId.OUTPUT) return output.ioMap();
+    return null;
   }
 
   function fromFiles(result) {
@@ -121,6 +119,9 @@ function createFirmware(options = {}) {
   }
 
   const handlers = {
+    // The file must exist (else 0xC0); the UI then asks the VM to run it, which first checks the
+    // executable's header (vm/rxe-reader.js): a file that is not a program is answered SUCCESS but
+    // ends at once (lastRun says why).
     startProgram({ fileName }) {
       if (!files.has(fileName)) return fail(S.ILLEGAL_VALUE);
       resetDevices();
@@ -146,11 +147,11 @@ function createFirmware(options = {}) {
     stopSoundPlayback: () => ok(),
     setOutputState(v) {
       if (v.port === OutputPort.ALL) {
-        for (let p = 0; p < OUTPUTS; p++) outputs.set(p, v);
+        for (let p = 0; p < OUTPUTS; p++) output.setOutputState(p, v);
         return ok();
       }
       if (badOutput(v.port)) return fail(S.ILLEGAL_VALUE);
-      outputs.set(v.port, v);
+      output.setOutputState(v.port, v);
       return ok();
     },
     setInputMode({ port, sensorType, sensorMode }) {
@@ -158,27 +159,24 @@ function createFirmware(options = {}) {
       inputs.setMode(port, sensorType, sensorMode);
       return ok();
     },
-    getOutputState: ({ port }) => (badOutput(port) ? fail(S.ILLEGAL_VALUE) : ok(outputs.state(port))),
+    getOutputState: ({ port }) => (badOutput(port) ? fail(S.ILLEGAL_VALUE) : ok(output.state(port))),
     getInputValues: ({ port }) => (badInput(port) ? fail(S.ILLEGAL_VALUE) : ok(inputs.values(port))),
     resetInputScaledValue({ port }) {
       if (badInput(port)) return fail(S.ILLEGAL_VALUE);
       inputs.resetScaled(port);
       return ok();
     },
+    // The firmware's order: the size and NUL first (0xC0), then the box (0xEE), then a program (0xEC).
     messageWrite({ inbox, message }) {
-      if (!program) return fail(S.NO_ACTIVE_PROGRAM);
-      if (inbox >= Limits.MAILBOXES) return fail(S.ILLEGAL_MAILBOX);
       if (message.length < 1 || message.length > Limits.MAX_MESSAGE_SIZE || message[message.length - 1] !== 0) {
         return fail(S.ILLEGAL_VALUE);
       }
-      const box = mailboxes[inbox];
-      if (box.length === Limits.MAILBOX_DEPTH) box.shift(); // full: the oldest message is dropped
-      box.push(message);
-      return ok();
+      return { status: deliver(inbox, message), values: {} };
     },
+    // Getting the size comes first: no program (0xEC), then the box (0xEE), then empty (0x40).
     messageRead({ remoteInbox, localInbox, remove }) {
-      if (!program) return fail(S.NO_ACTIVE_PROGRAM);
-      if (remoteInbox >= Limits.MAILBOXES) return fail(S.ILLEGAL_MAILBOX);
+      if (!program) return fail(S.NO_ACTIVE_PROGRAM, { localInbox });
+      if (remoteInbox >= Limits.MAILBOXES) return fail(S.ILLEGAL_MAILBOX, { localInbox });
       const box = mailboxes[remoteInbox];
       if (box.length === 0) return fail(S.MAILBOX_EMPTY, { localInbox });
       const message = remove ? box.shift() : box[0];
@@ -186,7 +184,7 @@ function createFirmware(options = {}) {
     },
     resetMotorPosition({ port, relative }) {
       if (badOutput(port)) return fail(S.ILLEGAL_VALUE);
-      outputs.resetPosition(port, relative);
+      output.outputs[port].Flags |= relative ? Flag.UPDATE_RESET_BLOCK_COUNT : Flag.UPDATE_RESET_ROTATION_COUNT;
       return ok();
     },
     getBatteryLevel: () => ok({ millivolts: batteryMv }),
@@ -210,12 +208,15 @@ function createFirmware(options = {}) {
     },
     getCurrentProgramName: () => (program ? ok({ fileName: program }) : fail(S.NO_ACTIVE_PROGRAM)),
     getButtonState: () => fail(S.UNKNOWN_COMMAND), // not implemented by the stock firmware
-    datalogRead: () => ok({ size: 0 }),
+    // No program writes a data log here: with a program the log is empty (0x40), without one 0xEC.
+    datalogRead: () => fail(program ? S.MAILBOX_EMPTY : S.NO_ACTIVE_PROGRAM),
     datalogSetTimes: () => ok(),
-    btGetContactCount: () => ok({ count: 0 }),
-    btGetContactName: () => fail(S.ILLEGAL_VALUE),
-    btGetConnCount: () => ok({ count: 1 }), // the PC talking to us
-    btGetConnName: ({ index }) => (index === 0 ? ok({ deviceType: 0, name: 'PC' }) : fail(S.ILLEGAL_VALUE)),
+    // The tables' sizes, as the firmware answers (not how many entries are in use); an unknown or
+    // empty entry is zeros, with SUCCESS.
+    btGetContactCount: () => ok({ count: BT_DEVICE_TABLE }),
+    btGetContactName: () => ok({ deviceType: 0, name: '' }), // the emulated brick knows no devices
+    btGetConnCount: () => ok({ count: BT_CONNECT_TABLE }),
+    btGetConnName: ({ index }) => ok(index === 0 ? { deviceType: 0, name: 'PC' } : { deviceType: 0, name: '' }), // 0: the PC talking to us
     setProperty({ property, value }) {
       if (property === Property.SLEEP_TIMEOUT) sleepTimeoutMs = value;
       else if (property === Property.SOUND_LEVEL) soundLevel = Math.min(4, value);
@@ -230,7 +231,7 @@ function createFirmware(options = {}) {
     },
     updateResetCount({ port }) {
       if (badOutput(port)) return fail(S.ILLEGAL_VALUE);
-      outputs.resetCount(port);
+      output.outputs[port].Flags |= Flag.UPDATE_RESET_COUNT;
       return ok();
     },
     // System commands.
@@ -239,7 +240,9 @@ function createFirmware(options = {}) {
     openWriteLinear: ({ fileName, fileSize }) => fromFiles(files.openWrite(fileName, fileSize)),
     openWriteData: ({ fileName, fileSize }) => fromFiles(files.openWrite(fileName, fileSize)),
     openAppendData: () => fail(S.APPEND_NOT_POSSIBLE), // data logging files are not emulated
-    read: ({ handle, count }) => fromFiles(files.read(handle, count)),
+    // Over Bluetooth a READ longer than one 128-byte buffer goes out as an extended message of at most
+    // MAX_BT_MSG_SIZE bytes; a longer one cannot be answered.
+    read: ({ handle, count }) => (count > MAX_BT_READ ? fail(S.UNDEFINED_ERROR, { handle, count: 0 }) : fromFiles(files.read(handle, count))),
     write: ({ handle, data }) => fromFiles(files.write(handle, data)),
     close: ({ handle }) => fromFiles(files.close(handle)),
     delete: ({ fileName }) => fromFiles(files.remove(fileName)),
@@ -248,32 +251,30 @@ function createFirmware(options = {}) {
     getFirmwareVersion: () => ok(FIRMWARE_1_29),
     findFirstModule({ pattern }) {
       const wanted = pattern.toLowerCase();
-      const modules = MAPPED_MODULES.filter((m) => wanted === '*.*' || wanted === '*.mod' || wanted === m.moduleName.toLowerCase());
-      const handle = [...Array(Limits.MAX_FILE_HANDLES).keys()].find((h) => !moduleSearches.has(h));
-      if (handle === undefined) return fail(S.NO_MORE_HANDLES);
-      const search = { modules, next: 0 };
-      moduleSearches.set(handle, search);
-      return moduleFound(handle, search);
+      moduleSearch = { modules: MAPPED_MODULES.filter((m) => wanted === '*.*' || wanted === '*.mod' || wanted === m.moduleName.toLowerCase()), next: 0 };
+      return moduleFound();
     },
-    findNextModule({ handle }) {
-      const search = moduleSearches.get(handle);
-      return search ? moduleFound(handle, search) : fail(S.ILLEGAL_HANDLE);
+    findNextModule: () => moduleFound(),
+    closeModuleHandle() {
+      moduleSearch = null;
+      return ok({ handle: 0 });
     },
-    closeModuleHandle({ handle }) {
-      moduleSearches.delete(handle);
-      return ok({ handle });
-    },
+    // Over Bluetooth at most 119 bytes (a 128-byte buffer less the wrapping): a longer count is cut to
+    // that. The data is always that long, zero-padded past what was read; `count` says what was.
     ioMapRead({ moduleId, offset, count }) {
-      const map = moduleId === ModuleId.INPUT ? inputs.ioMap() : moduleId === ModuleId.OUTPUT ? outputMap() : null;
-      if (!map) return fail(S.MODULE_NOT_FOUND, { moduleId });
-      if (offset + count > map.length) return fail(S.OUT_OF_BOUNDARY, { moduleId });
-      return ok({ moduleId, count, data: map.slice(offset, offset + count) });
+      const length = Math.min(count, MAX_BT_IOMAP_READ);
+      const data = new Uint8Array(length);
+      const map = ioMapOf(moduleId);
+      if (!map) return fail(S.MODULE_NOT_FOUND, { moduleId, count: 0, data });
+      if (offset + length > map.length) return fail(S.OUT_OF_BOUNDARY, { moduleId, count: 0, data });
+      data.set(map.subarray(offset, offset + length));
+      return ok({ moduleId, count: length, data });
     },
     ioMapWrite: ({ moduleId }) => fail(S.UNDEFINED_ERROR, { moduleId }), // writing firmware state is not emulated
     boot: () => fail(S.UNDEFINED_ERROR), // USB only (§1.2)
     btFactoryReset: () => fail(S.UNDEFINED_ERROR), // USB only
     setBrickName({ name: newName }) {
-      name = newName;
+      name = newName.slice(0, Limits.BRICK_NAME_FIELD); // the Bluetooth name keeps 15 characters
       return ok();
     },
     btGetAddress: () => ok({ address: [...address, 0] }),
@@ -298,7 +299,7 @@ function createFirmware(options = {}) {
   function activate(fileName) {
     try {
       vm = createVm(readWholeFile(fileName), {
-        outputs, inputs, files, sounds, now: () => now, instructionsPerMs: options.instructionsPerMs, seed: options.seed,
+        outputs: output, inputs, files, sounds, now: () => now, instructionsPerMs: options.instructionsPerMs, seed: options.seed,
       });
     } catch (err) {
       if (!err.userFacing) throw err;
@@ -313,27 +314,66 @@ function createFirmware(options = {}) {
     resetDevices();
   }
 
-  /** Executes one telegram now; returns the reply telegram, or null when none is due (§1.3, §9.2–9.3). */
+
+  // A message into a box, as cCmdMessageWrite: 0xEE for a box ≥ 20, 0xEC with no program; a full
+  // box drops its oldest message.
+  function deliver(inbox, message) {
+    if (inbox >= Limits.MAILBOXES) return S.ILLEGAL_MAILBOX;
+    if (!program) return S.NO_ACTIVE_PROGRAM;
+    const box = mailboxes[inbox];
+    if (box.length === Limits.MAILBOX_DEPTH) box.shift();
+    box.push(message);
+    return S.SUCCESS;
+  }
+
+  // A reply telegram from the PC: only a MESSAGEREAD reply does something (its message goes to the
+  // local box it names); nothing is ever answered.
+  function incomingReply(telegram) {
+    if (telegram[1] !== DirectOp.MESSAGE_READ || telegram.length < 5 || telegram[2] !== S.SUCCESS) return;
+    const [box, size] = [telegram[3], telegram[4]];
+    const message = telegram.subarray(5, 5 + size);
+    if (size > 0 && size <= Limits.MAX_MESSAGE_SIZE && message.length === size && message[size - 1] === 0) deliver(box, Uint8Array.from(message));
+  }
+
+  /**
+   * Handles one request telegram (unframed) now, as the firmware's Comm and Cmd modules do; returns
+   * the reply telegram, or null when none is due (§1.3, §9.2–9.3, §12). Pure with respect to its
+   * input: any byte sequence gets an answer that fits a frame, or none; nothing throws.
+   */
   function execute(telegram) {
+    if (telegram.length >= 2 && telegram[0] === CommandType.REPLY) {
+      incomingReply(telegram);
+      return null;
+    }
     let request;
     try {
       request = decodeRequest(telegram);
     } catch (err) {
       if (!(err instanceof CodecError) || telegram.length < 2) return null;
       // A truncated request: the firmware would read stale buffer bytes. We answer deterministically.
-      const replyWanted = (telegram[0] & 0x80) === 0 && (telegram[0] === CommandType.DIRECT || telegram[0] === CommandType.SYSTEM);
+      const replyWanted = telegram[0] === CommandType.DIRECT || telegram[0] === CommandType.SYSTEM;
       const status = telegram[0] === CommandType.SYSTEM ? S.UNDEFINED_ERROR : S.INSANE_PACKET;
       return replyWanted ? encodeStatusReply(telegram[1], status) : null;
     }
     const kind = request.type & 0x7f;
-    if (kind !== CommandType.DIRECT && kind !== CommandType.SYSTEM) return null; // replies and unknown types: ignored
+    if (kind !== CommandType.DIRECT && kind !== CommandType.SYSTEM) return null; // unknown types: ignored
     if (!request.command) {
       if (!request.replyWanted) return null;
       return encodeStatusReply(request.op, request.system ? S.UNDEFINED_ERROR : S.UNKNOWN_COMMAND);
     }
-    const { status, values } = handlers[request.command.name](request.values);
-    if (!request.replyWanted) return null;
-    return encodeReply(request.command.name, status, values);
+    const { name: command } = request.command;
+    // Without a reply buffer the direct-command handler skips its getters (§12): nothing is read or removed.
+    if (!request.replyWanted && GETTERS.has(command)) return null;
+    try {
+      const { status, values } = handlers[command](request.values);
+      if (!request.replyWanted) return null;
+      const reply = encodeReply(command, status, values);
+      if (reply.length <= MAX_REPLY_BYTES) return tamper(command, reply);
+    } catch (err) {
+      if (!(err instanceof CodecError)) throw err; // a bug of ours, not of the telegram
+    }
+    // What cannot be answered in a frame (or encoded at all) is an error status.
+    return request.replyWanted ? encodeStatusReply(request.op, request.system ? S.UNDEFINED_ERROR : S.ILLEGAL_VALUE) : null;
   }
 
   function tick() {
@@ -342,17 +382,18 @@ function createFirmware(options = {}) {
       asleep = true; // powered off: no motors, no answers
       resetDevices();
     }
-    outputs.tick();
-    if (twin.afterTick) twin.afterTick(outputs, now);
-    inputs.tick();
-    if (vm && !asleep) {
-      vm.tick();
-      if (vm.ended) endProgram(vm.ended.status, vm.ended.message);
-    }
+    // The firmware's module order each ms: Comm (one telegram), Input, LowSpeed, Output, Cmd, Ui.
     const telegram = queue.shift();
     if (telegram && !asleep) {
       const reply = execute(telegram);
       if (reply) onReply(reply);
+    }
+    inputs.tick();
+    output.tick();
+    if (twin.afterTick) twin.afterTick(output, now);
+    if (vm && !asleep) {
+      vm.tick();
+      if (vm.ended) endProgram(vm.ended.status, vm.ended.message);
     }
   }
 
@@ -374,7 +415,7 @@ function createFirmware(options = {}) {
     /** How the last program ended (null before the first ends): {fileName, status, message}. */
     get lastRun() { return lastRun; },
     sounds,
-    outputs,
+    output,
     /** Places a file in flash directly (as if uploaded), e.g. a program for STARTPROGRAM. */
     storeFile(fileName, data) {
       const open = files.openWrite(fileName, data.length);

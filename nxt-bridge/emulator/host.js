@@ -14,9 +14,12 @@ const MAX_LEAD_MS = 5;
 
 /**
  * @param {{createFirmware: function(object): object, firmwareOptions?: object, write: function(Uint8Array),
- *   latencyMs?: number, jitterMs?: number, seed?: number, speed?: number}} options
+ *   latencyMs?: number, jitterMs?: number, turnaroundMs?: number, seed?: number, speed?: number}} options
+ *   latencyMs/jitterMs: each telegram's delay each way; turnaroundMs: after sending a reply the
+ *   brick's Bluetooth module takes this long to switch back to receiving (a telegram arriving
+ *   meanwhile waits)
  */
-function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, latencyMs = 0, jitterMs = 0, seed = 7, speed = 1 }) {
+function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, latencyMs = 0, jitterMs = 0, turnaroundMs = 0, seed = 7, speed = 1 }) {
   const rng = createRng(seed);
   const delay = () => latencyMs + (jitterMs > 0 ? rng.next() * jitterMs : 0);
   const inbound = []; // {at, telegram}
@@ -27,6 +30,8 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   let lastWall = 0;
   let owed = 0; // brick ms the wall clock is owed (negative: the brick ran ahead)
   let lastOutAt = 0;
+  let sent = 0; // replies written so far
+  let receivingFrom = 0; // brick ms from which the Bluetooth module receives again (turnaround)
 
   const firmware = createFirmware({
     timeScale: speed,
@@ -65,9 +70,13 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   }
 
   function tick() {
-    while (inbound.length && inbound[0].at <= firmware.now) firmware.receive(inbound.shift().telegram);
+    while (inbound.length && inbound[0].at <= firmware.now && receivingFrom <= firmware.now) firmware.receive(inbound.shift().telegram);
     firmware.tick();
-    while (outbound.length && outbound[0].at <= firmware.now) write(outbound.shift().bytes);
+    while (outbound.length && outbound[0].at <= firmware.now) {
+      sent += 1;
+      write(outbound.shift().bytes);
+      receivingFrom = firmware.now + turnaroundMs;
+    }
     if (partialSince !== null && (firmware.now - partialSince) / speed > STALE_PARTIAL_MS) {
       deframer.reset();
       partialSince = null;
@@ -82,6 +91,16 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     firmware,
     input,
     advance,
+    /** Drives the brick by a virtual clock (clock.js) instead of the wall clock. */
+    runOn(clock) {
+      return clock.attach({
+        tick() {
+          const before = sent;
+          tick();
+          return sent !== before; // a reply went out this ms
+        },
+      });
+    },
     start({ intervalMs = 2 } = {}) {
       lastWall = Date.now();
       owed = 0;

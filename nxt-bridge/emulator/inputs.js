@@ -40,17 +40,22 @@ function createUltrasonicRegisters() {
   return regs;
 }
 
+const DEBOUNCE_MS = 100; // DEBOUNCERELOAD: after a counted edge the next is ignored this long
+const COUNTING = new Set([M.TRANSITION_COUNT, M.PERIOD_COUNTER]);
+const newCounter = () => ({ boolean: false, debounce: 0, edges: 0, value: 0 });
+
 /**
  * @param {{devices: Object<number,string>, source: {touch(): boolean, colourRgb(): {r,g,b}, distanceCm(): number},
- *   classifyColour: function({r,g,b}): number, lsDelayMs?: number}} options
+ *   classifyColour: function({r,g,b}): number, lsDelayMs?: number, ultrasonicEchoMs?: number}} options
+ *   ultrasonicEchoMs: after a single-shot ping the measurement registers keep the last value this long
  */
-function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
+function createInputs({ devices, source, classifyColour, lsDelayMs = 3, ultrasonicEchoMs = 0 }) {
   let now = 0;
   const ports = Array.from({ length: PORTS }, () => ({
-    type: T.NO_SENSOR, mode: M.RAW, invalidUntil: 0, scaledOffset: 0,
+    type: T.NO_SENSOR, mode: M.RAW, invalidUntil: 0, counter: newCounter(),
     ls: { state: 'idle', doneAt: 0, tx: null, rxLength: 0, buffer: [] },
   }));
-  const ultrasonic = { regs: createUltrasonicRegisters(), lastPing: -Infinity };
+  const ultrasonic = { regs: createUltrasonicRegisters(), lastPing: -Infinity, echoAt: null };
 
   const deviceAt = (port) => devices[port];
   // Where the ultrasonic sensor is plugged in (the wiring is fixed for the brick's life).
@@ -67,6 +72,7 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
     p.invalidUntil = now + (type !== p.type ? invalidWindowMs(type) : 1);
     p.type = type;
     p.mode = mode;
+    p.counter = newCounter();
     p.ls = { state: 'idle', doneAt: 0, tx: null, rxLength: 0, buffer: [] };
   }
 
@@ -97,6 +103,26 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
     }
   }
 
+  // The counting modes (cInputCalcSensorValue): every boolean edge (TRANSITIONCNT) or every full
+  // press-and-release (PERIODCOUNTER) adds one to SensorValue, with a 100 ms debounce after each.
+  function count(port) {
+    const p = ports[port];
+    const c = p.counter;
+    const now = analogue(port).normalized <= BOOLEAN_THRESHOLD;
+    if (c.debounce > 0) {
+      c.debounce -= 1;
+      return;
+    }
+    if (now === c.boolean) return;
+    c.debounce = DEBOUNCE_MS;
+    c.boolean = now;
+    if ((p.mode & ~M.SLOPE_MASK) === M.TRANSITION_COUNT) c.value += 1;
+    else if (++c.edges > 1 && !now) {
+      c.edges = 0;
+      c.value += 1;
+    }
+  }
+
   /** GETINPUTVALUES's fields. */
   function values(port) {
     const p = ports[port];
@@ -110,14 +136,13 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
       return { ...base, raw: 0, normalized: 0, scaled: classifyColour(source.colourRgb()), calibratedValue: 0 };
     }
     const { raw, normalized } = analogue(port);
-    return { ...base, raw, normalized, scaled: scaledOf(p, normalized) - p.scaledOffset, calibratedValue: normalized };
+    const scaled = COUNTING.has(p.mode & ~M.SLOPE_MASK) ? p.counter.value : scaledOf(p, normalized);
+    return { ...base, raw, normalized, scaled, calibratedValue: normalized };
   }
 
   function resetScaled(port) {
     // Only the counting modes keep a running SensorValue to zero; the others recompute it every ms.
-    const p = ports[port];
-    const mode = p.mode & ~M.SLOPE_MASK;
-    if (mode === M.TRANSITION_COUNT || mode === M.PERIOD_COUNTER) p.scaledOffset = values(port).scaled + p.scaledOffset;
+    ports[port].counter.value = 0;
   }
 
   function measureUltrasonic() {
@@ -136,7 +161,8 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
     const reg = tx[1];
     if (rxLength === 0) {
       tx.slice(2).forEach((b, i) => { regs[reg + i] = b; });
-      if (reg === US.REG_COMMAND && tx[2] === US.CMD_SINGLE_SHOT) measureUltrasonic();
+      // A single shot: the echo is measured and in the registers only after the sound's round trip.
+      if (reg === US.REG_COMMAND && tx[2] === US.CMD_SINGLE_SHOT) ultrasonic.echoAt = now + ultrasonicEchoMs;
       return [];
     }
     if (US_STRINGS.has(reg)) {
@@ -181,12 +207,17 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3 }) {
   function tick() {
     now += 1;
     const regs = ultrasonic.regs;
+    if (ultrasonic.echoAt !== null && now >= ultrasonic.echoAt) {
+      ultrasonic.echoAt = null;
+      measureUltrasonic();
+    }
     if (usPort !== undefined && ports[usPort].type === T.LOWSPEED_9V && regs[US.REG_COMMAND] === US.CMD_CONTINUOUS &&
       now - ultrasonic.lastPing >= ULTRASONIC_PING_MS) {
       measureUltrasonic();
     }
     for (let port = 0; port < PORTS; port++) {
       const p = ports[port];
+      if (COUNTING.has(p.mode & ~M.SLOPE_MASK) && !LS_TYPES.has(p.type) && isValid(port)) count(port);
       if (p.ls.state !== 'busy' || now < p.ls.doneAt) continue;
       const rx = transfer(port, p.ls.tx, p.ls.rxLength);
       if (rx === null) {

@@ -11,6 +11,9 @@ const { createEmulatorHost } = require('./host');
 const { createFirmware } = require('./firmware');
 const { NxtLinkError } = require('../errors');
 
+// Runs socat with our arguments and ends it when stdin closes (the emulator ended, however).
+const WATCHDOG = 'command -v socat >/dev/null || exit 127; socat "$@" & pid=$!; cat >/dev/null; kill $pid 2>/dev/null; wait $pid; exit 0';
+
 function waitFor(check, timeoutMs, what) {
   return new Promise((resolve, reject) => {
     const started = Date.now();
@@ -34,21 +37,25 @@ async function startPtyEmulator(options = {}) {
   const dir = options.dir || fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
   const brickSide = path.join(dir, 'brick');
   const clientSide = path.join(dir, 'nxt');
-  const socat = spawn('socat', ['-d', '-d', `pty,raw,echo=0,link=${brickSide}`, `pty,raw,echo=0,link=${clientSide},ignoreeof`], {
-    stdio: ['ignore', 'ignore', 'pipe'],
+  // socat never outlives us, however we end (even kill -9): a shell holds it and ends it as soon as
+  // its stdin, a pipe from this process, closes.
+  const socat = spawn('sh', ['-c', WATCHDOG, 'sh', '-d', '-d', `pty,raw,echo=0,link=${brickSide}`, `pty,raw,echo=0,link=${clientSide},ignoreeof`], {
+    stdio: ['pipe', 'ignore', 'pipe'],
   });
   let socatError = null;
   let socatLog = '';
   socat.stderr.on('data', (d) => { socatLog = (socatLog + d).slice(-2000); });
-  socat.on('error', (err) => {
-    socatError = err.code === 'ENOENT' ? 'socat is not installed (apt-get install socat)' : err.message;
-  });
+  socat.stdin.on('error', () => {}); // the watchdog already gone: nothing to end
+  socat.on('error', (err) => { socatError = err.message; });
   let socatExited = false;
-  socat.on('exit', () => { socatExited = true; });
+  socat.on('exit', (code) => {
+    socatExited = true;
+    if (code === 127) socatError = 'socat is not installed (apt-get install socat)';
+  });
   try {
     await waitFor(() => socatError || socatExited || (fs.existsSync(brickSide) && fs.existsSync(clientSide)), 5000, 'socat to create the pty pair');
   } catch (err) {
-    socat.kill();
+    socat.stdin.end();
     throw err;
   }
   if (socatError || socatExited) {
@@ -62,6 +69,7 @@ async function startPtyEmulator(options = {}) {
     firmwareOptions: options.firmwareOptions,
     latencyMs: options.latencyMs,
     jitterMs: options.jitterMs,
+    turnaroundMs: options.turnaroundMs,
     speed: options.speed,
     seed: options.seed,
     write: (bytes) => { if (port.isOpen) port.write(Buffer.from(bytes)); },
@@ -78,7 +86,7 @@ async function startPtyEmulator(options = {}) {
     if (port.isOpen) await new Promise((resolve) => port.close(() => resolve()));
     if (!socatExited) {
       const gone = new Promise((resolve) => socat.once('exit', resolve));
-      socat.kill('SIGTERM');
+      socat.stdin.end(); // the watchdog ends socat, then itself
       await gone;
     }
     fs.rmSync(dir, { recursive: true, force: true });

@@ -163,7 +163,7 @@ describe('request decoding (the emulator side)', () => {
     expect(decodeRequest(bytes('03 0B')).command).toBeUndefined();
   });
   test('bad field values are named', () => {
-    expect(() => encodeRequest('setBrickName', { name: 'A'.repeat(15) })).toThrow(/field name: at most 14 bytes/);
+    expect(() => encodeRequest('setBrickName', { name: 'A'.repeat(16) })).toThrow(/field name: at most 15 bytes/);
     expect(() => encodeRequest('setOutputState', { port: 'B' })).toThrow(/field port: expected an integer/);
     expect(() => encodeRequest('fly')).toThrow(/unknown NXT command 'fly'/);
   });

@@ -81,7 +81,9 @@ describe('motors (§2.1, §7.3)', () => {
   test('a regulated limited move: effect on the next tick, ≈ power °/100 ms, echoes commanded fields', () => {
     const h = createHarness();
     h.call('setOutputState', motorB(75, 360), { reply: false });
-    expect(h.fw.outputs.state(1).tachoCount).toBe(0);
+    // Comm runs before Output in the firmware's ms: the command moves the wheel in its own ms (¾°:
+    // the encoder has not counted a whole degree yet).
+    expect(h.fw.output.state(1).tachoCount).toBe(0);
     h.fw.advance(99); // the GETOUTPUTSTATE's own tick makes 100 ms of motion
     expect(h.call('getOutputState', { port: 1 }).values.tachoCount).toBe(75);
     h.fw.advance(400);
@@ -90,18 +92,48 @@ describe('motors (§2.1, §7.3)', () => {
       tachoCount: 360, blockTachoCount: 360, rotationCount: 360,
     });
   });
-  test('tacho goals are cumulative: the next move absorbs the coasting overshoot', () => {
-    const h = createHarness({ overshootDeg: 40 });
+  test('tacho goals are cumulative: a realistic wheel runs on past its goal, and the next move is counted from the old goal', () => {
+    const h = createHarness({ idealMotors: false });
     h.call('setOutputState', motorB(50, 360), { reply: false });
-    h.fw.advance(900);
+    h.fw.advance(1500);
     const first = h.call('getOutputState', { port: 1 }).values.tachoCount;
-    expect(first).toBeGreaterThanOrEqual(375);
+    expect(first).toBeGreaterThanOrEqual(370); // coasting, the PWM ramps down by 1 per ms: the wheel runs on
     h.call('setOutputState', motorB(50, 360), { reply: false });
-    h.fw.advance(900);
-    // Stops at 720 (+ its own overshoot), not at first + 360.
+    h.fw.advance(1500);
+    // Stops at 720 (+ its own run-on), not at first + 360.
     const second = h.call('getOutputState', { port: 1 }).values.tachoCount;
     expect(second - 720).toBeLessThan(first - 360 + 1);
     expect(second).toBeGreaterThanOrEqual(720);
+  });
+  test('issue 9 point 1: the goal survives a coast; the back-off does not move and the next forward runs on to the old goal', () => {
+    const h = createHarness();
+    const drive = (power, limit) => {
+      for (const port of [1, 2]) h.call('setOutputState', { port, power, mode: 5, regulationMode: 2, turnRatio: 0, runState: 0x20, tachoLimit: limit }, { reply: false });
+    };
+    drive(75, 4092);
+    h.fw.advance(500); // a bump: the client coasts long before the limit
+    h.call('setOutputState', { port: 0xff, power: 0, mode: 0, regulationMode: 0, turnRatio: 0, runState: 0, tachoLimit: 0 }, { reply: false });
+    h.fw.advance(100);
+    const bumped = h.call('getOutputState', { port: 1 }).values.rotationCount;
+    expect(bumped).toBeLessThan(500);
+    drive(-75, 143); // back off: the goal is 4092 − 143, far ahead, so the limit is already passed
+    h.fw.advance(500);
+    // It ends the ms it starts (an ideal motor turns in that ms): within a few degrees of the bump.
+    expect(Math.abs(h.call('getOutputState', { port: 1 }).values.rotationCount - bumped)).toBeLessThan(4);
+    drive(75, 143); // forward: runs on to the old goal, thousands of degrees
+    h.fw.advance(8000);
+    expect(h.call('getOutputState', { port: 1 }).values.tachoCount).toBe(4092);
+    // The finished pair stays synchronised (only a coast ends that): a new move on B alone meets C
+    // already at its goal and ends at once. So the bridge coasts, then UPDATERESETCOUNT: from here.
+    for (const port of [1, 2]) h.call('updateResetCount', { port }, { reply: false });
+    drive(-75, 143);
+    h.fw.advance(1000);
+    expect(Math.abs(h.call('getOutputState', { port: 1 }).values.tachoCount)).toBeLessThan(3);
+    h.call('setOutputState', { port: 0xff, power: 0, mode: 0, regulationMode: 0, turnRatio: 0, runState: 0, tachoLimit: 0 }, { reply: false });
+    for (const port of [1, 2]) h.call('updateResetCount', { port }, { reply: false });
+    drive(-75, 143);
+    h.fw.advance(1000);
+    expect(h.call('getOutputState', { port: 1 }).values.tachoCount).toBe(-143);
   });
   test('a synchronised spin: B backwards, C forwards; TachoCount copied, RotationCount kept', () => {
     const h = createHarness();
@@ -112,8 +144,10 @@ describe('motors (§2.1, §7.3)', () => {
     h.fw.advance(600);
     const b = h.call('getOutputState', { port: 1 }).values;
     const c = h.call('getOutputState', { port: 2 }).values;
-    expect([b.rotationCount, c.rotationCount]).toEqual([-200, 200]);
-    expect(b.blockTachoCount).toBe(-200);
+    // The follower ends where its catch-up left it when the leader reached the goal.
+    expect(Math.abs(b.rotationCount + 200)).toBeLessThanOrEqual(1);
+    expect(c.rotationCount).toBe(200);
+    expect(b.blockTachoCount).toBe(b.rotationCount);
     expect(b.tachoCount).toBe(c.tachoCount);
     expect(b.runState).toBe(0);
   });
@@ -123,29 +157,28 @@ describe('motors (§2.1, §7.3)', () => {
       h.call('setOutputState', { port, power: 50, mode: 5, regulationMode: 2, turnRatio: 50, runState: 0x20, tachoLimit: 100 }, { reply: false });
     }
     h.fw.advance(400);
-    expect(h.fw.outputs.state(1).rotationCount).toBe(0);
-    expect(h.fw.outputs.state(2).rotationCount).toBe(100);
+    expect(h.fw.output.state(1).rotationCount).toBe(0);
+    expect(h.fw.output.state(2).rotationCount).toBe(100);
   });
   test('the three counters reset by their own commands only', () => {
     const h = createHarness();
     h.call('setOutputState', motorB(100, 100), { reply: false });
     h.fw.advance(200);
     h.call('resetMotorPosition', { port: 1, relative: true });
-    expect(h.fw.outputs.state(1)).toMatchObject({ tachoCount: 100, blockTachoCount: 0, rotationCount: 100 });
+    expect(h.fw.output.state(1)).toMatchObject({ tachoCount: 100, blockTachoCount: 0, rotationCount: 100 });
     h.call('resetMotorPosition', { port: 1, relative: false });
-    expect(h.fw.outputs.state(1)).toMatchObject({ tachoCount: 100, rotationCount: 0 });
+    expect(h.fw.output.state(1)).toMatchObject({ tachoCount: 100, rotationCount: 0 });
     h.call('updateResetCount', { port: 1 });
-    expect(h.fw.outputs.state(1).tachoCount).toBe(0);
+    expect(h.fw.output.state(1).tachoCount).toBe(0);
   });
   test('coast on all ports stops a run-forever motor; port FF reaches all three', () => {
     const h = createHarness();
     h.call('setOutputState', motorB(-60, 0), { reply: false });
+    h.fw.advance(99);
+    expect(h.fw.output.state(1).rotationCount).toBe(-60);
+    h.raw(bytes('80 04 FF 00 00 00 00 00 00 00 00 00')); // takes effect in its own ms
     h.fw.advance(100);
-    expect(h.fw.outputs.state(1).rotationCount).toBe(-60);
-    h.raw(bytes('80 04 FF 00 00 00 00 00 00 00 00 00')); // its own tick still moves: effect on the next one
-    h.fw.advance(100);
-    expect(h.fw.outputs.state(1).rotationCount).toBe(-61);
-    expect(h.fw.outputs.isRunning(1)).toBe(false);
+    expect(h.fw.output.state(1)).toMatchObject({ rotationCount: -60, runState: 0 });
   });
 });
 
@@ -271,7 +304,7 @@ describe('programs, mailboxes and files (§2, §3, §9.8)', () => {
     h.fw.advance(50);
     h.call('startProgram', { fileName: 'run.rxe' });
     h.fw.advance(5);
-    expect(h.fw.outputs.state(1)).toMatchObject({ rotationCount: 0, tachoCount: 0, power: 0 });
+    expect(h.fw.output.state(1)).toMatchObject({ rotationCount: 0, tachoCount: 0, power: 0 });
     expect(h.call('getInputValues', { port: 0 }).values.sensorType).toBe(SensorType.NO_SENSOR);
   });
   test('IOMAPREAD of the Output module: both wheels from the same millisecond', () => {
@@ -281,9 +314,9 @@ describe('programs, mailboxes and files (§2, §3, §9.8)', () => {
     const data = h.call('ioMapRead', { moduleId: ModuleId.OUTPUT, offset: 32, count: 32 }).values.data;
     const view = new DataView(data.buffer);
     expect(view.getInt32(8, true)).toBe(50);
-    expect(view.getInt8(21)).toBe(50);
+    expect(view.getInt8(20)).toBe(50); // Speed as commanded; ActualSpeed (21) is the PWM the regulator sets
     expect(data[25]).toBe(0x20);
-    expect(h.call('ioMapRead', { moduleId: ModuleId.OUTPUT, offset: 90, count: 10 }).statusName).toBe('OUT_OF_BOUNDARY');
+    expect(h.call('ioMapRead', { moduleId: ModuleId.OUTPUT, offset: 95, count: 10 }).statusName).toBe('OUT_OF_BOUNDARY');
     expect(h.call('ioMapRead', { moduleId: ModuleId.UI, offset: 0, count: 1 }).statusName).toBe('MODULE_NOT_FOUND');
   });
 });

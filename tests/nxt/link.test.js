@@ -132,3 +132,20 @@ test('USB framing: telegrams travel without a length prefix', async () => {
   await expect(link.call('getBatteryLevel')).resolves.toEqual({ millivolts: 9000 });
   expect(hex(fake.writes[0])).toBe('00 0B');
 });
+
+test('issue 15 point 8: after the brick went silent the link keeps sending its last words, so motors stop once it hears again', async () => {
+  const { createVirtualClock } = require('../../nxt-bridge/clock');
+  const clock = createVirtualClock();
+  const fake = createFakeTransport();
+  const link = createLink(fake.transport, { sendSpacingMs: 0, replyTimeoutMs: 100, clock });
+  const COAST = { port: 0xff, power: 0, mode: 0, regulationMode: 0, turnRatio: 0, runState: 0, tachoLimit: 0 };
+  link.setLastWords([['setOutputState', COAST]]);
+  const closed = new Promise((resolve) => link.on('closed', resolve));
+  const err = await link.call('getBatteryLevel').catch((e) => e); // nothing answers: no reply, no keep-alive
+  expect(err).toMatchObject({ code: 'CLOSED' });
+  expect(await closed).toMatch(/stopped answering/);
+  const coastFrame = '0C 00 80 04 FF 00 00 00 00 00 00 00 00 00';
+  await clock.sleep(1000);
+  const coasts = fake.writes.filter((w) => hex(w) === coastFrame).length;
+  expect(coasts).toBeGreaterThanOrEqual(3); // every 250 ms: the brick back in range hears one at once
+});

@@ -97,6 +97,37 @@ withPty('over a pty', () => {
     }
   });
 
+  // Issue 15 point 8: a brick that answers errors while `nxt run` sets it up.
+  test.each([
+    ['READ IO MAP answers 0x8A', (c, r) => (c === 'ioMapRead' ? Uint8Array.of(2, 0x94, 0x8a) : r), /undefined error \(status 0x8A UNDEFINED_ERROR\)/],
+    ['READ IO MAP answers 0xBE', (c, r) => (c === 'ioMapRead' ? Uint8Array.of(2, 0x94, 0xbe) : r), /status 0xBE UNKNOWN_COMMAND/],
+    ['READ IO MAP answers 10 bytes', (c, r) => (c === 'ioMapRead' ? r.subarray(0, 19) : r), /READ IO MAP \(the wheels\) with 10 bytes, expected 96/],
+    ['SET INPUT MODE answers 0xC0', (c, r) => (c === 'setInputMode' ? Uint8Array.of(2, 0x05, 0xc0) : r), /status 0xC0 ILLEGAL_VALUE/],
+  ])('nxt run against a brick whose %s: one clear line, the port let go, exit 1', async (what, tamper, message) => {
+    emulator = await startPtyEmulator({ speed: 5, firmwareOptions: { tamper } });
+    const r = await evobot(['nxt', 'run', '--port', emulator.path, '--program', path.join(ROOT, 'examples/maze3-solution.txt'), '--timeout', '2000']);
+    expect(r.code).toBe(1);
+    const lines = r.stderr.trim().split('\n');
+    expect(lines).toHaveLength(1);
+    expect(lines[0]).toMatch(/^evobot nxt: the NXT on .* could not be set up: /);
+    expect(lines[0]).toMatch(message);
+  });
+
+  test('issue 15 point 7: socat never outlives the emulator, even one killed with SIGKILL', async () => {
+    const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--name', 'KILLED']);
+    const holding = () => fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d)).filter((pid) => {
+      try {
+        return fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8').includes(info.path) && fs.readFileSync(`/proc/${pid}/comm`, 'utf8').trim() === 'socat';
+      } catch {
+        return false;
+      }
+    });
+    expect(holding()).toHaveLength(1);
+    child.kill('SIGKILL');
+    for (let i = 0; i < 100 && holding().length; i++) await new Promise((r) => setTimeout(r, 50));
+    expect(holding()).toEqual([]);
+  });
+
   test('the emulator going away mid-run: the run fails with a clear error within seconds', async () => {
     const profile = makeProfile();
     const world = createWorld(getArena('maze1'), profile, { seed: 0 });
@@ -154,7 +185,7 @@ withPty('the evobot nxt CLI', () => {
   // The full run (400 steps, the goal at step 326): sim and robot share the drive train,
   // so every counter matches exactly (docs/nxt.md "What same outcome means").
   test('nxt emulate + nxt run play the Maze III solution with the outcome of evobot run', async () => {
-    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER']);
+    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '50', '--name', 'MAZER', '--ideal']);
     let exitCode;
     try {
       await playMazeIII(info);
@@ -256,6 +287,11 @@ withPty('the evobot nxt CLI', () => {
   test('usage errors exit 2 with a clear message', async () => {
     expect(await evobot(['nxt'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/a subcommand is needed/) });
     expect(await evobot(['nxt', 'help'])).toMatchObject({ code: 0, stdout: expect.stringMatching(/^usage: evobot nxt/) });
+    // Issue 9 point 13: a subcommand's --help is that subcommand's usage only.
+    const emulateHelp = await evobot(['nxt', 'emulate', '--help']);
+    expect(emulateHelp).toMatchObject({ code: 0, stdout: expect.stringMatching(/^usage: evobot nxt emulate \[options\]\n/) });
+    expect(emulateHelp.stdout).toMatch(/--ideal/);
+    expect(emulateHelp.stdout).not.toMatch(/evobot nxt (list|info|run|drive)/);
     expect(await evobot(['nxt', 'run', '--port', '/dev/null', '--program', 'missing.txt']))
       .toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file 'missing.txt': no such file/) });
     expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });

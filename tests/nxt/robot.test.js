@@ -57,13 +57,13 @@ describe('Table 3.1 commands', () => {
     rig = await createRig({ speed: 5 });
     const { robot, world } = rig;
     const run = robot.forwardUntilBump();
-    await new Promise((r) => setTimeout(r, 150));
+    await rig.clock.sleep(150);
     await robot.stop();
     await expect(run).resolves.toEqual({ interrupted: true });
     const x = world.pose.x;
     expect(x).toBeGreaterThan(50);
     expect(x).toBeLessThan(150);
-    await new Promise((r) => setTimeout(r, 50));
+    await rig.clock.sleep(50);
     expect(world.pose.x).toBeCloseTo(x, 0); // coasting, not driving
     expect(robot.getErrors()).toBeNull();
     expect(NXTLOGO.map((c) => c.name)).toEqual(['connect', 'forward', 'forward-until-bump', 'backward', 'turn-left',
@@ -91,7 +91,7 @@ describe('Table 3.1 commands', () => {
     const seen = [];
     rig.robot.on('sensors', (s) => seen.push(s));
     rig.robot.startMonitoring(20);
-    for (let i = 0; i < 200 && seen.length < 2; i++) await new Promise((r) => setTimeout(r, 10));
+    for (let i = 0; i < 200 && seen.length < 2; i++) await rig.clock.sleep(10);
     rig.robot.stopMonitoring();
     expect(seen[0]).toMatchObject({ bumped: false, distanceCm: rig.world.sense().distanceCm, goalReached: false });
     expect(seen[0].tacho).toEqual({ left: 143, right: 143 });
@@ -116,17 +116,18 @@ describe('tethered runs', () => {
     expect(out).toMatchObject({ goalReached: true, steps: sim.steps, moves: sim.moves });
   });
 
-  test('with motor overshoot the robot coasts past each goal, but the next move absorbs it (cumulative goals)', async () => {
-    rig = await createRig({ firmware: { overshootDeg: 60 } });
+  test('realistic brick: the wheels run on past each move, yet the robot lands on its targets (learnt run-on, slow corrections)', async () => {
+    rig = await createRig({ realistic: true });
     const { robot, world } = rig;
     await robot.forward();
-    await new Promise((r) => setTimeout(r, 30));
-    const afterOne = world.pose.x - 50;
-    expect(afterOne).toBeGreaterThan(5.5);
-    await robot.forward();
-    await robot.forward();
-    await new Promise((r) => setTimeout(r, 30));
-    expect(world.pose.x - 50 - 15).toBeLessThan(afterOne - 5 + 0.3);
+    expect(Math.abs(world.pose.x - 50 - 4.99)).toBeLessThan(0.3);
+    for (let i = 0; i < 5; i++) await robot.forward();
+    expect(Math.abs(world.pose.x - 50 - 6 * 4.99)).toBeLessThan(0.3);
+    await robot.turnLeft(90);
+    expect(angleDiff(world.pose.heading, 90)).toBeLessThan(2);
+    await robot.turnLeft(90);
+    await robot.turnLeft(90);
+    expect(angleDiff(world.pose.heading, 270)).toBeLessThan(2);
   });
 
   test('a disconnect mid-run rejects the run with a clear error, reports it, and does not hang', async () => {
@@ -135,7 +136,7 @@ describe('tethered runs', () => {
     const events = [];
     robot.on('disconnected', (e) => events.push(e.reason));
     const run = robot.run(lang.parse('forward right'), { steps: 300 });
-    setTimeout(() => transport.close(), 200);
+    rig.clock.setTimeout(() => transport.close(), 200);
     await expect(run).rejects.toMatchObject({ code: 'CLOSED', userFacing: true });
     expect(events).toEqual(['closed']);
     await robot.terminate(); // nothing left to stop: must return at once

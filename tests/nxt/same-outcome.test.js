@@ -34,12 +34,13 @@ const counters = ({ goalReached, steps, moves, turns, obstaclesDetected, bumps, 
   ({ goalReached, steps, moves, turns, obstaclesDetected, bumps, maze: fitness.maze });
 const angleDiff = (a, b) => Math.abs(((a - b + 540) % 360) - 180);
 
-// The mazes run side by side (each its own emulated brick): the outcome cannot depend on timing.
-test.concurrent.each(['maze1', 'maze2', 'maze3'])('in %s every program ends as `evobot run` ends', async (arena) => {
+// Brick time is virtual (tests/nxt/support/twin-rig.js): the runs take only the CPU they need.
+// The ideal twin (zero latency, ideal motors): the same counters and the same end pose, exactly.
+test.each(['maze1', 'maze2', 'maze3'])('ideal twin: in %s every program ends as `evobot run` ends', async (arena) => {
   const seen = [];
   const world = createWorld(getArena(arena), makeProfile()); // built once, reset for each program
   for (const [name, program] of programs) {
-    const rig = await createRig({ arena, world, speed: 50, replyTimeoutMs: 10000 });
+    const rig = await createRig({ arena, world, replyTimeoutMs: 10000, robot: { pollMs: 20 } });
     try {
       const sim = runEpisode({ program, arena, profile: rig.profile, steps: STEPS });
       const out = await rig.robot.run(program, { steps: STEPS });
@@ -56,4 +57,4 @@ test.concurrent.each(['maze1', 'maze2', 'maze3'])('in %s every program ends as `
   expect(seen.some((r) => r.goalReached)).toBe(true);
   expect(seen.some((r) => r.bumps > 0)).toBe(true);
   expect(seen.some((r) => r.obstaclesDetected > 0)).toBe(true);
-}, 240000);
+}, 600000);

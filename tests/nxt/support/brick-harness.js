@@ -3,9 +3,13 @@
 const { createFirmware } = require('../../../nxt-bridge/emulator/firmware');
 const { encodeRequest, decodeReply } = require('../../../nxt-bridge/codec');
 
+// A program the VM runs until it is stopped (NXC's idle loop, compiled by nbc).
+const PROGRAM = require('fs').readFileSync(require('path').join(__dirname, '../fixtures/idle.rxe'));
+
 function createHarness(options = {}) {
   const replies = [];
-  const fw = createFirmware({ ...options, onReply: (r) => replies.push(r) });
+  // Ideal motors unless a test asks for the realistic ones: exact counts to assert on.
+  const fw = createFirmware({ idealMotors: true, ...options, onReply: (r) => replies.push(r) });
   return {
     fw,
     replies,
@@ -24,4 +28,4 @@ function createHarness(options = {}) {
   };
 }
 
-module.exports = { createHarness };
+module.exports = { createHarness, PROGRAM };

@@ -1,0 +1,116 @@
+'use strict';
+// The physical NXT motors behind the Output module: each ms, the PWM the firmware hands over
+// (ActualSpeed, −100..100) becomes shaft degrees, which the encoder reports as whole counts.
+//
+// Realistic (the default): the shaft speed follows the PWM with a first-order lag (the motor and
+// the robot's inertia), a dead band at small PWM (friction: below it a stopped motor stays
+// stopped), and a faster stop when the off-phase is shorted (BRAKE). So a coasting wheel, whose
+// PWM the firmware ramps down by 1 per ms, runs on: at power 75 it overshoots a limit by some
+// tens of degrees, as real NXT motors do (docs/nxt.md, "Realistic defaults", gives the figures).
+//
+// Ideal (`ideal: true`, the fast tests' twin): the shaft turns at exactly the speed the firmware
+// aims at (TargetSpeed degrees per 100 ms: a perfect regulator), a synchronised pair keeps its
+// BlockTachoCount ratio exactly, a limited move stops exactly on its goal, and a wheel stops the
+// ms its motor goes idle. Only the physics is ideal; the firmware's state machine is the same.
+
+const DEFAULTS = Object.freeze({
+  degPerMsAtFullPwm: 0.9, // ≈ 150 rpm unloaded at PWM 100 on a 7.2–8 V battery
+  lagMs: 20, // time constant of the shaft speed following the PWM (motor + robot inertia)
+  brakeLagMs: 6, // with the off-phase shorted the motor stops much faster
+  deadBandPwm: 6, // below this PWM a stopped motor does not start (static friction)
+});
+
+function createMotorModel(options = {}) {
+  const { ideal = false } = options;
+  const p = { ...DEFAULTS, ...options };
+  const motors = Array.from({ length: 3 }, () => ({ angle: 0, counted: 0, speed: 0, brake: false }));
+
+  // Whole encoder counts since the last ms: like a quadrature encoder, the count moves on when the
+  // shaft has turned a whole degree past it, either way (so a goal is reached exactly on it).
+  function counts() {
+    return motors.map((m) => {
+      const before = m.counted;
+      while (m.angle >= m.counted + 1) m.counted += 1;
+      while (m.angle <= m.counted - 1) m.counted -= 1;
+      return m.counted - before;
+    });
+  }
+
+  function realisticStep(drives) {
+    drives.forEach(({ pwm }, n) => {
+      const m = motors[n];
+      const driven = Math.abs(pwm) >= p.deadBandPwm || m.speed !== 0;
+      const target = driven ? pwm * (p.degPerMsAtFullPwm / 100) : 0;
+      const lag = m.brake && Math.abs(target) < Math.abs(m.speed) ? p.brakeLagMs : p.lagMs;
+      m.speed += (target - m.speed) / lag;
+      // Friction stops a slow, undriven shaft.
+      if (Math.abs(pwm) < p.deadBandPwm && Math.abs(m.speed) < 0.01) m.speed = 0;
+      m.angle += m.speed;
+    });
+    return counts();
+  }
+
+  // Turns an ideal motor by `degrees`, but not past its goal when the goal lies ahead (the encoder
+  // counts whole degrees, so the goal is a whole angle); true when it is on its goal.
+  function turnIdeal(n, degrees, d) {
+    const m = motors[n];
+    let next = m.angle + degrees;
+    if (d.limited) {
+      const stop = m.counted + (d.goal - d.count);
+      const ahead = degrees > 0 ? stop >= m.angle : stop <= m.angle;
+      if (ahead && (degrees > 0 ? next >= stop : next <= stop)) next = stop;
+    }
+    m.speed = next - m.angle;
+    m.angle = next;
+    return d.limited && next === m.counted + (d.goal - d.count);
+  }
+
+  function idealStep(drives) {
+    const done = new Set();
+    drives.forEach((d, n) => {
+      if (!d.pair || done.has(n) || d.pair[0] !== n) return;
+      const [oneN, twoN] = d.pair;
+      const one = drives[oneN];
+      const turn = Math.max(-100, Math.min(100, one.turn));
+      const slowFactor = 1 - Math.abs(turn) / 50;
+      // Positive turn slows MotorOne and the limit is tested on the faster motor.
+      const [leaderN, followerN, ratio] = turn > 0 ? [twoN, oneN, slowFactor] : [oneN, twoN, turn < 0 ? slowFactor : 1];
+      const leader = drives[leaderN];
+      const arrived = turnIdeal(leaderN, leader.speed / 100, leader);
+      // The follower holds BlockTachoCount(follower) = ratio × BlockTachoCount(leader) (in exact
+      // degrees: the counts plus what the encoders have not counted yet), catching up at a bounded
+      // speed (the pair's two telegrams arrive 1 ms apart).
+      const exactBlock = (k) => drives[k].block + (motors[k].angle - motors[k].counted);
+      const follower = motors[followerN];
+      const reach = 2 * Math.abs(leader.speed / 100);
+      const wanted = ratio * exactBlock(leaderN) - exactBlock(followerN);
+      // The move ends this ms: an ideal regulator has no error left.
+      follower.angle += arrived ? wanted : Math.max(-reach, Math.min(reach, wanted));
+      done.add(oneN).add(twoN);
+    });
+    drives.forEach((d, n) => {
+      if (done.has(n)) return;
+      if (d.moving && d.speed !== 0) {
+        turnIdeal(n, d.speed / 100, d);
+      } else {
+        // An ideal wheel comes to rest on its count, so every move starts from a whole degree.
+        motors[n].speed = 0;
+        motors[n].angle = motors[n].counted;
+      }
+    });
+    return counts();
+  }
+
+  return {
+    /**
+     * One ms. drives[n]: {pwm} and, for the ideal motor, the firmware's intent {moving, speed,
+     * limited, goal, count, block, turn, pair}. Returns the encoder counts of this ms per motor.
+     */
+    step: (drives) => (ideal ? idealStep(drives) : realisticStep(drives)),
+    setBrake(n, on) { motors[n].brake = on; },
+    angleOf: (n) => motors[n].angle,
+    still: () => motors.every((m) => m.speed === 0),
+  };
+}
+
+module.exports = { createMotorModel, MOTOR_DEFAULTS: DEFAULTS };
