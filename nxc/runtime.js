@@ -169,8 +169,14 @@ void idle_if_no_action(long mark) {
 
 // A synchronised move of both wheels by limit degrees (turn: the sync turn ratio, 0 straight,
 // 100 or -100 on the spot), started in one millisecond; the bumper ends it when watch_bumper is set.
+// The goal is reset first, a ms before (UF_UPDATE_RESET_COUNT): the firmware's tacho goal is
+// cumulative and survives a coast, so after a move the bumper ended the next one would run on to
+// the old goal; and a reset in the move's own pass would, on the second motor of a synchronised
+// pair, wipe the goal just given to the first.
 void sync_move(long power, long limit, long turn, long watch_bumper) {
   if (limit <= 0) return;
+  SetOutput(MOTORS, UpdateFlags, UF_UPDATE_RESET_COUNT);
+  Wait(1);
   SetOutput(MOTORS, Power, power, OutputMode, OUT_MODE_MOTORON + OUT_MODE_BRAKE + OUT_MODE_REGULATED,
     RegMode, OUT_REGMODE_SYNC, TurnRatio, turn, RunState, OUT_RUNSTATE_RUNNING, TachoLimit, limit,
     UpdateFlags, UF_UPDATE_MODE + UF_UPDATE_SPEED + UF_UPDATE_TACHO_LIMIT + UF_UPDATE_RESET_BLOCK_COUNT);

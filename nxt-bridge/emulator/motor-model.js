@@ -23,7 +23,7 @@ const DEFAULTS = Object.freeze({
 function createMotorModel(options = {}) {
   const { ideal = false } = options;
   const p = { ...DEFAULTS, ...options };
-  const motors = Array.from({ length: 3 }, () => ({ angle: 0, counted: 0, speed: 0, brake: false }));
+  const motors = Array.from({ length: 3 }, () => ({ angle: 0, counted: 0, speed: 0, brake: false, blockAngle: 0 }));
 
   // Whole encoder counts since the last ms: like a quadrature encoder, the count moves on when the
   // shaft has turned a whole degree past it, either way (so a goal is reached exactly on it).
@@ -78,9 +78,9 @@ function createMotorModel(options = {}) {
       const leader = drives[leaderN];
       const arrived = turnIdeal(leaderN, leader.speed / 100, leader);
       // The follower holds BlockTachoCount(follower) = ratio × BlockTachoCount(leader) (in exact
-      // degrees: the counts plus what the encoders have not counted yet), catching up at a bounded
-      // speed (the pair's two telegrams arrive 1 ms apart).
-      const exactBlock = (k) => drives[k].block + (motors[k].angle - motors[k].counted);
+      // degrees turned since the block counters were reset), catching up at a bounded speed (the
+      // pair's two telegrams arrive 1 ms apart).
+      const exactBlock = (k) => motors[k].angle - motors[k].blockAngle;
       const follower = motors[followerN];
       const reach = 2 * Math.abs(leader.speed / 100);
       const wanted = ratio * exactBlock(leaderN) - exactBlock(followerN);
@@ -94,8 +94,9 @@ function createMotorModel(options = {}) {
         turnIdeal(n, d.speed / 100, d);
       } else {
         // An ideal wheel comes to rest on its count, so every move starts from a whole degree.
-        motors[n].speed = 0;
-        motors[n].angle = motors[n].counted;
+        const m = motors[n];
+        m.angle = m.counted;
+        m.speed = 0;
       }
     });
     return counts();
@@ -109,6 +110,10 @@ function createMotorModel(options = {}) {
     step: (drives) => (ideal ? idealStep(drives) : realisticStep(drives)),
     setBrake(n, on) { motors[n].brake = on; },
     angleOf: (n) => motors[n].angle,
+    /** The encoder's whole-degree count (what the firmware's counters add up). */
+    countOf: (n) => motors[n].counted,
+    /** BlockTachoCount was reset: the ideal sync follower measures from this angle. */
+    markBlock(n) { motors[n].blockAngle = motors[n].angle; },
     still: () => motors.every((m) => m.speed === 0),
   };
 }

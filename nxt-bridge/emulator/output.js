@@ -150,7 +150,10 @@ function createOutput(options = {}) {
     const o = outputs[n];
     if (o.Flags & Flag.UPDATE_RESET_ROTATION_COUNT) motors[n].rotation = 0;
     if (o.Flags & Flag.UPDATE_RESET_COUNT) resetTachoLimit(n);
-    if (o.Flags & Flag.UPDATE_RESET_BLOCK_COUNT) motors[n].block = 0;
+    if (o.Flags & Flag.UPDATE_RESET_BLOCK_COUNT) {
+      motors[n].block = 0;
+      model.markBlock(n);
+    }
     if ((o.Flags & Flag.UPDATE_SPEED) && (o.Mode & Mode.MOTORON)) setSpeed(n, o.RunState, o.Speed, o.SyncTurnParameter);
     if (o.Flags & Flag.UPDATE_TACHO_LIMIT) setTachoLimit(n, o.TachoLimit);
     if (o.Flags & Flag.UPDATE_MODE) {
@@ -508,8 +511,10 @@ function createOutput(options = {}) {
     isRunning: (n) => motors[n].runState !== Run.IDLE,
     /** ActualSpeed (the PWM) as a fraction of full. */
     speedOf: (n) => outputs[n].ActualSpeed / 100,
-    /** The motor's continuous shaft angle in degrees (what the digital twin turns into motion). */
+    /** The motor's continuous shaft angle in degrees (the digital twin sees motion by it). */
     positionOf: (n) => model.angleOf(n),
+    /** The motor's encoder count in whole degrees (the digital twin moves the body by it). */
+    countOf: (n) => model.countOf(n),
     /** The controller's internal goal (MotorTachoCountToRun), for tests of the goal semantics. */
     goalOf: (n) => motors[n].goal,
   };

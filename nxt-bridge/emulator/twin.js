@@ -35,6 +35,7 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
   let segment = null; // the running motion: encoder counts and world motion state at its start
   let pushing = false; // driving forwards, a wall stops the body: the bumper is pressed against it
   let wasRunning = false;
+  let lastCount = null; // the encoder counts after the previous tick
 
   function afterTick(outputs) {
     const running = outputs.isRunning(left) || outputs.isRunning(right);
@@ -42,17 +43,22 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     wasRunning = running;
     const l = outputs.positionOf(left);
     const r = outputs.positionOf(right);
-    if (lastLeft === null) [lastLeft, lastRight] = [l, r];
+    // The body moves by the encoders' whole-degree counts (a wheel that settles back onto its count
+    // does not pull the robot off a wall it pressed); motion is seen on the shaft angles.
+    const counts = outputs.countOf ? { left: outputs.countOf(left), right: outputs.countOf(right) } : { left: Math.round(l), right: Math.round(r) };
+    if (lastLeft === null) [lastLeft, lastRight, lastCount] = [l, r, counts];
+    const before = lastCount;
+    lastCount = counts;
     if (l === lastLeft && r === lastRight) {
       segment = null;
       pushing = false;
       return;
     }
-    if (!segment) segment = { left: Math.round(lastLeft), right: Math.round(lastRight), start: world.saveMotion() };
+    if (!segment) segment = { left: before.left, right: before.right, start: world.saveMotion() };
     lastLeft = l;
     lastRight = r;
-    const dL = Math.round(l) - segment.left;
-    const dR = Math.round(r) - segment.right;
+    const dL = counts.left - segment.left;
+    const dR = counts.right - segment.right;
     const straight = (dL + dR) / 2;
     const spin = (dR - dL) / 2; // right wheel forwards turns the body left (positive)
     world.restoreMotion(segment.start);

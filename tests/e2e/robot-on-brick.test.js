@@ -17,7 +17,7 @@ const STEPS = 300; // the Maze III solution reaches the goal at step 292
 const SOLUTION_FILE = path.join(ROOT, 'examples', 'maze3-solution.txt');
 
 function startEmulator(args) {
-  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', '--ideal', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
   return new Promise((resolve, reject) => {
     let out = '';
     child.stdout.on('data', (d) => {

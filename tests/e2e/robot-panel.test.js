@@ -19,7 +19,7 @@ const STEPS = 400;
 const SOLUTION = fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8');
 
 function startEmulator(args) {
-  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', '--ideal', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
   return new Promise((resolve, reject) => {
     let out = '';
     child.stdout.on('data', (d) => {

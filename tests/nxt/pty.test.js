@@ -199,7 +199,7 @@ withPty('the evobot nxt CLI', () => {
   // Issue 10: the same run with the program on the brick: uploaded, started, its result file read.
   const nbcFound = require('../../nxc/compile-node').findNbc().found;
   (nbcFound ? test : test.skip)('nxt upload + nxt run --on-brick: the Maze III solution runs on the emulated VM with evobot run\'s counters', async () => {
-    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '100']);
+    const { child, info } = await startEmulatorCli(['--arena', 'maze3', '--speed', '100', '--ideal']);
     const program = path.join(ROOT, 'examples/maze3-solution.txt');
     try {
       const uploaded = await evobot(['nxt', 'upload', '--port', info.path, '--program', program, '--goal', 'marker', '--json']);

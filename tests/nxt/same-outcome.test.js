@@ -14,7 +14,8 @@ const { getArena } = require('../../sim/arenas');
 const { makeProfile } = require('../../sim/profile');
 
 const EXAMPLES = path.join(__dirname, '../../examples');
-const STEPS = 300;
+// Maze III's solution reaches its goal at step 326: that maze gets a 400-step budget.
+const stepsIn = (arena) => (arena === 'maze3' ? 400 : 300);
 // Random programs that move, turn, bump and look (seeded, so the same programs every run). The
 // seeds were picked before the Table 3.1 words existed: drawing without them keeps those programs
 // (tests/nxt/table-3-1.test.js runs programs that use them).
@@ -42,8 +43,8 @@ test.each(['maze1', 'maze2', 'maze3'])('ideal twin: in %s every program ends as 
   for (const [name, program] of programs) {
     const rig = await createRig({ arena, world, replyTimeoutMs: 10000, robot: { pollMs: 20 } });
     try {
-      const sim = runEpisode({ program, arena, profile: rig.profile, steps: STEPS });
-      const out = await rig.robot.run(program, { steps: STEPS });
+      const sim = runEpisode({ program, arena, profile: rig.profile, steps: stepsIn(arena) });
+      const out = await rig.robot.run(program, { steps: stepsIn(arena) });
       expect([name, counters(out)]).toEqual([name, counters(sim)]);
       const [x, y, heading] = sim.path[sim.path.length - 1];
       const { pose } = rig.world;

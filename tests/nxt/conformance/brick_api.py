@@ -3,7 +3,7 @@
 Run by tests/nxt/nxt-python.test.js with the path of `evobot nxt emulate`'s pty. Each check prints
 one line `ok <name>` or `FAIL <name>: <why>`; the exit status is the number of failures.
 """
-import struct
+import os
 import sys
 import time
 import traceback
@@ -14,7 +14,7 @@ import nxt.motor
 import nxt.sensor
 import nxt.sensor.generic
 
-PROGRAM = b"MindstormsNXT\0\x00\x05" + bytes(22)
+PROGRAM = open(os.path.join(os.path.dirname(__file__), "..", "fixtures", "idle.rxe"), "rb").read()  # runs until stopped
 OUTPUT_MODULE = 0x00020001
 failures = 0
 

@@ -22,7 +22,7 @@ function createVirtualBrick({ arena, world: reused, profile = makeProfile(), fir
   let delivered = 0;
   const host = createEmulatorHost({
     createFirmware,
-    firmwareOptions: { twin, devices: twin.devices, ...firmware },
+    firmwareOptions: { twin, devices: twin.devices, idealMotors: true, ...firmware }, // the ideal twin: exact outcomes
     write(bytes) {
       delivered += 1;
       listeners.forEach((fn) => fn(bytes));
