@@ -129,9 +129,11 @@ describeInBrowser('the robot panel', () => {
     expect(ghost.simPoses).toBe(expected.steps + 1);
     expect(ghost.poses).toBeGreaterThan(expected.moves / 2);
     expect(ghost.drawn).toBeGreaterThan(500);
-    // Odometry (RotationCount dead reckoning) ends within 0.5 cm of the simulated end pose.
+    // Odometry (RotationCount dead reckoning) ends within 2 cm of the simulated end pose, as in
+    // tests/nxt/pty.test.js: at the run's two bumps the wheels slip against the wall until the robot
+    // has seen the bumper and they have stopped, and odometry counts that slip.
     const [x, y] = expected.path[expected.path.length - 1];
-    expect(Math.hypot(ghost.last.x - x, ghost.last.y - y)).toBeLessThan(0.5);
+    expect(Math.hypot(ghost.last.x - x, ghost.last.y - y)).toBeLessThan(2);
     if (process.env.UPDATE_SCREENSHOTS === '1') await page.screenshot({ path: path.join(ROOT, 'docs', 'screenshots', 'robot-maze3-played.png') });
     else await screenshot(page, 'robot-maze3-played');
   }, 180000);
