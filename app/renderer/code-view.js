@@ -36,6 +36,8 @@ function parseErrorText(err, t) {
 function createCodeView({ textarea, status, t, onProgram }) {
   let timer = null;
   let shownText = '';
+  // The canonical text of the program last typed, while the blocks show just that program.
+  let typedProgram = null;
   // The status as a function of the UI's words, so a language switch rewords it.
   let statusWords = () => '';
 
@@ -60,6 +62,7 @@ function createCodeView({ textarea, status, t, onProgram }) {
       return;
     }
     shownText = text;
+    typedProgram = print(ast);
     showStatus(() => t('textOk'), false);
     onProgram(ast);
   }
@@ -80,9 +83,10 @@ function createCodeView({ textarea, status, t, onProgram }) {
     showAst(ast) {
       if (timer) return;
       const text = print(ast);
-      // The blocks re-reporting the program just typed (Blockly's own change events after a
-      // load) leave "the blocks and the text agree" standing.
-      if (text === shownText && textarea.value === text) return;
+      // The blocks re-reporting the program just typed (Blockly's own change events after the
+      // load) leave the child's text and "the blocks and the text agree" standing.
+      if (text === typedProgram) return;
+      typedProgram = null;
       shownText = text;
       if (textarea.value !== text) textarea.value = text;
       showStatus(() => '', false);
