@@ -29,7 +29,7 @@ describeInBrowser('the renderer under its content security policy', () => {
     const response = await page.goto(host.url);
     expect(response.headers()['content-security-policy']).toBe(CSP);
     await page.waitForFunction(() => window.evobotStudio && window.evobotStudio.session.state.fileName !== undefined);
-    await page.getByRole('button', { name: 'Connect', exact: true }).click();
+    await page.getByRole('button', { name: 'Connect a robot', exact: true }).click();
     await page.getByRole('button', { name: 'Run', exact: true }).click();
     await page.getByRole('button', { name: 'Evolve', exact: true }).click();
     await page.waitForSelector('#evolve-panel:not([hidden])');
