@@ -4,30 +4,20 @@
 // counters `evobot run` computes, beside the simulator's.
 const fs = require('fs');
 const path = require('path');
-const { spawn, execFileSync } = require('child_process');
+const { execFileSync } = require('child_process');
 const {
   describeInBrowser, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, ROOT,
 } = require('./support/browser');
+const { startEmulatorCli } = require('../nxt/support/emulator-cli');
 const { findNbc } = require('../../nxc/compile-node');
 
 jest.setTimeout(120000);
 
 const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
-const STEPS = 300; // the Maze III solution reaches the goal at step 292
+const STEPS = 300; // the brick's outcome is compared with evobot run's at the same budget
 const SOLUTION_FILE = path.join(ROOT, 'examples', 'maze3-solution.txt');
 
-function startEmulator(args) {
-  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', '--ideal', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    child.stdout.on('data', (d) => {
-      out += d;
-      if (out.includes('\n')) resolve({ child, info: JSON.parse(out.split('\n')[0]) });
-    });
-    child.stderr.on('data', (d) => { out += d; });
-    child.on('exit', (code) => reject(new Error(`nxt emulate exited (${code}):\n${out}`)));
-  });
-}
+const startEmulator = (args) => startEmulatorCli(['--ideal', ...args]);
 
 const evobot = (...args) => execFileSync(process.execPath, [EVOBOT, ...args], { encoding: 'utf8' });
 

@@ -5,10 +5,11 @@
 // shows a clear message and leaves the panel usable.
 const fs = require('fs');
 const path = require('path');
-const { spawn, execFileSync } = require('child_process');
+const { execFileSync } = require('child_process');
 const {
   describeInBrowser, startWebHost, stopChild, launchBrowser, tempProjectsDir, openApp, screenshot, ROOT,
 } = require('./support/browser');
+const { startEmulatorCli } = require('../nxt/support/emulator-cli');
 
 jest.setTimeout(90000);
 
@@ -18,18 +19,7 @@ const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
 const STEPS = 400;
 const SOLUTION = fs.readFileSync(path.join(ROOT, 'examples', 'maze3-solution.txt'), 'utf8');
 
-function startEmulator(args) {
-  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', '--ideal', ...args], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    child.stdout.on('data', (d) => {
-      out += d;
-      if (out.includes('\n')) resolve({ child, info: JSON.parse(out.split('\n')[0]) });
-    });
-    child.stderr.on('data', (d) => { out += d; });
-    child.on('exit', (code) => reject(new Error(`nxt emulate exited (${code}):\n${out}`)));
-  });
-}
+const startEmulator = (args) => startEmulatorCli(['--ideal', ...args]);
 
 function evobotRun(arena, programText, steps) {
   const file = path.join(projectsDir, 'program.txt');

@@ -3,6 +3,7 @@
 // and the CLI end to end: `evobot nxt emulate` + `evobot nxt run` against `evobot run`.
 const { spawn } = require('child_process');
 const { haveSocat: socatInstalled } = require('./support/socat');
+const { startEmulatorCli } = require('./support/emulator-cli');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -158,18 +159,6 @@ function evobot(args, { input } = {}) {
     child.stderr.on('data', (d) => { stderr += d; });
     child.on('close', (code) => resolve({ code, stdout, stderr }));
     child.stdin.end(input || '');
-  });
-}
-
-function startEmulatorCli(args) {
-  const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--json', ...args], { cwd: ROOT, env: process.env });
-  return new Promise((resolve, reject) => {
-    let out = '';
-    child.stdout.on('data', (d) => {
-      out += d;
-      if (out.includes('\n')) resolve({ child, info: JSON.parse(out.split('\n')[0]) });
-    });
-    child.on('exit', (code) => reject(new Error(`nxt emulate exited with ${code}`)));
   });
 }
 
