@@ -11,9 +11,26 @@ const { createTopCollector } = require('./top');
 
 // Lets queued events (a Ctrl-C, a worker's 'cancel' message) in between generations: an
 // in-thread evaluation resolves at once, so without this the search would never let them run.
-const yieldToEventLoop = typeof setImmediate === 'function'
-  ? () => new Promise((resolve) => setImmediate(resolve))
-  : () => new Promise((resolve) => setTimeout(resolve, 0));
+// Browsers have no setImmediate, and their setTimeout(0) waits at least 4 ms once timers nest
+// (each generation's yield is set from the last one's task): 50 generations lost 0.4 s, more
+// than a small job's whole search. A message on a MessageChannel is queued without that floor.
+function channelYield() {
+  const channel = new MessageChannel();
+  const waiting = [];
+  channel.port1.onmessage = () => waiting.shift()();
+  return () => new Promise((resolve) => {
+    waiting.push(resolve);
+    channel.port2.postMessage(null);
+  });
+}
+
+function makeYield() {
+  if (typeof setImmediate === 'function') return () => new Promise((resolve) => setImmediate(resolve));
+  if (typeof MessageChannel === 'function') return channelYield();
+  return () => new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+const yieldToEventLoop = makeYield();
 
 const byFitness = (a, b) => (a.fitness === null ? (b.fitness === null ? 0 : 1) : b.fitness === null ? -1 : b.fitness - a.fitness);
 

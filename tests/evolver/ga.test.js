@@ -75,6 +75,34 @@ describe('runSearch', () => {
     expect(result.history.length).toBeLessThan(100);
   });
 
+  test('without setImmediate (a browser, a Web Worker) it yields through a MessageChannel, not setTimeout (4 ms a yield once timers nest)', async () => {
+    const realImmediate = global.setImmediate;
+    const RealChannel = global.MessageChannel;
+    let posted = 0;
+    // A stand-in channel that delivers each message on a later turn, as a browser's does.
+    global.MessageChannel = class {
+      constructor() {
+        this.port1 = { onmessage: null };
+        this.port2 = { postMessage: () => { posted += 1; realImmediate(() => this.port1.onmessage({ data: null })); } };
+      }
+    };
+    global.setImmediate = undefined;
+    const timeouts = jest.spyOn(global, 'setTimeout');
+    try {
+      let browserSearch;
+      jest.isolateModules(() => { browserSearch = require('../../evolver/ga').runSearch; });
+      const s = resolveSettings({ runs: 2, generations: 4, population: 10, seed: 1 });
+      const result = await browserSearch(INT, s, { evaluate: closeness });
+      expect(result.history).toHaveLength(10);
+      expect(posted).toBe(10); // one yield per generation
+      expect(timeouts).not.toHaveBeenCalled();
+    } finally {
+      timeouts.mockRestore();
+      global.setImmediate = realImmediate;
+      global.MessageChannel = RealChannel;
+    }
+  });
+
   test('a fitness function returning NaN is a clear error, not a NaN fitness', async () => {
     const s = resolveSettings({ runs: 1, generations: 1, population: 4 });
     await expect(runSearch(INT, s, { evaluate: async (jobs) => jobs.map(() => ({ fitness: NaN })) }))

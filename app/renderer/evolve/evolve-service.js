@@ -12,6 +12,7 @@ const { getArena } = require('../../../sim/arenas');
 const { makeProfile } = require('../../../sim/profile');
 const { runRobots } = require('../../../sim/arena-robots');
 const { evolve, explore, createPool } = require('../../../evolver');
+const { yieldToEventLoop } = require('../../../evolver/ga'); // lets the worker read its `stop` message between generations (evaluation is synchronous)
 const { teamStarts } = require('../../../evolver/fitness');
 const { teamEpisode } = require('../robots/race');
 const { replayRuns } = require('./settings');
@@ -61,8 +62,6 @@ function galleryEntries(entries, replay, foundAt) {
   });
 }
 
-/** Lets the worker read its `stop` message between generations (evaluation is synchronous). */
-const yieldToMessages = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 /**
  * Runs one job, posting progress; resolves when it is done or stopped.
@@ -80,7 +79,7 @@ async function runJob(job, { post, signal, spawn }) {
     return {
       ...pool,
       async evaluate(jobs) {
-        await yieldToMessages();
+        await yieldToEventLoop();
         for (const { phenotype } of jobs) if (!foundAt.has(phenotype)) foundAt.set(phenotype, { ...at });
         const results = await pool.evaluate(jobs);
         for (const r of results) if (!r.invalid) scores.push(r.fitness);
