@@ -6,23 +6,30 @@ const { parse, print } = require('../../lang');
 
 const TYPING_PAUSE_MS = 700;
 
+// At the beginner level a child reads colour names, never NetLogo numbers: these phrases are said
+// in the app's own words there (the expert level and the CLI keep lang/error-words.js's).
+const BEGINNER_PHRASES = { argumentColour: 'argumentColourByName' };
+
 /**
  * A parse error in the UI language: its place ("line 3, col 5") and its words, the catalogue's
  * parseError_<code> (lang/error-words.js) with every phrase inside it said the same way.
+ * @param {string} [level] the toolbox level ('beginner' says colours by name only)
  */
-function parseErrorText(err, t) {
+function parseErrorText(err, t, level = 'expert') {
   const where = err.line ? t('parseAt', { line: err.line, col: err.col }) : '';
   if (!err.code) return `${where}${err.detail || err.message}`;
-  const say = ({ code, vars }) => t(`parseError_${code}`, Object.fromEntries(Object.entries(vars)
+  const key = (code) => (level === 'beginner' && BEGINNER_PHRASES[code]) || `parseError_${code}`;
+  const say = ({ code, vars }) => t(key(code), Object.fromEntries(Object.entries(vars)
     .map(([name, value]) => [name, typeof value === 'object' ? say(value) : value])));
   return `${where}${say({ code: err.code, vars: err.vars })}`;
 }
 
 /**
- * @param {{textarea: HTMLTextAreaElement, status: HTMLElement, t: Function,
- *          onProgram: (ast) => void}} options  onProgram receives a parsed AST
+ * @param {{textarea: HTMLTextAreaElement, status: HTMLElement, t: Function, level?: () => string,
+ *          onProgram: (ast) => void}} options  onProgram receives a parsed AST; level: the toolbox
+ *          level, whose words the errors use (relabel after it changes)
  */
-function createCodeView({ textarea, status, t, onProgram }) {
+function createCodeView({ textarea, status, t, level = () => 'expert', onProgram }) {
   let timer = null;
   let shownText = '';
   // The canonical text of the program last typed, while the blocks show just that program.
@@ -47,7 +54,7 @@ function createCodeView({ textarea, status, t, onProgram }) {
       ast = parse(text);
     } catch (err) {
       if (!err.userFacing) throw err;
-      showStatus(() => t('textErrorLine', { error: parseErrorText(err, t) }), true);
+      showStatus(() => t('textErrorLine', { error: parseErrorText(err, t, level()) }), true);
       return;
     }
     shownText = text;
@@ -86,7 +93,7 @@ function createCodeView({ textarea, status, t, onProgram }) {
       status.textContent = message;
       status.classList.add('error');
     },
-    /** Rewords the status line after a language switch. */
+    /** Rewords the status line after a language or level switch. */
     relabel() {
       status.textContent = statusWords();
     },

@@ -31,6 +31,7 @@ const { createProjectSession } = require('./project-session');
 const { newProject } = require('./project-format');
 const { createFileActions } = require('./file-actions');
 const { createArenaActions } = require('./arena-actions');
+const { builtInArenaTitle } = require('./arena-titles');
 const { mountEvolvePanel } = require('./evolve/mount');
 const { mountRobotPanel } = require('./robot/mount');
 const { mountLessons } = require('./lessons/mount');
@@ -174,7 +175,7 @@ function startApp() {
     },
     onReplay: renderArena,
     // A program's own error (too deep a call) is said in the child's language, like a text error.
-    onError: (err) => showRunError(err.code ? parseErrorText(err, t) : err.message),
+    onError: (err) => showRunError(err.code ? parseErrorText(err, t, editor.settings.level) : err.message),
   });
 
   // Everything that changes the program or the setting makes the shown run stale.
@@ -199,6 +200,7 @@ function startApp() {
     textarea: $('code-text'),
     status: $('code-status'),
     t,
+    level: () => editor.settings.level,
     onProgram: (ast) => {
       editor.loadTypedAst(ast);
       nxcView.show(editor.getAst());
@@ -368,6 +370,7 @@ function startApp() {
   $('level-select').addEventListener('change', () => {
     editor.setLevel($('level-select').value);
     renderArena(runControls.player); // the counters' words follow the level
+    codeView.relabel(); // and a text error's (colour names only at beginner)
     rememberPreferences();
   });
 
@@ -449,6 +452,11 @@ function startApp() {
     program: () => completeProgram({ quiet: true }),
     useRunSettings: ({ arena, steps, seed, team = 1, evolvedFrom }) => {
       doc.project = { ...doc.project, arena: { name: arena, custom: null }, run: { ...doc.project.run, steps, seed }, evolvedFrom };
+      // A document with no file of its own (an example, a blank one) is now evolution's program, and
+      // says so; a saved file (and an open lesson) keeps its name, marked as changed.
+      if (!session.state.fileName && !(lessons && lessons.panel.view)) {
+        doc.project = { ...doc.project, title: t('evolvedTitle', { arena: builtInArenaTitle(getArena(arena), i18n.language) }) };
+      }
       $('steps-input').value = String(steps);
       $('seed-input').value = String(seed);
       arenaActions.showCurrent();
@@ -493,6 +501,7 @@ function startApp() {
     },
   });
   $('language-select').addEventListener('change', () => robot.relabel());
+  $('level-select').addEventListener('change', () => robot.showProfile()); // the calibration's words follow the level
 
   // Lessons and challenges (docs/lessons.md): the Lessons button, the step panel over the blocks, the welcome.
   const challenges = createChallenges({

@@ -4,7 +4,8 @@
 // matches (each channel within an RGB tolerance, chapter 3, or the NetLogo colour number within
 // a threshold, listing 5.8) and its tolerance or threshold, check a reading. Turns: turn 90° or 360° (or drive 50 cm), measure what the robot really did, and the
 // wheel/track values are corrected. Results become the project's profile overrides, which the
-// simulator uses as well.
+// simulator uses as well. At the beginner level the wizard says colours by name, beside a swatch of
+// what the sensor read, never as NetLogo numbers or RGB triples (the expert level keeps the numbers).
 const { makeProfile } = require('../../../sim/profile');
 const { createColourClassifier } = require('../../../sim/colour-sensor');
 const { approximateRgbTenths } = require('../../../lang/approximate-rgb');
@@ -30,7 +31,7 @@ const CALIBRATION_HTML = `
     <fieldset class="rb-cal"><legend data-rb-i18n="rbCalColour"></legend>
       <label class="field"><span data-rb-i18n="rbColour"></span><select id="rb-cal-colour"></select></label>
       <button type="button" id="rb-cal-record" data-rb-i18n="rbCalRecord" disabled></button>
-      <label class="field"><span data-rb-i18n="rbCalMatching"></span><select id="rb-cal-matching">
+      <label class="field" id="rb-cal-matching-field"><span data-rb-i18n="rbCalMatching"></span><select id="rb-cal-matching">
         <option value="rgb" data-rb-i18n="rbCalMatchRgb"></option><option value="netlogo" data-rb-i18n="rbCalMatchNetlogo"></option>
       </select></label>
       <label class="field" id="rb-cal-tolerance-field"><span data-rb-i18n="rbCalTolerance"></span><input id="rb-cal-tolerance" type="number" min="1" max="128" step="1"></label>
@@ -44,24 +45,35 @@ const CALIBRATION_HTML = `
       <label class="field"><span data-rb-i18n="rbCalMeasured"></span><input id="rb-cal-measured" type="number" min="1" step="any"></label>
       <button type="button" id="rb-cal-adjust" data-rb-i18n="rbCalAdjust"></button>
     </fieldset>
-    <p id="rb-cal-message" class="rb-cal-message" role="status"></p>`;
+    <p id="rb-cal-message" class="rb-cal-message" role="status"><span id="rb-cal-swatch" class="rb-cal-swatch" aria-hidden="true" hidden></span><span id="rb-cal-words"></span></p>`;
+
+/** A sensor reading as a CSS colour (the swatch beside the words). */
+const readingColour = ({ r, g, b }) => `rgb(${[r, g, b].map((v) => Math.max(0, Math.min(255, Math.round(v)))).join(', ')})`;
 
 /**
- * @param {{root, host, t, overrides: () => object, saveOverrides: (o: object) => void, connected: () => boolean}} deps
+ * @param {{root, host, t, overrides: () => object, saveOverrides: (o: object) => void, connected: () => boolean,
+ *   level?: () => string}} deps  level: the toolbox level ('beginner': colour names, no numbers); showProfile after it changes
  */
-function createCalibration({ root, host, t, overrides, saveOverrides, connected }) {
+function createCalibration({ root, host, t, overrides, saveOverrides, connected, level = () => 'expert' }) {
   const $ = (id) => root.querySelector(`#${id}`);
   let lastTrial = null; // {kind: 'turn'|'drive', amount}
-  const say = (text) => { $('rb-cal-message').textContent = text; };
+  const beginner = () => level() === 'beginner';
+  const language = () => root.ownerDocument.documentElement.lang; // the app sets <html lang>
+  /** Says a message; `reading` shows its colour as a swatch before the words. */
+  const say = (text, reading = null) => {
+    $('rb-cal-words').textContent = text;
+    const swatch = $('rb-cal-swatch');
+    swatch.hidden = !reading;
+    if (reading) swatch.style.backgroundColor = readingColour(reading);
+  };
 
   function showProfile() {
     const profile = makeProfile(overrides());
     const select = $('rb-cal-colour');
     const chosen = select.value;
-    // In the page's language (the app sets <html lang>); words.js renames them on a switch.
-    const language = root.ownerDocument.documentElement.lang;
+    // In the page's language; words.js renames them on a switch.
     select.replaceChildren(...Object.keys(profile.colourTable).map((name) => {
-      const option = Object.assign(root.ownerDocument.createElement('option'), { value: name, textContent: colourName(name, language) });
+      const option = Object.assign(root.ownerDocument.createElement('option'), { value: name, textContent: colourName(name, language()) });
       option.dataset.rbColour = name;
       return option;
     }));
@@ -69,9 +81,10 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected 
     $('rb-cal-tolerance').value = String(profile.colourToleranceRgb);
     $('rb-cal-threshold').value = String(profile.colourNumberThreshold);
     $('rb-cal-matching').value = profile.colourMatching;
-    // Only the setting of the chosen rule is shown.
+    // Only the setting of the chosen rule is shown; beginners keep the project's rule and see no NetLogo numbers.
+    $('rb-cal-matching-field').hidden = beginner();
     $('rb-cal-tolerance-field').hidden = profile.colourMatching !== 'rgb';
-    $('rb-cal-threshold-field').hidden = profile.colourMatching !== 'netlogo';
+    $('rb-cal-threshold-field').hidden = profile.colourMatching !== 'netlogo' || beginner();
   }
 
   async function reading() {
@@ -83,7 +96,8 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected 
     try {
       const c = await reading();
       saveOverrides(withColour(overrides(), name, c));
-      say(t('rbCalRecorded', { name, r: c.r, g: c.g, b: c.b }));
+      const said = colourName(name, language());
+      say(beginner() ? t('rbCalRecordedBeginner', { name: said }) : t('rbCalRecorded', { name: said, r: c.r, g: c.g, b: c.b }), c);
     } catch (err) {
       say(err.message);
     }
@@ -93,9 +107,11 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected 
     try {
       const c = await reading();
       const profile = makeProfile(overrides());
-      const name = createColourClassifier(profile).classify([c.r, c.g, c.b]);
-      if (profile.colourMatching === 'netlogo') say(t('rbCalSeesNumber', { name, r: c.r, g: c.g, b: c.b, number: approximateRgbTenths(c.r, c.g, c.b) / 10 }));
-      else say(t('rbCalSees', { name, r: c.r, g: c.g, b: c.b }));
+      const seen = createColourClassifier(profile).classify([c.r, c.g, c.b]);
+      const name = seen === 'unknown' ? t('rbCalNoColour') : colourName(seen, language());
+      if (beginner()) say(t('rbCalSeesBeginner', { name }), c);
+      else if (profile.colourMatching === 'netlogo') say(t('rbCalSeesNumber', { name, r: c.r, g: c.g, b: c.b, number: approximateRgbTenths(c.r, c.g, c.b) / 10 }), c);
+      else say(t('rbCalSees', { name, r: c.r, g: c.g, b: c.b }), c);
     } catch (err) {
       say(err.message);
     }

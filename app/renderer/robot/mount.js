@@ -18,7 +18,7 @@ const { createSecondLink } = require('./second-link');
  *   teamRobots: () => ({name, start, program}[]|{problem: string})}} deps  saveProfile: the project's
  *   new robot profile overrides; onPlayed: each finished Play on robot (the lesson checks read it);
  *   teamRobots: the arena's robots and their programs, for the second NXT (second-link.js)
- * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened
+ * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened or the level changed
  */
 function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting, saveProfile, onPlayed, teamRobots }) {
   const doc = container.ownerDocument;
@@ -40,7 +40,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
   const canUseWorkers = typeof Worker === 'function' && location.protocol !== 'file:';
   let connected = false;
   const calibration = createCalibration({
-    root, host, t: words.t, connected: () => connected,
+    root, host, t: words.t, connected: () => connected, level: () => setting().level,
     overrides: () => setting().profile || {},
     saveOverrides: (overrides) => {
       saveProfile(overrides);

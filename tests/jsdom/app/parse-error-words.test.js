@@ -85,3 +85,13 @@ test('in English the text view says what the CLI says', () => {
   const t = createI18n('en').t;
   for (const err of errors) expect(parseErrorText(err, t)).toBe(`line ${err.line}, col ${err.col}: ${err.detail}`);
 });
+
+test.each(['en', 'de', 'fr'])('in %s the beginner level names colours without NetLogo numbers; the expert level keeps them', (language) => {
+  const t = createI18n(language).t;
+  const err = errorOf('if colour-ahead? [ forward ]');
+  const beginner = parseErrorText(err, t, 'beginner').slice(t('parseAt', { line: err.line, col: err.col }).length);
+  expect(beginner).toContain(t('argumentColourByName'));
+  expect(beginner).not.toMatch(/\d|NetLogo/);
+  expect(parseErrorText(err, t, 'expert')).toMatch(/NetLogo.*55/);
+  expect(parseErrorText(err, t)).toBe(parseErrorText(err, t, 'expert')); // the CLI's words unless asked
+});

@@ -251,6 +251,40 @@ describe('calibration wizards', () => {
     expect(field('rb-cal-tolerance-field').hidden).toBe(false);
   });
 
+  test('at the beginner level it says colours by name beside a swatch of the reading, no NetLogo or RGB numbers', async () => {
+    document.body.innerHTML = `<section id="cal">${require('../../../app/renderer/robot/calibration').CALIBRATION_HTML}</section>`;
+    document.documentElement.lang = 'de';
+    const root = document.getElementById('cal');
+    let overrides = { colourMatching: 'netlogo' };
+    let level = 'beginner';
+    const host = { call: async () => ({ colour: { r: 100, g: 190, b: 80, name: 'green' } }) };
+    const words = createRobotWords({ language: 'de' });
+    const cal = createCalibration({ root, host, t: words.t, connected: () => true, level: () => level, overrides: () => overrides, saveOverrides: (o) => { overrides = o; } });
+    words.apply(root);
+    cal.refresh(false);
+    const field = (id) => root.querySelector(`#${id}`);
+    const shown = () => [...root.querySelectorAll('label.field')].filter((l) => !l.hidden).map((l) => l.textContent).join(' ');
+    expect([field('rb-cal-matching-field').hidden, field('rb-cal-threshold-field').hidden]).toEqual([true, true]);
+    expect(shown()).not.toMatch(/NetLogo/);
+    field('rb-cal-check').click();
+    await flush();
+    expect(field('rb-cal-message').textContent).toBe('Der Sensor sieht grün.');
+    expect([field('rb-cal-swatch').hidden, field('rb-cal-swatch').style.backgroundColor]).toEqual([false, 'rgb(100, 190, 80)']);
+    field('rb-cal-colour').value = 'green';
+    field('rb-cal-record').click();
+    await flush();
+    expect(overrides.colourTable).toEqual({ green: [100, 190, 80] });
+    expect(field('rb-cal-message').textContent).toBe('Gemerkt: grün.');
+    // The expert level shows the rule, its threshold and the numbers again.
+    level = 'expert';
+    cal.showProfile();
+    expect([field('rb-cal-matching-field').hidden, field('rb-cal-threshold-field').hidden]).toEqual([false, false]);
+    field('rb-cal-check').click();
+    await flush();
+    expect(field('rb-cal-message').textContent).toBe('Der Sensor sieht grün (100, 190, 80), NetLogo-Farbe 55.5.');
+    document.documentElement.lang = 'en';
+  });
+
   test('the words exist in English, German and French', () => {
     const keys = Object.keys(WORDS.en).sort();
     expect(Object.keys(WORDS.de).sort()).toEqual(keys);

@@ -1,0 +1,95 @@
+'use strict';
+// What the classroom re-walk after issue 12 found, in Chromium against `npm run web`: the text
+// view never shows a made-up program while the page starts, and the title follows an evolved
+// program opened from the gallery (an example's name no longer labels evolution's program).
+const { describeInBrowser, useAppHost, openApp } = require('./support/browser');
+
+jest.setTimeout(150000);
+
+describeInBrowser('classroom polish', () => {
+  const app = useAppHost();
+
+  test('from the first frame the text view shows the real program or nothing, never a placeholder program', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    // A program of the child's own, autosaved, so the next start recovers it.
+    await page.evaluate(() => {
+      const { doc, loadProject, session, snapshot } = window.evobotStudio;
+      loadProject({ ...doc.project, program: { text: 'repeat 3 [ left ]\n', workspace: null } });
+      session.edited(snapshot());
+      return session.flushAutosave();
+    });
+    const real = await page.locator('#code-text').inputValue();
+    expect(real).toBe('repeat 3 [ left ]\n');
+    await page.close();
+
+    const context = await app.browser.newContext({ viewport: { width: 1280, height: 800 } });
+    // Every text the text view shows, frame by frame, from the moment it exists.
+    await context.addInitScript(() => {
+      window.shownTexts = [];
+      const watch = () => {
+        const box = document.getElementById('code-text');
+        if (box) {
+          const shown = box.value || box.placeholder;
+          if (window.shownTexts[window.shownTexts.length - 1] !== shown) window.shownTexts.push(shown);
+        }
+        requestAnimationFrame(watch);
+      };
+      document.addEventListener('DOMContentLoaded', watch);
+    });
+    const next = await context.newPage();
+    await next.goto(app.host.url, { timeout: 30000 });
+    await next.waitForFunction((text) => document.getElementById('code-text').value === text, real, { timeout: 30000 });
+    await next.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    const shown = await next.evaluate(() => window.shownTexts);
+    expect(shown.filter((text) => text !== '' && text !== real)).toEqual([]);
+    // A blank program is an empty text view, with no example program greyed into it.
+    await next.evaluate(() => window.evobotStudio.loadProject({ ...window.evobotStudio.doc.project, program: { text: '', workspace: null } }));
+    expect(await next.locator('#code-text').evaluate((box) => [box.value, box.placeholder])).toEqual(['', '']);
+    await context.close();
+    expect(errors).toEqual([]);
+  });
+
+  /** Evolves a tiny "do something interesting" gallery and opens its best card as blocks. */
+  async function openEvolvedCard(page) {
+    await page.locator('#btn-evolve').click();
+    await page.locator('input[name="ev-goal"][value="interesting"]').check();
+    const details = page.locator('#ev-expert');
+    if (!(await details.evaluate((d) => d.open))) await details.locator('summary').click();
+    for (const [field, value] of [['generations', 1], ['population', 8], ['seed', 3]]) await page.locator(`#ev-${field}`).fill(String(value));
+    await page.locator('#ev-go').click();
+    await page.waitForFunction(() => { const { state } = window.evobotStudio.evolvePanel; return state.gallery && !state.running; });
+    await page.locator('#ev-top .ev-card').first().locator('.ev-open').click();
+  }
+  const titles = (page) => page.evaluate(() => ({ page: document.title, header: document.getElementById('project-name').textContent, dirty: !document.getElementById('dirty-mark').hidden }));
+
+  test('an evolved program opened over an example is titled as evolution\'s, marked unsaved; a saved file keeps its name', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    page.setDefaultTimeout(60000);
+    const dirty = await page.evaluate(() => window.evobotStudio.session.state.dirty); // the work an earlier test left
+    await page.locator('#btn-examples').click();
+    if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
+    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    await page.waitForFunction(() => document.title === 'Maze III solution – Evobot Studio');
+    await openEvolvedCard(page);
+    expect(await titles(page)).toEqual({ page: '● Found by evolution (Colour arena) – Evobot Studio', header: 'Found by evolution (Colour arena)', dirty: true });
+    // Save offers that name, not the example's.
+    await page.locator('#btn-save-as').click();
+    await expect(page.locator('#dialog-input').inputValue()).resolves.toBe('Found by evolution (Colour arena)');
+    await page.locator('#dialog-input').fill('my robot');
+    await page.locator('#dialog-input').press('Enter');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'my robot.evobot' && !window.evobotStudio.session.state.dirty);
+    expect(await titles(page)).toEqual({ page: 'my robot – Evobot Studio', header: 'my robot', dirty: false });
+
+    // The file the child named stays theirs: another card opened into it keeps the name, unsaved.
+    await openEvolvedCard(page);
+    expect(await titles(page)).toEqual({ page: '● my robot – Evobot Studio', header: 'my robot', dirty: true });
+
+    // In German the title is German.
+    await page.locator('#btn-new').click();
+    await page.getByRole('button', { name: 'Continue without saving' }).click();
+    await page.locator('#language-select').selectOption('de');
+    await openEvolvedCard(page);
+    expect(await titles(page)).toEqual({ page: '● Von der Evolution gefunden (Farbenarena) – Evobot Studio', header: 'Von der Evolution gefunden (Farbenarena)', dirty: true });
+    expect(errors).toEqual([]);
+  });
+});
