@@ -7,6 +7,8 @@
 //   ms it would only let pass, so a reply due in 3 ms arrives after 3 ms, not after the 1000 ms
 //   reply timeout the client armed meanwhile. Pure (no Node built-ins beyond timers).
 
+const { max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+
 const systemClock = Object.freeze({
   now: () => Date.now(),
   sleep: (ms) => new Promise((resolve) => setTimeout(resolve, ms)),
@@ -65,7 +67,7 @@ function createVirtualClock() {
       while (!sent && now < next.t.at) {
         // Quiet brick ms (nothing to do but let time pass) are skipped in one go.
         let quiet = next.t.at - now;
-        for (const d of devices) quiet = Math.min(quiet, d.quietFor ? d.quietFor() : 0);
+        for (const d of devices) quiet = min(quiet, d.quietFor ? d.quietFor() : 0);
         if (quiet >= 1) {
           now += quiet;
           for (const d of devices) d.skip(quiet);
@@ -89,7 +91,7 @@ function createVirtualClock() {
 
   function add(fn, ms, every, unref) {
     const id = nextId++;
-    timers.set(id, { at: now + Math.max(0, ms), fn, every, unref });
+    timers.set(id, { at: now + max(0, ms), fn, every, unref });
     if (!unref) refs += 1;
     schedule();
     return id;
@@ -100,7 +102,7 @@ function createVirtualClock() {
     sleep: (ms) => new Promise((resolve) => add(resolve, ms, 0, false)),
     setTimeout: (fn, ms) => add(fn, ms, 0, false),
     clearTimeout: remove,
-    setInterval: (fn, ms, { unref = false } = {}) => add(fn, ms, Math.max(1, ms), unref),
+    setInterval: (fn, ms, { unref = false } = {}) => add(fn, ms, max(1, ms), unref),
     clearInterval: remove,
     /**
      * Attaches a brick: device.tick() runs one brick ms and says whether the brick sent anything;

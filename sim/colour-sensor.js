@@ -9,6 +9,8 @@
 const { canonicalColourName, colourNameOfNumber, NETLOGO_NUMBERS } = require('../lang/colours');
 const { approximateRgbTenths, wrapColourNumber } = require('../lang/approximate-rgb');
 
+const { abs } = Math; // not a global lookup: every reading calls it (docs/nxt.md, "Test speed")
+
 const HEX = /^#([0-9a-f]{6})$/i;
 
 /** The RGB the sensor reads on an arena colour (a palette name or "#rrggbb"). */
@@ -35,8 +37,8 @@ function createColourClassifier(profile) {
   const tolerance = profile.colourToleranceRgb;
 
   function withinTolerance(rgb, entry) {
-    return Math.abs(rgb[0] - entry[0]) <= tolerance && Math.abs(rgb[1] - entry[1]) <= tolerance
-      && Math.abs(rgb[2] - entry[2]) <= tolerance;
+    return abs(rgb[0] - entry[0]) <= tolerance && abs(rgb[1] - entry[1]) <= tolerance
+      && abs(rgb[2] - entry[2]) <= tolerance;
   }
 
   /** The nearest table colour within tolerance, or 'unknown'. */
@@ -61,7 +63,7 @@ function createColourClassifier(profile) {
   /** Listing 5.8: abs(approximate-rgb r g b − target) < threshold, in NetLogo's tenths. */
   function matchesNumber(rgb, target) {
     const number = targetNumber(target);
-    return number !== null && Math.abs(approximateRgbTenths(rgb[0], rgb[1], rgb[2]) - number * 10) < thresholdTenths;
+    return number !== null && abs(approximateRgbTenths(rgb[0], rgb[1], rgb[2]) - number * 10) < thresholdTenths;
   }
 
   return { classify, matches: profile.colourMatching === 'netlogo' ? matchesNumber : matchesRgb, names };

@@ -3,6 +3,8 @@
 // robot makes every step: an ultrasonic ray and a swept circle (the body driving forward).
 // Built once per arena from the matter-js bodies' vertices; queries touch only nearby buckets.
 
+// Not global lookups: every step's queries call them (docs/nxt.md, "Test speed").
+const { abs, ceil, floor, hypot, max, min, sqrt, SQRT2 } = Math;
 const BUCKET_CM = 20;
 const NEAR_CELL_CM = 5; // cells of the near-segment lists that answer short sweeps
 const NO_HIT = Infinity;
@@ -12,10 +14,10 @@ function pointSegmentDistance(px, py, ax, ay, bx, by) {
   const ex = bx - ax;
   const ey = by - ay;
   const len2 = ex * ex + ey * ey;
-  const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * ex + (py - ay) * ey) / len2));
+  const t = len2 === 0 ? 0 : max(0, min(1, ((px - ax) * ex + (py - ay) * ey) / len2));
   const dx = px - (ax + t * ex);
   const dy = py - (ay + t * ey);
-  return Math.sqrt(dx * dx + dy * dy);
+  return sqrt(dx * dx + dy * dy);
 }
 
 /**
@@ -24,15 +26,15 @@ function pointSegmentDistance(px, py, ax, ay, bx, by) {
  */
 function nearSegmentLists(segments, minX, minY, cols, rows, reach) {
   const near = Array.from({ length: cols * rows }, () => []);
-  const limit = reach + (NEAR_CELL_CM * Math.SQRT2) / 2;
+  const limit = reach + (NEAR_CELL_CM * SQRT2) / 2;
   // Only cells whose centre lies in the segment's bounding box grown by the limit can be near it.
-  const firstCell = (lo, origin) => Math.max(0, Math.ceil((lo - origin) / NEAR_CELL_CM - 0.5));
-  const lastCell = (hi, origin, count) => Math.min(count - 1, Math.floor((hi - origin) / NEAR_CELL_CM - 0.5));
+  const firstCell = (lo, origin) => max(0, ceil((lo - origin) / NEAR_CELL_CM - 0.5));
+  const lastCell = (hi, origin, count) => min(count - 1, floor((hi - origin) / NEAR_CELL_CM - 0.5));
   segments.forEach((s, i) => {
-    const r1 = lastCell(Math.max(s.ay, s.by) + limit, minY, rows);
-    const c1 = lastCell(Math.max(s.ax, s.bx) + limit, minX, cols);
-    for (let r = firstCell(Math.min(s.ay, s.by) - limit, minY); r <= r1; r += 1) {
-      for (let c = firstCell(Math.min(s.ax, s.bx) - limit, minX); c <= c1; c += 1) {
+    const r1 = lastCell(max(s.ay, s.by) + limit, minY, rows);
+    const c1 = lastCell(max(s.ax, s.bx) + limit, minX, cols);
+    for (let r = firstCell(min(s.ay, s.by) - limit, minY); r <= r1; r += 1) {
+      for (let c = firstCell(min(s.ax, s.bx) - limit, minX); c <= c1; c += 1) {
         const cx = minX + (c + 0.5) * NEAR_CELL_CM;
         const cy = minY + (r + 0.5) * NEAR_CELL_CM;
         if (pointSegmentDistance(cx, cy, s.ax, s.ay, s.bx, s.by) <= limit) near[r * cols + c].push(i);
@@ -51,8 +53,8 @@ function nearSegmentLists(segments, minX, minY, cols, rows, reach) {
 function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const minX = bounds.minX - BUCKET_CM;
   const minY = bounds.minY - BUCKET_CM;
-  const cols = Math.max(1, Math.ceil((bounds.maxX - minX + BUCKET_CM) / BUCKET_CM));
-  const rows = Math.max(1, Math.ceil((bounds.maxY - minY + BUCKET_CM) / BUCKET_CM));
+  const cols = max(1, ceil((bounds.maxX - minX + BUCKET_CM) / BUCKET_CM));
+  const rows = max(1, ceil((bounds.maxY - minY + BUCKET_CM) / BUCKET_CM));
   const count = segments.length;
   const ax = new Float64Array(count);
   const ay = new Float64Array(count);
@@ -69,16 +71,16 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const normalX = new Float64Array(count);
   const normalY = new Float64Array(count);
   const buckets = Array.from({ length: cols * rows }, () => []);
-  const colOf = (x) => Math.min(cols - 1, Math.max(0, Math.floor((x - minX) / BUCKET_CM)));
-  const rowOf = (y) => Math.min(rows - 1, Math.max(0, Math.floor((y - minY) / BUCKET_CM)));
+  const colOf = (x) => min(cols - 1, max(0, floor((x - minX) / BUCKET_CM)));
+  const rowOf = (y) => min(rows - 1, max(0, floor((y - minY) / BUCKET_CM)));
 
   segments.forEach((s, i) => {
     ax[i] = s.ax; ay[i] = s.ay; bx[i] = s.bx; by[i] = s.by; visible[i] = s.visible ? 1 : 0;
-    const length = Math.hypot(s.bx - s.ax, s.by - s.ay);
+    const length = hypot(s.bx - s.ax, s.by - s.ay);
     beamMargin[i] = length > 0 ? BEAM_HALF_WIDTH_CM / length : 0;
     const sx = s.bx - s.ax;
     const sy = s.by - s.ay;
-    const len = Math.sqrt(sx * sx + sy * sy);
+    const len = sqrt(sx * sx + sy * sy);
     sideX[i] = sx;
     sideY[i] = sy;
     sideLength[i] = len;
@@ -88,13 +90,13 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     // A segment goes into every bucket its bounding box (grown by the beam's margin) touches:
     // conservative, never misses.
     const m = BEAM_HALF_WIDTH_CM;
-    for (let r = rowOf(Math.min(s.ay, s.by) - m); r <= rowOf(Math.max(s.ay, s.by) + m); r += 1) {
-      for (let c = colOf(Math.min(s.ax, s.bx) - m); c <= colOf(Math.max(s.ax, s.bx) + m); c += 1) buckets[r * cols + c].push(i);
+    for (let r = rowOf(min(s.ay, s.by) - m); r <= rowOf(max(s.ay, s.by) + m); r += 1) {
+      for (let c = colOf(min(s.ax, s.bx) - m); c <= colOf(max(s.ax, s.bx) + m); c += 1) buckets[r * cols + c].push(i);
     }
   });
   const bucketLists = buckets.map((list) => Int32Array.from(list));
-  const nearCols = Math.ceil((cols * BUCKET_CM) / NEAR_CELL_CM);
-  const nearRows = Math.ceil((rows * BUCKET_CM) / NEAR_CELL_CM);
+  const nearCols = ceil((cols * BUCKET_CM) / NEAR_CELL_CM);
+  const nearRows = ceil((rows * BUCKET_CM) / NEAR_CELL_CM);
   const nearLists = nearSegmentLists(segments, minX, minY, nearCols, nearRows, sweepReach);
   // Stamps dedupe segments met in several buckets within one query.
   const stamp = new Uint32Array(count);
@@ -133,8 +135,8 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     const nextY = minY + (dy > 0 ? r + 1 : r) * BUCKET_CM;
     let tMaxX = dx !== 0 ? (nextX - px) / dx : NO_HIT;
     let tMaxY = dy !== 0 ? (nextY - py) / dy : NO_HIT;
-    const tDeltaX = dx !== 0 ? BUCKET_CM / Math.abs(dx) : NO_HIT;
-    const tDeltaY = dy !== 0 ? BUCKET_CM / Math.abs(dy) : NO_HIT;
+    const tDeltaX = dx !== 0 ? BUCKET_CM / abs(dx) : NO_HIT;
+    const tDeltaY = dy !== 0 ? BUCKET_CM / abs(dy) : NO_HIT;
     let best = NO_HIT;
     for (;;) {
       const list = bucketLists[r * cols + c];
@@ -145,7 +147,7 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
         const t = rayHit(px, py, i, dx, dy);
         if (t < best) best = t;
       }
-      const exit = Math.min(tMaxX, tMaxY);
+      const exit = min(tMaxX, tMaxY);
       // A hit inside the bucket just searched is final; so is leaving the range or the grid.
       if (best <= exit || exit > maxDist) break;
       if (tMaxX < tMaxY) { c += stepC; tMaxX += tDeltaX; } else { r += stepR; tMaxY += tDeltaY; }
@@ -163,12 +165,12 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     if (c <= 0) return b < 0 ? 0 : NO_HIT; // already touching: blocked only when moving closer
     const disc = b * b - c;
     if (disc < 0 || b > 0) return NO_HIT;
-    return -b - Math.sqrt(disc);
+    return -b - sqrt(disc);
   }
 
   /** Smallest t >= 0 at which the swept circle touches segment i (its side or either end). */
   function sweepSegment(px, py, dx, dy, rad, i) {
-    let best = Math.min(sweepPoint(px, py, dx, dy, rad, ax[i], ay[i]), sweepPoint(px, py, dx, dy, rad, bx[i], by[i]));
+    let best = min(sweepPoint(px, py, dx, dy, rad, ax[i], ay[i]), sweepPoint(px, py, dx, dy, rad, bx[i], by[i]));
     if (sideLength[i] === 0) return best;
     // Unit normal, oriented towards the circle's centre.
     let nx = normalX[i];
@@ -188,8 +190,8 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
 
   /** How far a circle of radius rad at p can travel along the unit direction d (up to dist) before touching. */
   function sweepCircle(px, py, dx, dy, rad, dist) {
-    const nc = Math.floor((px - minX) / NEAR_CELL_CM);
-    const nr = Math.floor((py - minY) / NEAR_CELL_CM);
+    const nc = floor((px - minX) / NEAR_CELL_CM);
+    const nr = floor((py - minY) / NEAR_CELL_CM);
     if (rad + dist <= sweepReach && nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows) {
       const near = nearLists[nr * nearCols + nc];
       let nearest = dist;
@@ -202,10 +204,10 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
     query += 1;
     const ex = px + dx * dist;
     const ey = py + dy * dist;
-    const c0 = colOf(Math.min(px, ex) - rad);
-    const c1 = colOf(Math.max(px, ex) + rad);
-    const r0 = rowOf(Math.min(py, ey) - rad);
-    const r1 = rowOf(Math.max(py, ey) + rad);
+    const c0 = colOf(min(px, ex) - rad);
+    const c1 = colOf(max(px, ex) + rad);
+    const r0 = rowOf(min(py, ey) - rad);
+    const r1 = rowOf(max(py, ey) + rad);
     let best = dist;
     for (let r = r0; r <= r1; r += 1) {
       for (let c = c0; c <= c1; c += 1) {
@@ -224,8 +226,8 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
 
   /** True when no segment is within reach of any sweep (radius + travel <= sweepReach) from here. */
   function nothingNear(px, py) {
-    const nc = Math.floor((px - minX) / NEAR_CELL_CM);
-    const nr = Math.floor((py - minY) / NEAR_CELL_CM);
+    const nc = floor((px - minX) / NEAR_CELL_CM);
+    const nr = floor((py - minY) / NEAR_CELL_CM);
     return nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows && nearLists[nr * nearCols + nc].length === 0;
   }
 

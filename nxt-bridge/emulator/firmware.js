@@ -9,6 +9,7 @@ const { createOutput, PORTS: OUTPUTS, IOMAP_BYTES: OUTPUT_MAP_BYTES, Flag } = re
 const { createInputs, PORTS: INPUTS } = require('./inputs');
 const { createFileStore } = require('./files');
 const { createVm } = require('./vm/vm');
+const { ceil, max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
 
 const DEFAULT_ADDRESS = [0x00, 0x16, 0x53, 0x0a, 0x0b, 0x0c]; // LEGO's OUI 00:16:53
 const BT_DEVICE_TABLE = 30; // SIZE_OF_BT_DEVICE_TABLE
@@ -219,7 +220,7 @@ function createFirmware(options = {}) {
     btGetConnName: ({ index }) => ok(index === 0 ? { deviceType: 0, name: 'PC' } : { deviceType: 0, name: '' }), // 0: the PC talking to us
     setProperty({ property, value }) {
       if (property === Property.SLEEP_TIMEOUT) sleepTimeoutMs = value;
-      else if (property === Property.SOUND_LEVEL) soundLevel = Math.min(4, value);
+      else if (property === Property.SOUND_LEVEL) soundLevel = min(4, value);
       else if (property !== Property.BT_ON_OFF) return fail(S.UNKNOWN_COMMAND);
       return ok();
     },
@@ -262,7 +263,7 @@ function createFirmware(options = {}) {
     // Over Bluetooth at most 119 bytes (a 128-byte buffer less the wrapping): a longer count is cut to
     // that. The data is always that long, zero-padded past what was read; `count` says what was.
     ioMapRead({ moduleId, offset, count }) {
-      const length = Math.min(count, MAX_BT_IOMAP_READ);
+      const length = min(count, MAX_BT_IOMAP_READ);
       const data = new Uint8Array(length);
       const map = ioMapOf(moduleId);
       if (!map) return fail(S.MODULE_NOT_FOUND, { moduleId, count: 0, data });
@@ -410,7 +411,7 @@ function createFirmware(options = {}) {
 
   // The ms from which the sleep timer has run out (the tick reaching it powers the brick off).
   function sleepsAt() {
-    let at = Math.ceil(lastKeepAlive + sleepTimeoutMs * timeScale);
+    let at = ceil(lastKeepAlive + sleepTimeoutMs * timeScale);
     while ((at - 1 - lastKeepAlive) / timeScale >= sleepTimeoutMs) at -= 1;
     return at;
   }
@@ -428,8 +429,8 @@ function createFirmware(options = {}) {
   function quietFor() {
     if (queue.length || vm) return 0;
     if (twin.afterTick && !(twin.resting && twin.resting())) return 0;
-    let quiet = Math.min(inputs.quietFor(), output.quietFor());
-    if (!asleep && sleepTimeoutMs > 0) quiet = Math.min(quiet, Math.max(0, sleepsAt() - now - 1));
+    let quiet = min(inputs.quietFor(), output.quietFor());
+    if (!asleep && sleepTimeoutMs > 0) quiet = min(quiet, max(0, sleepsAt() - now - 1));
     return quiet;
   }
 

@@ -6,6 +6,7 @@
 // wall ms), and tests can call advance(ms) instead for a fully deterministic run.
 const { frame, createDeframer } = require('../framing');
 const { createRng } = require('../../sim/rng');
+const { ceil, floor, max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
 
 // A half frame unfinished for this long is dropped (the client went away). Measured in wall ms
 // (brick ms / speed): a fast-running brick must not drop a frame the pty merely delivered in two reads.
@@ -38,7 +39,7 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     ...firmwareOptions,
     onReply(reply) {
       // Replies leave in order: a later one never overtakes an earlier one.
-      lastOutAt = Math.max(lastOutAt, firmware.now + delay());
+      lastOutAt = max(lastOutAt, firmware.now + delay());
       outbound.push({ at: lastOutAt, bytes: frame(reply) });
     },
   });
@@ -48,9 +49,9 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   // transaction) need not wait for the next timer; the timer then waits until the wall clock caught up.
   function pump(eager) {
     const wall = Date.now();
-    owed = Math.min(owed + (wall - lastWall) * speed, 1000);
+    owed = min(owed + (wall - lastWall) * speed, 1000);
     lastWall = wall;
-    const ticks = Math.floor(owed);
+    const ticks = floor(owed);
     if (ticks > 0) {
       owed -= ticks;
       advance(ticks);
@@ -96,8 +97,8 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     if (partialSince !== null) return 0;
     let quiet = firmware.quietFor();
     const t = firmware.now;
-    if (inbound.length) quiet = Math.min(quiet, Math.max(0, Math.ceil(Math.max(inbound[0].at, receivingFrom) - t)));
-    if (outbound.length) quiet = Math.min(quiet, Math.max(0, Math.ceil(outbound[0].at - t) - 1));
+    if (inbound.length) quiet = min(quiet, max(0, ceil(max(inbound[0].at, receivingFrom) - t)));
+    if (outbound.length) quiet = min(quiet, max(0, ceil(outbound[0].at - t) - 1));
     return quiet;
   }
 

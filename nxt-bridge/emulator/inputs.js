@@ -7,6 +7,8 @@
 // the digital twin.
 const { SensorType: T, SensorMode: M, Status, Ultrasonic: US, Limits } = require('../constants');
 const { rgbToAdc } = require('../colour-scale');
+const { floor, max, min, round } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+const QUIET_FOREVER = Infinity;
 
 const PORTS = 4;
 const TOUCH_PRESSED_RAW = 183; // a pressed switch pulls the ADC low; released reads full scale
@@ -88,10 +90,10 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3, ultrason
     }
     if (COLOUR_TYPES.has(p.type) && p.type !== T.COLOR_FULL && device === 'colour') {
       const rgb = source.colourRgb();
-      const ambient = Math.round((rgb.r + rgb.g + rgb.b) / 3);
+      const ambient = round((rgb.r + rgb.g + rgb.b) / 3);
       const channel = { [T.COLOR_RED]: rgb.r, [T.COLOR_GREEN]: rgb.g, [T.COLOR_BLUE]: rgb.b, [T.COLOR_NONE]: ambient }[p.type];
       const raw = rgbToAdc(channel);
-      return { raw, normalized: Math.max(0, Math.min(1023, Math.round(((raw - 71) * 100) / 93))) };
+      return { raw, normalized: max(0, min(1023, round(((raw - 71) * 100) / 93))) };
     }
     return { raw: 0, normalized: 0 };
   }
@@ -99,7 +101,7 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3, ultrason
   function scaledOf(p, normalized) {
     switch (p.mode & ~M.SLOPE_MASK) {
       case M.BOOLEAN: return normalized <= BOOLEAN_THRESHOLD ? 1 : 0;
-      case M.PCT_FULL_SCALE: return Math.floor((normalized * 100) / 1023);
+      case M.PCT_FULL_SCALE: return floor((normalized * 100) / 1023);
       default: return normalized;
     }
   }
@@ -149,7 +151,7 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3, ultrason
     const cm = source.distanceCm();
     const regs = ultrasonic.regs;
     regs.fill(US.NO_ECHO, US.REG_MEASUREMENT_0, US.REG_MEASUREMENT_0 + 8);
-    regs[US.REG_MEASUREMENT_0] = cm >= US.NO_ECHO || !Number.isFinite(cm) ? US.NO_ECHO : Math.max(0, Math.round(cm));
+    regs[US.REG_MEASUREMENT_0] = cm >= US.NO_ECHO || !Number.isFinite(cm) ? US.NO_ECHO : max(0, round(cm));
     ultrasonic.lastPing = now;
   }
 
@@ -232,17 +234,16 @@ function createInputs({ devices, source, classifyColour, lsDelayMs = 3, ultrason
 
   /** How many coming ms would change nothing but the time (a virtual clock skips them). */
   function quietFor() {
-    let quiet = Infinity;
-    const until = (at) => { quiet = Math.min(quiet, Math.max(0, at - now - 1)); }; // the tick reaching `at` acts
-    if (ultrasonic.echoAt !== null) until(ultrasonic.echoAt);
+    let at = QUIET_FOREVER; // the next ms at which something happens (the tick reaching it acts)
+    if (ultrasonic.echoAt !== null) at = ultrasonic.echoAt;
     if (usPort !== undefined && ports[usPort].type === T.LOWSPEED_9V && ultrasonic.regs[US.REG_COMMAND] === US.CMD_CONTINUOUS) {
-      until(ultrasonic.lastPing + ULTRASONIC_PING_MS);
+      at = min(at, ultrasonic.lastPing + ULTRASONIC_PING_MS);
     }
     for (const p of ports) {
       if (p.counting) return 0;
-      if (p.ls.state === 'busy') until(p.ls.doneAt);
+      if (p.ls.state === 'busy') at = min(at, p.ls.doneAt);
     }
-    return quiet;
+    return max(0, at - now - 1);
   }
 
   /** Program start/stop (§7.5): every input back to NO_SENSOR. */

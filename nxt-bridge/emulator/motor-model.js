@@ -13,6 +13,8 @@
 // BlockTachoCount ratio exactly, a limited move stops exactly on its goal, and a wheel stops the
 // ms its motor goes idle. Only the physics is ideal; the firmware's state machine is the same.
 
+const { abs, max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+
 const DEFAULTS = Object.freeze({
   degPerMsAtFullPwm: 0.9, // ≈ 150 rpm unloaded at PWM 100 on a 7.2–8 V battery
   lagMs: 20, // time constant of the shaft speed following the PWM (motor + robot inertia)
@@ -44,12 +46,12 @@ function createMotorModel(options = {}) {
     for (let n = 0; n < drives.length; n++) {
       const { pwm } = drives[n];
       const m = motors[n];
-      const driven = Math.abs(pwm) >= p.deadBandPwm || m.speed !== 0;
+      const driven = abs(pwm) >= p.deadBandPwm || m.speed !== 0;
       const target = driven ? pwm * (p.degPerMsAtFullPwm / 100) : 0;
-      const lag = m.brake && Math.abs(target) < Math.abs(m.speed) ? p.brakeLagMs : p.lagMs;
+      const lag = m.brake && abs(target) < abs(m.speed) ? p.brakeLagMs : p.lagMs;
       m.speed += (target - m.speed) / lag;
       // Friction stops a slow, undriven shaft.
-      if (Math.abs(pwm) < p.deadBandPwm && Math.abs(m.speed) < 0.01) m.speed = 0;
+      if (abs(pwm) < p.deadBandPwm && abs(m.speed) < 0.01) m.speed = 0;
       m.angle += m.speed;
     }
     return counts();
@@ -80,8 +82,8 @@ function createMotorModel(options = {}) {
       const oneN = d.pair[0];
       const twoN = d.pair[1];
       const one = drives[oneN];
-      const turn = Math.max(-100, Math.min(100, one.turn));
-      const slowFactor = 1 - Math.abs(turn) / 50;
+      const turn = max(-100, min(100, one.turn));
+      const slowFactor = 1 - abs(turn) / 50;
       // Positive turn slows MotorOne and the limit is tested on the faster motor.
       const leaderN = turn > 0 ? twoN : oneN;
       const followerN = turn > 0 ? oneN : twoN;
@@ -92,10 +94,10 @@ function createMotorModel(options = {}) {
       // degrees turned since the block counters were reset), catching up at a bounded speed (the
       // pair's two telegrams arrive 1 ms apart).
       const follower = motors[followerN];
-      const reach = 2 * Math.abs(leader.speed / 100);
+      const reach = 2 * abs(leader.speed / 100);
       const wanted = ratio * exactBlock(leaderN) - exactBlock(followerN);
       // The move ends this ms: an ideal regulator has no error left.
-      follower.angle += arrived ? wanted : Math.max(-reach, Math.min(reach, wanted));
+      follower.angle += arrived ? wanted : max(-reach, min(reach, wanted));
       done |= (1 << oneN) | (1 << twoN);
     }
     for (let n = 0; n < drives.length; n++) {

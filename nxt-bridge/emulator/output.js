@@ -34,9 +34,11 @@ const MAX_COUNT_TO_RUN = 10000000;
 
 const OTHERS = [[1, 2], [0, 2], [0, 1]];
 const PAIRS = [[null, Object.freeze([0, 1]), Object.freeze([0, 2])], [null, null, Object.freeze([1, 2])]];
-const trunc = Math.trunc; // C integer division truncates towards zero
-const clamp = (v, lo, hi) => Math.max(lo, Math.min(hi, v));
-const towardsZero = (v) => v - Math.sign(v);
+// Not global lookups: they run every brick ms (docs/nxt.md, "Test speed"). trunc: C's integer division.
+const { abs, max, min, trunc } = Math;
+const QUIET_FOREVER = Infinity;
+const clamp = (v, lo, hi) => max(lo, min(hi, v));
+const towardsZero = (v) => (v > 0 ? v - 1 : v < 0 ? v + 1 : v);
 const sbyte = (v) => ((((v | 0) + 128) & 0xff) - 128);
 
 function newIoMapOutput() {
@@ -218,8 +220,8 @@ function createOutput(options = {}) {
       rampDownSync(n);
     } else if (!(m.regMode & Reg.REGULATED)) {
       m.rampDownCount += 1;
-      if (m.rampDownCount > 30 * Math.abs(m.rampDownIncrement)) {
-        m.rampDownCount = 20 * Math.abs(m.rampDownIncrement);
+      if (m.rampDownCount > 30 * abs(m.rampDownIncrement)) {
+        m.rampDownCount = 20 * abs(m.rampDownIncrement);
         m.targetSpeed += sign;
       }
     }
@@ -349,7 +351,7 @@ function createOutput(options = {}) {
     const correction = trunc((pValue + iValue + dValue) / 4);
     const bounded = (m, speed) => {
       let s = clamp(speed, -100, 100);
-      if (one.turn !== 0) s = clamp(s, -Math.abs(m.targetSpeed), Math.abs(m.targetSpeed));
+      if (one.turn !== 0) s = clamp(s, -abs(m.targetSpeed), abs(m.targetSpeed));
       return s;
     };
     one.actualSpeed = bounded(one, one.targetSpeed - correction);
@@ -451,7 +453,7 @@ function createOutput(options = {}) {
   }
 
   function skip(ms) {
-    for (let n = 0; n < PORTS; n++) motors[n].regTime = Math.min(motors[n].regTime + ms, REGULATION_TIME);
+    for (let n = 0; n < PORTS; n++) motors[n].regTime = min(motors[n].regTime + ms, REGULATION_TIME);
   }
 
   /** The IOMap as bytes (c_output.iom layout). */
@@ -484,7 +486,7 @@ function createOutput(options = {}) {
   /** IOMAPWRITE: the writable bytes land in their fields (the read-only counters are overwritten next ms). */
   function writeIoMap(offset, data) {
     const map = ioMap();
-    map.set(data.subarray(0, Math.max(0, IOMAP_BYTES - offset)), offset);
+    map.set(data.subarray(0, max(0, IOMAP_BYTES - offset)), offset);
     const view = new DataView(map.buffer);
     outputs.forEach((o, n) => {
       const at = 32 * n;
@@ -515,7 +517,7 @@ function createOutput(options = {}) {
   return {
     outputs, tick, ioMap, writeIoMap, setOutputState, resetDevices,
     /** How many coming ms would change nothing but the regulation timer (a virtual clock skips them). */
-    quietFor: () => (still() ? Infinity : 0),
+    quietFor: () => (still() ? QUIET_FOREVER : 0),
     /** `ms` quiet ms at once. */
     skip,
     /** GETOUTPUTSTATE's fields: the commanded IOMap values and the counters (§2). */

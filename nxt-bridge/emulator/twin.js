@@ -15,6 +15,7 @@ const { OutputPort } = require('../constants');
 const { createRng } = require('../../sim/rng');
 const { BUMPED } = require('../../sim/motion-codes');
 const { NxtLinkError } = require('../errors');
+const { max, min, round } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
 
 /**
  * @param {{world: object, profile: object, noise?: {distanceCm?: number, colourRgb?: number}, seed?: number}} options
@@ -67,8 +68,8 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     // The body moves by the encoders' whole-degree counts (a wheel that settles back onto its count
     // does not pull the robot off a wall it pressed); motion is seen on the shaft angles.
     // (Every ms: plain numbers, nothing allocated.)
-    const cl = outputs.countOf ? outputs.countOf(left) : Math.round(l);
-    const cr = outputs.countOf ? outputs.countOf(right) : Math.round(r);
+    const cl = outputs.countOf ? outputs.countOf(left) : round(l);
+    const cr = outputs.countOf ? outputs.countOf(right) : round(r);
     if (lastLeft === null) {
       [lastLeft, lastRight] = [l, r];
       lastCount = { left: cl, right: cr };
@@ -97,7 +98,7 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     }
   }
 
-  const clampByte = (v) => Math.max(0, Math.min(255, Math.round(v)));
+  const clampByte = (v) => max(0, min(255, round(v)));
   const source = {
     // While the wheels turn, the bumper is pressed only once a wall stops the body (not as the body
     // passes within the bumper's range: a robot stopping there would stop short of the simulator's
@@ -115,7 +116,7 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     distanceCm() {
       materialise();
       const d = world.sense().distanceCm;
-      return noise.distanceCm > 0 ? Math.max(0, Math.min(255, Math.round(d + jitter(noise.distanceCm)))) : d;
+      return noise.distanceCm > 0 ? max(0, min(255, round(d + jitter(noise.distanceCm)))) : d;
     },
     goalMarker() {
       materialise();
