@@ -30,16 +30,20 @@ function colourValue(reported) {
 
 /**
  * @param compiled result of compile()
- * @param {{sense:(name:string, arg?:string)=>any, random?:()=>number}} io
+ * @param {{sense:(name:string, arg?:string)=>any, reporterOf?:(name:string)=>(function(): any)|undefined, random?:()=>number}} io
  *   sense('colour-ahead?', colourName) gets a canonical colour name; sense('colour') answers
  *   with a colour name; other reporters answer booleans or numbers. random() in [0, 1).
+ *   reporterOf(name), if given, may answer a function that senses that reporter without an
+ *   argument as sense(name) would: the machine then calls it directly (no lookup by name per sensing).
  */
-function createMachine(compiled, { sense, random } = {}) {
+function createMachine(compiled, { sense, reporterOf, random } = {}) {
   if (typeof sense !== 'function') throw new TypeError('createMachine: sense(name, arg) must be a function');
   const rng = random || (() => { throw errorAt(compiled.program, "this program uses 'random' but the machine was given no random()", { source: compiled.source }); });
   const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
   const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, word: a.word, arg: 0, node: a.node }));
   const budgetIdle = idles[0]; // the whole program's idle
+  // Argument-less sensing by string index (only the reporters' entries are ever called).
+  const reporters = strings.map((name) => (reporterOf && reporterOf(name)) || (() => sense(name)));
   // The evolver makes a machine per episode, most for programs without variables or procedures:
   // those share one empty array instead of allocating (nothing ever reads or writes it).
   const mem = floats(compiled.globalSlots + MAX_CALL_DEPTH * compiled.frameSlots);
@@ -143,13 +147,13 @@ function createMachine(compiled, { sense, random } = {}) {
           }
           break;
         case 8: // SENSE_JUMP_FALSE
-          pc = sense(strings[code[i + 1]]) ? pc + 1 : code[i + 2];
+          pc = reporters[code[i + 1]]() ? pc + 1 : code[i + 2];
           break;
         case 9: // SENSE_ARG_JUMP_FALSE
           pc = sense(strings[code[i + 1]], strings[code[i + 2]]) ? pc + 1 : code[i + 3];
           break;
         case 10: // SENSE
-          stack[sp++] = +sense(strings[code[i + 1]]);
+          stack[sp++] = +reporters[code[i + 1]]();
           pc++;
           break;
         case 11: // SENSE_ARG

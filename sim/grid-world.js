@@ -38,14 +38,23 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   const noisy = noise.distanceCm > 0 || noise.colourRgb > 0;
   const maxRange = profile.ultrasonicMaxCm;
 
+  // The pose is a cell index and a heading; `ahead[cell * 4 + dir]` is the cell one step on (wrapped
+  // on a torus) or −1 past an open edge, so a step is one table read, not a modulo or two.
+  const ahead = new Int32Array(width * height * 4);
+  for (let cy = 0; cy < height; cy += 1) {
+    for (let cx = 0; cx < width; cx += 1) {
+      for (let d = 0; d < 4; d += 1) ahead[(cy * width + cx) * 4 + d] = neighbourOf(cx, cy, d);
+    }
+  }
+  const foodAtStart = food.map((_, i) => (cells[i] === FOOD ? 1 : 0));
+
   let rng;
-  let x;
-  let y;
+  let cell;
   let dir;
   let eaten;
 
   /** The cell index one step from (cx, cy) in direction d, or −1 past an open edge. */
-  function neighbour(cx, cy, d) {
+  function neighbourOf(cx, cy, d) {
     let nx = cx + DIRS[d][0];
     let ny = cy + DIRS[d][1];
     if (wrap) {
@@ -58,15 +67,14 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function setPose(pose) {
-    x = pose.x;
-    y = pose.y;
+    cell = pose.y * width + pose.x;
     dir = ((roundSymmetric(pose.heading / 90) % 4) + 4) % 4;
   }
 
   function reset({ seed: newSeed = seed } = {}) {
     rng = createRng(newSeed);
     visits.counts.fill(0);
-    for (let i = 0; i < cells.length; i += 1) food[i] = cells[i] === FOOD ? 1 : 0;
+    food.set(foodAtStart);
     eaten = 0;
     setPose(arena.start[Math.abs(Math.trunc(newSeed)) % arena.start.length]);
   }
@@ -74,12 +82,10 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   /** One cell per call whatever the distance asked (the grid's unit of motion); negative = backwards. */
   function drive(cm) {
     if (cm === 0) return 0;
-    const d = cm < 0 ? (dir + 2) % 4 : dir;
-    const next = neighbour(x, y, d);
+    const next = ahead[cell * 4 + (cm < 0 ? (dir + 2) & 3 : dir)];
     // Blocked going forwards, the front bumper meets the wall; going backwards nothing feels it.
     if (next < 0 || cells[next] === WALL) return cm > 0 ? BUMPED | PRESSED : BUMPED;
-    x = next % width;
-    y = (next - x) / width;
+    cell = next;
     if (food[next] === 1) {
       food[next] = 0;
       eaten += 1;
@@ -122,15 +128,12 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   /** Free cells ahead before a wall or an open edge, in cm (cellSize each), capped at the sensor's range. */
   function distanceCm(exact = false) {
     let free = 0;
-    let cx = x;
-    let cy = y;
-    for (;;) {
-      const next = neighbour(cx, cy, dir);
+    for (let at = cell; ;) {
+      const next = ahead[at * 4 + dir];
       if (next < 0 || cells[next] === WALL) break;
       free += 1;
       if (free * arena.cellSize >= maxRange || free >= width * height) return maxRange;
-      cx = next % width;
-      cy = (next - cx) / width;
+      at = next;
     }
     const d = Math.min(maxRange, free * arena.cellSize);
     if (exact || noise.distanceCm <= 0) return d;
@@ -138,21 +141,21 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function bumped() {
-    const next = neighbour(x, y, dir);
+    const next = ahead[cell * 4 + dir];
     return next < 0 || cells[next] === WALL;
   }
 
+  const counts = visits.counts;
   function markVisit() {
-    const cell = y * width + x;
-    visits.counts[cell] += 1;
+    counts[cell] += 1;
     return cell;
   }
 
   reset({ seed });
 
-  const ahead = () => neighbour(x, y, dir);
+  const cellAhead = () => ahead[cell * 4 + dir];
   function foodAhead() {
-    const next = ahead();
+    const next = ahead[cell * 4 + dir];
     return next >= 0 && food[next] === 1;
   }
   return {
@@ -161,10 +164,11 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     kind: 'grid',
     noisy,
     visits,
-    get pose() { return { x, y, heading: dir * 90 }; },
+    get pose() { return { x: cell % width, y: Math.floor(cell / width), heading: dir * 90 }; },
     set pose(pose) { setPose(pose); },
-    poseKey: () => [x, y, dir],
-    readPoseKey(out) { out[0] = x; out[1] = y; out[2] = dir; },
+    // The cycle detector compares poses only for equality: the cell stands for (x, y).
+    poseKey: () => [cell, dir, 0],
+    readPoseKey(out) { out[0] = cell; out[1] = dir; out[2] = 0; },
     advance,
     drive,
     driveUntilBump,
@@ -172,13 +176,13 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     reset,
     distanceCm,
     bumped,
-    colourAheadMatches: (target) => classifier.matches(reading(ahead()), target),
-    colourName: () => classifier.classify(reading(y * width + x)),
+    colourAheadMatches: (target) => classifier.matches(reading(cellAhead()), target),
+    colourName: () => classifier.classify(reading(cell)),
     colourNumber: () => {
-      const rgb = reading(y * width + x);
+      const rgb = reading(cell);
       return approximateRgbTenths(rgb[0], rgb[1], rgb[2]) / 10;
     },
-    goalReached: () => cells[y * width + x] === GOAL,
+    goalReached: () => cells[cell] === GOAL,
     foodAhead,
     foodEaten: () => eaten,
     foodLeft: () => foodTotal - eaten,
@@ -187,14 +191,14 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     randomDraws: () => rng.draws(),
     /** Every sensor at once; `exact`: without noise, drawing nothing (see continuous-world.js). */
     sense({ exact = false } = {}) {
-      const here = reading(y * width + x, exact);
-      const front = reading(ahead(), exact);
+      const here = reading(cell, exact);
+      const front = reading(cellAhead(), exact);
       return {
         distanceCm: distanceCm(exact),
         colour: { r: here[0], g: here[1], b: here[2], name: classifier.classify(here) },
         colourAhead: { r: front[0], g: front[1], b: front[2], name: classifier.classify(front) },
         bump: bumped(),
-        goalReached: cells[y * width + x] === GOAL,
+        goalReached: cells[cell] === GOAL,
         foodAhead: foodAhead(),
       };
     },

@@ -33,6 +33,7 @@ const BUMP = 8;
 const PROGRAM_SEED_SALT = 0x5bd1e995; // the program's `random` draws from its own stream
 const LOOP_STATE_FIELDS = 5; // pose key (3), machine key, program's random draws; the robot's follow
 const TERMINATE = wordIndex('terminate');
+const PRIMITIVE_NAMES = new Set(PRIMITIVES.map((p) => p.name));
 const COUNTER_BITS = { moves: MOVE, turns: TURN };
 // The event bit each action sets, by its word (its `counts` field in lang/primitives.js); idle sets none.
 const ACTION_BITS = Uint8Array.from([...PRIMITIVES, {}], (p) => (p.counts ? COUNTER_BITS[p.counts] : 0));
@@ -149,15 +150,16 @@ function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, ob
     current: null,
     saved: null,
   };
-  function sense(name, arg) {
-    if (name === 'obstacle-ahead?') {
-      const seen = obstacleAhead();
-      if (seen) run.obstacleSeen = true;
-      return seen;
-    }
-    return primitives[name](arg);
+  function senseObstacle() {
+    const seen = obstacleAhead();
+    if (seen) run.obstacleSeen = true;
+    return seen;
   }
-  run.machine = createMachine(compiled, { sense, random: programRng.next });
+  function sense(name, arg) {
+    return name === 'obstacle-ahead?' ? senseObstacle() : primitives[name](arg);
+  }
+  const reporterOf = (name) => (name === 'obstacle-ahead?' ? senseObstacle : PRIMITIVE_NAMES.has(name) ? primitives[name] : undefined);
+  run.machine = createMachine(compiled, { sense, reporterOf, random: programRng.next });
   run.stateFields = run.detectCycles ? LOOP_STATE_FIELDS + robot.stateFields : 0;
   run.current = new Array(run.stateFields);
   return run;
