@@ -3,8 +3,9 @@
 // on the emulated NXT (in process, its twin in the maze) gives exactly the counters of the
 // simulator's run and its end pose. Sim and robot share the drive train (sim/drive-train.js), so
 // this holds by construction, not within a tolerance. The realistic emulator is compared on every
-// run in same-outcome-realistic.test.js; the runs at a tie, which no real robot can be expected to
-// reproduce and that test therefore leaves out, are compared here, exactly.
+// run in same-outcome-realistic.test.js (cell path and headings, and counters where not at a tie);
+// the counters of the runs at a tie, which no real robot can be expected to reproduce, are
+// compared here, exactly.
 const { runEpisode } = require('../../sim/episode');
 const { createRig } = require('./support/twin-rig');
 const { createWorld } = require('../../sim/world');

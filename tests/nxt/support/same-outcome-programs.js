@@ -41,4 +41,49 @@ function atTie(program, arena, outcome) {
   });
 }
 
-module.exports = { ARENAS, programs, stepsIn, counters, angleDiff, atTie };
+// The cell path: at every step, the 10 cm cell of the body centre. A realistic robot's body drifts
+// from the simulator's by millimetres over a run (docs/nxt.md), and the mazes' 5 cm steps from cell
+// centres put every other pose on a cell edge, so a cell within EDGE_CM of the simulator's centre
+// counts as the same. DRIFT_CM / DRIFT_DEG: the start perturbations that show a run to be
+// knife-edge (the simulator's own run leaves its cells or headings when its start moves or turns
+// that much; a robot put on the start by hand is not placed better, and the realistic twin's body
+// drifts by millimetres).
+const EDGE_CM = 0.5;
+const DRIFT_CM = 0.5;
+const DRIFT_DEG = 0.2;
+const SAME_HEADING_DEG = 1e-6; // the same whole spin degrees give the same float
+
+const cellOf = (arena, x, y) => `${Math.floor(x / arena.cellSize)},${Math.floor(y / arena.cellSize)}`;
+
+/**
+ * The first step at which `path` (poses [x, y, heading] per step) is not in `reference`'s cells or
+ * turns more than `headingDeg` from its heading, or null when it never does.
+ */
+function departure(arena, reference, path, headingDeg = SAME_HEADING_DEG) {
+  for (let step = 0; step < Math.max(reference.length, path.length); step++) {
+    const r = reference[step];
+    const p = path[step];
+    if (!r || !p) return step; // one run ended, the other went on
+    const near = [[0, 0], [-1, -1], [-1, 1], [1, -1], [1, 1]].map(([a, b]) => cellOf(arena, r[0] + a * EDGE_CM, r[1] + b * EDGE_CM));
+    if (!near.includes(cellOf(arena, p[0], p[1])) || angleDiff(p[2], r[2]) > headingDeg) return step;
+  }
+  return null;
+}
+
+/**
+ * The first step at which the simulator's own run leaves its cells or headings when the start
+ * moves by DRIFT_CM along x or y or turns by DRIFT_DEG (null: it never does): only up to there
+ * can a real robot's path be expected to follow the simulator's.
+ */
+function knifeEdgeStep(program, arena, reference) {
+  const [start] = arena.start;
+  const shifts = [[DRIFT_CM, 0, 0], [-DRIFT_CM, 0, 0], [0, DRIFT_CM, 0], [0, -DRIFT_CM, 0], [0, 0, DRIFT_DEG], [0, 0, -DRIFT_DEG]];
+  const steps = shifts.map(([dx, dy, dh]) => {
+    const shifted = { ...arena, start: [{ ...start, x: start.x + dx, y: start.y + dy, heading: start.heading + dh }] };
+    const run = runEpisode({ program, arena: shifted, steps: stepsIn(arena.name), cycleDetection: false });
+    return departure(arena, reference.path, run.path, DRIFT_DEG + SAME_HEADING_DEG);
+  }).filter((step) => step !== null);
+  return steps.length ? Math.min(...steps) : null;
+}
+
+module.exports = { ARENAS, programs, stepsIn, counters, angleDiff, atTie, departure, knifeEdgeStep };
