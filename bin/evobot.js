@@ -2,14 +2,33 @@
 'use strict';
 // The `evobot` command line: a thin entry that hands over to the command's bundle when it has
 // one (cli/command-bundles.js: one file with its code cached starts faster), else to cli/main.js.
-const { bundledCommand } = require('../cli/command-bundles');
+const { bundledCommand, BUNDLED } = require('../cli/command-bundles');
 
 async function start(argv) {
   const bundled = await bundledCommand(argv[0]);
   return bundled ? bundled(argv.slice(1)) : require('../cli/main').main(argv);
 }
 
-start(process.argv.slice(2)).then(
-  (code) => { process.exitCode = code; },
+/**
+ * Ends a one-shot command's process once its output is written. Left to end by itself, Node first
+ * waits for V8's background work still queued (optimising functions the run made hot at its end,
+ * which no code will call again): tens of milliseconds of a small job. Should a stream never
+ * answer, the process still ends by itself with the same code.
+ */
+function exitWhenWritten(code) {
+  process.exitCode = code;
+  let open = 2;
+  const written = () => {
+    open -= 1;
+    if (open === 0) process.exit(code);
+  };
+  process.stdout.write('', written);
+  process.stderr.write('', written);
+}
+
+const argv = process.argv.slice(2);
+start(argv).then(
+  // Long-running commands (the NXT emulator and its links) end when their own handles close.
+  (code) => { if (BUNDLED.has(argv[0])) exitWhenWritten(code); else process.exitCode = code; },
   (err) => { process.stderr.write(`evobot: internal error: ${err && err.stack || err}\n`); process.exitCode = 1; },
 );
