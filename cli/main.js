@@ -27,6 +27,7 @@ function usage() {
 const defaultIo = {
   stdout: (s) => process.stdout.write(s),
   stderr: (s) => process.stderr.write(s),
+  stderrIsTTY: Boolean(process.stderr.isTTY), // progress redrawn in place only on a terminal
   readStdin: () => new Promise((resolve, reject) => {
     let data = '';
     process.stdin.setEncoding('utf8');

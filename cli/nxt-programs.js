@@ -30,7 +30,16 @@ async function executableOf(options, io, readProgram) {
   return { bytes: compileNxc(nxc, { nbc: process.env.EVOBOT_NBC || 'nbc' }), fileName };
 }
 
+/**
+ * The upload's progress on stderr: on a terminal a bar redrawn in place; piped or to a file
+ * (io.stderrIsTTY false) one whole line when the file is on the brick, no carriage returns.
+ */
 function progressBar(io, fileName) {
+  if (!io.stderrIsTTY) {
+    return ({ sent, total }) => {
+      if (sent === total) io.stderr(`${fileName}: ${total} bytes uploaded\n`);
+    };
+  }
   return ({ sent, total }) => {
     const filled = Math.round((BAR * sent) / Math.max(total, 1));
     io.stderr(`\r${fileName} [${'#'.repeat(filled)}${' '.repeat(BAR - filled)}] ${sent}/${total} bytes${sent === total ? '\n' : ''}`);
@@ -106,4 +115,4 @@ async function stopAfterFailure(link, reopen, io, interrupted) {
     : 'the brick did not answer again: the program may still be running on it';
 }
 
-module.exports = { upload, runUploaded, brickName, counterLines };
+module.exports = { progressBar, upload, runUploaded, brickName, counterLines };
