@@ -28,13 +28,29 @@ function colourValue(reported) {
   return n === undefined ? NaN : n;
 }
 
+// The opcodes whose first operand names a reporter (SENSE_JUMP_FALSE .. SENSE_COLOUR).
+const FIRST_SENSE_OP = 8;
+const LAST_SENSE_OP = 13;
+
+/** Each reporter the program reads, by its name's index in compiled.strings (other slots unused). */
+function readersOf({ code, strings }, readerOf) {
+  const readers = new Array(strings.length).fill(null);
+  for (let i = 0; i < code.length; i += 4) {
+    const op = code[i];
+    if (op >= FIRST_SENSE_OP && op <= LAST_SENSE_OP && readers[code[i + 1]] === null) readers[code[i + 1]] = readerOf(strings[code[i + 1]]);
+  }
+  return readers;
+}
+
 /**
  * @param compiled result of compile()
- * @param {{sense:(name:string, arg?:string)=>any, reporterOf?:(name:string)=>(function(): any)|undefined, random?:()=>number}} io
+ * @param {{sense:(name:string, arg?:string)=>any, reporterOf?:(name:string)=>(function(any=): any)|undefined, random?:()=>number}} io
  *   sense('colour-ahead?', colourName) gets a canonical colour name; sense('colour') answers
  *   with a colour name; other reporters answer booleans or numbers. random() in [0, 1).
- *   reporterOf(name), if given, may answer a function that senses that reporter without an
- *   argument as sense(name) would: the machine then calls it directly (no lookup by name per sensing).
+ *   reporterOf(name), if given, may answer a function that senses that reporter as
+ *   sense(name, arg) would (arg: colour-ahead?'s colour): it is asked once per reporter the
+ *   program reads, when the machine is made, and the machine then calls it directly (no
+ *   lookup by name per sensing).
  */
 function createMachine(compiled, { sense, reporterOf, random } = {}) {
   if (typeof sense !== 'function') throw new TypeError('createMachine: sense(name, arg) must be a function');
@@ -42,14 +58,13 @@ function createMachine(compiled, { sense, reporterOf, random } = {}) {
   const { code, numbers, strings, actions, idles, procedures, nodes } = compiled;
   const dynamic = compiled.dynamicActions.map((a) => ({ name: a.name, word: a.word, arg: 0, node: a.node }));
   const budgetIdle = idles[0]; // the whole program's idle
-  // Argument-less sensing by string index (only the reporters' entries are ever called).
-  const reporters = strings.map((name) => (reporterOf && reporterOf(name)) || (() => sense(name)));
   // The evolver makes a machine per episode, most for programs without variables or procedures:
   // those share one empty array instead of allocating (nothing ever reads or writes it).
   const mem = floats(compiled.globalSlots + MAX_CALL_DEPTH * compiled.frameSlots);
   const marks = floats(compiled.globalMarks + MAX_CALL_DEPTH * compiled.frameMarks);
   const stack = floats(compiled.stackSize);
   const calls = procedures.length > 0 ? new Int32Array(MAX_CALL_DEPTH * 3) : NO_CALLS; // return pc, frame base, mark base
+  const readers = readersOf(compiled, (name) => (reporterOf && reporterOf(name)) || ((arg) => sense(name, arg)));
 
   let savedPc = 0;
   let count = 0; // actions (idle included) performed so far
@@ -147,27 +162,27 @@ function createMachine(compiled, { sense, reporterOf, random } = {}) {
           }
           break;
         case 8: // SENSE_JUMP_FALSE
-          pc = reporters[code[i + 1]]() ? pc + 1 : code[i + 2];
+          pc = readers[code[i + 1]]() ? pc + 1 : code[i + 2];
           break;
         case 9: // SENSE_ARG_JUMP_FALSE
-          pc = sense(strings[code[i + 1]], strings[code[i + 2]]) ? pc + 1 : code[i + 3];
+          pc = readers[code[i + 1]](strings[code[i + 2]]) ? pc + 1 : code[i + 3];
           break;
         case 10: // SENSE
-          stack[sp++] = +reporters[code[i + 1]]();
+          stack[sp++] = +readers[code[i + 1]]();
           pc++;
           break;
         case 11: // SENSE_ARG
-          stack[sp++] = +sense(strings[code[i + 1]], strings[code[i + 2]]);
+          stack[sp++] = +readers[code[i + 1]](strings[code[i + 2]]);
           pc++;
           break;
         case 12: { // SENSE_COLOUR_ARG
           const n = stack[sp - 1];
-          stack[sp - 1] = +sense(strings[code[i + 1]], Number.isFinite(n) ? colourNameOfNumber(n) : null);
+          stack[sp - 1] = +readers[code[i + 1]](Number.isFinite(n) ? colourNameOfNumber(n) : null);
           pc++;
           break;
         }
         case 13: // SENSE_COLOUR
-          stack[sp++] = colourValue(sense(strings[code[i + 1]]));
+          stack[sp++] = colourValue(readers[code[i + 1]]());
           pc++;
           break;
         case 14: // PUSH

@@ -77,6 +77,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let dirX;
   let dirY;
   let distanceCache; // the ultrasonic reading for the current pose (noise-free), or -1
+  // The floor's palette index under the sensor and one step ahead of it for the current pose, or
+  // -1: a program asks about several colours per step, the pose the same for all of them.
+  let underIndex = -1;
+  let aheadIndex = -1;
   let lastTravel = 0; // cm the last drive() covered (negative: backwards)
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
@@ -108,6 +112,13 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   // the sensors see and the body cannot enter. None in a one-robot episode (the checks are skipped).
   let others = NO_OTHERS;
   let otherCount = 0;
+
+  /** The pose changed: what the sensors saw from the last one no longer holds. */
+  function poseMoved() {
+    distanceCache = -1;
+    underIndex = -1;
+    aheadIndex = -1;
+  }
 
   /** The physical heading in degrees: the start heading turned by the whole spin degrees. */
   function physicalHeading() {
@@ -147,7 +158,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       computeDirection();
     }
     stepReady = false;
-    distanceCache = -1;
+    poseMoved();
   }
 
   function setHeading(milli) {
@@ -195,7 +206,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       xi += wanted < 0 ? -stepMx : stepMx;
       yi += wanted < 0 ? -stepMy : stepMy;
       lastTravel = wanted;
-      distanceCache = -1;
+      poseMoved();
       return MOVED;
     }
     if (wanted === stuckWanted && xi === stuckXi && yi === stuckYi && dirX === stuckDirX && dirY === stuckDirY) {
@@ -218,7 +229,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     xi += mx;
     yi += my;
     lastTravel = covered * sign;
-    if (mx !== 0 || my !== 0) distanceCache = -1;
+    if (mx !== 0 || my !== 0) poseMoved();
     // Blocked going forwards, the body rests SKIN_CM from the wall: inside the bumper's range.
     const pressed = sign > 0 && (blocked || (free < reach && bumped())) ? PRESSED : 0;
     const code = (mx !== 0 || my !== 0 ? MOVED : 0) | (blocked ? BUMPED : 0) | pressed;
@@ -279,7 +290,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     yi = saved.yi;
     hm = saved.hm;
     if (saved.spin !== spin) faceSpin(saved.spin); // the twin restores every ms: skip the trigonometry
-    else distanceCache = -1;
+    else poseMoved();
   }
 
   /** The ultrasonic reading; `exact` leaves the noise out (and draws nothing from the generator). */
@@ -365,6 +376,16 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     return floor.colourAt(xi / FIXED + dirX * reach, yi / FIXED + dirY * reach);
   }
 
+  function paletteUnder() {
+    if (underIndex < 0) underIndex = paletteIndexAt(0);
+    return underIndex;
+  }
+
+  function paletteAhead() {
+    if (aheadIndex < 0) aheadIndex = paletteIndexAt(profile.stepLengthCm);
+    return aheadIndex;
+  }
+
   function noisyReading(index, exact = false) {
     const rgb = readings[index];
     if (exact || noise.colourRgb <= 0) return rgb;
@@ -378,7 +399,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   /** `colour-ahead? target`: the spot one step ahead of the sensor (NetLogo's patch-ahead). */
   function colourAheadMatches(target) {
-    const index = paletteIndexAt(profile.stepLengthCm);
+    const index = paletteAhead();
     if (noise.colourRgb > 0) return classifier.matches(noisyReading(index), target);
     // Programs ask about one or two colours over and over: remember the last one asked.
     if (target !== lastTarget) {
@@ -393,13 +414,13 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function colourName() {
-    const index = paletteIndexAt(0);
+    const index = paletteUnder();
     return noise.colourRgb > 0 ? classifier.classify(noisyReading(index)) : paletteNames[index];
   }
 
   /** `colour-number`: NetLogo's approximate-rgb of the reading under the sensor (listing 5.8). */
   function colourNumber() {
-    const rgb = noisyReading(paletteIndexAt(0));
+    const rgb = noisyReading(paletteUnder());
     return approximateRgbTenths(rgb[0], rgb[1], rgb[2]) / 10;
   }
 

@@ -35,17 +35,51 @@ function codelength(counts, options = {}) {
  */
 function codelengthOfNonZero(nonZero, cellCount, { omega = 1, form = 'listing', bonus = 0 } = {}) {
   if (form !== 'listing' && form !== 'eq5.1') throw new Error(`codelength form must be 'listing' or 'eq5.1', got ${JSON.stringify(form)}`);
-  const zeros = cellCount - nonZero.length;
-  let total = zeros;
-  for (let i = 0; i < nonZero.length; i += 1) total += nonZero[i] * omega + 1;
-  const weighted = form === 'listing';
-  let sum = zeros * Math.log2(total);
-  for (let i = 0; i < nonZero.length; i += 1) {
-    const adjusted = nonZero[i] * omega + 1;
-    const bits = -Math.log2(adjusted / total);
-    sum += weighted ? adjusted * bits : bits;
-  }
-  return sum + bonus;
+  return codelengthOfFirst(nonZero, nonZero.length, cellCount, omega, form === 'listing') + bonus;
 }
 
-module.exports = { mazeFitness, codelength, codelengthOfNonZero, GOAL_BONUS, CODELENGTH_BONUS };
+/**
+ * The same sum over nonZero[0 .. length) ('listing' form when weighted, else eq. 5.1's), no bonus:
+ * the episode runner's call, on its buffer of visited cells' counts without a view of it.
+ */
+function codelengthOfFirst(nonZero, length, cellCount, omega, weighted) {
+  const zeros = cellCount - length;
+  let total = zeros;
+  for (let i = 0; i < length; i += 1) total += nonZero[i] * omega + 1;
+  let sum = zeros * Math.log2(total);
+  const table = bitsTable(total, omega);
+  for (let i = 0; i < length; i += 1) {
+    const count = nonZero[i];
+    const adjusted = count * omega + 1;
+    let bits;
+    if (count < TABLED_COUNTS && table.known[count] === table.stamp) {
+      bits = table.bits[count];
+    } else {
+      bits = -Math.log2(adjusted / total);
+      if (count < TABLED_COUNTS) {
+        table.bits[count] = bits;
+        table.known[count] = table.stamp;
+      }
+    }
+    sum += weighted ? adjusted * bits : bits;
+  }
+  return sum;
+}
+
+// An episode's visit counts are small whole numbers, and the evolver's episodes nearly all have
+// the same total (cells + steps), so the same few logarithms recur: each is computed once, by
+// the very expression above, and looked up after (the same floats, at a fraction of the cost).
+const TABLED_COUNTS = 4096;
+const tabled = { total: NaN, omega: NaN, stamp: 0, bits: new Float64Array(TABLED_COUNTS), known: new Uint32Array(TABLED_COUNTS) };
+
+/** The logarithm table for this total and weight (a new stamp forgets the last one's entries). */
+function bitsTable(total, omega) {
+  if (total !== tabled.total || omega !== tabled.omega) {
+    tabled.total = total;
+    tabled.omega = omega;
+    tabled.stamp += 1;
+  }
+  return tabled;
+}
+
+module.exports = { mazeFitness, codelength, codelengthOfNonZero, codelengthOfFirst, GOAL_BONUS, CODELENGTH_BONUS };

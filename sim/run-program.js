@@ -23,13 +23,14 @@
 const { createMachine } = require('../lang/machine');
 const { PRIMITIVES, wordIndex } = require('../lang/primitives');
 const { createRng } = require('./rng');
-const { mazeFitness, codelengthOfNonZero } = require('./metrics');
+const { mazeFitness, codelengthOfFirst } = require('./metrics');
 
 // Per-step event bits, recorded so a periodic tail can be extrapolated exactly.
 const MOVE = 1;
 const TURN = 2;
 const OBSTACLE = 4;
 const BUMP = 8;
+const EVENT_KINDS = 16; // every combination of the four bits
 const PROGRAM_SEED_SALT = 0x5bd1e995; // the program's `random` draws from its own stream
 const LOOP_STATE_FIELDS = 5; // pose key (3), machine key, program's random draws; the robot's follow
 const TERMINATE = wordIndex('terminate');
@@ -55,11 +56,14 @@ function actionsByWord(robot) {
 function scratchFor(robot, steps) {
   let scratch = scratchByRobot.get(robot);
   if (!scratch || scratch.cells.length < steps + 1) {
+    const cellCount = robot.visits ? robot.visits.counts.length : 0;
     scratch = {
       cells: new Int32Array(steps + 1),
       events: new Uint8Array(steps + 1),
-      visited: new Int32Array(steps + 1),
+      // The cells visited so far, one bit each: read in cell order at the end, no sort needed.
+      visitedBits: new Uint32Array(Math.ceil(cellCount / 32)),
       visitCounts: new Uint32Array(steps + 1),
+      eventCounts: new Uint32Array(EVENT_KINDS), // steps run one by one, by their event bits
       totals: new Float64Array(4), // moves, turns, obstacles, bumps: tallied from the events at the end
     };
     scratchByRobot.set(robot, scratch);
@@ -137,12 +141,11 @@ function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, ob
     phase: ACT,
     scratch: null,
     counts: null,
-    visitedCount: 0, // visited[0 .. visitedCount): distinct cells, in first-visit order
+    visitedCount: 0, // distinct cells visited (their bits in scratch.visitedBits)
     goalReached: false,
     stopped: false,
     step: 0, // the step running
     used: 0, // steps the run took
-    simulated: -1, // steps run one by one (the rest extrapolated); -1: all of them
     action: null,
     // Brent's cycle detection: compare each state with a saved one, re-saving at powers of two.
     power: 1,
@@ -191,11 +194,13 @@ function runSteps(run, answer) {
   if (run.scratch === null) {
     run.scratch = scratchFor(robot, steps); // entries 1..steps are written before read
     run.scratch.totals.fill(0);
+    run.scratch.eventCounts.fill(0);
+    run.scratch.visitedBits.fill(0);
     run.counts = robot.visits ? robot.visits.counts : null;
     run.goalReached = Boolean(atGoal());
   }
   const { scratch, counts } = run;
-  const { cells, events, visited } = scratch;
+  const { cells, events, eventCounts, visitedBits } = scratch;
   let { phase, step, action, visitedCount, goalReached, power, lambda, current, saved } = run;
   let pending;
   for (;;) {
@@ -220,10 +225,14 @@ function runSteps(run, answer) {
       if (answer === true) event |= BUMP;
       if (run.obstacleSeen) event |= OBSTACLE;
       events[step] = event;
+      eventCounts[event] += 1;
       if (counts !== null) {
         const cell = markVisit();
         cells[step] = cell;
-        if (counts[cell] === 1) visited[visitedCount++] = cell;
+        if (counts[cell] === 1) {
+          visitedBits[cell >> 5] |= 1 << (cell & 31);
+          visitedCount += 1;
+        }
       }
       phase = CLOSE;
       if (afterStep) {
@@ -245,7 +254,6 @@ function runSteps(run, answer) {
     const poseRepeats = saved !== null && samePose(current, saved);
     if (poseRepeats) readRest(run, current);
     if (poseRepeats && sameRest(current, saved, stateFields)) {
-      run.simulated = step;
       if (run.observe) run.observe.cycle = { at: step, period: lambda + 1 };
       extrapolate(scratch, counts, step, lambda + 1, steps);
       if (robot.repeatTail) robot.repeatTail(step, lambda + 1, steps);
@@ -280,9 +288,8 @@ function runSteps(run, answer) {
 /** The run's counters and fitness inputs, once runSteps is done. */
 function runResult(run) {
   const { steps, used, goalReached, scratch, counts, visitedCount } = run;
-  const { totals, events, visited, visitCounts } = scratch;
-  const simulated = run.simulated < 0 ? used : run.simulated;
-  for (let s = 1; s <= simulated; s += 1) tally(totals, events[s], 1);
+  const { totals, eventCounts, visitedBits, visitCounts } = scratch;
+  for (let event = 0; event < EVENT_KINDS; event += 1) if (eventCounts[event] > 0) tally(totals, event, eventCounts[event]);
   const [moves, turns, obstacles, bumps] = totals;
   const result = {
     goalReached,
@@ -298,9 +305,16 @@ function runResult(run) {
   };
   if (counts !== null) {
     // The codelength over the visited cells in cell order: the same sum codelength(counts) makes.
-    visited.subarray(0, visitedCount).sort(); // in place: fine, done with it
-    for (let k = 0; k < visitedCount; k += 1) visitCounts[k] = counts[visited[k]];
-    result.codelength = codelengthOfNonZero(visitCounts.subarray(0, visitedCount), counts.length, { omega: run.omega });
+    let k = 0;
+    for (let w = 0; w < visitedBits.length; w += 1) {
+      let bits = visitedBits[w];
+      while (bits !== 0) {
+        const low = bits & -bits;
+        visitCounts[k++] = counts[(w << 5) + 31 - Math.clz32(low)];
+        bits ^= low;
+      }
+    }
+    result.codelength = codelengthOfFirst(visitCounts, visitedCount, counts.length, run.omega, true);
   }
   return result;
 }

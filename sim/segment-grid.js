@@ -98,6 +98,8 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   const nearCols = ceil((cols * BUCKET_CM) / NEAR_CELL_CM);
   const nearRows = ceil((rows * BUCKET_CM) / NEAR_CELL_CM);
   const nearLists = nearSegmentLists(segments, minX, minY, nearCols, nearRows, sweepReach);
+  // nothingNear asks this every step: one byte per cell, not a load of each cell's list.
+  const nearNone = Uint8Array.from(nearLists, (list) => (list.length === 0 ? 1 : 0));
   // Stamps dedupe segments met in several buckets within one query.
   const stamp = new Uint32Array(count);
   let query = 0;
@@ -228,7 +230,7 @@ function createSegmentGrid(segments, bounds, sweepReach = 0) {
   function nothingNear(px, py) {
     const nc = floor((px - minX) / NEAR_CELL_CM);
     const nr = floor((py - minY) / NEAR_CELL_CM);
-    return nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows && nearLists[nr * nearCols + nc].length === 0;
+    return nc >= 0 && nr >= 0 && nc < nearCols && nr < nearRows && nearNone[nr * nearCols + nc] === 1;
   }
 
   return { castRay, sweepCircle, nothingNear, segmentCount: count };

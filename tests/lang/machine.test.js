@@ -254,6 +254,46 @@ describe('robustness', () => {
   });
 });
 
+describe('reporterOf(name): reporters resolved once per machine', () => {
+  test('gives the same run as sense(name, arg), asking for each reporter the program reads once', () => {
+    const { randomProgram } = require('../../lang/testing/random-ast');
+    for (let seed = 1; seed <= 60; seed++) {
+      const compiled = compile(randomProgram(seed));
+      const answer = (rng) => (name, arg) => (name === 'colour' ? 'red' : name === 'distance' ? 40 : arg === 'green' || rng() < 0.5);
+      const bySense = createMachine(compiled, { sense: answer(createRandom(seed)), random: createRandom(seed + 1) });
+      const senseOf = answer(createRandom(seed));
+      const resolved = [];
+      const bySensor = createMachine(compiled, {
+        sense: () => { throw new Error('every reporter comes from reporterOf'); },
+        reporterOf: (name) => {
+          resolved.push(name);
+          return (arg) => senseOf(name, arg);
+        },
+        random: createRandom(seed + 1),
+      });
+      expect(new Set(resolved).size).toBe(resolved.length);
+      const steps = (machine) => {
+        try {
+          return run(machine, 200);
+        } catch (err) {
+          return err.message;
+        }
+      };
+      expect(steps(bySensor)).toEqual(steps(bySense));
+    }
+  });
+
+  test('a reporter reporterOf leaves out is sensed through sense(name, arg)', () => {
+    const asked = [];
+    const machine = createMachine(compile(parse('ifelse colour-ahead? green [ left ] [ forward ] ifelse bumped? [ right ] [ forward ]')), {
+      sense: (name, arg) => { asked.push(`${name} ${arg}`); return true; },
+      reporterOf: (name) => (name === 'bumped?' ? () => false : undefined),
+    });
+    expect(run(machine, 2)).toEqual(['left', 'forward']);
+    expect(asked).toEqual(['colour-ahead? green']);
+  });
+});
+
 describe('an asynchronous robot', () => {
   test('drives the same machine: await each action, refresh the sensor snapshot, call next() again', async () => {
     // A fake brick: actions take time; the wall is in front after two steps forward.

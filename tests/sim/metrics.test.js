@@ -36,6 +36,33 @@ describe('codelength (listing 5.3 and eq. 5.1)', () => {
     expect(codelength([0, 1, 3], { bonus: CODELENGTH_BONUS })).toBeCloseTo(500009.6514844544, 6);
   });
 
+  test('the table of logarithms gives the very floats the formula gives, whatever the totals and counts in turn', () => {
+    // The formula with no table, its terms in codelength's order (the unvisited cells' shared
+    // term, then each visited cell's): what the sum must equal bit for bit.
+    const direct = (counts, omega, weighted) => {
+      const nonZero = counts.filter((c) => c !== 0);
+      let total = counts.length - nonZero.length;
+      for (const c of nonZero) total += c * omega + 1;
+      let sum = (counts.length - nonZero.length) * Math.log2(total);
+      for (const c of nonZero) {
+        const bits = -Math.log2((c * omega + 1) / total);
+        sum += weighted ? (c * omega + 1) * bits : bits;
+      }
+      return sum;
+    };
+    let seed = 7;
+    const next = (n) => { seed = (Math.imul(seed, 1103515245) + 12345) >>> 0; return seed % n; };
+    for (let round = 0; round < 300; round += 1) {
+      // Mostly small counts (the table's), some beyond it, and totals that repeat and change.
+      const counts = Array.from({ length: 1 + next(60) }, () => (next(3) === 0 ? next(next(2) ? 8 : 6000) : 0));
+      const omega = [1, 0.5, 3, 1 / 3][round % 4];
+      const weighted = round % 5 !== 0;
+      for (let again = 0; again < 2; again += 1) {
+        expect(codelength(counts, { omega, form: weighted ? 'listing' : 'eq5.1' })).toBe(direct(counts, omega, weighted));
+      }
+    }
+  });
+
   test('an unknown form is refused', () => {
     expect(() => codelength([1], { form: 'zip' })).toThrow(/listing.*eq5\.1/);
   });
