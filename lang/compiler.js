@@ -129,8 +129,8 @@ class Compiler {
     return {
       program: this.program,
       source: sourceOf(this.program),
-      code: Int32Array.from(this.code),
-      numbers: Float64Array.from(this.numbers),
+      code: new Int32Array(this.code),
+      numbers: new Float64Array(this.numbers),
       strings: this.strings,
       nodes: this.nodes,
       actions: this.actions,

@@ -10,6 +10,7 @@ const { makeProfile } = require('./profile');
 const { getArena } = require('./arenas');
 const { simRobotOf } = require('./sim-robot');
 const { runProgram } = require('./run-program');
+const { antActions, runAnt } = require('./grid-ant');
 const { MAX_STEPS } = require('./limits');
 
 function compiledOf(program) {
@@ -28,10 +29,14 @@ function resolveArena(arena) {
  *   cycles: detect a periodic tail and extrapolate it (results are identical either way);
  *   observe: if given, receives {cycle: {at, period}} when a tail was extrapolated (tests, benchmarks)
  */
-function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles, observe }) {
+function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles, observe, antPath = true }) {
   const robot = simRobotOf(world);
   robot.prepare(compiled, { trace, path: wantPath });
-  const run = runProgram(compiled, robot, { steps, seed, omega, cycles: cycles && robot.cyclesSafe, observe });
+  // An untraced grid ant in the Santa Fe vocabulary takes the one-loop fast path (grid-ant.js).
+  const moves = antPath && world.kind === 'grid' && !trace && !wantPath ? antActions(compiled) : null;
+  const run = moves
+    ? runAnt(world, robot, compiled, moves, { steps, omega, cycles: cycles && robot.cyclesSafe, observe })
+    : runProgram(compiled, robot, { steps, seed, omega, cycles: cycles && robot.cyclesSafe, observe });
   return episodeResult(world, robot, run, { steps, omega, path: wantPath });
 }
 
@@ -77,15 +82,16 @@ function runEpisode({ program, arena, profile = makeProfile(), trace = false, cy
 
 /**
  * The evolver's fast path: one world built once, reset per evaluation; results carry no path.
+ * antPath: false keeps a grid ant's program on the general loop (tests compare the two).
  * @returns {(program) => object}
  */
-function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, observe, ...rest }) {
+function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, observe, antPath = true, ...rest }) {
   const { steps, seed, omega } = normaliseOptions(rest);
   const world = createWorld(resolveArena(arena), profile, { seed });
   return function evaluate(program) {
     world.reset({ seed });
     if (observe) delete observe.cycle;
-    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection, observe });
+    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection, observe, antPath });
   };
 }
 

@@ -189,6 +189,14 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     foodTotal,
     markVisit,
     randomDraws: () => rng.draws(),
+    // For the evolver's fast path (grid-ant.js), which moves the ant on these tables itself.
+    antTables: { ahead, cells, food, counts, wall: WALL, goal: GOAL },
+    antState: () => [cell, dir, eaten],
+    setAntState(atCell, heading, eatenSoFar) {
+      cell = atCell;
+      dir = heading;
+      eaten = eatenSoFar;
+    },
     /** Every sensor at once; `exact`: without noise, drawing nothing (see continuous-world.js). */
     sense({ exact = false } = {}) {
       const here = reading(cell, exact);

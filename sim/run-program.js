@@ -336,4 +336,4 @@ async function runProgramAsync(compiled, robot, budget) {
   return runResult(run);
 }
 
-module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, MOVE, TURN, OBSTACLE, BUMP };
+module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, scratchFor, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
