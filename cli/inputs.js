@@ -34,4 +34,14 @@ function programArg(source, io) {
   return readInput(source, io, 'program');
 }
 
-module.exports = { arenaArg, grammarArg, programArg };
+/** `--start x,y,heading` → a pose; heading may be left out (0). */
+function startArg(text) {
+  const parts = text.split(',').map((p) => p.trim());
+  const numbers = parts.map(Number);
+  if (parts.length < 2 || parts.length > 3 || parts.some((p) => p === '') || numbers.some((n) => !Number.isFinite(n))) {
+    throw new UsageError(`--start expects x,y or x,y,heading in cm and degrees (e.g. 30,15,0), got '${text}'`);
+  }
+  return { x: numbers[0], y: numbers[1], heading: numbers[2] || 0 };
+}
+
+module.exports = { arenaArg, grammarArg, programArg, startArg };

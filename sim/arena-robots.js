@@ -9,59 +9,20 @@
 // are listed in: each robot's noise has its own stream, seeded by its name.
 const { PRIMITIVES, IDLE_WORD, wordIndex } = require('../lang/primitives');
 const { checkPrimitiveMap } = require('../lang/robot-contract');
-const { createWorld } = require('./world');
 const { makeProfile } = require('./profile');
 const { createSimRobot } = require('./sim-robot');
 const { createRun, runSteps, runResult } = require('./run-program');
 const { episodeResult, normaliseOptions, compiledOf, resolveArena } = require('./episode');
+const { MAX_ROBOTS, ROBOT_COLOURS, robotError, placeRobots, worldOf, createOthersPlacer, meetingMoves } = require('./arena-bodies');
 
-const MAX_ROBOTS = 8;
-const ROBOT_COLOURS = ['red', 'blue', 'green', 'orange', 'violet', 'cyan', 'magenta', 'brown'];
 const MOVE_WORDS = new Set(['forward', 'backward', 'forward-until-bump'].map(wordIndex));
 const BACKWARD = wordIndex('backward');
 const OVERLAP_CM = 1e-6; // bodies closer than their radii by more than this overlap
 
-function robotError(message) {
-  const err = new Error(message);
-  err.userFacing = true;
-  return err;
-}
-
-/** A 32-bit hash of a name (FNV-1a), so each robot's noise stream follows its name, not its place. */
-function nameHash(name) {
-  let h = 0x811c9dc5;
-  for (let i = 0; i < name.length; i += 1) h = Math.imul(h ^ name.charCodeAt(i), 0x01000193);
-  return h >>> 0;
-}
-
-/** The robots as given, with names, colours and start poses filled in and checked. */
+/** The robots as given, placed (arena-bodies.js), each with its program. */
 function normaliseRobots(arena, profile, robots) {
-  if (!Array.isArray(robots) || robots.length < 1 || robots.length > MAX_ROBOTS) {
-    throw robotError(`an arena holds 1 to ${MAX_ROBOTS} robots, got ${Array.isArray(robots) ? robots.length : 'none'}`);
-  }
-  if (arena.kind !== 'continuous') throw robotError(`several robots run in continuous arenas only; '${arena.name}' is a grid arena`);
-  const list = robots.map((r, i) => ({
-    name: r.name || `robot ${i + 1}`,
-    colour: r.colour || ROBOT_COLOURS[i % ROBOT_COLOURS.length],
-    start: r.start || arena.start[i % arena.start.length],
-    program: r.program,
-  }));
-  const names = new Set();
-  for (const r of list) {
-    if (names.has(r.name)) throw robotError(`two robots are named '${r.name}': each needs its own name`);
-    names.add(r.name);
-    if (!r.program) throw robotError(`robot '${r.name}' has no program`);
-  }
-  const reach = 2 * profile.bodyRadiusCm;
-  for (let i = 0; i < list.length; i += 1) {
-    for (let j = i + 1; j < list.length; j += 1) {
-      const a = list[i].start;
-      const b = list[j].start;
-      if (Math.hypot(a.x - b.x, a.y - b.y) < reach) {
-        throw robotError(`robots '${list[i].name}' and '${list[j].name}' would start inside each other at (${a.x}, ${a.y}) and (${b.x}, ${b.y}): give them start poses at least ${reach} cm apart`);
-      }
-    }
-  }
+  const list = placeRobots(arena, profile, robots);
+  for (const r of list) if (!r.program) throw robotError(`robot '${r.name}' has no program`);
   return list;
 }
 
@@ -105,37 +66,16 @@ function runRobots({ arena: arenaIn, profile = makeProfile(), robots, trace = fa
   const { steps, seed, omega } = normaliseOptions(rest);
   const arena = resolveArena(arenaIn);
   const list = normaliseRobots(arena, profile, robots);
-  const n = list.length;
   const members = list.map((r) => {
-    const world = createWorld(arena, profile, { seed: (seed ^ nameHash(r.name)) >>> 0 });
-    world.pose = r.start;
+    const world = worldOf(arena, profile, r, seed);
     const sim = createSimRobot(world);
     const compiled = compiledOf(r.program);
     sim.prepare(compiled, { trace, path: true });
     const robot = createArenaRobot(sim);
-    return { ...r, world, sim, compiled, run: createRun(compiled, robot, { steps, seed, omega }), intent: undefined, others: new Float64Array(3 * (n - 1)) };
+    return { ...r, world, sim, compiled, run: createRun(compiled, robot, { steps, seed, omega }), intent: undefined };
   });
-  const circles = new Float64Array(3 * n);
   const radius = profile.bodyRadiusCm;
-
-  function placeOthers() {
-    members.forEach((m, i) => {
-      const p = m.world.pose;
-      circles[3 * i] = p.x;
-      circles[3 * i + 1] = p.y;
-      circles[3 * i + 2] = radius;
-    });
-    members.forEach((m, i) => {
-      let k = 0;
-      for (let j = 0; j < n; j += 1) {
-        if (j === i) continue;
-        m.others[k++] = circles[3 * j];
-        m.others[k++] = circles[3 * j + 1];
-        m.others[k++] = circles[3 * j + 2];
-      }
-      m.world.setOthers(m.others, n - 1);
-    });
-  }
+  const placeOthers = createOthersPlacer(members.map((m) => m.world), radius);
 
   placeOthers();
   for (const m of members) m.intent = runSteps(m.run);
@@ -179,15 +119,7 @@ function performTogether(pending, radius) {
     answers[k] = m.sim.primitives[PRIMITIVES[word].name](arg);
     movers.push({ m, k, word, saved, before, after: m.world.pose });
   });
-  const undone = new Set();
-  for (let a = 0; a < movers.length; a += 1) {
-    for (let b = a + 1; b < movers.length; b += 1) {
-      if (pathsMeet(movers[a], movers[b], 2 * radius - OVERLAP_CM)) {
-        undone.add(movers[a]);
-        undone.add(movers[b]);
-      }
-    }
-  }
+  const undone = meetingMoves(movers, 2 * radius - OVERLAP_CM);
   for (const mover of undone) {
     mover.m.world.restoreMotion(mover.saved);
     const pressed = mover.word !== BACKWARD; // going forwards, the bumper met the other robot
@@ -195,17 +127,6 @@ function performTogether(pending, radius) {
     answers[mover.k] = pressed;
   }
   return answers;
-}
-
-/** Whether two bodies moving at once from `before` to `after` come closer than `reach` on the way. */
-function pathsMeet(a, b, reach) {
-  const px = b.before.x - a.before.x;
-  const py = b.before.y - a.before.y;
-  const vx = (b.after.x - b.before.x) - (a.after.x - a.before.x);
-  const vy = (b.after.y - b.before.y) - (a.after.y - a.before.y);
-  const v2 = vx * vx + vy * vy;
-  const t = v2 === 0 ? 0 : Math.max(0, Math.min(1, -(px * vx + py * vy) / v2));
-  return Math.hypot(px + t * vx, py + t * vy) < reach;
 }
 
 module.exports = { runRobots, MAX_ROBOTS, ROBOT_COLOURS };

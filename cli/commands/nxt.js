@@ -1,7 +1,8 @@
 'use strict';
 // `evobot nxt <list|info|run|upload|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
 const { parseArgs, formatUsage, UsageError } = require('../args');
-const { arenaArg, programArg } = require('../inputs');
+const { arenaArg, programArg, startArg } = require('../inputs');
+const { MAX_ROBOTS } = require('../../sim/arena-bodies');
 const { MAX_STEPS } = require('../../sim/limits');
 const { REALISTIC, realismOptions } = require('../../nxt-bridge/emulator/realism');
 
@@ -48,7 +49,9 @@ const UPLOAD_OPTIONS = {
 const DRIVE_OPTIONS = { ...TARGET, ...JSON_OPTION };
 const EMULATE_OPTIONS = {
   arena: { type: 'string', arg: 'name|file', default: 'maze1', help: 'the arena the emulated robot drives in' },
-  name: { type: 'string', default: 'NXT', help: 'the brick name it answers to (at most 15 characters)' },
+  name: { type: 'string', arg: 'brick name', repeat: true, help: "the brick name it answers to (at most 15 characters; default NXT); with --bricks, once per brick (default NXT-1, NXT-2, …)" },
+  bricks: { type: 'integer', default: 1, min: 1, max: MAX_ROBOTS, help: 'how many bricks, each on its own pty, share the ONE arena: they see and block each other' },
+  start: { type: 'string', arg: 'x,y,heading', repeat: true, help: "with --bricks: a brick's start pose (cm, degrees), once per brick in order (else the arena's starts in turn)" },
   ...JSON_OPTION,
   speed: { type: 'number', default: 1, min: 0.1, max: 1000, help: 'how many times faster than a real NXT' },
   ideal: { type: 'boolean', default: false, help: 'the ideal twin: no Bluetooth delays, motors that stop exactly on their goal (docs/nxt.md)' },
@@ -279,28 +282,63 @@ async function drive(argv, io) {
 
 async function emulate(argv, io) {
   const { options } = parseArgs(argv, EMULATE_OPTIONS);
-  if (options.name.length > 15) throw new UsageError(`--name: a brick name has at most 15 characters, got ${options.name.length}`);
-  const { createWorld } = require('../../sim/world');
+  const names = options.name || [];
+  for (const name of names) {
+    if (name.length > 15) throw new UsageError(`--name: a brick name has at most 15 characters, got ${name.length} ('${name}')`);
+  }
+  const several = options.bricks > 1 || Boolean(options.start);
+  if (!several && names.length > 1) throw new UsageError('--name is given once for one brick (several bricks need --bricks N)');
+  if (several && names.length !== 0 && names.length !== options.bricks) {
+    throw new UsageError(`--bricks ${options.bricks} takes no --name (NXT-1 … NXT-${options.bricks}) or ${options.bricks} of them, got ${names.length}`);
+  }
+  const starts = (options.start || []).map(startArg);
+  if (starts.length > options.bricks) throw new UsageError(`--bricks ${options.bricks} takes at most ${options.bricks} --start poses, got ${starts.length}`);
   const { makeProfile } = require('../../sim/profile');
-  const { createTwin } = require('../../nxt-bridge/emulator/twin');
-  const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
   const { register } = require('../../nxt-bridge/emulator/registry-node');
   const arena = arenaArg(options.arena);
   const profile = makeProfile();
-  const world = createWorld(arena, profile, { seed: options.seed });
-  const twin = createTwin({ world, profile, seed: options.seed, noise: { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] } });
+  const noise = { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] };
   const realism = realismOptions(options.ideal, { latencyMs: options.latency, jitterMs: options.jitter, turnaroundMs: options.turnaround });
-  const emulator = await startPtyEmulator({
-    speed: options.speed, seed: options.seed, ...realism.host,
-    firmwareOptions: { name: options.name, twin, devices: twin.devices, batteryMv: options.battery, ...realism.firmware },
-  });
-  const unregister = register({ path: emulator.path, name: options.name, arena: arena.name });
-  io.stdout(options.json ? JSON.stringify({ path: emulator.path, name: options.name, arena: arena.name }) + '\n'
-    : `NXT '${options.name}' emulated in ${arena.title} on ${emulator.path} (Ctrl-C stops)\n`);
+  const firmwareOptions = { batteryMv: options.battery, ...realism.firmware };
+  let stop;
+  let unregister;
+  if (several) {
+    const { startPtyBricks } = require('../../nxt-bridge/emulator/pty-host-node');
+    const bricks = Array.from({ length: options.bricks }, (_, i) => ({ name: names[i] || `NXT-${i + 1}`, start: starts[i] }));
+    let emulators;
+    try {
+      emulators = await startPtyBricks({ arena, profile, bricks, seed: options.seed, noise, speed: options.speed, ...realism.host, firmwareOptions });
+    } catch (err) {
+      if (!err.userFacing) throw err;
+      throw new UsageError(err.message); // the bricks do not fit the arena: start poses, names
+    }
+    const unregisters = emulators.bricks.map((b) => register({ path: b.path, name: b.name, arena: arena.name }));
+    unregister = () => unregisters.forEach((fn) => fn());
+    stop = emulators.stop;
+    const listed = emulators.bricks.map((b) => ({ name: b.name, path: b.path, start: { x: b.start.x, y: b.start.y, heading: b.start.heading || 0 } }));
+    io.stdout(options.json ? JSON.stringify({ arena: arena.name, bricks: listed }) + '\n'
+      : `${listed.length} NXTs emulated in one arena, ${arena.title}, seeing and blocking each other (Ctrl-C stops):\n` +
+        listed.map((b) => `  NXT '${b.name}' on ${b.path}, from ${b.start.x},${b.start.y},${b.start.heading}\n`).join(''));
+  } else {
+    const { createWorld } = require('../../sim/world');
+    const { createTwin } = require('../../nxt-bridge/emulator/twin');
+    const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
+    const name = names[0] || 'NXT';
+    const world = createWorld(arena, profile, { seed: options.seed });
+    const twin = createTwin({ world, profile, seed: options.seed, noise });
+    const emulator = await startPtyEmulator({
+      speed: options.speed, seed: options.seed, ...realism.host,
+      firmwareOptions: { name, twin, devices: twin.devices, ...firmwareOptions },
+    });
+    unregister = register({ path: emulator.path, name, arena: arena.name });
+    stop = emulator.stop;
+    io.stdout(options.json ? JSON.stringify({ path: emulator.path, name, arena: arena.name }) + '\n'
+      : `NXT '${name}' emulated in ${arena.title} on ${emulator.path} (Ctrl-C stops)\n`);
+  }
   return new Promise((resolve) => {
     const finish = async () => {
       unregister();
-      await emulator.stop();
+      await stop();
       resolve(0);
     };
     process.once('SIGINT', finish);
@@ -315,7 +353,7 @@ const SUBCOMMAND_USAGE = [
   ['run --port P|--name N --program F [options]', 'play a program tethered, with a live log; refuses when the robot starts on the goal; --on-brick: upload it and run it on the brick', RUN_OPTIONS],
   ['upload --port P|--name N --program F | --rxe F.rxe [options]', 'compile (nbc) and write a program to the brick, verified by reading it back', UPLOAD_OPTIONS],
   ['drive --port P|--name N [options]', 'keyboard driving (or Table 3.1 commands on stdin)', DRIVE_OPTIONS],
-  ['emulate [options]', 'an emulated NXT on a pty, until Ctrl-C', EMULATE_OPTIONS],
+  ['emulate [options]', 'an emulated NXT on a pty, until Ctrl-C; --bricks N: N of them in one arena, a pty each', EMULATE_OPTIONS],
 ];
 const USAGE = 'usage: evobot nxt <subcommand> [options]   (docs/nxt.md)\n' +
   SUBCOMMAND_USAGE.map(([synopsis, text, table]) => `\n${formatUsage(`evobot nxt ${synopsis}`, text, table)}`).join('');

@@ -8,7 +8,7 @@
 // scores it: each run's counters and the mean fitness (--json: {starts: [...], fitness}).
 const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
-const { arenaArg, programArg } = require('../inputs');
+const { arenaArg, programArg, startArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
 const { runRobots, MAX_ROBOTS } = require('../../sim/arena-robots');
@@ -106,16 +106,6 @@ async function runFromStarts(options, arena, io) {
   });
   io.stdout(`${blocks.join('')}mean over ${n} start poses: fitness maze ${fitness.maze}, codelength ${fitness.codelength.toFixed(2)} (omega ${options.omega})\n`);
   return 0;
-}
-
-/** `--start x,y,heading` → a pose; heading may be left out (0). */
-function startArg(text) {
-  const parts = text.split(',').map((p) => p.trim());
-  const numbers = parts.map(Number);
-  if (parts.length < 2 || parts.length > 3 || parts.some((p) => p === '') || numbers.some((n) => !Number.isFinite(n))) {
-    throw new UsageError(`--start expects x,y or x,y,heading in cm and degrees (e.g. 30,15,0), got '${text}'`);
-  }
-  return { x: numbers[0], y: numbers[1], heading: numbers[2] || 0 };
 }
 
 async function runSeveral(options, arena, io) {

@@ -2,16 +2,17 @@
 // Puts an emulated firmware behind a byte stream, as the brick's Bluetooth module does: incoming
 // bytes are deframed and handed over after the link latency, replies go back framed after latency
 // plus jitter. Everything is scheduled in brick milliseconds; start() drives the brick from the
-// wall clock (that is the device, not the simulator), optionally faster (`speed` brick ms per
-// wall ms), and tests can call advance(ms) instead for a fully deterministic run.
+// wall clock (wall-clock.js), runOn(clock) by a virtual clock, and tests can call advance(ms)
+// instead for a fully deterministic run. Bricks sharing one arena are driven together through
+// their `device` (shared-arena.js).
 const { frame, createDeframer } = require('../framing');
 const { createRng } = require('../../sim/rng');
-const { ceil, floor, max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+const { ceil, max, min } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+const { driveOnWallClock } = require('./wall-clock');
 
 // A half frame unfinished for this long is dropped (the client went away). Measured in wall ms
 // (brick ms / speed): a fast-running brick must not drop a frame the pty merely delivered in two reads.
 const STALE_PARTIAL_MS = 200;
-const MAX_LEAD_MS = 5;
 
 /**
  * @param {{createFirmware: function(object): object, firmwareOptions?: object, write: function(Uint8Array),
@@ -27,9 +28,8 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
   const outbound = []; // {at, bytes}
   const deframer = createDeframer();
   let partialSince = null;
-  let timer = null;
-  let lastWall = 0;
-  let owed = 0; // brick ms the wall clock is owed (negative: the brick ran ahead)
+  let driver = null; // the wall clock driving this brick (alone, or with the bricks of its arena)
+  let ownDriver = false; // started by start(): stop() ends it
   let lastOutAt = 0;
   let sent = 0; // replies written so far
   let receivingFrom = 0; // brick ms from which the Bluetooth module receives again (turnaround)
@@ -44,31 +44,12 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     },
   });
 
-  // Runs the brick ms the wall clock owes (never more than a second at once: a stalled host skips).
-  // `eager` (bytes just arrived) runs up to MAX_LEAD_MS ahead, so an answer (and a short I²C
-  // transaction) need not wait for the next timer; the timer then waits until the wall clock caught up.
-  function pump(eager) {
-    const wall = Date.now();
-    owed = min(owed + (wall - lastWall) * speed, 1000);
-    lastWall = wall;
-    const ticks = floor(owed);
-    if (ticks > 0) {
-      owed -= ticks;
-      advance(ticks);
-    }
-    while (eager && owed > -MAX_LEAD_MS) {
-      owed -= 1;
-      tick();
-    }
-    firmware.flush();
-  }
-
   function input(chunk) {
     const telegrams = deframer.push(chunk instanceof Uint8Array ? chunk : Uint8Array.from(chunk));
     partialSince = deframer.buffered > 0 ? (partialSince === null ? firmware.now : partialSince) : null;
     const at = firmware.now + delay();
     for (const telegram of telegrams) inbound.push({ at, telegram });
-    if (timer && telegrams.length) queueMicrotask(() => { if (timer) pump(true); });
+    if (driver && telegrams.length) driver.wake();
   }
 
   function tick() {
@@ -102,31 +83,36 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
     return quiet;
   }
 
+  // What a clock drives: one brick ms at a time (true when a reply went out), or quiet ms at once.
+  const device = {
+    tick() {
+      const before = sent;
+      tick();
+      return sent !== before;
+    },
+    quietFor,
+    skip: (ms) => firmware.skip(ms),
+    flush: firmware.flush,
+  };
+
   return {
     firmware,
     input,
     advance,
+    device,
     /** Drives the brick by a virtual clock (clock.js) instead of the wall clock. */
-    runOn(clock) {
-      return clock.attach({
-        tick() {
-          const before = sent;
-          tick();
-          return sent !== before; // a reply went out this ms
-        },
-        quietFor,
-        skip: (ms) => firmware.skip(ms),
-        flush: firmware.flush,
-      });
+    runOn: (clock) => clock.attach(device),
+    /** The wall clock (wall-clock.js) that drives this brick, when it runs with others: its input wakes that clock. */
+    drivenBy(wallDriver) {
+      driver = wallDriver;
     },
     start({ intervalMs = 2 } = {}) {
-      lastWall = Date.now();
-      owed = 0;
-      timer = setInterval(() => pump(false), intervalMs);
+      driver = driveOnWallClock(device, { speed, intervalMs });
+      ownDriver = true;
     },
     stop() {
-      clearInterval(timer);
-      timer = null;
+      if (driver && ownDriver) driver.stop();
+      driver = null;
     },
     /** Forget a half-received frame (the client closed the port). */
     resetInput: () => deframer.reset(),

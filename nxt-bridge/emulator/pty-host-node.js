@@ -2,6 +2,7 @@
 // Serves an emulated NXT on a pseudo-terminal pair made by socat (§9.10): the emulator owns one
 // end through `serialport`, a client opens the other exactly as it would open /dev/rfcomm0.
 // The client side has `ignoreeof`, so a client may close and reopen the device while we serve.
+// Several bricks of one arena (startPtyBricks) get a pty pair each and run in lockstep.
 const { spawn } = require('child_process');
 const fs = require('fs');
 const os = require('os');
@@ -9,6 +10,7 @@ const path = require('path');
 const { SerialPort } = require('serialport');
 const { createEmulatorHost } = require('./host');
 const { createFirmware } = require('./firmware');
+const { createSharedArena } = require('./shared-arena');
 const { NxtLinkError } = require('../errors');
 
 // Runs socat with our arguments and ends it when stdin closes (the emulator ended, however).
@@ -30,11 +32,11 @@ function waitFor(check, timeoutMs, what) {
 }
 
 /**
- * @param {{firmwareOptions?: object, latencyMs?: number, jitterMs?: number, speed?: number, seed?: number, dir?: string}} options
- * @returns {Promise<{path: string, host: object, stop: function(): Promise}>}
+ * A pty pair made by socat in `dir`: the brick's end opened as a serial port, the client's end at
+ * `path` (dir/nxt). close() lets go of the port and ends socat.
+ * @returns {Promise<{path: string, port: SerialPort, socatPid: number, close: function(): Promise}>}
  */
-async function startPtyEmulator(options = {}) {
-  const dir = options.dir || fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
+async function openPtyPair(dir) {
   const brickSide = path.join(dir, 'brick');
   const clientSide = path.join(dir, 'nxt');
   // socat never outlives us, however we end (even kill -9): a shell holds it and ends it as soon as
@@ -61,9 +63,22 @@ async function startPtyEmulator(options = {}) {
   if (socatError || socatExited) {
     throw new NxtLinkError(`cannot make a pty pair: ${socatError || `socat exited: ${socatLog.trim()}`}`, 'PTY_FAILED');
   }
-
   const port = new SerialPort({ path: brickSide, baudRate: 115200, autoOpen: false });
   await new Promise((resolve, reject) => port.open((err) => (err ? reject(err) : resolve())));
+  port.on('error', () => {}); // the client side going away is not our failure
+  async function close() {
+    if (port.isOpen) await new Promise((resolve) => port.close(() => resolve()));
+    if (!socatExited) {
+      const gone = new Promise((resolve) => socat.once('exit', resolve));
+      socat.stdin.end(); // the watchdog ends socat, then itself
+      await gone;
+    }
+  }
+  return { path: clientSide, port, socatPid: socat.pid, close };
+}
+
+/** A host (host.js) behind a pty pair: the port's bytes go in, the replies go out. */
+function hostOnPty(pair, options) {
   const host = createEmulatorHost({
     createFirmware,
     firmwareOptions: options.firmwareOptions,
@@ -72,10 +87,20 @@ async function startPtyEmulator(options = {}) {
     turnaroundMs: options.turnaroundMs,
     speed: options.speed,
     seed: options.seed,
-    write: (bytes) => { if (port.isOpen) port.write(Buffer.from(bytes)); },
+    write: (bytes) => { if (pair.port.isOpen) pair.port.write(Buffer.from(bytes)); },
   });
-  port.on('data', (chunk) => host.input(new Uint8Array(chunk)));
-  port.on('error', () => {}); // the client side going away is not our failure
+  pair.port.on('data', (chunk) => host.input(new Uint8Array(chunk)));
+  return host;
+}
+
+/**
+ * @param {{firmwareOptions?: object, latencyMs?: number, jitterMs?: number, speed?: number, seed?: number, dir?: string}} options
+ * @returns {Promise<{path: string, host: object, stop: function(): Promise}>}
+ */
+async function startPtyEmulator(options = {}) {
+  const dir = options.dir || fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
+  const pair = await openPtyPair(dir);
+  const host = hostOnPty(pair, options);
   host.start();
 
   let stopped = false;
@@ -83,15 +108,52 @@ async function startPtyEmulator(options = {}) {
     if (stopped) return;
     stopped = true;
     host.stop();
-    if (port.isOpen) await new Promise((resolve) => port.close(() => resolve()));
-    if (!socatExited) {
-      const gone = new Promise((resolve) => socat.once('exit', resolve));
-      socat.stdin.end(); // the watchdog ends socat, then itself
-      await gone;
-    }
+    await pair.close();
     fs.rmSync(dir, { recursive: true, force: true });
   }
-  return { path: clientSide, host, stop, socatPid: socat.pid };
+  return { path: pair.path, host, stop, socatPid: pair.socatPid };
 }
 
-module.exports = { startPtyEmulator, waitFor };
+/**
+ * Several emulated bricks in one arena (shared-arena.js), each on its own pty pair, all in lockstep
+ * on the wall clock.
+ * @param {{arena: object, profile?: object, bricks: Array<{name, start?}>, seed?: number, noise?: object,
+ *   firmwareOptions?: object, latencyMs?, jitterMs?, turnaroundMs?, speed?: number}} options
+ *   firmwareOptions: for every brick (each one answers to its own name)
+ * @returns {Promise<{bricks: Array<{name, colour, start, path, host}>, stop: function(): Promise}>}
+ */
+async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, firmwareOptions = {}, ...hostOptions }) {
+  const shared = createSharedArena({ arena, profile, bricks, seed, noise });
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
+  const made = [];
+  try {
+    for (const [i, b] of shared.bricks.entries()) {
+      const brickDir = path.join(dir, String(i + 1));
+      fs.mkdirSync(brickDir);
+      const pair = await openPtyPair(brickDir);
+      const host = hostOnPty(pair, { ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: b.name, twin: b.twin, devices: b.twin.devices } });
+      made.push({ brick: b, pair, host });
+    }
+  } catch (err) {
+    await Promise.all(made.map(({ pair }) => pair.close()));
+    fs.rmSync(dir, { recursive: true, force: true });
+    throw err;
+  }
+  const lockstep = shared.drive(made.map((m) => m.host));
+  lockstep.start({ speed: hostOptions.speed });
+
+  let stopped = false;
+  async function stop() {
+    if (stopped) return;
+    stopped = true;
+    lockstep.stop();
+    await Promise.all(made.map(({ pair }) => pair.close()));
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+  return {
+    bricks: made.map(({ brick, pair, host }) => ({ name: brick.name, colour: brick.colour, start: brick.start, world: brick.world, path: pair.path, host })),
+    stop,
+  };
+}
+
+module.exports = { startPtyEmulator, startPtyBricks, waitFor };

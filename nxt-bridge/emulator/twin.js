@@ -134,7 +134,29 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
   const resting = () => segment === null && !wasRunning;
   /** Moves the body to the latest counts (before anyone outside the firmware looks at the world). */
   const flush = materialise;
-  return { source, afterTick, resting, flush, devices, world };
+
+  // In an arena shared with other bricks (shared-arena.js) the running segment is replayed from its
+  // start only while the others stand still: when one moves, the segment starts afresh where the
+  // body is (restart), and a body that would meet another moving one is put back (hold).
+  function restart() {
+    materialise();
+    if (segment) segment = { left: lastCount.left, right: lastCount.right, start: world.saveMotion() };
+  }
+
+  /**
+   * Puts the body back at `saved` (a saveMotion()) and lets it cover only `cm` of its move from
+   * there (the wheels slip the rest); driving forwards, the bumper is pressed.
+   */
+  function hold(saved, cm) {
+    materialise();
+    if (!segment) return;
+    const forward = lastCount.left + lastCount.right > segment.left + segment.right;
+    world.restoreMotion(saved);
+    if (cm > 0) world.driveWheels((forward ? cm : -cm) / world.driveTrain.cmOfWheelDeg(1));
+    pushing = forward;
+    segment = { left: lastCount.left, right: lastCount.right, start: world.saveMotion() };
+  }
+  return { source, afterTick, resting, flush, restart, hold, devices, world };
 }
 
 function portIndex(name) {

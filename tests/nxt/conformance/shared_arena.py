@@ -1,0 +1,40 @@
+"""One of several emulated bricks in one arena, driven by nxt-python (the independent client).
+
+Run by tests/nxt/shared-arena-pty.test.js with the path of one brick's pty from
+`evobot nxt emulate --bricks 2`. Reads commands on stdin, one a line, and answers each with one
+JSON line: `read` -> {"distance": cm, "touch": bool}; `push S` -> both wheels (B, C) forward for
+S seconds, then braked: {"tacho": [B, C]}. Ends at the end of stdin.
+"""
+import json
+import sys
+import time
+
+import nxt.backend.devfile
+import nxt.motor
+import nxt.sensor
+import nxt.sensor.generic
+
+brick = nxt.backend.devfile.DevFileSock(sys.argv[1]).connect()
+touch = brick.get_sensor(nxt.sensor.Port.S1, nxt.sensor.generic.Touch)
+sonar = brick.get_sensor(nxt.sensor.Port.S4, nxt.sensor.generic.Ultrasonic)
+wheels = [brick.get_motor(nxt.motor.Port.B), brick.get_motor(nxt.motor.Port.C)]
+
+
+def answer(value):
+    print(json.dumps(value), flush=True)
+
+
+for line in sys.stdin:
+    command = line.split()
+    if command == ["read"]:
+        answer({"distance": sonar.get_distance(), "touch": bool(touch.get_sample())})
+    elif command[:1] == ["push"]:
+        for wheel in wheels:
+            wheel.reset_position(False)
+            wheel.run(75)
+        time.sleep(float(command[1]))
+        for wheel in wheels:
+            wheel.brake()
+        answer({"tacho": [wheel.get_tacho().rotation_count for wheel in wheels]})
+    else:
+        answer({"error": "unknown command " + line.strip()})

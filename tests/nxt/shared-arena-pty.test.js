@@ -1,0 +1,98 @@
+'use strict';
+// `evobot nxt emulate --bricks 2`: two emulated bricks in ONE arena, each on its own real pty,
+// driven by two independent clients at once: nxt-python (PyPI, pinned in .ci/run) on one brick,
+// our bridge on the other. Each sees the other with its ultrasonic sensor, feels it with its
+// bumper, and cannot drive through it.
+const { spawn } = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { haveSocat } = require('./support/socat');
+const { startEmulatorCli } = require('./support/emulator-cli');
+const { connect } = require('../../nxt-bridge/connect-node');
+const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { makeProfile } = require('../../sim/profile');
+
+const ROOT = path.join(__dirname, '../..');
+const PYTHON = process.env.NXT_PYTHON || path.join(ROOT, '.venv-nxt/bin/python');
+const SCRIPT = path.join(__dirname, 'conformance/shared_arena.py');
+const ready = fs.existsSync(PYTHON) && haveSocat();
+
+if (!ready && process.env.CI === 'true') {
+  test('nxt-python is installed (CI must run the shared-arena pty test)', () => {
+    throw new Error(`no nxt-python at ${PYTHON}: .ci/run creates .venv-nxt and installs it`);
+  });
+} else if (!ready) {
+  console.warn(`\n*** tests/nxt/shared-arena-pty.test.js SKIPPED: no nxt-python venv at ${PYTHON} (or no socat).\n`);
+}
+const maybe = ready ? test : test.skip;
+
+/** The nxt-python client on one brick: ask(command) resolves with its JSON answer. */
+function pythonClient(devicePath) {
+  const child = spawn(PYTHON, [SCRIPT, devicePath], { cwd: ROOT, env: process.env });
+  const waiting = [];
+  let buffered = '';
+  let stderr = '';
+  child.stdout.on('data', (d) => {
+    buffered += d;
+    const lines = buffered.split('\n');
+    buffered = lines.pop();
+    for (const line of lines) waiting.shift().resolve(JSON.parse(line));
+  });
+  child.stderr.on('data', (d) => { stderr += d; });
+  child.on('exit', (code) => { while (waiting.length) waiting.shift().reject(new Error(`nxt-python exited (${code}): ${stderr}`)); });
+  const ask = (command) => new Promise((resolve, reject) => {
+    waiting.push({ resolve, reject });
+    child.stdin.write(`${command}\n`);
+  });
+  const end = () => new Promise((resolve) => {
+    child.on('close', (code) => resolve({ code, stderr }));
+    child.stdin.end();
+  });
+  return { ask, end };
+}
+
+maybe('two bricks in one corridor, one driven by nxt-python and one by the bridge, see, feel and block each other', async () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-shared-'));
+  const corridor = path.join(dir, 'corridor.json');
+  fs.writeFileSync(corridor, JSON.stringify({
+    format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
+    boundary: { colour: 'red' }, start: [{ x: 30, y: 15, heading: 0 }],
+  }));
+  const { child, info } = await startEmulatorCli(['--ideal', '--speed', '10', '--arena', corridor, '--bricks', '2',
+    '--name', 'WEST', '--name', 'EAST', '--start', '30,15,0', '--start', '170,15,180']);
+  const exited = new Promise((resolve) => child.on('exit', resolve));
+  let robot = null;
+  let west = null;
+  try {
+    expect(info.bricks.map((b) => b.name)).toEqual(['WEST', 'EAST']);
+    west = pythonClient(info.bricks[0].path);
+    const { link } = await connect({ port: info.bricks[1].path }, { replyTimeoutMs: 5000 });
+    robot = createNxtRobot(link, { profile: makeProfile(), startPose: info.bricks[1].start, goal: 'none' });
+    await robot.start();
+
+    // 140 cm apart, centre to centre: each sensor (8 cm ahead) sees the other body's near side, not
+    // the far wall (162 cm away from EAST's sensor).
+    expect(await west.ask('read')).toEqual({ distance: 124, touch: false });
+    expect(await robot.ultrasonicData()).toBe(124);
+
+    // EAST drives until its bumper meets WEST's front: both feel it, both see nothing between.
+    await robot.forwardUntilBump();
+    expect(await robot.bumpData()).toBe(true);
+    expect(await robot.ultrasonicData()).toBe(0);
+    expect(await west.ask('read')).toEqual({ distance: 0, touch: true });
+
+    // WEST's wheels push into EAST for a while: they turn (slipping), but WEST does not get through.
+    const pushed = await west.ask('push 0.5');
+    expect(Math.min(...pushed.tacho)).toBeGreaterThan(100);
+    expect(await west.ask('read')).toEqual({ distance: 0, touch: true });
+    expect(await robot.ultrasonicData()).toBe(0); // EAST still sees WEST right in front, not the far wall
+    expect(await robot.bumpData()).toBe(true);
+  } finally {
+    if (robot) await robot.terminate().catch(() => {});
+    if (west) expect((await west.end()).code).toBe(0);
+    child.kill('SIGTERM');
+    await exited;
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}, 120000);

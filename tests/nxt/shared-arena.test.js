@@ -1,0 +1,75 @@
+'use strict';
+// Several emulated bricks in one arena (nxt-bridge/emulator/shared-arena.js), each driven through
+// its own link by its own NxtRobot, all on one virtual clock: they see and block each other as the
+// simulator's robots do, and the outcome does not depend on the order the bricks are listed in.
+const lang = require('../../lang');
+const { validateArena } = require('../../sim/arenas');
+const { makeProfile } = require('../../sim/profile');
+const { createEmulatedBricks } = require('../../nxt-bridge/transports/emulated');
+const { createLink } = require('../../nxt-bridge/link');
+const { createNxtRobot } = require('../../nxt-bridge/robot');
+const { createVirtualClock } = require('../../nxt-bridge/clock');
+const { realismOptions } = require('../../nxt-bridge/emulator/realism');
+
+jest.setTimeout(120000);
+
+const RADIUS = 8; // the default profile's body radius
+const corridor = validateArena({
+  format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
+  boundary: { colour: 'red' }, start: [{ x: 30, y: 15, heading: 0 }, { x: 170, y: 15, heading: 180 }],
+}, 'corridor.json');
+const WEST = { name: 'WEST', start: { x: 30, y: 15, heading: 0 } };
+const EAST = { name: 'EAST', start: { x: 170, y: 15, heading: 180 } };
+
+/** The bricks in one arena, a link and a robot each; plays `programs[name]` on every brick at once. */
+async function playTogether(listed, programs, { steps, seed = 0, realistic = false } = {}) {
+  const clock = createVirtualClock();
+  const profile = makeProfile();
+  const realism = realismOptions(!realistic);
+  const arena = createEmulatedBricks({ arena: corridor, profile, bricks: listed, seed, clock, ...realism.host, firmwareOptions: realism.firmware });
+  const robots = arena.bricks.map((b) => {
+    const link = createLink(b.transport, { sendSpacingMs: 0, replyTimeoutMs: 2000, clock });
+    return { brick: b, robot: createNxtRobot(link, { profile, pollMs: 2, startPose: b.start, goal: 'none' }) };
+  });
+  try {
+    await Promise.all(robots.map(({ robot }) => robot.start()));
+    const outcomes = await Promise.all(robots.map(({ brick, robot }) => robot.run(lang.parse(programs[brick.name]), { steps, seed })));
+    return Object.fromEntries(robots.map(({ brick }, i) => [brick.name, { outcome: outcomes[i], pose: brick.world.pose, key: brick.world.poseKey() }]));
+  } finally {
+    await Promise.all(robots.map(({ robot }) => robot.terminate()));
+    arena.close();
+  }
+}
+
+test('two emulated bricks driving at each other down a corridor bump and stop, never passing or overlapping', async () => {
+  const run = await playTogether([WEST, EAST], { WEST: 'forward', EAST: 'forward' }, { steps: 20 });
+  const gap = run.EAST.pose.x - run.WEST.pose.x;
+  expect(gap).toBeGreaterThanOrEqual(2 * RADIUS - 1e-6);
+  expect(gap).toBeLessThan(2 * RADIUS + 0.01); // bumper to bumper
+  expect(run.WEST.outcome.bumps).toBeGreaterThan(0);
+  expect(run.EAST.outcome.bumps).toBe(run.WEST.outcome.bumps);
+  expect(run.WEST.pose.x).toBeCloseTo(200 - run.EAST.pose.x, 1); // they met in the middle
+});
+
+test('each brick\'s ultrasonic sensor sees the other brick, and stops before touching it', async () => {
+  const careful = 'ifelse (obstacle-ahead?) [ stop ] [ forward ]';
+  const run = await playTogether([WEST, EAST], { WEST: careful, EAST: careful }, { steps: 30 });
+  expect(run.WEST.outcome.obstaclesDetected).toBeGreaterThan(0);
+  expect(run.EAST.outcome.obstaclesDetected).toBe(run.WEST.outcome.obstaclesDetected);
+  expect(run.WEST.outcome.bumps + run.EAST.outcome.bumps).toBe(0);
+  const gap = run.EAST.pose.x - run.WEST.pose.x;
+  expect(gap).toBeLessThan(2 * 8 + 10 + 5); // within the threshold (10 cm from the sensor, 8 cm ahead) and a step
+  // Alone in the corridor, the same brick drives on to the far wall instead.
+  const alone = await playTogether([WEST], { WEST: careful }, { steps: 30 });
+  expect(alone.WEST.pose.x).toBeGreaterThan(run.WEST.pose.x + 40);
+});
+
+test('the outcome does not depend on the order the bricks are listed in (realistic motors and Bluetooth)', async () => {
+  const roam = 'ifelse (obstacle-ahead?) [ right 60 ] [ forward ] if (random 5) = 0 [ left 20 ]';
+  const middle = { name: 'MIDDLE', start: { x: 100, y: 15, heading: 90 } };
+  const programs = { WEST: roam, EAST: roam, MIDDLE: 'forward left 30' };
+  const a = await playTogether([WEST, EAST, middle], programs, { steps: 25, seed: 3, realistic: true });
+  const b = await playTogether([middle, WEST, EAST], programs, { steps: 25, seed: 3, realistic: true });
+  expect(b).toEqual(a);
+  expect(a.WEST.outcome.bumps + a.EAST.outcome.bumps + a.MIDDLE.outcome.bumps).toBeGreaterThan(0); // they did meet
+});
