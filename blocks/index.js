@@ -36,7 +36,8 @@ function injectOptions({ locale = 'en', level = 'beginner', highContrast = false
     media,
     sounds: false,
     trashcan: true,
-    zoom: { controls: true, wheel: true, startScale: 0.9, maxScale: 2.5, minScale: 0.4 },
+    // No zoom controls inside the workspace: the IDE has its zoom buttons over it (app/renderer/zoom-buttons.js).
+    zoom: { controls: false, wheel: true, startScale: 0.9, maxScale: 2.5, minScale: 0.4 },
     move: { scrollbars: true, drag: true, wheel: false },
     // One program block: the toolbox greys it out while one is on the workspace.
     maxInstances: { evobot_program: 1 },

@@ -1,13 +1,10 @@
 'use strict';
-// Blockly names its workspace, zoom buttons and trash can once, when it makes them, in the
+// Blockly names its workspace and trash can once, when it makes them, in the
 // language of that moment: after a language switch they are renamed here in Blockly's
 // (switched) messages, so a screen reader hears the UI language there too.
 
 // Each control, by the class Blockly gives it, with the message it is named by.
 const CONTROLS = [
-  ['.blocklyZoomIn', () => 'ZOOM_IN'],
-  ['.blocklyZoomOut', () => 'ZOOM_OUT'],
-  ['.blocklyZoomReset', () => 'RESET_ZOOM'],
   ['.blocklyTrash', (el) => (el.classList.contains('blocklyTrashFull') ? 'OPEN_TRASH' : 'ARIA_LABEL_TRASH_EMPTY')],
 ];
 

@@ -17,6 +17,7 @@ const { createBlockSearch } = require('./search-box');
 const { createEditor } = require('./editor');
 const { renameWorkspaceChrome } = require('./blockly-chrome');
 const { installKeyboardDrop } = require('./keyboard-drop');
+const { installZoomButtons } = require('./zoom-buttons');
 const { createCodeView, parseErrorText } = require('./code-view');
 const { createNxcView } = require('./nxc-view');
 const { downloadBlob } = require('./download');
@@ -431,6 +432,7 @@ function startApp() {
   tellHostLanguage();
   editor.start({ language: preferences.language, level: preferences.level, highContrast: preferences.highContrast });
   installKeyboardDrop(Blockly, editor.workspace, { t, status: $('blocks-status') });
+  installZoomButtons({ Blockly, workspace: editor.workspace, buttons: { zoomIn: $('btn-zoom-in'), zoomOut: $('btn-zoom-out'), reset: $('btn-zoom-reset') } });
   // Blockly's CSS comes as blob: style sheets (styles-as-links.js) that load after it measured its
   // toolbox, which it then took for the whole column: measure again as each one arrives.
   for (const link of document.querySelectorAll('link[rel="stylesheet"][href^="blob:"]')) link.addEventListener('load', () => editor.resize(), { once: true });

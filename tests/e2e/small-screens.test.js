@@ -70,6 +70,53 @@ describeInBrowser('small screens in every language', () => {
     await page.close();
   });
 
+  /** Each zoom control, Blockly's own or the IDE's, that lies over the blocks' drawing area. */
+  function zoomControlsOverBlocks() {
+    const area = document.getElementById('blocks').getBoundingClientRect();
+    return [...document.querySelectorAll('.blocklyZoom, .zoom-bar button')].filter((el) => {
+      const box = el.getBoundingClientRect();
+      return box.width > 0 && box.left < area.right && area.left < box.right && box.top < area.bottom && area.top < box.bottom;
+    }).map((el) => el.id || el.getAttribute('class'));
+  }
+  const ZOOM = ['#btn-zoom-out', '#btn-zoom-in', '#btn-zoom-reset', '#btn-add-robot'];
+
+  test('at 1024×768 and 1280×800 the zoom buttons sit over the workspace, not on its blocks, overlap nothing and zoom', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url, { welcome: true });
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await page.getByRole('button', { name: 'Start lesson 1' }).click(); // its program block fills the narrow workspace
+    await page.locator('#lesson-panel').waitFor();
+    const found = [];
+    const look = async (where) => {
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      for (const problem of await page.evaluate(layoutProblems, ZOOM)) found.push(`${where}: ${problem}`);
+      for (const control of await page.evaluate(zoomControlsOverBlocks)) found.push(`${where}: ${control} lies over the blocks`);
+    };
+    await look('lesson 1 at 1024×768');
+    await page.locator('#btn-examples').click();
+    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    for (const [width, height] of [[1024, 768], [1280, 800]]) {
+      await page.setViewportSize({ width, height });
+      for (const language of ['en', 'de']) {
+        await page.locator('#language-select').selectOption(language);
+        await look(`Maze III solution at ${width}×${height} ${language}`);
+      }
+    }
+    expect(found).toEqual([]);
+    // They zoom the workspace, and the middle one puts it back as it started.
+    const scale = () => page.evaluate(() => window.evobotStudio.editor.workspace.scale);
+    const start = await scale();
+    await page.locator('#btn-zoom-in').click();
+    expect(await scale()).toBeGreaterThan(start);
+    await page.locator('#btn-zoom-out').click();
+    await page.locator('#btn-zoom-out').click();
+    expect(await scale()).toBeLessThan(start);
+    await page.locator('#btn-zoom-reset').click();
+    expect(await scale()).toBeCloseTo(start, 5);
+    await page.locator('#language-select').selectOption('en');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test('the arena editor fits the dialog at 1024×768, and a straight-line wall drag draws a thin wall', async () => {
     const { page, errors } = await openApp(app.browser, app.host.url);
     await page.setViewportSize({ width: 1024, height: 768 });
