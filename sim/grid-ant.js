@@ -9,7 +9,7 @@
 // results on thousands of evolved and random programs. Untraced runs only (no path, no frames).
 const { OP } = require('../lang/opcodes');
 const { wordIndex } = require('../lang/primitives');
-const { scratchFor, extrapolate, runResult, MOVE, TURN, BUMP } = require('./run-program');
+const { startScratch, extrapolate, runResult, MOVE, TURN, BUMP } = require('./run-program');
 
 const FORWARD = wordIndex('forward');
 const LEFT = wordIndex('left');
@@ -49,10 +49,9 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
   const finishes = world.foodTotal > 0; // all food eaten ends the run
   const code = compiled.code;
   const marks = new Float64Array(compiled.globalMarks);
-  const scratch = scratchFor(robot, steps);
-  const { events, visited } = scratch;
+  const scratch = startScratch(robot, steps);
+  const { events, eventCounts, visitedBits } = scratch;
   const visitCells = scratch.cells;
-  scratch.totals.fill(0);
   let [cell, dir, eaten] = world.antState();
   const foodTotal = world.foodTotal;
   let moving = false;
@@ -61,7 +60,6 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
   let n = 0; // actions so far, idles included (the machine's count)
   let step = 0;
   let used = 0;
-  let simulated = -1;
   let visitedCount = 0;
   // Brent's cycle detection over the loop's state: pose, machine key (its pc: no variables),
   // the bumper's `moving` and the food eaten (no random draws on this path).
@@ -121,16 +119,19 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
       moving = false;
     }
     events[step] = event;
+    eventCounts[event] += 1;
     counts[cell] += 1;
     visitCells[step] = cell;
-    if (counts[cell] === 1) visited[visitedCount++] = cell;
+    if (counts[cell] === 1) {
+      visitedBits[cell >> 5] |= 1 << (cell & 31);
+      visitedCount += 1;
+    }
     used = step;
     goalReached = cells[cell] === goal;
     if (goalReached || (finishes && eaten === foodTotal)) break;
     if (!cycles) continue;
     const poseRepeats = saved && cell === savedCell && dir === savedDir;
     if (poseRepeats && pc === savedPc && moving === savedMoving && eaten === savedEaten) {
-      simulated = step;
       if (observe) observe.cycle = { at: step, period: lambda + 1 };
       extrapolate(scratch, counts, step, lambda + 1, steps);
       used = steps;
@@ -149,7 +150,7 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
     }
   }
   world.setAntState(cell, dir, eaten);
-  return runResult({ steps, used, goalReached, scratch, counts, visitedCount, simulated, stopped: false, omega });
+  return runResult({ steps, used, goalReached, scratch, counts, visitedCount, stopped: false, omega });
 }
 
 module.exports = { antActions, runAnt };

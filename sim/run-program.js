@@ -71,6 +71,18 @@ function scratchFor(robot, steps) {
   return scratch;
 }
 
+/**
+ * The robot's scratch buffers, cleared for a new run (entries 1..steps of cells and events are
+ * written before read). sim/grid-ant.js records its steps in them as runSteps does.
+ */
+function startScratch(robot, steps) {
+  const scratch = scratchFor(robot, steps);
+  scratch.totals.fill(0);
+  scratch.eventCounts.fill(0);
+  scratch.visitedBits.fill(0);
+  return scratch;
+}
+
 function samePose(p, q) {
   return p[0] === q[0] && p[1] === q[1] && p[2] === q[2];
 }
@@ -192,10 +204,7 @@ function runSteps(run, answer) {
     if (isPending(begun)) return begun;
   }
   if (run.scratch === null) {
-    run.scratch = scratchFor(robot, steps); // entries 1..steps are written before read
-    run.scratch.totals.fill(0);
-    run.scratch.eventCounts.fill(0);
-    run.scratch.visitedBits.fill(0);
+    run.scratch = startScratch(robot, steps);
     run.counts = robot.visits ? robot.visits.counts : null;
     run.goalReached = Boolean(atGoal());
   }
@@ -336,4 +345,4 @@ async function runProgramAsync(compiled, robot, budget) {
   return runResult(run);
 }
 
-module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, scratchFor, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
+module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, startScratch, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
