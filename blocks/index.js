@@ -4,6 +4,7 @@
 // Only the functions that take `Blockly` touch it; everything else is plain JSON.
 const { defineAngleField } = require('./angle-field');
 const { defineColourNameExtension } = require('./colour-name');
+const { defineColourShadeState } = require('./colour-shade');
 const { toolbox, toolboxBlockTypes, LEVELS } = require('./toolbox');
 const { themeDefinition } = require('./theme');
 const { LOCALES, setLocale, ourMessages } = require('./messages');
@@ -19,6 +20,7 @@ const { explainProblem } = require('./problems');
 function defineBlocks(Blockly) {
   defineAngleField(Blockly);
   defineColourNameExtension(Blockly);
+  defineColourShadeState(Blockly);
   const missing = blockDefinitions().filter((def) => !Blockly.Blocks[def.type]);
   if (missing.length) Blockly.common.defineBlocksWithJsonArray(missing);
 }

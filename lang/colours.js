@@ -2,6 +2,7 @@
 // Colour names and NetLogo colour numbers, the one table the language, blocks, simulator and
 // robot share. The thesis's grammars name colours by NetLogo number (`colour-ahead? 55`),
 // children by name (`colour-ahead? green`); both mean the same colour.
+const { wrapColourNumber } = require('./approximate-rgb');
 
 // NetLogo base colours in hue order: each hue owns the band [10k, 10k+10) with its base at 10k+5;
 // band 0 runs black (0) .. grey (5) .. white (9.9).
@@ -39,11 +40,28 @@ function colourNumber(name) {
  * in band 0 the nearest of black 0, grey 5, white 9.9. Numbers wrap at 140 as in NetLogo.
  */
 function colourNameOfNumber(n) {
-  const wrapped = n >= 0 && n < 140 ? n : ((n % 140) + 140) % 140;
+  const wrapped = wrapColourNumber(n);
   const band = Math.floor(wrapped / 10);
   if (band > 0) return HUE_BANDS[band - 1];
   if (wrapped < 2.5) return 'black';
   return wrapped < 7.45 ? 'grey' : 'white';
+}
+
+/**
+ * A NetLogo number as a child would say it: the colour it falls in and how much darker (-) or
+ * lighter (+) than that colour's base it is, in steps of -2 … 2 (57 is a light green: green, +1;
+ * 52 a dark green, -1; 55 green itself, 0). Band 0 reads black, dark grey … light grey, white.
+ */
+function colourShade(n) {
+  const wrapped = wrapColourNumber(n);
+  if (wrapped < 10) {
+    if (wrapped < 1) return { name: 'black', tone: 0 };
+    if (wrapped >= 9) return { name: 'white', tone: 0 };
+    return { name: 'grey', tone: wrapped < 4 ? -1 : wrapped < 6 ? 0 : 1 };
+  }
+  const offset = (wrapped % 10) - 5;
+  const tone = offset <= -3.5 ? -2 : offset <= -1.5 ? -1 : offset < 1.5 ? 0 : offset < 3.5 ? 1 : 2;
+  return { name: colourNameOfNumber(wrapped), tone };
 }
 
 /**
@@ -77,20 +95,21 @@ function nearestColourName(rgb, colourTable) {
  * A copy of a program (or any AST node) in which every `colour-ahead?` with a base colour's
  * NetLogo number says the colour by name (`colour-ahead? 55` → `colour-ahead? green`, as the
  * thesis's grammars write them): the same target under either colour-matching rule (a shade
- * such as 52 stays a number: by listing 5.8 it is not green). For children, who read names.
+ * such as 52 stays a number: by listing 5.8 it is not green, and is marked `shade: true`, so the
+ * blocks show it as a swatch and words, "dark green", and keep its number). For children, who read names.
  */
 function nameColourNumbers(node) {
   if (Array.isArray(node)) return node.map(nameColourNumbers);
   if (!node || typeof node !== 'object') return node;
   const copy = Object.fromEntries(Object.entries(node).map(([key, value]) => [key, key === 'loc' ? value : nameColourNumbers(value)]));
-  if (copy.type === 'Sensor' && copy.name === 'colour-ahead?' && copy.arg && copy.arg.type === 'Number' && BASE_NUMBERS.has(copy.arg.value)) {
+  if (copy.type === 'Sensor' && copy.name === 'colour-ahead?' && copy.arg && copy.arg.type === 'Number') {
     const { value, ...rest } = copy.arg;
-    copy.arg = { ...rest, type: 'Colour', name: colourNameOfNumber(value) };
+    copy.arg = BASE_NUMBERS.has(value) ? { ...rest, type: 'Colour', name: colourNameOfNumber(value) } : { ...copy.arg, shade: true };
   }
   return copy;
 }
 
 module.exports = {
   NETLOGO_NUMBERS, COLOUR_NAMES, britishSpelling, canonicalColourName, colourNumber,
-  colourNameOfNumber, colourMatches, nearestColourName, nameColourNumbers,
+  colourNameOfNumber, colourShade, colourMatches, nearestColourName, nameColourNumbers,
 };

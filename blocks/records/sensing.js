@@ -6,6 +6,7 @@ const { COLOUR_NAMES } = require('../../lang/colours');
 const { STROKE } = require('./parts');
 const { primitiveRecords } = require('./primitive');
 const { COLOUR_NAME_EXTENSION } = require('../colour-name');
+const { COLOUR_SHADE_STATE } = require('../colour-shade');
 
 const COLOURS = new Set(COLOUR_NAMES);
 
@@ -70,6 +71,36 @@ module.exports = [
       const colour = (block.fields || {}).COLOUR;
       if (!COLOURS.has(colour)) throw from.error(block, `'${colour}' is not a colour name (${[...COLOURS].join(', ')})`);
       return from.node(block, { type: 'Colour', name: colour });
+    },
+  },
+  {
+    // A NetLogo number that names no colour (57), in a colour slot where the level reads words:
+    // nameColourNumbers marks it `shade: true`. Never in the toolbox; it reads back as the number.
+    type: 'evobot_colour_shade',
+    word: '<colour shade>',
+    category: 'sensing',
+    level: null,
+    role: 'expression',
+    json: {
+      type: 'evobot_colour_shade',
+      message0: '%1 %2',
+      args0: [
+        { type: 'field_image', name: 'SWATCH', src: swatchUri([128, 128, 128]), width: 24, height: 24, alt: '' },
+        { type: 'field_label', name: 'SHADE', text: '', class: 'evobotColourName' },
+      ],
+      mutator: COLOUR_SHADE_STATE, // the number, as extraState (colour-shade.js)
+      output: 'Colour',
+      style: 'evobot_sensing',
+      tooltip: '%{BKY_EVOBOT_COLOUR_SHADE_TOOLTIP}',
+    },
+    shadows: {},
+    ast: 'Number',
+    matches: (node) => node.shade === true,
+    fromAst: (node, to) => to.block(node, 'evobot_colour_shade', () => ({ extraState: { number: node.value } })),
+    toAst(block, from) {
+      const number = (block.extraState || {}).number;
+      if (typeof number !== 'number' || !Number.isFinite(number)) throw from.error(block, `extraState.number must be a colour number, got ${JSON.stringify(number)}`);
+      return from.node(block, { type: 'Number', value: number });
     },
   },
 ];

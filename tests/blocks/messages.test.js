@@ -28,9 +28,11 @@ describe('messages', () => {
 
   test('every message of ours is used by some block, category or label', () => {
     const text = JSON.stringify([blockDefinitions(), toolbox({ level: 'expert', search: 'zzz' }), toolbox({ level: 'expert' })]);
-    // Category names are built from the category list; the search category only appears with a query.
+    // Category names are built from the category list; the search category only appears with a query;
+    // a colour shade's words are put together by its block (colour-shade.js).
     const problems = PROBLEM_CODES.map((code) => `EVOBOT_PROBLEM_${code}`);
-    const used = (key) => text.includes(`BKY_${key}}`) || key === 'EVOBOT_CAT_SEARCH' || problems.includes(key);
+    const shadeWords = Object.values(require('../../blocks/colour-shade').TONE_WORDS);
+    const used = (key) => text.includes(`BKY_${key}}`) || key === 'EVOBOT_CAT_SEARCH' || problems.includes(key) || shadeWords.includes(key);
     for (const key of Object.keys(en)) expect([key, used(key)]).toEqual([key, true]);
   });
 
