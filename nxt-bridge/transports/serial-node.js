@@ -25,6 +25,12 @@ function openSerialTransport(path, { baudRate = 115200 } = {}) {
       resolve({
         path,
         write: (bytes) => new Promise((res, rej) => {
+          // serialport holds a write to a closed port until it opens again (never, once the device
+          // went away): fail it at once instead, so the link closes now, not at its write timeout.
+          if (!port.isOpen) {
+            rej(new NxtLinkError(`write to ${path} failed: the port is closed`, 'WRITE_FAILED'));
+            return;
+          }
           port.write(Buffer.from(bytes), (e) => (e ? rej(new NxtLinkError(`write to ${path} failed: ${e.message}`, 'WRITE_FAILED')) : res()));
         }),
         onData: (fn) => port.on('data', (chunk) => fn(new Uint8Array(chunk))),

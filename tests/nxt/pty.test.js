@@ -134,7 +134,9 @@ withPty('over a pty', () => {
     const world = createWorld(getArena('maze1'), profile, { seed: 0 });
     const twin = createTwin({ world, profile });
     emulator = await startPtyEmulator({ speed: 5, firmwareOptions: { twin, devices: twin.devices } });
-    const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0 });
+    // A loaded machine may stall the emulator's wall-clock pump for a second before step 3: a reply
+    // that late must not fail the run as a TIMEOUT before the emulator is switched off.
+    const { link } = await connect({ port: emulator.path }, { sendSpacingMs: 0, replyTimeoutMs: 5000 });
     const robot = createNxtRobot(link, { profile, pollMs: 2 });
     await robot.start();
     const lost = [];
