@@ -8,6 +8,18 @@
 // expansions a mapping is invalid, as one that runs out of codons is.
 const MAX_EXPANSIONS = 20000;
 
+// The derivation's work space, shared by every mapping (each runs to its end synchronously) and
+// grown when a derivation needs more: a mapping allocates only what it returns.
+let stack = new Int32Array(1024);
+let derived = new Int32Array(1024); // the terminals, in order
+const pieces = [];
+
+function grown(buffer, needed) {
+  const bigger = new Int32Array(Math.max(needed, buffer.length * 2));
+  bigger.set(buffer);
+  return bigger;
+}
+
 /**
  * @param {import('./grammar').Grammar} grammar
  * @param {ArrayLike<number>} genome non-negative integer codons
@@ -21,14 +33,17 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false, withTer
   const { rules, terminals } = grammar;
   const length = genome.length;
   const limit = length * (maxWraps + 1);
-  const stack = [0];
-  const derived = []; // the terminals, in order
+  let top = 0;
+  stack[top++] = 0;
+  let count = 0;
   let used = 0;
+  let at = 0; // used mod length: where the next codon is read (wrapping to the start)
   let expansions = 0;
-  while (stack.length) {
-    const sym = stack.pop();
+  while (top > 0) {
+    const sym = stack[--top];
     if (sym < 0) {
-      derived.push(~sym);
+      if (count === derived.length) derived = grown(derived, count + 1);
+      derived[count++] = ~sym;
       continue;
     }
     if (++expansions > MAX_EXPANSIONS) return { valid: false, phenotype: null, used };
@@ -38,17 +53,23 @@ function mapGenome(grammar, genome, { maxWraps = 0, consumeUnit = false, withTer
       alt = alts[0];
     } else {
       if (used >= limit) return { valid: false, phenotype: null, used };
-      alt = alts[genome[used % length] % alts.length];
+      alt = alts[genome[at] % alts.length];
       used++;
+      if (++at === length) at = 0;
     }
-    for (let k = alt.length - 1; k >= 0; k--) stack.push(alt[k]);
+    if (top + alt.length > stack.length) stack = grown(stack, top + alt.length);
+    for (let k = alt.length - 1; k >= 0; k--) stack[top++] = alt[k];
   }
   // Joined once at the end: a flat string, cheaper for the phenotype cache to hash and compare
   // than the chain of ~100 concatenations that `+=` would leave.
-  const pieces = new Array(derived.length);
-  for (let k = 0; k < derived.length; k++) pieces[k] = terminals[derived[k]];
+  pieces.length = count;
+  for (let k = 0; k < count; k++) pieces[k] = terminals[derived[k]];
   const phenotype = pieces.join('');
-  return withTerminals ? { valid: true, phenotype, used, terminals: derived } : { valid: true, phenotype, used };
+  pieces.length = 0;
+  if (!withTerminals) return { valid: true, phenotype, used };
+  const list = new Array(count);
+  for (let k = 0; k < count; k++) list[k] = derived[k];
+  return { valid: true, phenotype, used, terminals: list };
 }
 
 /** Cuts a bit string into codons of `codonBits` bits (the last one may be shorter): jGE's genome form. */

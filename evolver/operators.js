@@ -46,10 +46,15 @@ function createSelector(population, s, random) {
 function crossover(a, b, random) {
   const cutA = cutPoint(a, random);
   const cutB = cutPoint(b, random);
-  return [
-    a.genome.slice(0, cutA).concat(b.genome.slice(cutB)),
-    b.genome.slice(0, cutB).concat(a.genome.slice(cutA)),
-  ];
+  return [spliced(a.genome, cutA, b.genome, cutB), spliced(b.genome, cutB, a.genome, cutA)];
+}
+
+/** x's codons before cutX, then y's from cutY: one array, no intermediate slices. */
+function spliced(x, cutX, y, cutY) {
+  const out = new Array(cutX + y.length - cutY);
+  for (let i = 0; i < cutX; i++) out[i] = x[i];
+  for (let j = cutY, i = cutX; j < y.length; j++, i++) out[i] = y[j];
+  return out;
 }
 
 function cutPoint(parent, random) {
