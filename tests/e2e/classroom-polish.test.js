@@ -1,7 +1,8 @@
 'use strict';
 // What the classroom re-walk after issue 12 found, in Chromium against `npm run web`: the text
-// view never shows a made-up program while the page starts, and the title follows an evolved
-// program opened from the gallery (an example's name no longer labels evolution's program).
+// view never shows a made-up program while the page starts, the title follows an evolved
+// program opened from the gallery (an example's name no longer labels evolution's program), and
+// the evolve panel's replay shows the whole arena.
 const { describeInBrowser, useAppHost, openApp } = require('./support/browser');
 
 jest.setTimeout(150000);
@@ -50,7 +51,7 @@ describeInBrowser('classroom polish', () => {
   });
 
   /** Evolves a tiny "do something interesting" gallery and opens its best card as blocks. */
-  async function openEvolvedCard(page) {
+  async function openEvolvedCard(page, beforeOpening = async () => {}) {
     await page.locator('#btn-evolve').click();
     await page.locator('input[name="ev-goal"][value="interesting"]').check();
     const details = page.locator('#ev-expert');
@@ -58,8 +59,15 @@ describeInBrowser('classroom polish', () => {
     for (const [field, value] of [['generations', 1], ['population', 8], ['seed', 3]]) await page.locator(`#ev-${field}`).fill(String(value));
     await page.locator('#ev-go').click();
     await page.waitForFunction(() => { const { state } = window.evobotStudio.evolvePanel; return state.gallery && !state.running; });
+    await beforeOpening();
     await page.locator('#ev-top .ev-card').first().locator('.ev-open').click();
   }
+  /** How much of the panel's replay picture its stage cuts off, in px (top, bottom). */
+  const replayCutOff = (page) => page.evaluate(() => {
+    const picture = document.getElementById('ev-arena').getBoundingClientRect();
+    const stage = document.querySelector('.ev-stage').getBoundingClientRect();
+    return { top: Math.max(0, Math.round(stage.top - picture.top)), bottom: Math.max(0, Math.round(picture.bottom - stage.bottom)), height: Math.round(picture.height) };
+  });
   const titles = (page) => page.evaluate(() => ({ page: document.title, header: document.getElementById('project-name').textContent, dirty: !document.getElementById('dirty-mark').hidden }));
 
   test('an evolved program opened over an example is titled as evolution\'s, marked unsaved; a saved file keeps its name', async () => {
@@ -70,7 +78,8 @@ describeInBrowser('classroom polish', () => {
     if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
     await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
     await page.waitForFunction(() => document.title === 'Maze III solution – Evobot Studio');
-    await openEvolvedCard(page);
+    // The panel's replay shows the whole arena (its stage once squeezed it to a 120-px strip).
+    await openEvolvedCard(page, async () => expect(await replayCutOff(page)).toEqual({ top: 0, bottom: 0, height: expect.any(Number) }));
     expect(await titles(page)).toEqual({ page: '● Found by evolution (Colour arena) – Evobot Studio', header: 'Found by evolution (Colour arena)', dirty: true });
     // Save offers that name, not the example's.
     await page.locator('#btn-save-as').click();
