@@ -4,14 +4,17 @@
 const { codonFor } = require('./reverse');
 const { MAX_EXPANSIONS } = require('./mapper');
 
+// `| 0` (exact: codons stay below 2^31, settings.js) keeps a genome an array of small integers:
+// Math.floor's result would make V8 store it as doubles, and every codon's `% alternatives`
+// in the mapper would then be a floating-point remainder.
 function randomCodon(random, s) {
-  return s.minCodon + random.int(s.maxCodon - s.minCodon + 1);
+  return (s.minCodon + random.int(s.maxCodon - s.minCodon + 1)) | 0;
 }
 
 function randomGenome(random, s) {
   const length = random.between(s.minLength, s.maxLength);
-  const genome = new Array(length);
-  for (let i = 0; i < length; i++) genome[i] = randomCodon(random, s);
+  const genome = []; // grown by push: packed (new Array(length) would be holey)
+  for (let i = 0; i < length; i++) genome.push(randomCodon(random, s));
   return genome;
 }
 

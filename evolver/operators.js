@@ -51,9 +51,8 @@ function crossover(a, b, random) {
 
 /** x's codons before cutX, then y's from cutY: one array, no intermediate slices. */
 function spliced(x, cutX, y, cutY) {
-  const out = new Array(cutX + y.length - cutY);
-  for (let i = 0; i < cutX; i++) out[i] = x[i];
-  for (let j = cutY, i = cutX; j < y.length; j++, i++) out[i] = y[j];
+  const out = x.slice(0, cutX); // packed, as the parents are (a preallocated array would be holey)
+  for (let j = cutY; j < y.length; j++) out.push(y[j]);
   return out;
 }
 
