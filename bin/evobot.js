@@ -4,6 +4,13 @@
 // one (cli/command-bundles.js: one file with its code cached starts faster), else to cli/main.js.
 const { bundledCommand, BUNDLED } = require('../cli/command-bundles');
 
+// A one-shot command is a short job: V8's optimising compiler, inlining up to 920 bytes of
+// bytecode into each function it optimises, spends more CPU compiling than the inlined code
+// gives back in a run of a second or two (half of Table 5.2 row 1's CPU went to compiling). At
+// 300, row 1 takes about an eighth less CPU and longer jobs the same (docs/evolver.md, "Speed").
+// Set before any code is optimised; the code caches are made and read under the same flags.
+const SHORT_JOB_FLAGS = '--max-inlined-bytecode-size-cumulative=300';
+
 async function start(argv) {
   const bundled = await bundledCommand(argv[0]);
   return bundled ? bundled(argv.slice(1)) : require('../cli/main').main(argv);
@@ -27,6 +34,7 @@ function exitWhenWritten(code) {
 }
 
 const argv = process.argv.slice(2);
+if (BUNDLED.has(argv[0])) require('v8').setFlagsFromString(SHORT_JOB_FLAGS);
 start(argv).then(
   // Long-running commands (the NXT emulator and its links) end when their own handles close.
   (code) => { if (BUNDLED.has(argv[0])) exitWhenWritten(code); else process.exitCode = code; },

@@ -72,11 +72,17 @@ test("source paths stay the file's own, after its 'use strict' and on its first 
   expect(withSourcePaths('x = __filename;', '/a/b/c.js')).toBe('var __dirname = "/a/b", __filename = "/a/b/c.js"; x = __filename;');
 });
 
-test('bin/evobot.js answers from the bundle, with its code cache kept beside it', () => {
+test('bin/evobot.js answers from the bundle, with its code cache kept beside it and taken as it is', () => {
   const evobot = (env) => execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), 'arenas', '--json'], { encoding: 'utf8', env: { ...process.env, ...env } });
   const fromSource = evobot({ EVOBOT_BUNDLES: '0' });
   expect(evobot({})).toBe(fromSource);
   expect(fs.existsSync(path.join(CACHE_DIR, 'arenas.js'))).toBe(true);
-  expect(fs.readdirSync(CACHE_DIR).some((f) => /^arenas-[0-9a-f]+\.v8$/.test(f))).toBe(true);
+  const caches = () => fs.readdirSync(CACHE_DIR).filter((f) => /^arenas-[0-9a-f]+\.v8$/.test(f)).map((f) => [f, fs.statSync(path.join(CACHE_DIR, f)).mtimeMs]);
+  expect(caches()).toHaveLength(1);
   expect(evobot({})).toBe(fromSource);
+  // V8 rejects a cache made under other flags (bin/evobot.js sets its own) and it is then written
+  // again at every start: a kept cache is one the next start accepted.
+  const kept = caches();
+  expect(evobot({})).toBe(fromSource);
+  expect(caches()).toEqual(kept);
 });
