@@ -15,11 +15,29 @@ const CLOSE = new Set([']', ')']);
 const EOF = Object.freeze({ type: 'eof', text: 'end of program', line: 1, col: 1 });
 const RUN_CACHE_LIMIT = 4096;
 
+// Where a terminal may be cut from its neighbour, by the kind of its last and of the next one's
+// first character: CUT[lastKind * 5 + firstKind] (see cutsCleanly).
+const SPACE = 0;
+const OPENING = 1;
+const CLOSING = 2;
+const MINUS = 3; // a first character only
+const OTHER = 4;
+
+function kindOf(ch) {
+  if (isSpace(ch.charCodeAt(0))) return SPACE;
+  if (OPEN.has(ch)) return OPENING;
+  if (CLOSE.has(ch)) return CLOSING;
+  return ch === '-' ? MINUS : OTHER;
+}
+
 function cutsCleanly(before, after) {
   if (isSpace(before.charCodeAt(0)) || isSpace(after.charCodeAt(0))) return true;
   if (OPEN.has(before) || OPEN.has(after) || CLOSE.has(after)) return true;
   return CLOSE.has(before) && after !== '-';
 }
+
+const SAMPLE = [' ', '[', ']', '-', 'a']; // a character of each kind, in kind order
+const CUT = Uint8Array.from({ length: 25 }, (_, k) => (cutsCleanly(SAMPLE[Math.floor(k / 5)], SAMPLE[k % 5]) ? 1 : 0));
 
 /** Tokens of a piece of text that starts and ends at clean cuts (without 'eof'), or null if it does not tokenize. */
 function tokensOfPiece(text) {
@@ -42,8 +60,8 @@ function createTerminalTokens(terminals) {
     text,
     tokens: text.includes(';') ? null : tokensOfPiece(text),
     comment: text.includes(';'),
-    first: text[0],
-    last: text[text.length - 1],
+    lastKind: text === '' ? 0 : kindOf(text[text.length - 1]) * 5,
+    firstKind: text === '' ? 0 : kindOf(text[0]),
   }));
   const runs = new Map(); // joined text of a run → its tokens (or null)
 
@@ -57,30 +75,38 @@ function createTerminalTokens(terminals) {
     return tokens;
   }
 
+  /** Adds the tokens of the run of terminals indices[from .. to) to `tokens`; false if it does not tokenize. */
+  function addRun(tokens, indices, from, to, single) {
+    let piece = single.tokens;
+    if (to - from > 1) {
+      let text = '';
+      for (let k = from; k < to; k += 1) text += table[indices[k]].text;
+      piece = runTokens(text);
+    }
+    if (piece === null) return false;
+    for (let t = 0; t < piece.length; t += 1) tokens.push(piece[t]);
+    return true;
+  }
+
   function tokensOf(indices) {
     const tokens = [];
-    let run = null; // the entries since the last clean cut
-    let runText = '';
-    const flush = () => {
-      const piece = run.length === 1 ? run[0].tokens : runTokens(runText);
-      if (piece === null) return false;
-      for (const token of piece) tokens.push(token);
-      return true;
-    };
+    let from = -1; // the run since the last clean cut: indices[from .. k), its first entry `first`
+    let first = null;
+    let last = null;
     for (let k = 0; k < indices.length; k += 1) {
       const entry = table[indices[k]];
       if (entry.text === '') continue;
       if (entry.comment) return null;
-      if (run !== null && !cutsCleanly(run[run.length - 1].last, entry.first)) {
-        run.push(entry);
-        runText += entry.text;
+      if (last !== null && CUT[last.lastKind + entry.firstKind] === 0) {
+        last = entry;
         continue;
       }
-      if (run !== null && !flush()) return null;
-      run = [entry];
-      runText = entry.text;
+      if (first !== null && !addRun(tokens, indices, from, k, first)) return null;
+      from = k;
+      first = entry;
+      last = entry;
     }
-    if (run !== null && !flush()) return null;
+    if (first !== null && !addRun(tokens, indices, from, indices.length, first)) return null;
     tokens.push(EOF);
     return tokens;
   }

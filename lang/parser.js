@@ -9,6 +9,13 @@ const { closestWord } = require('./words');
 const { said, sayPhrase } = require('./error-words');
 
 const COMPARISONS = new Set(['<', '>', '=', '<=', '>=', '!=']);
+const VALUE_KEYWORDS = new Set(['not', 'random', 'true', 'false']); // keywords that start an expression
+// The binary operators of each precedence level (binaryLevel): plain functions, made once.
+const isOr = (t) => t.type === 'word' && t.word === 'or';
+const isAnd = (t) => t.type === 'word' && t.word === 'and';
+const isComparison = (t) => t.type === 'op' && COMPARISONS.has(t.text);
+const isSum = (t) => t.type === 'op' && (t.text === '+' || t.text === '-');
+const isProduct = (t) => t.type === 'op' && (t.text === '*' || t.text === '/');
 // Deeper nesting than this is surely a mistake, and would otherwise overflow the JS stack.
 const MAX_NESTING = 200;
 
@@ -35,6 +42,12 @@ class Parser {
     this.procedures = this.collectProcedures();
     this.lastStatement = null;
     this.nesting = 0;
+    // Each level's operand parser, made once per parse rather than at every expression.
+    this.andLevel = () => this.parseAnd();
+    this.notLevel = () => this.parseNot();
+    this.sumLevel = () => this.parseSum();
+    this.productLevel = () => this.parseProduct();
+    this.unaryLevel = () => this.parseUnary();
   }
 
   // Runs parse() one nesting level deeper (blocks, parentheses, prefix operators).
@@ -150,7 +163,10 @@ class Parser {
   parseBlock(owner) {
     const open = this.peek();
     if (open.type !== '[') throw this.expected(open, said('whatBlockStart', { owner }));
-    return this.nested(open, () => this.blockBody(open));
+    if (++this.nesting > MAX_NESTING) throw this.tooDeep(open);
+    const body = this.blockBody(open);
+    this.nesting--;
+    return body;
   }
 
   blockBody(open) {
@@ -322,7 +338,7 @@ class Parser {
     if (token.type !== 'word') return false;
     const meaning = this.meaningOf(token);
     if (!meaning) return false;
-    if (meaning.kind === 'keyword') return ['not', 'random', 'true', 'false'].includes(token.word);
+    if (meaning.kind === 'keyword') return VALUE_KEYWORDS.has(token.word);
     return meaning.kind !== 'action';
   }
 
@@ -347,11 +363,11 @@ class Parser {
   }
 
   parseOr() {
-    return this.binaryLevel(() => this.parseAnd(), (t) => this.isWord(t, 'or'));
+    return this.binaryLevel(this.andLevel, isOr);
   }
 
   parseAnd() {
-    return this.binaryLevel(() => this.parseNot(), (t) => this.isWord(t, 'and'));
+    return this.binaryLevel(this.notLevel, isAnd);
   }
 
   parseNot() {
@@ -362,15 +378,15 @@ class Parser {
   }
 
   parseComparison() {
-    return this.binaryLevel(() => this.parseSum(), (t) => t.type === 'op' && COMPARISONS.has(t.text));
+    return this.binaryLevel(this.sumLevel, isComparison);
   }
 
   parseSum() {
-    return this.binaryLevel(() => this.parseProduct(), (t) => t.type === 'op' && (t.text === '+' || t.text === '-'));
+    return this.binaryLevel(this.productLevel, isSum);
   }
 
   parseProduct() {
-    return this.binaryLevel(() => this.parseUnary(), (t) => t.type === 'op' && (t.text === '*' || t.text === '/'));
+    return this.binaryLevel(this.unaryLevel, isProduct);
   }
 
   // An operand that must be there: a clear error instead of a confusing one further on.
