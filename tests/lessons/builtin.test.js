@@ -31,6 +31,32 @@ test('every lesson file is listed, in order, with unique ids; there are eight', 
   lessons.forEach((l, i) => expect(l.title.en.startsWith(`${i + 1}. `)).toBe(true));
 });
 
+// The app's buttons a lesson tells a child to press, by their message keys; the choices whose
+// labels are also plain words ("Reach the goal within 150 steps") count only in quotes.
+const BUTTONS = ['evolve', 'evGo', 'evOpen', 'run', 'rbPlay', 'rbCalCheck', 'rbCalAdjust', 'rbConnect'];
+const QUOTED = ['evGoalReach', 'evGoalInteresting', 'evGoalFood', 'rbCalRecord'];
+
+test('a lesson names each button it tells a child to press as the app labels it in that language', () => {
+  const { CATALOGUES } = require('../../app/renderer/catalogues');
+  const plain = (text) => text.replace(/[’']/g, "'");
+  const named = (text, label) => new RegExp(`(^|[^\\p{L}])${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}($|[^\\p{L}])`, 'u').test(plain(text));
+  const wrong = [];
+  for (const lesson of lessons) {
+    for (const [i, step] of lesson.steps.entries()) {
+      for (const field of ['text', 'hint']) {
+        for (const key of [...BUTTONS, ...QUOTED]) {
+          const english = plain(CATALOGUES.en[key]);
+          if (QUOTED.includes(key) ? !step[field].en.includes(`“${english}”`) : !named(step[field].en, english)) continue;
+          for (const language of ['de', 'fr']) {
+            if (!named(step[field][language], plain(CATALOGUES[language][key]))) wrong.push(`${lesson.id} steps[${i}].${field} (${language}): no “${CATALOGUES[language][key]}”`);
+          }
+        }
+      }
+    }
+  }
+  expect(wrong).toEqual([]);
+});
+
 test('every text exists in English, German and French, and is translated', () => {
   const texts = lessons.flatMap((l) => [[l.id, 'title', l.title], [l.id, 'summary', l.summary],
     ...l.steps.flatMap((s, i) => [['title', s.title], ['text', s.text], ['hint', s.hint]].map(([k, v]) => [l.id, `steps[${i}].${k}`, v]))]);
