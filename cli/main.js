@@ -38,8 +38,7 @@ const defaultIo = {
 };
 
 /** One command's usage: its own text (commands with subcommands) or one generated from its option table. */
-function commandUsage(name) {
-  const cmd = require(path.join(COMMANDS_DIR, name));
+function commandUsage(name, cmd = require(path.join(COMMANDS_DIR, name))) {
   return cmd.usage || formatUsage(cmd.synopsis || `evobot ${name} [options]`, cmd.summary, cmd.options || {});
 }
 
@@ -68,7 +67,7 @@ async function main(argv, io = defaultIo) {
 async function runCommand(name, command, rest, io = defaultIo) {
   // A command with subcommands answers `--help` itself (the subcommand's usage, not all of them).
   if (rest.includes('--help') && !command.ownHelp) {
-    io.stdout(commandUsage(name));
+    io.stdout(commandUsage(name, command)); // the loaded module: a bundled command's sources are not read again
     return 0;
   }
   try {

@@ -41,6 +41,13 @@ test('a bundled command prints what its sources print, and reports usage errors 
   expect(await main(['run', '--arena', 'maze1'], badSource)).toBe(2);
   expect(badBundled.err).toBe(badSource.err);
   expect(badBundled.err).toMatch(/--program <file\|-> is required/);
+
+  const helpBundled = capture();
+  const helpSource = capture();
+  expect(await run(['--help'], helpBundled)).toBe(0);
+  expect(await main(['run', '--help'], helpSource)).toBe(0);
+  expect(helpBundled.out).toBe(helpSource.out);
+  expect(helpBundled.out).toMatch(/^usage: evobot run --arena <name\|file> --program <file\|->/);
 });
 
 test('a bundle is not used once a source file in it changed, nor by another Node', () => {
