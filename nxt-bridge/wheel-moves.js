@@ -13,9 +13,9 @@
 //   at the lowest power that turns it (found by raising it from a stall, lowered again after an
 //   overshoot), which is too little to run on. Up to CORRECTION_PASSES of them, until the counts
 //   equal the targets.
-// A move stopped early (the bumper, stop()) keeps where the wheels are along the robot but not a
-// heading change from wheels that stopped unequally: the spin between the wheels is put back, as the
-// simulator's body stops at a wall without turning.
+// A move stopped early (the bumper, stop(), wheels stalled against a wall) keeps where the wheels
+// are along the robot but not a heading change from wheels that stopped unequally: the spin between
+// the wheels is put back, as the simulator's body stops at a wall without turning.
 // Pure (link and clock passed in): runs in Node and the app.
 const { OutputPort, OutputMode, RegulationMode, RunState } = require('./constants');
 const { NxtLinkError } = require('./errors');
@@ -29,6 +29,7 @@ const CREEP_MAX_DEG = 8; // residuals up to this are crept away wheel by wheel
 const CREEP_FIRST_POWER = 5; // about where an unloaded NXT motor starts to turn; raised while it stalls
 const CREEP_MAX_POWER = 40;
 const CREEP_STALL_MS = 250; // a creeping wheel whose count has not moved for this long is stalled
+const MOVE_STALL_MS = 500; // a move whose wheels have not moved for this long is held by a wall
 const SETTLE_READS = 50;
 
 /**
@@ -132,15 +133,25 @@ function createWheelMoves({ link, left, right, power, pollMs, readWheels, stopRe
     return outcome;
   }
 
-  // Polls the wheels until the brick reports both idle, the condition holds, stop() is called or
-  // the move overruns its time.
+  // Polls the wheels until the brick reports both idle, the condition holds, stop() is called, the
+  // wheels stall (a wall holds them: the move ends there, as the simulator's body stops at a wall,
+  // and the motors no longer push) or the move overruns its time.
   async function follow(until, stopsAt) {
+    let before = last;
+    let movedAt = clock.now();
     for (;;) {
       await clock.sleep(pollMs);
       const wheels = await read();
       if (stopRequested()) return { interrupted: true }; // stop() has already set the motors coasting
       if (!wheels.left.running && !wheels.right.running) return { interrupted: false };
       if (until && (await until())) {
+        await coast();
+        return { interrupted: true };
+      }
+      if (wheels.left.rotationCount !== before.left.rotationCount || wheels.right.rotationCount !== before.right.rotationCount) {
+        before = wheels;
+        movedAt = clock.now();
+      } else if (clock.now() - movedAt > MOVE_STALL_MS) {
         await coast();
         return { interrupted: true };
       }

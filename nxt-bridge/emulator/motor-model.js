@@ -25,7 +25,7 @@ const DEFAULTS = Object.freeze({
 function createMotorModel(options = {}) {
   const { ideal = false } = options;
   const p = { ...DEFAULTS, ...options };
-  const motors = Array.from({ length: 3 }, () => ({ angle: 0, counted: 0, speed: 0, brake: false, blockAngle: 0 }));
+  const motors = Array.from({ length: 3 }, () => ({ angle: 0, counted: 0, speed: 0, brake: false, blockAngle: 0, heldAgainst: 0 }));
 
   // Whole encoder counts since the last ms: like a quadrature encoder, the count moves on when the
   // shaft has turned a whole degree past it, either way (so a goal is reached exactly on it).
@@ -52,6 +52,11 @@ function createMotorModel(options = {}) {
       m.speed += (target - m.speed) / lag;
       // Friction stops a slow, undriven shaft.
       if (abs(pwm) < p.deadBandPwm && abs(m.speed) < 0.01) m.speed = 0;
+      // A wheel held by a load (the twin's wall) stalls while it is driven towards it.
+      if (m.heldAgainst !== 0) {
+        if (pwm * m.heldAgainst <= 0) m.heldAgainst = 0; // no longer driven into the load
+        else if (m.speed * m.heldAgainst > 0) m.speed = 0;
+      }
       m.angle += m.speed;
     }
     return counts();
@@ -122,6 +127,11 @@ function createMotorModel(options = {}) {
      */
     step: (drives) => (ideal ? idealStep(drives) : realisticStep(drives)),
     setBrake(n, on) { motors[n].brake = on; },
+    /**
+     * A load stops the shaft from turning in `direction` (+1 forwards, −1 backwards; 0 lets go) until
+     * the PWM no longer drives it that way: the wheel stalls (realistic motors only; an ideal one slips).
+     */
+    hold(n, direction) { motors[n].heldAgainst = direction; },
     angleOf: (n) => motors[n].angle,
     /** The encoder's whole-degree count (what the firmware's counters add up). */
     countOf: (n) => motors[n].counted,

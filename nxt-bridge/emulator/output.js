@@ -541,6 +541,8 @@ function createOutput(options = {}) {
     positionOf: (n) => model.angleOf(n),
     /** The motor's encoder count in whole degrees (the digital twin moves the body by it). */
     countOf: (n) => model.countOf(n),
+    /** A load (a wall the twin's body pushes) stalls the wheel while it is driven `direction` (±1). */
+    hold: (n, direction) => model.hold(n, direction),
     /** The controller's internal goal (MotorTachoCountToRun), for tests of the goal semantics. */
     goalOf: (n) => motors[n].goal,
   };

@@ -15,15 +15,18 @@ const { OutputPort } = require('../constants');
 const { createRng } = require('../../sim/rng');
 const { BUMPED } = require('../../sim/motion-codes');
 const { NxtLinkError } = require('../errors');
-const { max, min, round } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
+const { abs, max, min, round, sign } = Math; // not global lookups: they run every brick ms (docs/nxt.md, "Test speed")
 
 /**
- * @param {{world: object, profile: object, noise?: {distanceCm?: number, colourRgb?: number}, seed?: number}} options
+ * @param {{world: object, profile: object, noise?: {distanceCm?: number, colourRgb?: number}, seed?: number,
+ *   stallAtWalls?: boolean}} options
  *   world: a continuous world (createWorld) with the twin's motion API (saveMotion, restoreMotion,
- *   spinWheels, driveWheels; docs/sim.md)
+ *   spinWheels, driveWheels; docs/sim.md); stallAtWalls: a wall that stops the body also stops the
+ *   wheels driving it (they stall, as tyres that grip do) instead of letting them slip; the body's
+ *   pose is then worked out every ms of motion, to know at once
  * @returns {{source, afterTick, resting, flush, devices, world}} pass as createFirmware({twin, devices: twin.devices})
  */
-function createTwin({ world, profile, noise = {}, seed = 1 }) {
+function createTwin({ world, profile, noise = {}, seed = 1, stallAtWalls = false }) {
   if (world.kind !== 'continuous') {
     throw new NxtLinkError(`the emulated NXT drives in continuous arenas only; '${world.arena.name}' is a ${world.kind} arena`, 'BAD_ARENA');
   }
@@ -35,6 +38,7 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
   let lastRight = null;
   let segment = null; // the running motion: encoder counts and world motion state at its start
   let pushing = false; // driving forwards, a wall stops the body: the bumper is pressed against it
+  let blockedTowards = 0; // +1 / −1: a wall stopped the body driving forwards / backwards
   let wasRunning = false;
   let lastCount = null; // the encoder counts after the previous tick
   // The counts the body has not been moved to yet: its pose is a pure function of the segment's
@@ -56,7 +60,10 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     if (first !== 0) world.spinWheels(first);
     const code = straight !== 0 ? world.driveWheels(straight) : 0;
     if (spin !== first) world.spinWheels(spin - first);
-    pushing = straight > 0 && (code & BUMPED) !== 0;
+    // Mostly along the robot (a spin in place turns free of a wall; its pair's small straight error
+    // does not stall it).
+    blockedTowards = (code & BUMPED) !== 0 && abs(straight) >= abs(spin) ? sign(straight) : 0;
+    pushing = blockedTowards > 0;
   }
 
   function afterTick(outputs) {
@@ -90,6 +97,13 @@ function createTwin({ world, profile, noise = {}, seed = 1 }) {
     pending = true;
     pendingLeft = cl;
     pendingRight = cr;
+    if (stallAtWalls) {
+      // Held while the body is blocked (released as soon as it is not): a held pair stands still,
+      // so its segment ends, and the hold lasts while the motors drive on against the wall.
+      materialise();
+      outputs.hold(left, blockedTowards);
+      outputs.hold(right, blockedTowards);
+    }
     // A move that ended this ms ends its segment too: a program on the brick may start the next
     // move in the very next ms (no round trip between), which must not merge into this one.
     if (ended) {

@@ -3,7 +3,8 @@
 // command, the tethered run against the simulator, safety on stop and disconnect.
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
-const { createRig } = require('./support/twin-rig');
+const { createRig, BOX } = require('./support/twin-rig');
+const { counters } = require('./support/same-outcome-programs');
 const { NXTLOGO, parseCommandLine } = require('../../nxt-bridge/nxtlogo');
 const { createDriveTrain, MILLI } = require('../../sim/drive-train');
 const { ModuleId } = require('../../nxt-bridge/constants');
@@ -166,6 +167,30 @@ describe('tethered runs', () => {
     await robot.turnLeft(90);
     await robot.turnLeft(90);
     expect(world.pose.heading).toBeCloseTo(0, 9);
+  });
+
+  // Tyres that grip: a wall that stops the body stops the wheels (the twin's stallAtWalls). A move
+  // whose wheels stall ends there, motors coasting, as the simulator's body stops at the wall (before,
+  // the bridge pushed on until its move timeout failed the run); the program goes on as in `evobot run`.
+  test('realistic brick with wheels that stall at walls: a run that backs into a wall ends as `evobot run`, motors coasting', async () => {
+    const program = lang.parse('backward');
+    const steps = 20; // the box's left wall is 42 cm behind the start: the last 11 steps push it
+    const sim = runEpisode({ program, arena: BOX, steps, cycleDetection: false });
+    rig = await createRig({ realistic: true, twin: { stallAtWalls: true }, replyTimeoutMs: 10000, robot: { pollMs: 20 } });
+    const { robot, world, profile } = rig;
+    const out = await robot.run(program, { steps });
+    expect(counters(out)).toEqual(counters(sim));
+    const [x, y, heading] = sim.path[steps];
+    expect(Math.hypot(world.pose.x - x, world.pose.y - y)).toBeLessThan(0.1);
+    expect(angleDiff(world.pose.heading, heading)).toBeLessThan(1e-6);
+    expect(robot.getErrors()).toBeNull();
+    // The wheels stalled at the wall: they turned about the 42 cm to it, not the 20 steps' 100 cm.
+    const train = createDriveTrain(profile);
+    const t = await robot.tachoData();
+    expect(t.left).toBe(t.right);
+    expect(-t.left).toBeLessThan(train.straightWheelDeg(45));
+    expect(-t.left).toBeGreaterThan(train.straightWheelDeg(40));
+    expect(await robot.moving()).toBe(false);
   });
 
   test('a disconnect mid-run rejects the run with a clear error, reports it, and does not hang', async () => {

@@ -20,17 +20,18 @@ const BOX = validateArena({
 }, 'box.json');
 
 /**
- * @param {{world?: object, realistic?: boolean, clock?: object}} [options] world: an existing world of
- *   `arena` to reuse (it is reset); realistic: the emulator's realistic defaults instead of the ideal
- *   twin; clock: the brick and the robot run on it (default: a fresh virtual clock, so nothing waits)
+ * @param {{world?: object, realistic?: boolean, twin?: object, clock?: object}} [options] world: an existing
+ *   world of `arena` to reuse (it is reset); realistic: the emulator's realistic defaults instead of the
+ *   ideal twin; twin: createTwin options (stallAtWalls); clock: the brick and the robot run on it
+ *   (default: a fresh virtual clock, so nothing waits)
  */
 async function createRig({ arena = BOX, speed = 50, firmware = {}, host = {}, robot: robotOptions = {}, replyTimeoutMs = 2000, world: reused,
-  realistic = false, clock = createVirtualClock() } = {}) {
+  realistic = false, twin: twinOptions = {}, clock = createVirtualClock() } = {}) {
   const resolved = typeof arena === 'string' ? getArena(arena) : arena;
   const profile = reused ? reused.profile : makeProfile();
   const world = reused || createWorld(resolved, profile, { seed: 0 });
   world.reset({ seed: 0 });
-  const twin = createTwin({ world, profile });
+  const twin = createTwin({ world, profile, ...twinOptions });
   const realism = realismOptions(!realistic);
   const { transport, host: emulatorHost } = createEmulatedTransport({
     speed, clock, ...realism.host, ...host, firmwareOptions: { twin, devices: twin.devices, ...realism.firmware, ...firmware },
