@@ -4,7 +4,8 @@
 // fitness that eats exactly the food ours counts (bench/ponyge2/santa_fe_ant.py, checked here
 // first). Figure: evaluations per CPU second of the whole search, ours after a JIT warm-up
 // (another seed), counting only behaviours actually simulated (the phenotype cache's hits are
-// not evaluations), PonyGE2's every valid individual it evaluates (its default, no cache).
+// not evaluations), PonyGE2's every valid individual it evaluates (its default, no cache);
+// beside it, the whole search's CPU time against theirs, which counts nothing.
 // Ours runs before and after PonyGE2, so both see the same drift in the machine's load.
 // PonyGE2 lives under the gitignored bench/.ponyge2/ (bench/ponyge2/setup.sh); without it,
 // or without Python, the row is skipped and says so.
@@ -83,11 +84,15 @@ async function run({ quick, log }) {
   product.perSecond = Math.round(product.evaluations / product.seconds);
   baseline.perSecond = Math.round(baseline.evaluations / baseline.seconds);
   const ratio = Number((product.perSecond / baseline.perSecond).toFixed(1));
+  // The same search, start to end, in CPU time: no count of evaluations enters it, so the
+  // phenotype cache (ours) against none (theirs) cannot make this figure.
+  const wholeJobRatio = Number((baseline.seconds / product.seconds).toFixed(1));
   const what = `pop ${job.population} × ${job.generations} generations, ${job.steps} steps, seed ${job.seed}, O'Neill grammar`;
   log(`santa fe standard job (${what}): evobot ${product.evaluations} behaviours simulated in ${product.seconds.toFixed(2)} CPU s = ${product.perSecond}/s (best ${product.best} food)`);
   log(`  PonyGE2 (its search loop, every valid individual evaluated): ${baseline.evaluations} evaluations in ${baseline.seconds.toFixed(1)} CPU s = ${baseline.perSecond}/s (best ${baseline.best} food)`);
-  log(`  evobot = ${ratio}× PonyGE2's evaluations per CPU second on the same job (target ≥ ${TARGET}×)`);
-  return { job, product, baseline: { name: 'PonyGE2 search loop, santa_fe_ant fitness', ...baseline }, ratio, target: TARGET };
+  log(`  evobot = ${ratio}× PonyGE2's evaluations per CPU second on the same job (ours count only behaviours simulated, a cache hit is none; target ≥ ${TARGET}×)`);
+  log(`  whole job: evobot's search took ${product.seconds.toFixed(2)} CPU s, PonyGE2's ${baseline.seconds.toFixed(1)} CPU s = ${wholeJobRatio}× less CPU for the same search (mapping, breeding and every evaluation included on both sides)`);
+  return { job, product, baseline: { name: 'PonyGE2 search loop, santa_fe_ant fitness', ...baseline }, ratio, wholeJobRatio, target: TARGET };
 }
 
 module.exports = { key: 'ponyge2', title: 'Santa Fe standard job: evobot vs PonyGE2 (evaluations per CPU second)', run };
