@@ -59,9 +59,11 @@ function startGenomes(grammar, programs, s) {
 
 /**
  * @param {Object} settings {grammar, fitness: spec or kind, workers, startPrograms, ...GA settings}
- * @param {{onProgress?, signal?, makePool?: function({workers, fitness, terminals}): Promise<pool>}} hooks
+ * @param {{onProgress?, signal?, makePool?: function({workers, fitness, terminals}): Promise<pool>, visits?: boolean}} hooks
+ *   visits: false leaves the galleries without their visit grids, for a caller that draws none
+ *   (the CLI without --out): replaying them costs a cold process a tenth of a small job
  */
-async function evolve(settings, { onProgress, signal, makePool = createPool } = {}) {
+async function evolve(settings, { onProgress, signal, makePool = createPool, visits = true } = {}) {
   const grammar = resolveGrammar(settings.grammar);
   const s = resolveSettings(settings, OWN_KEYS);
   const spec = resolveFitnessSpec(typeof settings.fitness === 'string' ? { kind: settings.fitness } : settings.fitness || {});
@@ -74,7 +76,7 @@ async function evolve(settings, { onProgress, signal, makePool = createPool } = 
   } finally {
     await pool.close();
   }
-  return { ...result, ...withVisits({ top: result.top, bottom: result.bottom }, spec) };
+  return visits ? { ...result, ...withVisits({ top: result.top, bottom: result.bottom }, spec) } : result;
 }
 
 module.exports = { evolve, resolveGrammar, resolveWorkers, withVisits };

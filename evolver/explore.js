@@ -67,8 +67,9 @@ function startDrawer(varyStart = false, spec) {
 /**
  * @param {Object} settings {grammar | program, samples, angleRange, varyStart, fitness, workers, top, seed,
  *   and the mapping settings (minLength, maxLength, maxWraps, initialisation, ...)}
+ * @param {Object} hooks {onProgress, signal, makePool, clock, visits: as evolve's}
  */
-async function explore(settings, { onProgress = () => {}, signal, makePool = createPool, clock = Date.now } = {}) {
+async function explore(settings, { onProgress = () => {}, signal, makePool = createPool, clock = Date.now, visits = true } = {}) {
   const started = clock();
   const s = resolveSettings(Object.fromEntries(Object.entries(settings).filter(([k]) => !OWN_KEYS.includes(k))));
   const samples = settings.samples === undefined ? 1000 : settings.samples;
@@ -118,9 +119,10 @@ async function explore(settings, { onProgress = () => {}, signal, makePool = cre
     await pool.close();
   }
   const list = (c, sign) => c.list().map(({ phenotype, fitness, start }) => ({ phenotype, fitness: sign * fitness, ...(start === undefined ? {} : { start }) }));
+  const galleries = { top: list(top, 1), bottom: list(bottom, -1) };
   return {
     samples: done, evaluations, invalid, cancelled, seconds: (clock() - started) / 1000,
-    ...withVisits({ top: list(top, 1), bottom: list(bottom, -1) }, spec),
+    ...(visits ? withVisits(galleries, spec) : galleries),
   };
 }
 

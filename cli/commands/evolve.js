@@ -82,7 +82,7 @@ async function run(argv, io) {
     if (e.type === 'generation') io.stderr(`\r${progressLine(e)}\x1b[K`);
     else io.stderr(`\rrun ${e.run + 1}/${runs} done: best ${e.best ? e.best.fitness : '–'} (generation ${e.best ? e.best.generation : '–'})\x1b[K\n`);
   };
-  const result = await runInterruptible((signal) => evolve(settings, { onProgress, signal, makePool: createNodePool }));
+  const result = await runInterruptible((signal) => evolve(settings, { onProgress, signal, makePool: createNodePool, visits: Boolean(options.out) }));
   if (options.out) {
     writeResults({ dir: options.out, result: { ...contractView(result), top: result.top, bottom: result.bottom, settings: { ...settings, grammar: options.grammar || `${options.toolbox} toolbox`, fitness: { ...fitness, arenas: (options.arena || '').split(',') } } },
       arena: fitness.arenas[0], steps: fitness.steps, omega: fitness.omega, galleries: { top: result.top, least: result.bottom } });

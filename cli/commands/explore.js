@@ -44,7 +44,7 @@ async function run(argv, io) {
   else settings.program = (await programArg(options.program, io)).text;
   if (options.out) prepareOutDir(options.out);
   const onProgress = options.json ? undefined : (e) => io.stderr(`\r${e.done}/${e.samples} programs, ${e.evaluations} distinct, best ${e.best === null ? '–' : e.best.toFixed(1)}\x1b[K`);
-  const result = await runInterruptible((signal) => explore(settings, { onProgress, signal, makePool: createNodePool }));
+  const result = await runInterruptible((signal) => explore(settings, { onProgress, signal, makePool: createNodePool, visits: Boolean(options.out) }));
   const view = {
     samples: result.samples, evaluations: result.evaluations, invalid: result.invalid, seconds: result.seconds, cancelled: result.cancelled,
     top: result.top.map(withoutVisits),
