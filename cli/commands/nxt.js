@@ -58,6 +58,7 @@ const EMULATE_OPTIONS = {
   latency: { type: 'number', min: 0, help: `ms each telegram is delayed each way (Bluetooth latency; default ${REALISTIC.latencyMs}, --ideal 0)` },
   jitter: { type: 'number', min: 0, help: `up to this many ms of random extra delay (default ${REALISTIC.jitterMs}, --ideal 0)` },
   turnaround: { type: 'number', min: 0, help: `ms the brick takes to receive again after a reply (default ${REALISTIC.turnaroundMs}, --ideal 0)` },
+  'stalling-wheels': { type: 'boolean', default: false, help: 'wheels that stall against a wall instead of slipping (tyres that grip; not with --ideal)' },
   'distance-noise': { type: 'number', default: 0, min: 0, help: 'cm of ultrasonic noise' },
   'colour-noise': { type: 'number', default: 0, min: 0, help: 'noise on the colour sensor\'s RGB readings' },
   battery: { type: 'integer', default: 7800, min: 0, max: 65535, help: 'battery millivolts it reports' },
@@ -291,6 +292,7 @@ async function emulate(argv, io) {
   if (several && names.length !== 0 && names.length !== options.bricks) {
     throw new UsageError(`--bricks ${options.bricks} takes no --name (NXT-1 … NXT-${options.bricks}) or ${options.bricks} of them, got ${names.length}`);
   }
+  if (options['stalling-wheels'] && options.ideal) throw new UsageError('--stalling-wheels needs the realistic motors: ideal ones stop exactly on their goal and never stall (leave out --ideal)');
   const starts = (options.start || []).map(startArg);
   if (starts.length > options.bricks) throw new UsageError(`--bricks ${options.bricks} takes at most ${options.bricks} --start poses, got ${starts.length}`);
   const { makeProfile } = require('../../sim/profile');
@@ -307,7 +309,9 @@ async function emulate(argv, io) {
     const bricks = Array.from({ length: options.bricks }, (_, i) => ({ name: names[i] || `NXT-${i + 1}`, start: starts[i] }));
     let emulators;
     try {
-      emulators = await startPtyBricks({ arena, profile, bricks, seed: options.seed, noise, speed: options.speed, ...realism.host, firmwareOptions });
+      emulators = await startPtyBricks({
+        arena, profile, bricks, seed: options.seed, noise, stallAtWalls: options['stalling-wheels'], speed: options.speed, ...realism.host, firmwareOptions,
+      });
     } catch (err) {
       if (!err.userFacing) throw err;
       throw new UsageError(err.message); // the bricks do not fit the arena: start poses, names
@@ -325,7 +329,7 @@ async function emulate(argv, io) {
     const { startPtyEmulator } = require('../../nxt-bridge/emulator/pty-host-node');
     const name = names[0] || 'NXT';
     const world = createWorld(arena, profile, { seed: options.seed });
-    const twin = createTwin({ world, profile, seed: options.seed, noise });
+    const twin = createTwin({ world, profile, seed: options.seed, noise, stallAtWalls: options['stalling-wheels'] });
     const emulator = await startPtyEmulator({
       speed: options.speed, seed: options.seed, ...realism.host,
       firmwareOptions: { name, twin, devices: twin.devices, ...firmwareOptions },

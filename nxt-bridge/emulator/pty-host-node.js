@@ -118,12 +118,12 @@ async function startPtyEmulator(options = {}) {
  * Several emulated bricks in one arena (shared-arena.js), each on its own pty pair, all in lockstep
  * on the wall clock.
  * @param {{arena: object, profile?: object, bricks: Array<{name, start?}>, seed?: number, noise?: object,
- *   firmwareOptions?: object, latencyMs?, jitterMs?, turnaroundMs?, speed?: number}} options
+ *   stallAtWalls?: boolean, firmwareOptions?: object, latencyMs?, jitterMs?, turnaroundMs?, speed?: number}} options
  *   firmwareOptions: for every brick (each one answers to its own name)
  * @returns {Promise<{bricks: Array<{name, colour, start, path, host}>, stop: function(): Promise}>}
  */
-async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, firmwareOptions = {}, ...hostOptions }) {
-  const shared = createSharedArena({ arena, profile, bricks, seed, noise });
+async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, stallAtWalls, firmwareOptions = {}, ...hostOptions }) {
+  const shared = createSharedArena({ arena, profile, bricks, seed, noise, stallAtWalls });
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
   const made = [];
   try {

@@ -18,16 +18,16 @@ const CLOSE_IN_HALVINGS = 10; // bodies that meet end within a thousandth of a m
 
 /**
  * @param {{arena: object, profile?: object, bricks: Array<{name: string, start?: object, colour?: string}>,
- *   seed?: number, noise?: {distanceCm?: number, colourRgb?: number}}} options
+ *   seed?: number, noise?: {distanceCm?: number, colourRgb?: number}, stallAtWalls?: boolean}} options
  *   bricks: 1 to 8 (names distinct; starts default to the arena's start poses in turn)
  * @returns {{bricks: Array<{name, colour, start, world, twin}>, drive: function(object[]): object}}
  *   give each brick's firmware its `twin` (createFirmware({twin, devices: twin.devices})), then
  *   drive(hosts): the hosts of the bricks' firmwares, in the same order, run in lockstep
  */
-function createSharedArena({ arena, profile = makeProfile(), bricks, seed = 0, noise = {} }) {
+function createSharedArena({ arena, profile = makeProfile(), bricks, seed = 0, noise = {}, stallAtWalls = false }) {
   const members = placeRobots(arena, profile, bricks).map((b) => {
     const world = worldOf(arena, profile, b, seed);
-    const twin = createTwin({ world, profile, noise, seed: robotSeed(seed, b.name) });
+    const twin = createTwin({ world, profile, noise, seed: robotSeed(seed, b.name), stallAtWalls });
     return { name: b.name, colour: b.colour, start: b.start, world, twin, saved: world.saveMotion(), at: world.pose };
   });
   const placeOthers = createOthersPlacer(members.map((m) => m.world), profile.bodyRadiusCm);

@@ -67,8 +67,8 @@ function createEmulatedTransport({ clock, ...hostOptions } = {}) {
  * @returns {{bricks: Array<{name, colour, start, world, transport, host}>, close: function()}}
  *   close: stops the arena's clock (the transports stay usable until their own close)
  */
-function createEmulatedBricks({ arena, profile, bricks, seed = 0, noise, clock, firmwareOptions = {}, ...hostOptions }) {
-  const shared = createSharedArena({ arena, profile, bricks, seed, noise });
+function createEmulatedBricks({ arena, profile, bricks, seed = 0, noise, stallAtWalls, clock, firmwareOptions = {}, ...hostOptions }) {
+  const shared = createSharedArena({ arena, profile, bricks, seed, noise, stallAtWalls });
   const made = shared.bricks.map((b) => ({
     ...b,
     ...hostWithTransport({ ...hostOptions, firmwareOptions: { ...firmwareOptions, name: b.name, twin: b.twin, devices: b.twin.devices } }),

@@ -284,6 +284,8 @@ withPty('the evobot nxt CLI', () => {
     expect(emulateHelp).toMatchObject({ code: 0, stdout: expect.stringMatching(/^usage: evobot nxt emulate \[options\]\n/) });
     expect(emulateHelp.stdout).toMatch(/--ideal/);
     expect(emulateHelp.stdout).not.toMatch(/evobot nxt (list|info|run|drive)/);
+    expect(await evobot(['nxt', 'emulate', '--ideal', '--stalling-wheels']))
+      .toMatchObject({ code: 2, stderr: expect.stringMatching(/--stalling-wheels needs the realistic motors/) });
     expect(await evobot(['nxt', 'run', '--port', '/dev/null', '--program', 'missing.txt']))
       .toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file 'missing.txt': no such file/) });
     expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });

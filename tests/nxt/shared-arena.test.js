@@ -5,6 +5,7 @@
 const lang = require('../../lang');
 const { validateArena } = require('../../sim/arenas');
 const { makeProfile } = require('../../sim/profile');
+const { createDriveTrain } = require('../../sim/drive-train');
 const { createEmulatedBricks } = require('../../nxt-bridge/transports/emulated');
 const { createLink } = require('../../nxt-bridge/link');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
@@ -22,11 +23,11 @@ const WEST = { name: 'WEST', start: { x: 30, y: 15, heading: 0 } };
 const EAST = { name: 'EAST', start: { x: 170, y: 15, heading: 180 } };
 
 /** The bricks in one arena, a link and a robot each; plays `programs[name]` on every brick at once. */
-async function playTogether(listed, programs, { steps, seed = 0, realistic = false } = {}) {
+async function playTogether(listed, programs, { steps, seed = 0, realistic = false, stallAtWalls = false } = {}) {
   const clock = createVirtualClock();
   const profile = makeProfile();
   const realism = realismOptions(!realistic);
-  const arena = createEmulatedBricks({ arena: corridor, profile, bricks: listed, seed, clock, ...realism.host, firmwareOptions: realism.firmware });
+  const arena = createEmulatedBricks({ arena: corridor, profile, bricks: listed, seed, clock, stallAtWalls, ...realism.host, firmwareOptions: realism.firmware });
   const robots = arena.bricks.map((b) => {
     const link = createLink(b.transport, { sendSpacingMs: 0, replyTimeoutMs: 2000, clock });
     return { brick: b, robot: createNxtRobot(link, { profile, pollMs: 2, startPose: b.start, goal: 'none' }) };
@@ -34,7 +35,8 @@ async function playTogether(listed, programs, { steps, seed = 0, realistic = fal
   try {
     await Promise.all(robots.map(({ robot }) => robot.start()));
     const outcomes = await Promise.all(robots.map(({ brick, robot }) => robot.run(lang.parse(programs[brick.name]), { steps, seed })));
-    return Object.fromEntries(robots.map(({ brick }, i) => [brick.name, { outcome: outcomes[i], pose: brick.world.pose, key: brick.world.poseKey() }]));
+    const tachos = await Promise.all(robots.map(({ robot }) => robot.tachoData()));
+    return Object.fromEntries(robots.map(({ brick }, i) => [brick.name, { outcome: outcomes[i], pose: brick.world.pose, key: brick.world.poseKey(), tacho: tachos[i] }]));
   } finally {
     await Promise.all(robots.map(({ robot }) => robot.terminate()));
     arena.close();
@@ -72,4 +74,19 @@ test('the outcome does not depend on the order the bricks are listed in (realist
   const b = await playTogether([middle, WEST, EAST], programs, { steps: 25, seed: 3, realistic: true });
   expect(b).toEqual(a);
   expect(a.WEST.outcome.bumps + a.EAST.outcome.bumps + a.MIDDLE.outcome.bumps).toBeGreaterThan(0); // they did meet
+});
+
+// `evobot nxt emulate --bricks N --stalling-wheels`: every brick's wheels stall at a wall.
+test('with stalling wheels, a brick backing into the corridor\'s end stops there, its wheels stalled, and the run goes on', async () => {
+  const slipping = await playTogether([WEST], { WEST: 'backward' }, { steps: 10, realistic: true });
+  const stalling = await playTogether([WEST], { WEST: 'backward' }, { steps: 10, realistic: true, stallAtWalls: true });
+  for (const run of [slipping, stalling]) {
+    expect(run.WEST.outcome.steps).toBe(10);
+    expect(run.WEST.pose.x).toBeCloseTo(RADIUS, 0); // against the wall 22 cm behind the start
+  }
+  // 10 steps of 5 cm: slipping wheels turn all 50 cm, stalled ones the 22 cm to the wall (and a few degrees).
+  const train = createDriveTrain(makeProfile());
+  expect(slipping.WEST.tacho.left).toBe(-10 * train.straightWheelDeg(5));
+  expect(-stalling.WEST.tacho.left).toBeGreaterThanOrEqual(train.straightWheelDeg(22));
+  expect(-stalling.WEST.tacho.left).toBeLessThan(train.straightWheelDeg(23));
 });
