@@ -93,7 +93,8 @@ function createProgramReader(terminals) {
 function createFitness(input, { loadModule, terminals } = {}) {
   const spec = resolveFitnessSpec(input);
   const profile = makeProfile(spec.profile);
-  const score = spec.kind === 'custom' ? customScore(spec, loadModule) : SCORES[spec.kind];
+  const custom = spec.kind === 'custom';
+  const score = custom ? customScore(spec, loadModule) : SCORES[spec.kind];
   const arenas = spec.arenas.map((given) => ({ given, arena: typeof given === 'string' ? getArena(given) : given }));
   // Episode seed n starts at start[n mod count] (docs/arena-format.md): pose first + i, noise
   // round k is seed first + i + k·count, so every round keeps its pose.
@@ -130,17 +131,18 @@ function createFitness(input, { loadModule, terminals } = {}) {
     }
     const episodes = episodesOf(job);
     let sum = 0;
-    const keys = [];
+    let key = '';
     let first = null;
     for (const episode of episodes) {
-      const context = { arena: episode.arena, seed: episode.seed, phenotype, program, job };
+      // Only a custom score reads the context; the built-in ones take the result alone.
+      const context = custom ? { arena: episode.arena, seed: episode.seed, phenotype, program, job } : null;
       const result = episode.run(compiled);
       if (!first) first = result;
-      keys.push(visitsKey(result.visits));
+      key = first === result ? visitsKey(result.visits) : `${key}|${visitsKey(result.visits)}`;
       sum += result.robots ? teamScore(result, score, spec, context) : score(result, spec, context);
     }
     // The same behaviour is the same visit grids in every episode; the report's grid is the first's.
-    return { fitness: sum / episodes.length, key: keys.join('|'), visits: first.visits };
+    return { fitness: sum / episodes.length, key, visits: first.visits };
   };
 }
 

@@ -65,7 +65,12 @@ class Parser {
   peek() { return this.tokens[this.pos]; }
   advance() { return this.tokens[this.pos++]; }
   isWord(token, word) { return token.type === 'word' && token.word === word; }
-  loc(token) { return { line: token.line, col: token.col }; }
+  // A token's position, made once per token and shared by the nodes it starts (as its meaning
+  // is): the evolver parses thousands of programs from the same pre-tokenized terminals.
+  loc(token) {
+    if (token.loc === undefined) token.loc = { line: token.line, col: token.col };
+    return token.loc;
+  }
 
   // What a word token means, looked up once per token (the parser asks several times).
   meaningOf(token) {
