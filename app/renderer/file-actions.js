@@ -7,8 +7,9 @@ const { exampleTitle, projectFromExample } = require('./examples');
 /**
  * @param {{t, has: (key) => boolean, language: () => string}} deps.t, deps.has, deps.language the UI's words
  *   (has: whether a message exists) and language (for dates)
+ * @param {(words: () => string) => void} [deps.titleFollowsLanguage] an example opened: its title in the language of the moment
  */
-function createFileActions({ host, session, dialogs, t, has, language, toast, snapshot, loadProject, setTitle, arenaNames, blankProject, pickFile, download }) {
+function createFileActions({ host, session, dialogs, t, has, language, toast, snapshot, loadProject, setTitle, arenaNames, blankProject, titleFollowsLanguage = () => {}, pickFile, download }) {
   /** True when there is nothing unsaved, or the user agreed to leave it. */
   async function mayDiscard() {
     if (!session.state.dirty) return true;
@@ -128,6 +129,7 @@ function createFileActions({ host, session, dialogs, t, has, language, toast, sn
     if (!chosen) return;
     try {
       loadProject(projectFromExample(chosen, arenaNames, exampleTitle(chosen, t, has)));
+      titleFollowsLanguage(() => exampleTitle(chosen, t, has));
       session.replace(snapshot());
     } catch (err) {
       report(err);

@@ -56,6 +56,9 @@ function startApp() {
   const doc = { project: newProject({ title: t('untitled'), arena: 'colour' }) };
   const currentArena = () => doc.project.arena.custom || getArena(doc.project.arena.name);
   let lessons = null; // the lesson panel (app/renderer/lessons/), made once the editor exists
+  // While the app named the document (Untitled, an example's, a lesson's or evolution's name) and
+  // no file holds it yet, its title follows the UI language: this says it in the language of the moment.
+  let appTitle = () => t('untitled');
 
   function toast(message, isError = false) {
     const box = $('toast');
@@ -310,7 +313,11 @@ function startApp() {
     pickFile: () => $('project-file').click(),
     download: (blob, name) => downloadBlob(document, blob, name),
     // A new project keeps the built-in arena in use; an edited one belongs to its own project.
-    blankProject: () => newProject({ title: t('untitled'), ...(doc.project.arena.custom ? {} : { arena: doc.project.arena.name }) }),
+    blankProject: () => {
+      appTitle = () => t('untitled');
+      return newProject({ title: appTitle(), ...(doc.project.arena.custom ? {} : { arena: doc.project.arena.name }) });
+    },
+    titleFollowsLanguage: (words) => { appTitle = words; }, // an example's title
   });
 
   function readSetting(input, field, min, max) {
@@ -352,10 +359,10 @@ function startApp() {
   $('language-select').value = preferences.language;
   $('level-select').value = preferences.level;
   $('language-select').addEventListener('change', () => {
-    const untitled = t('untitled');
+    const appNamed = appTitle(); // in the language being left
     i18n.setLanguage($('language-select').value);
-    // A project never named yet is called "Untitled" in the language of the moment.
-    if (!session.state.fileName && doc.project.title === untitled) doc.project = { ...doc.project, title: t('untitled') };
+    // A project the user never named ("Untitled", an example's, a lesson's) is named in the language of the moment.
+    if (!session.state.fileName && doc.project.title === appNamed) doc.project = { ...doc.project, title: appTitle() };
     i18n.apply(document);
     editor.setLanguage(i18n.language);
     renameWorkspaceChrome(Blockly, editor.workspace);
@@ -457,7 +464,8 @@ function startApp() {
       // A document with no file of its own (an example, a blank one) is now evolution's program, and
       // says so; a saved file (and an open lesson) keeps its name, marked as changed.
       if (!session.state.fileName && !(lessons && lessons.panel.view)) {
-        doc.project = { ...doc.project, title: t('evolvedTitle', { arena: builtInArenaTitle(getArena(arena), i18n.language) }) };
+        appTitle = () => t('evolvedTitle', { arena: builtInArenaTitle(getArena(arena), i18n.language) });
+        doc.project = { ...doc.project, title: appTitle() };
       }
       $('steps-input').value = String(steps);
       $('seed-input').value = String(seed);
@@ -516,6 +524,7 @@ function startApp() {
     // A lesson's or challenge's project replaces the open one; unsaved work outside a lesson is asked about first.
     openProject: async (project) => {
       if (!lessons.panel.view && session.state.dirty && !(await dialogs.confirm(t('discardTitle'), t('discardText'), t('discardOk')))) return false;
+      appTitle = () => lessons.openTitle();
       loadProject(project);
       session.replace(snapshot());
       return true;

@@ -101,4 +101,36 @@ describeInBrowser('classroom polish', () => {
     expect(await titles(page)).toEqual({ page: '● Von der Evolution gefunden (Farbenarena) – Evobot Studio', header: 'Von der Evolution gefunden (Farbenarena)', dirty: true });
     expect(errors).toEqual([]);
   });
+
+  test('a name the app gave (an example\'s, a lesson\'s, evolution\'s) follows a language switch; a name the user chose stays', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    page.setDefaultTimeout(60000);
+    const header = () => page.locator('#project-name').textContent();
+    const language = (code) => page.locator('#language-select').selectOption(code);
+    const dirty = await page.evaluate(() => window.evobotStudio.session.state.dirty);
+    await page.locator('#btn-examples').click();
+    if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
+    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    await language('de');
+    expect(await header()).toBe('Lösung für Labyrinth III');
+    await language('fr');
+    expect(await header()).toBe('Solution du labyrinthe III');
+    await language('en');
+    await page.evaluate(() => window.evobotStudio.lessons.startLesson(window.evobotStudio.lessons.lessons[0]));
+    await page.waitForFunction(() => document.getElementById('project-name').textContent === '1. First moves');
+    await language('de');
+    expect(await header()).toBe('1. Erste Schritte');
+    await page.locator('#ls-close').click(); // close the lesson: Open as blocks names the document again
+    await openEvolvedCard(page);
+    await language('fr');
+    expect(await header()).toBe("Trouvé par l'évolution (Arène des couleurs)");
+    // Saved under a name of one's own, it keeps that name in every language.
+    await page.locator('#btn-save-as').click();
+    await page.locator('#dialog-input').fill('Mon robot');
+    await page.locator('#dialog-input').press('Enter');
+    await page.waitForFunction(() => window.evobotStudio.session.state.fileName === 'Mon robot.evobot');
+    await language('en');
+    expect(await header()).toBe('Mon robot');
+    expect(errors).toEqual([]);
+  });
 });

@@ -205,6 +205,8 @@ function mountLessons({ Blockly, i18n, dialogs, storage, editor, button, contain
   return {
     panel, runFinished, started, startLesson, startChallenge, openFile, close, lessons, progress,
     relabel: () => panel.relabel(),
+    /** The open lesson's or challenge's title in the language of the moment; null when none is open. */
+    openTitle: () => (panel.view ? textIn((panel.view.lesson || panel.view.challenge).title, i18n.language) : null),
   };
 }
 
