@@ -16,6 +16,8 @@ const isAnd = (t) => t.type === 'word' && t.word === 'and';
 const isComparison = (t) => t.type === 'op' && COMPARISONS.has(t.text);
 const isSum = (t) => t.type === 'op' && (t.text === '+' || t.text === '-');
 const isProduct = (t) => t.type === 'op' && (t.text === '*' || t.text === '/');
+// A token after an operand that makes it part of a longer expression: any operator, `and`, `or`.
+const continuesExpression = (t) => t.type === 'op' || isOr(t) || isAnd(t);
 // Deeper nesting than this is surely a mistake, and would otherwise overflow the JS stack.
 const MAX_NESTING = 200;
 
@@ -348,6 +350,16 @@ class Parser {
   }
 
   parseExpression() {
+    // The commonest expression, a lone reporter without an argument (`food-ahead?`), is the
+    // node the climb through every precedence level below would give, made without the climb.
+    const token = this.peek();
+    if (token.type === 'word' && !continuesExpression(this.tokens[this.pos + 1])) {
+      const meaning = this.meaningOf(token);
+      if (meaning && meaning.kind === 'reporter' && !meaning.entry.arg) {
+        this.advance();
+        return { type: 'Sensor', name: meaning.entry.name, loc: this.loc(token) };
+      }
+    }
     return this.parseOr();
   }
 
