@@ -18,10 +18,17 @@ const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
 const { createDriveTrain, roundSymmetric } = require('./drive-train');
 
 const NO_OTHERS = new Float64Array(0);
+const DX = 0; // motion's entries
+const DY = 1;
+const TRAVELLED = 2;
 const MAX_CACHED_SPINS = 1 << 16; // a megabyte of vectors; the default robot turns in 1,395 spins
 const FIXED = 1024; // fixed-point units per cm (a power of two: conversions to cm are exact)
+// Multiplying by a power of two's inverse is the very division by it (both exact), at a fraction
+// of the cost: the steps convert fixed point to cm many times each.
+const CM_PER_UNIT = 1 / FIXED;
 const MILLI = 1000; // heading units per degree
 const NO_TARGET = Symbol('no colour asked yet');
+const RECENT_TARGETS = 4;
 const FULL_TURN = 360 * MILLI;
 const SKIN_CM = 1 / 64; // a blocked robot stops this far short of the wall
 const BUMP_RANGE_CM = 2 * SKIN_CM; // the bumper is pressed when the wall is this close ahead
@@ -53,9 +60,13 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const readings = floor.palette.map((colour) => readingOf(colour, profile));
   const paletteNames = readings.map((rgb) => classifier.classify(rgb));
   const matchCache = new Map(); // target -> Uint8Array over palette indices (noise-free readings)
-  // Not null: a run-time colour that names nothing (`:c` = 1e309) arrives as null and must get its own row.
-  let lastTarget = NO_TARGET;
-  let lastRow = null;
+  // Programs ask about a few colours over and over (listing 5.5 asks two in turn): the rows of
+  // the last few targets asked are found by comparing the target itself, before the map.
+  // NO_TARGET, not null: a run-time colour that names nothing (`:c` = 1e309) arrives as null and
+  // must get its own row.
+  const recentTargets = new Array(RECENT_TARGETS).fill(NO_TARGET);
+  const recentRows = new Array(RECENT_TARGETS).fill(null);
+  let recentNext = 0;
   const radius = profile.bodyRadiusCm;
   const noise = profile.noise;
   const moveNoise = noise.moveFraction;
@@ -67,6 +78,9 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const visitCols = Math.ceil(arena.width / arena.cellSize);
   const visitRows = Math.ceil(arena.height / arena.cellSize);
   const visits = { width: visitCols, height: visitRows, counts: new Uint32Array(visitCols * visitRows) };
+  const visitUnit = FIXED * cellSize; // exact (a power of two times cellSize)
+  // Whole, and small enough that a quotient's rounding never reaches the next whole number.
+  const wholeVisitUnit = Number.isInteger(visitUnit) && visitUnit < 2 ** 30;
 
   let rng;
   let xi;
@@ -74,14 +88,15 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let hm; // intended heading (milli-degrees): what the program asked for, the state the pose key holds
   let startMilli; // the heading at the last setPose: spins are counted from it
   let spin; // spin degrees of each wheel since then (the physical heading), reduced to one turn when exact
-  let dirX;
-  let dirY;
+  // The unit vector along the physical heading and the cm the last drive() covered (negative:
+  // backwards), in a typed array: numbers kept in a closure's variables are boxed afresh at
+  // every change, and these change nearly every step.
+  const motion = new Float64Array(3);
   let distanceCache; // the ultrasonic reading for the current pose (noise-free), or -1
   // The floor's palette index under the sensor and one step ahead of it for the current pose, or
   // -1: a program asks about several colours per step, the pose the same for all of them.
   let underIndex = -1;
   let aheadIndex = -1;
-  let lastTravel = 0; // cm the last drive() covered (negative: backwards)
   let stepMx; // fixed-point displacement of one free step forward at the current heading
   let stepMy;
   let stepReady = false; // stepMx/stepMy are for the current heading (computed when first needed)
@@ -89,8 +104,14 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let freeAtXi = NaN; // nothing within a step's reach of (freeAtXi, freeAtYi): freeHere
   let freeAtYi = NaN;
   let freeHere = false;
-  let cellAtXi = NaN; // the visit cell under (cellAtXi, cellAtYi): cell
-  let cellAtYi = NaN;
+  // The visit cell under the body: kept while xi and yi stay in [cellLoX, cellHiX) and
+  // [cellLoY, cellHiY). A cell spans visitUnit fixed-point units; when that is a whole number,
+  // floor(xi / FIXED / cellSize) (xi / FIXED is exact) is floor(xi / visitUnit) and changes only
+  // at its multiples; otherwise the cell is kept for the very same position only.
+  let cellLoX = Infinity;
+  let cellHiX = -Infinity;
+  let cellLoY = Infinity;
+  let cellHiY = -Infinity;
   let cell = 0;
   // A move that left the body where it was (pushing at a wall) gives the same answer when asked
   // again from the same place, facing the same way, for the same distance: remember it.
@@ -126,19 +147,19 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     return deg >= 360 ? deg - 360 : deg < 0 ? deg + 360 : deg;
   }
 
-  /** The unit vector along the physical heading into dirX, dirY (y grows downwards: heading 90 points up). */
+  /** The unit vector along the physical heading into motion[DX], motion[DY] (y grows downwards: heading 90 points up). */
   function computeDirection() {
     const rad = physicalHeading() * (Math.PI / 180);
-    dirX = Math.cos(rad);
-    dirY = -Math.sin(rad);
+    motion[DX] = Math.cos(rad);
+    motion[DY] = -Math.sin(rad);
   }
 
   /** Points the body along the physical heading (exact unit vectors on whole degrees). */
   function faceSpin(newSpin) {
     spin = driveTrain.reduceSpin(newSpin);
     if (spin === 0 && startMilli % MILLI === 0) {
-      dirX = COS[startMilli / MILLI];
-      dirY = -SIN[startMilli / MILLI];
+      motion[DX] = COS[startMilli / MILLI];
+      motion[DY] = -SIN[startMilli / MILLI];
     } else if (directions !== null && Number.isInteger(spin)) {
       // Whole spins repeat (a program turns by the same angles over and over): remember their
       // vectors, computed once by the same expression, so cached and fresh are the same floats.
@@ -148,12 +169,12 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       }
       if (directionsKnown[spin] === 0) {
         computeDirection();
-        directions[2 * spin] = dirX;
-        directions[2 * spin + 1] = dirY;
+        directions[2 * spin] = motion[DX];
+        directions[2 * spin + 1] = motion[DY];
         directionsKnown[spin] = 1;
       }
-      dirX = directions[2 * spin];
-      dirY = directions[2 * spin + 1];
+      motion[DX] = directions[2 * spin];
+      motion[DY] = directions[2 * spin + 1];
     } else {
       computeDirection();
     }
@@ -193,31 +214,31 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     // The common case, a plain step with nothing near: the precomputed displacement. It is the
     // very number the general path below would compute (same operations, same order).
     if (xi !== freeAtXi || yi !== freeAtYi) {
-      freeHere = segments.nothingNear(xi / FIXED, yi / FIXED) && (otherCount === 0 || clearOfOthers(xi / FIXED, yi / FIXED));
+      freeHere = segments.nothingNear(xi * CM_PER_UNIT, yi * CM_PER_UNIT) && (otherCount === 0 || clearOfOthers(xi * CM_PER_UNIT, yi * CM_PER_UNIT));
       freeAtXi = xi;
       freeAtYi = yi;
     }
     if ((wanted === stepTravel || wanted === -stepTravel) && freeHere) {
       if (!stepReady) {
-        stepMx = roundSymmetric(stepTravel * dirX * FIXED);
-        stepMy = roundSymmetric(stepTravel * dirY * FIXED);
+        stepMx = roundSymmetric(stepTravel * motion[DX] * FIXED);
+        stepMy = roundSymmetric(stepTravel * motion[DY] * FIXED);
         stepReady = true;
       }
       xi += wanted < 0 ? -stepMx : stepMx;
       yi += wanted < 0 ? -stepMy : stepMy;
-      lastTravel = wanted;
+      motion[TRAVELLED] = wanted;
       poseMoved();
       return MOVED;
     }
-    if (wanted === stuckWanted && xi === stuckXi && yi === stuckYi && dirX === stuckDirX && dirY === stuckDirY) {
-      lastTravel = stuckTravel;
+    if (wanted === stuckWanted && xi === stuckXi && yi === stuckYi && motion[DX] === stuckDirX && motion[DY] === stuckDirY) {
+      motion[TRAVELLED] = stuckTravel;
       return stuckCode;
     }
     const sign = wanted < 0 ? -1 : 1;
-    const dx = dirX * sign;
-    const dy = dirY * sign;
-    const px = xi / FIXED;
-    const py = yi / FIXED;
+    const dx = motion[DX] * sign;
+    const dy = motion[DY] * sign;
+    const px = xi * CM_PER_UNIT;
+    const py = yi * CM_PER_UNIT;
     const distance = Math.abs(wanted);
     const reach = sign > 0 ? distance + PRESS_LOOKAHEAD_CM : distance;
     const walls = segments.sweepCircle(px, py, dx, dy, radius, reach);
@@ -228,7 +249,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     const my = roundSymmetric(covered * dy * FIXED);
     xi += mx;
     yi += my;
-    lastTravel = covered * sign;
+    motion[TRAVELLED] = covered * sign;
     if (mx !== 0 || my !== 0) poseMoved();
     // Blocked going forwards, the body rests SKIN_CM from the wall: inside the bumper's range.
     const pressed = sign > 0 && (blocked || (free < reach && bumped())) ? PRESSED : 0;
@@ -236,11 +257,11 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     if (mx === 0 && my === 0) {
       stuckXi = xi;
       stuckYi = yi;
-      stuckDirX = dirX;
-      stuckDirY = dirY;
+      stuckDirX = motion[DX];
+      stuckDirY = motion[DY];
       stuckWanted = wanted;
       stuckCode = code;
-      stuckTravel = lastTravel;
+      stuckTravel = motion[TRAVELLED];
     }
     return code;
   }
@@ -253,7 +274,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   function advance(cm) {
     const code = drive(cm);
-    return { moved: lastTravel, bumped: (code & BUMPED) !== 0 };
+    return { moved: motion[TRAVELLED], bumped: (code & BUMPED) !== 0 };
   }
 
   /** `forward-until-bump`: one sweep up to maxCm (never further, as the profile bounds it). */
@@ -296,9 +317,9 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   /** The ultrasonic reading; `exact` leaves the noise out (and draws nothing from the generator). */
   function distanceCm(exact = false) {
     if (distanceCache < 0) {
-      const ox = xi / FIXED + dirX * profile.sensorOffsetCm;
-      const oy = yi / FIXED + dirY * profile.sensorOffsetCm;
-      const wall = segments.castRay(ox, oy, dirX, dirY, profile.ultrasonicMaxCm);
+      const ox = xi * CM_PER_UNIT + motion[DX] * profile.sensorOffsetCm;
+      const oy = yi * CM_PER_UNIT + motion[DY] * profile.sensorOffsetCm;
+      const wall = segments.castRay(ox, oy, motion[DX], motion[DY], profile.ultrasonicMaxCm);
       const hit = otherCount === 0 ? wall : Math.min(wall, rayOthers(ox, oy));
       distanceCache = hit === Infinity ? profile.ultrasonicMaxCm : Math.min(profile.ultrasonicMaxCm, Math.round(hit));
     }
@@ -307,10 +328,10 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function bumped() {
-    const px = xi / FIXED;
-    const py = yi / FIXED;
-    return segments.sweepCircle(px, py, dirX, dirY, radius, BUMP_RANGE_CM) < BUMP_RANGE_CM
-      || (otherCount > 0 && sweepOthers(px, py, dirX, dirY, BUMP_RANGE_CM) < BUMP_RANGE_CM);
+    const px = xi * CM_PER_UNIT;
+    const py = yi * CM_PER_UNIT;
+    return segments.sweepCircle(px, py, motion[DX], motion[DY], radius, BUMP_RANGE_CM) < BUMP_RANGE_CM
+      || (otherCount > 0 && sweepOthers(px, py, motion[DX], motion[DY], BUMP_RANGE_CM) < BUMP_RANGE_CM);
   }
 
   /** The other robots' circles from now on (a Float64Array [x, y, radius, ...], count of them). */
@@ -359,7 +380,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       const fx = ox - others[3 * k];
       const fy = oy - others[3 * k + 1];
       const r = others[3 * k + 2];
-      const b = fx * dirX + fy * dirY;
+      const b = fx * motion[DX] + fy * motion[DY];
       const c = fx * fx + fy * fy - r * r;
       if (c <= 0) return 0; // the sensor is inside the other body
       const disc = b * b - c;
@@ -373,7 +394,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   /** Palette index under the sensor spot, or `lookAhead` cm further along the heading. */
   function paletteIndexAt(lookAhead) {
     const reach = profile.sensorOffsetCm + lookAhead;
-    return floor.colourAt(xi / FIXED + dirX * reach, yi / FIXED + dirY * reach);
+    return floor.colourAt(xi * CM_PER_UNIT + motion[DX] * reach, yi * CM_PER_UNIT + motion[DY] * reach);
   }
 
   function paletteUnder() {
@@ -401,16 +422,21 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   function colourAheadMatches(target) {
     const index = paletteAhead();
     if (noise.colourRgb > 0) return classifier.matches(noisyReading(index), target);
-    // Programs ask about one or two colours over and over: remember the last one asked.
-    if (target !== lastTarget) {
-      lastRow = matchCache.get(target);
-      if (!lastRow) {
-        lastRow = Uint8Array.from(readings, (rgb) => (classifier.matches(rgb, target) ? 1 : 0));
-        matchCache.set(target, lastRow);
-      }
-      lastTarget = target;
+    return matchRow(target)[index] === 1;
+  }
+
+  /** For each palette index, whether its noise-free reading matches the target colour. */
+  function matchRow(target) {
+    for (let k = 0; k < RECENT_TARGETS; k += 1) if (recentTargets[k] === target) return recentRows[k];
+    let row = matchCache.get(target);
+    if (!row) {
+      row = Uint8Array.from(readings, (rgb) => (classifier.matches(rgb, target) ? 1 : 0));
+      matchCache.set(target, row);
     }
-    return lastRow[index] === 1;
+    recentTargets[recentNext] = target;
+    recentRows[recentNext] = row;
+    recentNext = (recentNext + 1) % RECENT_TARGETS;
+    return row;
   }
 
   function colourName() {
@@ -425,17 +451,26 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   }
 
   function goalReached() {
-    return arena.goal !== null && insideShape(arena.goal, xi / FIXED, yi / FIXED);
+    return arena.goal !== null && insideShape(arena.goal, xi * CM_PER_UNIT, yi * CM_PER_UNIT);
   }
 
   /** Adds one visit to the cell under the body centre and returns that cell's index. */
   function markVisit() {
-    if (xi !== cellAtXi || yi !== cellAtYi) {
-      const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi / FIXED / cellSize)));
-      const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi / FIXED / cellSize)));
+    if (xi < cellLoX || xi >= cellHiX || yi < cellLoY || yi >= cellHiY) {
+      const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi * CM_PER_UNIT / cellSize)));
+      const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi * CM_PER_UNIT / cellSize)));
       cell = r * visitCols + c;
-      cellAtXi = xi;
-      cellAtYi = yi;
+      if (wholeVisitUnit) {
+        cellLoX = Math.floor(xi / visitUnit) * visitUnit;
+        cellLoY = Math.floor(yi / visitUnit) * visitUnit;
+        cellHiX = cellLoX + visitUnit;
+        cellHiY = cellLoY + visitUnit;
+      } else {
+        cellLoX = xi;
+        cellLoY = yi;
+        cellHiX = xi + 1; // poses are whole fixed-point units
+        cellHiY = yi + 1;
+      }
     }
     visits.counts[cell] += 1;
     return cell;
@@ -451,12 +486,14 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
     visits,
     matter,
     /** Where the robot is and faces (the physical heading, whole spin degrees from the start heading). */
-    get pose() { return { x: xi / FIXED, y: yi / FIXED, heading: physicalHeading() }; },
+    get pose() { return { x: xi * CM_PER_UNIT, y: yi * CM_PER_UNIT, heading: physicalHeading() }; },
     set pose(pose) { setPose(pose); },
     /** The pose as exact integers (fixed-point, intended heading), for equality tests. */
     poseKey: () => [xi, yi, hm],
     /** The same, written into out[0..2] (no allocation, for the cycle detector). */
     readPoseKey(out) { out[0] = xi; out[1] = yi; out[2] = hm; },
+    /** Whether the pose key is key[0..2] (the cycle detector's test every step, nothing written). */
+    poseKeyIs(key) { return xi === key[0] && yi === key[1] && hm === key[2]; },
     advance,
     drive,
     driveUntilBump,
@@ -495,7 +532,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
       };
     },
     /** Moves the matter-js robot body to the current pose (for engine-based views and tests). */
-    syncBody() { placeRobot(matter.robot, xi / FIXED, yi / FIXED, physicalHeading()); return matter.robot; },
+    syncBody() { placeRobot(matter.robot, xi * CM_PER_UNIT, yi * CM_PER_UNIT, physicalHeading()); return matter.robot; },
   };
 }
 

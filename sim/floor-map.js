@@ -4,7 +4,8 @@
 // obstacles; outside the arena lies the boundary wall's colour (or bare floor on an open edge).
 // Each raster cell holds an index into a small palette of the arena's distinct colours.
 
-const RASTER_CM = 1;
+const RASTER_CM = 1; // a power of two (1): multiplying by PER_RASTER_CM is dividing by it, exactly
+const PER_RASTER_CM = 1 / RASTER_CM;
 
 // A raster cell takes the colour of the shape covering its centre (insideShape's rule).
 function paintRect(cells, cols, rows, { x, y, w, h }, colour) {
@@ -59,8 +60,8 @@ function createFloorMap(arena) {
   }
 
   function colourAt(x, y) {
-    const c = Math.floor(x / RASTER_CM);
-    const r = Math.floor(y / RASTER_CM);
+    const c = Math.floor(x * PER_RASTER_CM);
+    const r = Math.floor(y * PER_RASTER_CM);
     if (c < 0 || r < 0 || c >= cols || r >= rows) return outside;
     return cells[r * cols + c];
   }

@@ -169,6 +169,7 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     // The cycle detector compares poses only for equality: the cell stands for (x, y).
     poseKey: () => [cell, dir, 0],
     readPoseKey(out) { out[0] = cell; out[1] = dir; out[2] = 0; },
+    poseKeyIs(key) { return cell === key[0] && dir === key[1] && key[2] === 0; },
     advance,
     drive,
     driveUntilBump,

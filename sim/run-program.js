@@ -16,7 +16,9 @@
 //   afterStep(step, action, event)   after each action (the sim's trace, the NXT's sensor refresh)
 //   finished()              true ends the run early (a grid arena's food all eaten)
 //   visits {counts}, markVisit()     the heatmap: the cell the robot is on after each step
-//   readPoseKey(out), readState(out, at)   the robot's part of the cycle detector's state
+//   readPoseKey(out), poseKeyIs(key), readState(out, at)   the robot's part of the cycle
+//                           detector's state: its pose key written into out[0..2] or compared
+//                           with key[0..2] (each step compares; only a save writes)
 //   repeatTail(at, period, steps)    the tail was extrapolated: repeat recorded per-step data
 // Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator makes
 // thousands of episodes on one robot.
@@ -83,10 +85,6 @@ function startScratch(robot, steps) {
   return scratch;
 }
 
-function samePose(p, q) {
-  return p[0] === q[0] && p[1] === q[1] && p[2] === q[2];
-}
-
 function sameRest(p, q, fields) {
   for (let i = 3; i < fields; i += 1) if (p[i] !== q[i]) return false;
   return true;
@@ -133,7 +131,7 @@ const CLOSE = 2; // afterStep is done: goal, terminate and cycle checks
  * @param compiled  lang.compile output
  * @param robot     a Robot
  * @param {{steps:number, seed:number, omega?:number, cycles?:boolean, observe?:object}} budget
- *   cycles: detect a periodic tail and extrapolate it (the robot must offer readPoseKey and
+ *   cycles: detect a periodic tail and extrapolate it (the robot must offer readPoseKey, poseKeyIs and
  *   readState; results are identical either way); observe receives {cycle: {at, period}}
  */
 function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, observe }) {
@@ -145,7 +143,7 @@ function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, ob
     machine: null,
     acts: actionsByWord(robot),
     atGoal: primitives['goal-reached?'],
-    detectCycles: cycles && typeof robot.readPoseKey === 'function',
+    detectCycles: cycles && typeof robot.readPoseKey === 'function' && typeof robot.poseKeyIs === 'function',
     stateFields: 0,
     obstacleSeen: false, // `obstaclesDetected` counts the steps in which the program saw an obstacle ahead
     begun: false,
@@ -197,7 +195,7 @@ function readRest(run, out) {
  */
 function runSteps(run, answer) {
   const { robot, machine, acts, atGoal, detectCycles, stateFields, steps } = run;
-  const { afterStep, finished, interrupted, markVisit, readPoseKey } = robot;
+  const { afterStep, finished, interrupted, markVisit, readPoseKey, poseKeyIs } = robot;
   if (!run.begun) {
     run.begun = true;
     const begun = robot.begin ? robot.begin() : undefined;
@@ -258,20 +256,25 @@ function runSteps(run, answer) {
     goalReached = Boolean(atGoal());
     if (goalReached || action.word === TERMINATE || (finished && finished())) break;
     if (!detectCycles) continue;
-    readPoseKey(current);
     // A wandering robot rarely returns to the saved pose: most steps stop at the pose test.
-    const poseRepeats = saved !== null && samePose(current, saved);
-    if (poseRepeats) readRest(run, current);
-    if (poseRepeats && sameRest(current, saved, stateFields)) {
-      if (run.observe) run.observe.cycle = { at: step, period: lambda + 1 };
-      extrapolate(scratch, counts, step, lambda + 1, steps);
-      if (robot.repeatTail) robot.repeatTail(step, lambda + 1, steps);
-      run.used = steps;
-      break;
+    const poseRepeats = saved !== null && poseKeyIs(saved);
+    if (poseRepeats) {
+      readPoseKey(current);
+      readRest(run, current);
+      if (sameRest(current, saved, stateFields)) {
+        if (run.observe) run.observe.cycle = { at: step, period: lambda + 1 };
+        extrapolate(scratch, counts, step, lambda + 1, steps);
+        if (robot.repeatTail) robot.repeatTail(step, lambda + 1, steps);
+        run.used = steps;
+        break;
+      }
     }
     lambda += 1;
     if (saved === null || lambda === power) {
-      if (!poseRepeats) readRest(run, current);
+      if (!poseRepeats) {
+        readPoseKey(current);
+        readRest(run, current);
+      }
       const spare = saved || new Array(stateFields);
       saved = current;
       current = spare;

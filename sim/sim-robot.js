@@ -135,6 +135,7 @@ function createSimRobot(world) {
     finished: hasFood ? () => foodLeft() === 0 : null,
     afterStep: null,
     readPoseKey: world.readPoseKey,
+    poseKeyIs: world.poseKeyIs,
     stateFields: 3,
     readState(out, at) {
       out[at] = moving;

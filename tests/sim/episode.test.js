@@ -36,6 +36,21 @@ describe('the thesis programs in every maze', () => {
   });
 });
 
+describe('visits', () => {
+  // markVisit keeps the cell while the body stays inside it: whole and fractional cell sizes.
+  test.each([5, 2.5, 3.3, 7.77])('each step visits the cell under the body after it (cell size %p cm)', (cellSize) => {
+    const { getArena } = require('../../sim/arenas');
+    const arena = validateArena({ ...getArena('colour'), name: 'cells', cellSize });
+    for (const program of ['listing-5-5', 'listing-5-7', 'subsumption-roamer']) {
+      const r = runEpisode({ program: example(program), arena, steps: 400, seed: 1, cycleDetection: false });
+      const expected = new Array(r.visits.counts.length).fill(0);
+      const cellOf = (v, n) => Math.min(n - 1, Math.max(0, Math.floor(v / cellSize)));
+      for (const [x, y] of r.path.slice(1)) expected[cellOf(y, r.visits.height) * r.visits.width + cellOf(x, r.visits.width)] += 1;
+      expect(r.visits.counts).toEqual(expected);
+    }
+  });
+});
+
 describe('counters', () => {
   test('obstacles detected counts steps on which obstacle-ahead? answered true, once per step', () => {
     const once = runEpisode({ program: parse('ifelse obstacle-ahead? [ right ] [ forward ]'), arena: 'maze1', steps: 200 });
