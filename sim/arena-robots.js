@@ -129,4 +129,4 @@ function performTogether(pending, radius) {
   return answers;
 }
 
-module.exports = { runRobots, MAX_ROBOTS, ROBOT_COLOURS };
+module.exports = { runRobots, createArenaRobot, MAX_ROBOTS, ROBOT_COLOURS };

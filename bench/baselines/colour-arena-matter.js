@@ -134,7 +134,7 @@ function createMatterEvaluator({ arena, profile = makeProfile(), steps = 300, se
       return r * cols + c;
     },
   };
-  return function evaluate(compiled) {
+  function evaluate(compiled) {
     counts.fill(0);
     turnMilli = 0;
     heading = start.heading;
@@ -143,7 +143,9 @@ function createMatterEvaluator({ arena, profile = makeProfile(), steps = 300, se
     Matter.Body.setVelocity(robot, { x: 0, y: 0 });
     const { moves, turns, obstaclesDetected, bumps } = runProgram(compiled, baselineRobot, { steps, seed });
     return { moves, turns, obstaclesDetected, bumps, codelength: codelength(counts) };
-  };
+  }
+  evaluate.primitives = baselineRobot.primitives; // for the contract test (tests/lang/robot-contract.test.js)
+  return evaluate;
 }
 
 module.exports = { createMatterEvaluator };

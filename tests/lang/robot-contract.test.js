@@ -9,6 +9,8 @@ const { makeProfile } = require('../../sim/profile');
 const { simRobotOf } = require('../../sim/sim-robot');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
 const { NXC_PRIMITIVES } = require('../../nxc/generate');
+const { createArenaRobot } = require('../../sim/arena-robots');
+const { createMatterEvaluator } = require('../../bench/baselines/colour-arena-matter');
 
 const quietLink = { on() {}, call: async () => ({}), send: async () => {}, sendBurst: async () => {}, close: async () => {} };
 
@@ -17,6 +19,8 @@ const backEnds = {
   'the simulator (grid arena)': () => simRobotOf(createWorld(getArena('santa-fe'), makeProfile())).primitives,
   'the tethered NXT': () => createNxtRobot(quietLink).primitives,
   'the NXC generator': () => NXC_PRIMITIVES,
+  'a robot of several in one arena': () => createArenaRobot(simRobotOf(createWorld(getArena('colour'), makeProfile()))).primitives,
+  "the bench's matter-js baseline": () => createMatterEvaluator({ arena: getArena('colour') }).primitives,
 };
 
 describe.each(Object.keys(backEnds))('%s', (name) => {
