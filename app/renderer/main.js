@@ -498,10 +498,11 @@ function startApp() {
       programChanged();
     },
     onPlayed: (outcome, played) => lessons.runFinished({ ...lessonRun(outcome, { onRobot: !outcome.stopped }), program: played }),
-    // Two NXTs at once: robot 1's and robot 2's programs (their tabs), robot 2's start pose.
+    // Two NXTs at once: each robot's program (its tab) and start pose; null with one robot.
     teamRobots: () => {
+      if (!robots.active) return null;
       const ast = completeProgram({ quiet: true });
-      if (!robots.active || !ast) return { problem: t(ast ? 'rbNeedTwoRobots' : 'rbNoProgram') };
+      if (!ast) return { problem: t('rbNoProgram') };
       try {
         return robots.runRobots(ast);
       } catch (err) {

@@ -9,9 +9,12 @@ function registryDir() {
   return process.env.EVOBOT_NXT_REGISTRY || path.join(os.tmpdir(), 'evobot-nxt-emulators');
 }
 
+let registered = 0; // one process may serve several bricks (`--bricks N`): a file each
+
 function register(entry) {
   fs.mkdirSync(registryDir(), { recursive: true });
-  const file = path.join(registryDir(), `${process.pid}-${Date.now()}.json`);
+  registered += 1;
+  const file = path.join(registryDir(), `${process.pid}-${Date.now()}-${registered}.json`);
   fs.writeFileSync(file, JSON.stringify({ ...entry, pid: process.pid }));
   return () => fs.rmSync(file, { force: true });
 }

@@ -26,8 +26,8 @@ const SAME_WORD = {
 };
 
 // Data, not words: the same in every language (the brand, the languages' own names, file names,
-// grammar names, numbers and units).
-const DATA = ['Evobot Studio', 'English', 'Deutsch', 'Français', 'NXC', 'LEGO NXT', ...fs.readdirSync(path.join(ROOT, 'grammars')).map((f) => f.replace(/\.bnf$/, ''))];
+// grammar names, numbers and units, the robot panel's tabs NXT 1 and NXT 2).
+const DATA = ['Evobot Studio', 'English', 'Deutsch', 'Français', 'NXC', 'LEGO NXT', 'NXT 1', 'NXT 2', ...fs.readdirSync(path.join(ROOT, 'grammars')).map((f) => f.replace(/\.bnf$/, ''))];
 const DATA_PATTERN = /^[^\p{L}]*$|^[\d.,]+ ?(cm|mm|ms|s)$|^[\w-]+\.(txt|evobot|json|bnf)$/u;
 
 const textsOf = (value) => (Array.isArray(value) ? value : [value]).filter((v) => typeof v === 'string');

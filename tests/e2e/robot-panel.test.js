@@ -82,7 +82,7 @@ describeInBrowser('the robot panel', () => {
     await expect(panel().getByRole('alert').textContent()).resolves.toMatch(/could not connect to port \/dev\/evobot-no-such-port/);
     await expect(panel().locator('#rb-hints li').count()).resolves.toBeGreaterThan(3);
     await expect(panel().getByRole('button', { name: 'Play on robot' }).isDisabled()).resolves.toBe(true);
-    await panel().getByText('How to pair').click();
+    await panel().locator('#rb-pairing summary').click();
     await expect(panel().getByText(/PIN 1234/).first().isVisible()).resolves.toBe(true);
   });
 
@@ -91,7 +91,7 @@ describeInBrowser('the robot panel', () => {
     emulators.push(child);
     mazerPath = info.path;
     await connectByPort(info.path);
-    await expect(page.locator('[data-monitor="battery"] dd').textContent()).resolves.toMatch(/\d\.\d\d V/);
+    await expect(page.locator('#rb-monitor-list [data-monitor="battery"] dd').textContent()).resolves.toMatch(/\d\.\d\d V/);
     await panel().getByRole('button', { name: 'Play on robot' }).click();
     await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden, null, { timeout: 120000 });
     const expected = evobotRun('maze3', SOLUTION, STEPS);
@@ -128,7 +128,7 @@ describeInBrowser('the robot panel', () => {
     await page.waitForFunction((n) => window.evobotStudio.robotPanel.state.robotPath.length > n && !window.evobotStudio.robotPanel.state.driving, before);
     await panel().getByRole('button', { name: 'Print state' }).click();
     await page.waitForFunction(() => /tacho/.test(document.getElementById('rb-log').lastElementChild.textContent));
-    await expect(page.locator('[data-monitor="colour"] .rb-swatch').count()).resolves.toBe(1);
+    await expect(page.locator('#rb-monitor-list [data-monitor="colour"] .rb-swatch').count()).resolves.toBe(1);
   });
 
   test('killing the emulator mid-run shows a clear message, the panel does not hang, and a reconnect works', async () => {
@@ -139,7 +139,7 @@ describeInBrowser('the robot panel', () => {
     await setMaxSteps(300);
     await connectByPort(slow.info.path);
     await panel().getByRole('button', { name: 'Play on robot' }).click();
-    await page.waitForFunction(() => Number(document.querySelector('[data-monitor="step"] dd').textContent) >= 3, null, { timeout: 30000 });
+    await page.waitForFunction(() => Number(document.querySelector('#rb-monitor-list [data-monitor="step"] dd').textContent) >= 3, null, { timeout: 30000 });
     await stopChild(slow.child); // SIGTERM: the emulator removes its pty, as a brick switched off
     await page.waitForFunction(() => /run on the robot stopped: the connection to the NXT is closed/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 })
       .catch(async (err) => { throw new Error(`${err.message}\nthe panel said: ${await page.locator('#rb-play-message').textContent()}`); });

@@ -1,11 +1,11 @@
 'use strict';
-// Two NXTs at once in the robot panel (issue 11): two bricks emulated by `evobot nxt emulate` on
-// their own ptys, one connected as the panel's robot and one as the second robot; "Play both robots"
-// runs robot 1's tab's program on the first and robot 2's on the second, each from its start pose,
-// and each outcome is what the simulator gives that program from that pose.
+// Two NXTs at once in the robot panel (issue 11): `evobot nxt emulate --bricks 2` serves two bricks
+// in ONE arena, each on its own pty; the panel links one as NXT 1 and the other as NXT 2, each under
+// its own tab with its own monitors, drive pad and calibration. The bricks see each other, and Play
+// on robot starts each robot's own tab's program at once; each outcome is the simulator's for the
+// team in that arena.
 const lang = require('../../lang');
 const { runRobots } = require('../../sim/arena-robots');
-const { getArena } = require('../../sim/arenas');
 const { describeInBrowser, useAppHost, openApp, stopChild } = require('./support/browser');
 const { startEmulatorCli } = require('../nxt/support/emulator-cli');
 const { repeatedNames } = require('./support/names');
@@ -14,29 +14,34 @@ jest.setTimeout(120000);
 
 const STEPS = 30;
 const FIRST = 'ifelse (obstacle-ahead?) [ right 90 ] [ forward ]';
-const SECOND = 'left 90\nforward';
+const SECOND = 'stop'; // robot 2 stands where it is: an obstacle in robot 1's way
+const STARTS = [{ x: 120, y: 90, heading: 0 }, { x: 170, y: 90, heading: 180 }]; // facing each other, 50 cm apart
 
-/** What the simulator gives a program alone from a start pose: the fields the outcome table shows. */
-function simulated(text, start) {
-  const r = runRobots({ arena: 'colour', robots: [{ program: lang.parse(text), start }], steps: STEPS }).robots[0];
-  return { Goal: r.goalReached ? 'yes' : 'no', Steps: String(r.steps), Moves: String(r.moves), Turns: String(r.turns), Bumps: String(r.bumps) };
+/** The simulator's outcome for each robot of the team (or robot 1 alone): the rows the outcome table shows. */
+function simulated(texts) {
+  const robots = texts.map((text, i) => ({ program: lang.parse(text), start: STARTS[i] }));
+  return runRobots({ arena: 'colour', robots, steps: STEPS }).robots.map((r) => ({
+    goalReached: r.goalReached ? 'yes' : 'no', steps: String(r.steps), moves: String(r.moves), turns: String(r.turns), bumps: String(r.bumps),
+  }));
+}
+
+/** A robot part's outcome table: row key → [on the robot, in the simulator]. */
+function outcomeRows(prefix) {
+  return Object.fromEntries([...document.querySelectorAll(`#${prefix}-outcome-rows tr`)].map((tr) => [tr.dataset.outcome, [tr.cells[1].textContent, tr.cells[2].textContent]]));
 }
 
 describeInBrowser('two robots in the robot panel', () => {
   const app = useAppHost();
-  const emulators = [];
+  let emulator = null;
   afterAll(async () => {
-    for (const child of emulators) await stopChild(child);
+    if (emulator) await stopChild(emulator);
   });
 
-  test('two emulated NXTs, each its own twin in the colour arena, play their own tabs\' programs at once', async () => {
-    // The emulators' twins start where the app places robots 1 and 2: the colour arena's first two start poses.
-    const bricks = [];
-    for (const seed of [0, 1]) {
-      const { child, info } = await startEmulatorCli(['--ideal', '--arena', 'colour', '--seed', String(seed), '--name', `Brick${seed + 1}`]);
-      emulators.push(child);
-      bricks.push(info.path);
-    }
+  test('two NXTs of one emulated arena, each its own complete part of the panel, see each other and play their own tabs\' programs at once', async () => {
+    const started = await startEmulatorCli(['--ideal', '--arena', 'colour', '--bricks', '2', '--name', 'Brick1', '--name', 'Brick2',
+      ...STARTS.flatMap((s) => ['--start', `${s.x},${s.y},${s.heading}`])]);
+    emulator = started.child;
+    const bricks = started.info.bricks.map((b) => b.path);
     const { page, errors } = await openApp(app.browser, app.host.url);
     page.setDefaultTimeout(60000);
     await page.locator('#steps-input').fill(String(STEPS));
@@ -47,48 +52,59 @@ describeInBrowser('two robots in the robot panel', () => {
     await page.getByLabel('Same program as Robot 1').uncheck();
     await page.locator('#code-text').fill(SECOND);
     await page.locator('#code-text').blur();
+    // Robot 2 stands where the emulator put its brick.
+    for (const [label, value] of [['Start x (cm)', STARTS[1].x], ['Start y (cm)', STARTS[1].y], ['Facing (°)', STARTS[1].heading]]) {
+      await page.getByLabel(label).fill(String(value));
+      await page.getByLabel(label).press('Enter');
+    }
 
     await page.locator('#btn-connect').click();
     const panel = page.getByRole('region', { name: 'Robot', exact: true });
-    // Without a second connection there is nothing to play both on.
-    await expect(panel.getByRole('button', { name: 'Play both robots' }).isDisabled()).resolves.toBe(true);
-    await panel.locator('input[name="rb-how"][value="port"]').check();
     await panel.locator('#rb-port').fill(bricks[0]);
-    await panel.getByRole('button', { name: 'Connect', exact: true }).click();
+    await panel.locator('#rb-connect').click();
     await page.waitForFunction(() => /^Connected to/.test(document.getElementById('rb-status').textContent));
-    await panel.getByLabel('Port of the second robot').fill(bricks[1]);
-    await panel.getByRole('button', { name: 'Connect second robot', exact: true }).click();
-    await page.waitForFunction(() => !/^Connecting/.test(document.getElementById('rb2-status').textContent));
-    await expect(page.locator('#rb2-status').textContent()).resolves.toBe(`Connected to ${bricks[1]} as Robot 2.`);
+    // NXT 2's part: the first one's is hidden meanwhile, so every control on show has a name of its own.
+    await panel.getByRole('tab', { name: 'NXT 2' }).click();
+    await expect(page.locator('#rb-part-1').isHidden()).resolves.toBe(true);
+    await expect(panel.getByRole('heading', { name: 'Second robot (runs robot 2\'s program)' }).isVisible()).resolves.toBe(true);
+    await panel.locator('#rb2-port').fill(bricks[1]);
+    await panel.locator('#rb2-connect').click();
+    await page.waitForFunction(() => /^Connected to/.test(document.getElementById('rb2-status').textContent));
+    expect(await page.locator('#rb2-status').textContent()).toBe(`Connected to ${bricks[1]}.`);
     expect(await page.locator('#rb-status').textContent()).toMatch(/^Connected to/); // the first link is untouched
     expect(await page.evaluate(repeatedNames)).toEqual([]);
 
-    // Robot 2's tab is open: the first NXT still plays robot 1's program.
-    await panel.getByRole('button', { name: 'Play both robots' }).click();
-    await page.locator('#rb-both-outcome').waitFor();
-    const rows = await page.evaluate(() => {
-      const table = document.getElementById('rb-both-outcome');
-      const header = [...table.rows[0].cells].map((c) => c.textContent);
-      return Object.fromEntries([...table.rows].slice(1).map((tr) => [tr.dataset.robot, Object.fromEntries([...tr.cells].slice(1).map((c, i) => [header[i + 1], c.textContent]))]));
-    });
-    const colour = getArena('colour');
-    expect(rows).toEqual({ 'Robot 1': simulated(FIRST, colour.start[0]), 'Robot 2': simulated(SECOND, colour.start[1]) });
-    expect(rows['Robot 1']).not.toEqual(rows['Robot 2']);
-    await expect(page.locator('#rb-both-message').textContent()).resolves.toBe('Both robots have finished.');
+    // Each robot's own monitors: in one arena each brick's ultrasonic sensor sees the other, 50 cm
+    // centre to centre less two body radii and the sensor's offset: 34 cm (alone, each would see a wall).
+    const distance = (prefix) => page.evaluate((p) => document.querySelector(`#${p}-monitor-list [data-monitor="distance"] dd`).textContent, prefix);
+    await page.waitForFunction(() => document.querySelector('#rb2-monitor-list [data-monitor="distance"] dd').textContent === '34 cm');
+    expect(await distance('rb')).toBe('34 cm');
+    await expect(page.locator('#rb2-monitor-list [data-monitor="battery"] dd').textContent()).resolves.toMatch(/V/);
+    // Its own calibration: the check reads NXT 2's colour sensor.
+    await panel.locator('#rb2-cal-check').click();
+    await page.waitForFunction(() => document.getElementById('rb2-cal-words').textContent !== '');
 
-    await panel.getByRole('button', { name: 'Disconnect second robot' }).click();
-    // The status changes when the host's robot.disconnected event arrives, not on the click.
-    await page.waitForFunction(() => !/^Connected to/.test(document.getElementById('rb2-status').textContent));
-    await expect(page.locator('#rb2-status').textContent()).resolves.toBe('Not connected.');
-    expect(await page.locator('#rb-status').textContent()).toMatch(/^Connected to/);
-    // Without a second brick: one emulated in the host, from robot 2's start pose.
-    await panel.getByLabel('Try it without a second robot (emulated here)').check();
-    await panel.getByRole('button', { name: 'Connect second robot', exact: true }).click();
-    await page.waitForFunction(() => !/^Connecting/.test(document.getElementById('rb2-status').textContent));
-    await expect(page.locator('#rb2-status').textContent()).resolves.toBe('An emulated second robot is connected as Robot 2.');
-    await panel.getByRole('button', { name: 'Play both robots' }).click();
-    await page.waitForFunction(() => document.getElementById('rb-both-message').textContent === 'Both robots have finished.');
-    expect(await page.evaluate(() => document.querySelector('#rb-both-outcome tr[data-robot="Robot 2"] td:nth-of-type(2)').textContent)).toBe(rows['Robot 2'].Steps);
+    // Play on robot (NXT 2's tab is open) starts both robots, each with its own tab's program.
+    await panel.locator('#rb2-play').click();
+    await page.locator('#rb-outcome').waitFor({ state: 'attached' });
+    await page.waitForFunction(() => !document.getElementById('rb-outcome').hidden && !document.getElementById('rb2-outcome').hidden);
+    const [team1, team2] = simulated([FIRST, SECOND]);
+    const [alone1] = simulated([FIRST]);
+    expect(team1).not.toEqual(alone1); // robot 2 in the way changes what robot 1 does
+    for (const [prefix, expected] of [['rb', team1], ['rb2', team2]]) {
+      const rows = await page.evaluate(outcomeRows, prefix);
+      for (const [key, value] of Object.entries(expected)) expect([key, rows[key]]).toEqual([key, [value, value]]);
+    }
+    expect(Number(team1.turns)).toBeGreaterThan(0);
+
+    // NXT 2's own drive pad moves NXT 2 (its log says so), not NXT 1.
+    const firstLog = await page.locator('#rb-log li').count();
+    await panel.getByRole('button', { name: 'Forward' }).click();
+    await page.waitForFunction(() => /^forward → /.test(document.querySelector('#rb2-log li:last-child')?.textContent || ''));
+    expect(await page.locator('#rb-log li').count()).toBe(firstLog);
+    await panel.getByRole('tab', { name: 'NXT 1' }).click();
+    await expect(page.locator('#rb-part-2').isHidden()).resolves.toBe(true);
+    expect(await page.evaluate(repeatedNames)).toEqual([]);
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -54,8 +54,8 @@ const readingColour = ({ r, g, b }) => `rgb(${[r, g, b].map((v) => Math.max(0, M
  * @param {{root, host, t, overrides: () => object, saveOverrides: (o: object) => void, connected: () => boolean,
  *   level?: () => string}} deps  level: the toolbox level ('beginner': colour names, no numbers); showProfile after it changes
  */
-function createCalibration({ root, host, t, overrides, saveOverrides, connected, level = () => 'expert' }) {
-  const $ = (id) => root.querySelector(`#${id}`);
+function createCalibration({ root, host, t, overrides, saveOverrides, connected, level = () => 'expert', prefix = 'rb' }) {
+  const $ = (id) => root.querySelector(`#${prefix}${id.slice(2)}`); // ids as the first robot's (markup.js robotMarkup)
   let lastTrial = null; // {kind: 'turn'|'drive', amount}
   const beginner = () => level() === 'beginner';
   const language = () => root.ownerDocument.documentElement.lang; // the app sets <html lang>

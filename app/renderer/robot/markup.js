@@ -24,7 +24,6 @@ const PANEL_HTML = `
   <div class="rb-head">
     <h2 data-rb-i18n="rbTitle"></h2>
     <p id="rb-status" class="rb-status" role="status" aria-live="polite"></p>
-    <button type="button" id="rb-close" class="rb-close" data-rb-i18n="rbClose"></button>
   </div>
   <form id="rb-connect-form" class="rb-connect" novalidate>
     <fieldset><legend data-rb-i18n="rbHow"></legend>
@@ -102,4 +101,16 @@ const PANEL_HTML = `
     <button type="button" id="rb-clear-errors" data-rb-i18n="rbClearErrors"></button>
   </section>`;
 
-module.exports = { PANEL_HTML, MONITORS, DRIVE_BUTTONS };
+/**
+ * The panel's markup for one linked robot: the first robot's ids start `rb-`, another one's
+ * `<prefix>-` (rb2-…), so each robot's monitors, drive pad and calibration are its own.
+ */
+function robotMarkup(prefix = 'rb') {
+  if (prefix === 'rb') return PANEL_HTML;
+  return PANEL_HTML
+    .replace('<h2 data-rb-i18n="rbTitle">', '<h2 data-rb-i18n="rbSecondTitle">')
+    .replace(/\b(id|list|aria-labelledby|for)="rb-/g, `$1="${prefix}-`)
+    .replace(/name="rb-how"/g, `name="${prefix}-how"`);
+}
+
+module.exports = { PANEL_HTML, robotMarkup, MONITORS, DRIVE_BUTTONS };

@@ -24,9 +24,19 @@ const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
  * @param {() => {arena, profile, steps, seed}} deps.setting the project's arena, profile overrides and run settings
  * @param {(s: {busy: boolean, connected: boolean}) => void} [deps.onButtons] after the buttons were enabled or disabled (the calibration's follow)
  * @param {(outcome: object, program: object) => void} [deps.onPlayed] after each play that ended with an outcome (and the program played)
+ * @param {string} [deps.prefix] the ids' prefix of this robot's part of the panel ('rb', another linked robot's 'rb2': markup.js)
+ * @param {() => object|undefined} [deps.start] the start pose the robot connects with (or {problem}); undefined: the arena's, by seed
+ * @param {(ast: object) => Promise<object>|null} [deps.simulate] the simulator's result to compare with (default: sim.run alone, by seed)
+ * @param {() => void} [deps.playAll] what Play on robot does (several linked robots: each plays its own program at once)
+ *   deps.program may answer {problem} too: why this robot has nothing to play
  */
-function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {} }) {
-  const $ = (id) => root.querySelector(`#${id}`);
+function createRobotPanel({
+  root, host, t, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {},
+  prefix = 'rb', start = () => undefined, simulate = null, playAll = null,
+}) {
+  // Ids are written as the first robot's (rb-…); another robot's part of the panel has its own prefix.
+  const $ = (id) => root.querySelector(`#${prefix}${id.slice(2)}`);
+  const howName = `${prefix}-how`;
   const doc = root.ownerDocument;
   const series = createSeries(120);
   const state = {
@@ -129,7 +139,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
   }
 
   function how() {
-    return root.querySelector('input[name="rb-how"]:checked').value;
+    return root.querySelector(`input[name="${howName}"]:checked`).value;
   }
 
   function showTargetFields() {
@@ -139,7 +149,9 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
   /** The robot.connect params for the form, or null (with a message) when a field is empty. */
   function connectRequest() {
     const { arena, profile, seed } = setting();
-    const common = { arena: JSON.stringify(arena), profile: JSON.stringify(profile || {}), seed };
+    const from = start();
+    if (from && from.problem) return { problem: from.problem };
+    const common = { arena: JSON.stringify(arena), profile: JSON.stringify(profile || {}), seed, ...(from ? { start: JSON.stringify(from) } : {}) };
     if (how() === 'emulated') return { request: { ...common, emulate: true, speed: Number($('rb-speed').value) }, target: t('rbEmulated') };
     if (how() === 'name') {
       const name = $('rb-name').value.trim();
@@ -280,6 +292,10 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
   /** The workspace program, or null (said in the panel) when there is none to run. */
   function runnableProgram() {
     const ast = program();
+    if (ast && ast.problem) { // why this robot has no program to play (robot/mount.js)
+      $('rb-play-message').textContent = ast.problem;
+      return null;
+    }
     if (!ast || (ast.body.length === 0 && ast.procedures.length === 0)) {
       $('rb-play-message').textContent = t('rbNoProgram');
       return null;
@@ -322,7 +338,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     $('rb-outcome').hidden = true;
     refreshButtons();
     // The simulator's run of the same program and setting: its path is drawn beside the ghost.
-    const simulated = sim.run({ program: ast, arena, profile, seed, steps }).then(({ result }) => {
+    const simulated = ((simulate && simulate(ast)) || sim.run({ program: ast, arena, profile, seed, steps }).then(({ result }) => result)).then((result) => {
       state.simPath = result.path.map(([x, y]) => ({ x, y }));
       redrawGhost();
       return result;
@@ -376,7 +392,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
   host.on('robot.disconnected', onDisconnected);
   host.on('disconnected', () => onDisconnected({ reason: 'the Evobot Studio host went away', expected: false }));
 
-  for (const radio of root.querySelectorAll('input[name="rb-how"]')) radio.addEventListener('change', showTargetFields);
+  for (const radio of root.querySelectorAll(`input[name="${howName}"]`)) radio.addEventListener('change', showTargetFields);
   $('rb-connect-form').addEventListener('submit', (event) => {
     event.preventDefault();
     const { request, target, problem } = connectRequest();
@@ -394,7 +410,8 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
     if (!state.lastRequest) return;
     connect({ ...state.lastRequest.request, profile: JSON.stringify(setting().profile || {}) }, state.lastRequest.target);
   });
-  $('rb-play').addEventListener('click', () => play());
+  // With several robots linked, Play on robot starts each one's own program at once (playAll).
+  $('rb-play').addEventListener('click', () => (playAll ? playAll() : play()));
   $('rb-download').addEventListener('click', download);
   $('rb-run-brick').addEventListener('click', () => play({ method: 'robot.runOnBrick' }));
   $('rb-stop').addEventListener('click', () => drive('stop'));
@@ -417,6 +434,7 @@ function createRobotPanel({ root, host, t, sim, ghost, program, print, setting, 
 
   return {
     get state() { return state; },
+    play,
     relabel() {
       if (!state.connected) setStatus(t('rbNotConnected'));
     },
