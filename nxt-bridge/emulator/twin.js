@@ -159,7 +159,7 @@ function createTwin({ world, profile, noise = {}, seed = 1, stallAtWalls = false
 
   /**
    * Puts the body back at `saved` (a saveMotion()) and lets it cover only `cm` of its move from
-   * there (the wheels slip the rest); driving forwards, the bumper is pressed.
+   * there (the wheels slip the rest, or stall with stallAtWalls); driving forwards, the bumper is pressed.
    */
   function hold(saved, cm) {
     materialise();
@@ -167,6 +167,7 @@ function createTwin({ world, profile, noise = {}, seed = 1, stallAtWalls = false
     const forward = lastCount.left + lastCount.right > segment.left + segment.right;
     world.restoreMotion(saved);
     if (cm > 0) world.driveWheels((forward ? cm : -cm) / world.driveTrain.cmOfWheelDeg(1));
+    blockedTowards = forward ? 1 : -1;
     pushing = forward;
     segment = { left: lastCount.left, right: lastCount.right, start: world.saveMotion() };
   }

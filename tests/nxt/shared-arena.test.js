@@ -90,3 +90,21 @@ test('with stalling wheels, a brick backing into the corridor\'s end stops there
   expect(-stalling.WEST.tacho.left).toBeGreaterThanOrEqual(train.straightWheelDeg(22));
   expect(-stalling.WEST.tacho.left).toBeLessThan(train.straightWheelDeg(23));
 });
+
+test('with stalling wheels, two bricks driving at each other stall bumper to bumper: the other brick is a wall to their wheels', async () => {
+  const programs = { WEST: 'forward', EAST: 'forward' };
+  const slipping = await playTogether([WEST, EAST], programs, { steps: 15, realistic: true });
+  const stalling = await playTogether([WEST, EAST], programs, { steps: 15, realistic: true, stallAtWalls: true });
+  const train = createDriveTrain(makeProfile());
+  for (const run of [slipping, stalling]) {
+    expect(run.EAST.pose.x - run.WEST.pose.x).toBeGreaterThanOrEqual(2 * RADIUS - 1e-6);
+    expect(run.EAST.pose.x - run.WEST.pose.x).toBeLessThan(2 * RADIUS + 0.5);
+  }
+  // Each body covers the 62 cm to the meeting; stalled wheels turn that far (and a few degrees), slipping
+  // ones on until the robot has seen its bumper pressed.
+  for (const name of ['WEST', 'EAST']) {
+    expect(stalling[name].tacho.left).toBeLessThan(slipping[name].tacho.left);
+    expect(stalling[name].tacho.left).toBeGreaterThanOrEqual(train.straightWheelDeg(61));
+    expect(stalling[name].tacho.left).toBeLessThan(train.straightWheelDeg(64));
+  }
+});
