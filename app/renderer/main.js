@@ -8,6 +8,7 @@ const { listArenas, getArena } = require('../../sim/arenas');
 const { renderThumbnail } = require('../../sim/draw');
 const { makeProfile } = require('../../sim/profile');
 const { parse, print } = require('../../lang');
+const { nameColourNumbers } = require('../../lang/colours');
 const { BlocksError, explainProblem } = require('../../blocks');
 const { createHostClient } = require('./host-client');
 const { createI18n } = require('./i18n');
@@ -270,10 +271,17 @@ function startApp() {
     return project;
   }
 
-  /** Shows a program in the blocks, the text and the NXC views. */
+  /**
+   * Shows a program in the blocks, the text and the NXC views. A program that comes as text only
+   * (an example, a lesson's start) says its colours by name at the beginner level, as an evolved
+   * one does: `colour-ahead? 55` is green's block, a shade a swatch and words (nameColourNumbers).
+   */
   function showProgram(program, source) {
     if (program.workspace) editor.loadJson(program.workspace);
-    else editor.loadAst(parse(program.text, { source }));
+    else {
+      const ast = parse(program.text, { source });
+      editor.loadAst(editor.settings.level === 'expert' ? ast : nameColourNumbers(ast));
+    }
     const ast = editor.getAst();
     codeView.showAst(ast);
     nxcView.show(ast);

@@ -133,4 +133,33 @@ describeInBrowser('classroom polish', () => {
     expect(await header()).toBe('Mon robot');
     expect(errors).toEqual([]);
   });
+
+  test('a thesis example opened at the beginner level says its colours by name, and runs as at the expert level, numbers and all', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    page.setDefaultTimeout(60000);
+    /** Opens listing 5.7 (colour-ahead? 5 … 55) at a level, runs it; what its colour slots hold and how the run ended. */
+    async function openListing(level) {
+      await page.locator('#level-select').selectOption(level);
+      const dirty = await page.evaluate(() => window.evobotStudio.session.state.dirty);
+      await page.locator('#btn-examples').click();
+      if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
+      await page.locator('#dialog').getByText('Colour arena behaviour, listing 5.7', { exact: true }).click();
+      await page.locator('#speed-input').fill('6');
+      await page.locator('#btn-run').click();
+      await page.waitForFunction(() => window.evobotStudio.runControls.player.state === 'finished');
+      return page.evaluate(() => ({
+        slots: window.evobotStudio.editor.workspace.getAllBlocks(true).filter((b) => b.type === 'evobot_colour_ahead')
+          .map((b) => { const input = b.getInputTargetBlock('COLOUR'); return `${input.type} ${input.getFieldValue('COLOUR') ?? input.getFieldValue('NUM')}`; }),
+        text: document.getElementById('code-text').value,
+        result: window.evobotStudio.runControls.player.episode.result,
+      }));
+    }
+    const beginner = await openListing('beginner');
+    expect(beginner.slots).toEqual(['evobot_colour_pick grey', 'evobot_colour_pick green']);
+    expect(beginner.text).toMatch(/colour-ahead\? grey .*\n.*colour-ahead\? green /);
+    const expert = await openListing('expert');
+    expect(expert.slots).toEqual(['math_number 5', 'math_number 55']);
+    expect(beginner.result).toEqual(expert.result);
+    expect(errors).toEqual([]);
+  });
 });
