@@ -21,7 +21,9 @@ const { getArena } = require('../../sim/arenas');
 const { makeProfile } = require('../../sim/profile');
 const { ARENAS, programs, stepsIn, counters, atTie, departure, knifeEdgeStep } = require('./support/same-outcome-programs');
 
-// Brick time is virtual (tests/nxt/support/twin-rig.js): the runs take only the CPU they need.
+// Brick time is virtual and every run is in process (tests/nxt/support/twin-rig.js, no pty, no
+// process): the runs take only the CPU they need. The same bridge over a real pty and the CLI:
+// pty.test.js (Maze III's solution) and shared-arena-pty.test.js.
 test.each(ARENAS)('realistic emulator: in %s every program follows `evobot run` cell for cell and heading for heading', async (name) => {
   const arena = getArena(name);
   const world = createWorld(arena, makeProfile()); // built once, reset for each program
