@@ -257,7 +257,8 @@ describe('calibration wizards', () => {
     const root = document.getElementById('cal');
     let overrides = { colourMatching: 'netlogo' };
     let level = 'beginner';
-    const host = { call: async () => ({ colour: { r: 100, g: 190, b: 80, name: 'green' } }) };
+    let reading = { r: 100, g: 190, b: 80 };
+    const host = { call: async () => ({ colour: reading }) };
     const words = createRobotWords({ language: 'de' });
     const cal = createCalibration({ root, host, t: words.t, connected: () => true, level: () => level, overrides: () => overrides, saveOverrides: (o) => { overrides = o; } });
     words.apply(root);
@@ -275,6 +276,11 @@ describe('calibration wizards', () => {
     await flush();
     expect(overrides.colourTable).toEqual({ green: [100, 190, 80] });
     expect(field('rb-cal-message').textContent).toBe('Gemerkt: grün.');
+    reading = { r: 250, g: 0, b: 250 }; // near no colour of the table
+    field('rb-cal-check').click();
+    await flush();
+    expect(field('rb-cal-message').textContent).toBe('Der Sensor sieht keine Farbe, die er kennt.');
+    reading = { r: 100, g: 190, b: 80 };
     // The expert level shows the rule, its threshold and the numbers again.
     level = 'expert';
     cal.showProfile();
