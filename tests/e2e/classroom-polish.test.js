@@ -162,4 +162,33 @@ describeInBrowser('classroom polish', () => {
     expect(beginner.result).toEqual(expert.result);
     expect(errors).toEqual([]);
   });
+
+  test('the robot panel\'s calibration shows no colour numbers at the beginner level, and shows them at the expert level', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    page.setDefaultTimeout(60000);
+    await page.locator('#level-select').selectOption('beginner');
+    await page.locator('#btn-connect').click();
+    await page.locator('input[name="rb-how"][value="emulated"]').check();
+    await page.locator('#rb-connect').click();
+    await page.waitForFunction(() => !document.getElementById('rb-cal-check').disabled);
+    const wizard = async () => {
+      await page.locator('#rb-cal-words').evaluate((words) => { words.textContent = ''; });
+      await page.locator('#rb-cal-check').click();
+      await page.waitForFunction(() => document.getElementById('rb-cal-words').textContent !== '');
+      return page.evaluate(() => ({
+        fields: [...document.querySelectorAll('#robot-panel .rb-cal label.field')].filter((l) => l.offsetParent !== null).map((l) => l.textContent).join(' | '),
+        says: document.getElementById('rb-cal-message').textContent,
+        swatch: !document.getElementById('rb-cal-swatch').hidden,
+      }));
+    };
+    const beginner = await wizard();
+    expect(beginner.fields).not.toMatch(/NetLogo/);
+    expect(beginner.says).toMatch(/^The sensor sees [a-z ]+\.$/);
+    expect(beginner.swatch).toBe(true);
+    await page.locator('#level-select').selectOption('expert');
+    const expert = await wizard();
+    expect(expert.fields).toMatch(/NetLogo/);
+    expect(expert.says).toMatch(/^The sensor sees [a-z ]+ \(\d+, \d+, \d+\)\.$/);
+    expect(errors).toEqual([]);
+  });
 });

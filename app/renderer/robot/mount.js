@@ -35,7 +35,7 @@ function linkHost(host, link) {
  *   new robot profile overrides; onPlayed: each finished Play on robot of the first robot (the lesson
  *   checks read it); teamRobots: the arena's robots and their programs (robots/mount.js runRobots),
  *   {problem} when they cannot run, or null with one robot (the first link plays the workspace's program)
- * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened
+ * @returns {{panel, relabel(), showProfile()}} showProfile after another project opened or the level changed
  */
 function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, setting, saveProfile, onPlayed, teamRobots }) {
   const doc = container.ownerDocument;
@@ -125,6 +125,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     const robot = { connected: false };
     robot.calibration = createCalibration({
       root: part, host: own, t: words.t, prefix, connected: () => robot.connected,
+      level: () => setting().level, // beginners see colours by name, no numbers (showProfile after a level change)
       overrides: () => setting().profile || {},
       saveOverrides: (overrides) => {
         saveProfile(overrides);
