@@ -75,8 +75,13 @@ function createTerminalTokens(terminals) {
     return tokens;
   }
 
+  // The tokens being gathered, tokens[0 .. gathered); each answer is an exact copy, so the
+  // gathering array keeps its room from one program to the next (no growth copies).
+  const tokens = [];
+  let gathered = 0;
+
   /** Adds the tokens of the run of terminals indices[from .. to) to `tokens`; false if it does not tokenize. */
-  function addRun(tokens, indices, from, to, single) {
+  function addRun(indices, from, to, single) {
     let piece = single.tokens;
     if (to - from > 1) {
       let text = '';
@@ -84,12 +89,12 @@ function createTerminalTokens(terminals) {
       piece = runTokens(text);
     }
     if (piece === null) return false;
-    for (let t = 0; t < piece.length; t += 1) tokens.push(piece[t]);
+    for (let t = 0; t < piece.length; t += 1) tokens[gathered++] = piece[t];
     return true;
   }
 
   function tokensOf(indices) {
-    const tokens = [];
+    gathered = 0;
     let from = -1; // the run since the last clean cut: indices[from .. k), its first entry `first`
     let first = null;
     let last = null;
@@ -101,14 +106,14 @@ function createTerminalTokens(terminals) {
         last = entry;
         continue;
       }
-      if (first !== null && !addRun(tokens, indices, from, k, first)) return null;
+      if (first !== null && !addRun(indices, from, k, first)) return null;
       from = k;
       first = entry;
       last = entry;
     }
-    if (first !== null && !addRun(tokens, indices, from, indices.length, first)) return null;
-    tokens.push(EOF);
-    return tokens;
+    if (first !== null && !addRun(indices, from, indices.length, first)) return null;
+    tokens[gathered++] = EOF;
+    return tokens.slice(0, gathered);
   }
   return { tokensOf };
 }

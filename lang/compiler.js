@@ -12,10 +12,15 @@ const BINARY_OPCODES = {
 };
 const COLOUR_REPORTER = 'colour';
 
+// The instructions being written, shared by every compile (each runs to its end synchronously)
+// and grown when a program needs more; the compiled program gets an exact copy.
+let scratchCode = new Int32Array(4096);
+
 class Compiler {
   constructor(program) {
     this.program = program;
-    this.code = [];
+    this.code = scratchCode;
+    this.codeLength = 0;
     this.numbers = [];
     this.strings = [];
     // value → index in numbers / strings: a lookup per constant, not a scan (100,000 `set` lines).
@@ -38,11 +43,22 @@ class Compiler {
   // ---- emitting ----
 
   emit(op, a = 0, b = 0, c = 0) {
-    this.code.push(op, a, b, c);
-    return this.code.length / 4 - 1;
+    let at = this.codeLength;
+    if (at + 4 > this.code.length) {
+      const bigger = new Int32Array(this.code.length * 2);
+      bigger.set(this.code);
+      this.code = bigger;
+      scratchCode = bigger;
+    }
+    this.code[at++] = op;
+    this.code[at++] = a;
+    this.code[at++] = b;
+    this.code[at++] = c;
+    this.codeLength = at;
+    return at / 4 - 1;
   }
 
-  here() { return this.code.length / 4; }
+  here() { return this.codeLength / 4; }
   patch(instruction, field, value) { this.code[instruction * 4 + field] = value; }
   grow(n) { this.depth += n; this.maxDepth = Math.max(this.maxDepth, this.depth); }
 
@@ -129,7 +145,7 @@ class Compiler {
     return {
       program: this.program,
       source: sourceOf(this.program),
-      code: new Int32Array(this.code),
+      code: this.code.slice(0, this.codeLength),
       numbers: new Float64Array(this.numbers),
       strings: this.strings,
       nodes: this.nodes,
