@@ -149,8 +149,9 @@ function startApp() {
     message.textContent = text;
   }
 
+  const sim = createSimChannel({ createWorker: () => (typeof Worker === 'function' && location.protocol !== 'file:' ? new Worker('dist/sim-worker.js') : null) });
   const runControls = createRunControls({
-    sim: createSimChannel({ createWorker: () => (typeof Worker === 'function' && location.protocol !== 'file:' ? new Worker('dist/sim-worker.js') : null) }),
+    sim,
     buttons: { run: $('btn-run'), step: $('btn-step'), stop: $('btn-stop'), reset: $('btn-reset') },
     speedInput: $('speed-input'),
     speedLabel: $('speed-label'),
@@ -542,6 +543,9 @@ function startApp() {
   $('language-select').addEventListener('change', () => lessons.relabel());
   recovering.then((recovered) => lessons.started(recovered));
 
+  // The Run button's simulator starts once the workspace is usable, so the first Run does not
+  // wait for it and the page's load does not either; the other panels start theirs when used.
+  (window.requestIdleCallback || ((fn) => setTimeout(fn, 200)))(() => sim.start(), { timeout: 2000 });
   // A handle for tests and for curious teachers in the developer console.
   window.evobotStudio = { Blockly, editor, runControls, session, snapshot, loadProject, doc, evolvePanel: evolve.panel, robotPanel: robot.panel, lessons, team: robots.team };
 }

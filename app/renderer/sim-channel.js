@@ -16,16 +16,16 @@ class SimError extends Error {
   }
 }
 
-/** @param {{createWorker?: () => Worker|null}} options */
+/**
+ * The worker starts with the first run (or start()), not with the page: four workers compiling
+ * their bundles at once made the page's own load wait for the CPU.
+ * @param {{createWorker?: () => Worker|null}} options
+ */
 function createSimChannel({ createWorker = () => null } = {}) {
   const pending = new Map();
   let nextId = 1;
   let worker = null;
-  try {
-    worker = createWorker();
-  } catch {
-    worker = null;
-  }
+  let started = false;
 
   function receive(reply) {
     const call = pending.get(reply.id);
@@ -37,7 +37,15 @@ function createSimChannel({ createWorker = () => null } = {}) {
 
   const runHere = (message) => Promise.resolve().then(() => receive(handleSimMessage(message)));
 
-  if (worker) {
+  function start() {
+    if (started) return;
+    started = true;
+    try {
+      worker = createWorker();
+    } catch {
+      worker = null;
+    }
+    if (!worker) return;
     worker.onmessage = (event) => receive(event.data);
     worker.onerror = (event) => {
       // The worker could not load: answer everything waiting, and all later runs, here.
@@ -49,9 +57,15 @@ function createSimChannel({ createWorker = () => null } = {}) {
   }
 
   return {
-    get usesWorker() { return worker !== null; },
+    get usesWorker() {
+      start();
+      return worker !== null;
+    },
+    /** Starts the worker ahead of the first run (when the page is idle), so that run does not wait for it. */
+    start,
     /** @param {{program, arena, profile, seed, steps}} request */
     run(request) {
+      start();
       const message = { type: 'run', id: nextId++, ...request };
       return new Promise((resolve, reject) => {
         pending.set(message.id, { resolve, reject, message });

@@ -60,7 +60,18 @@ function serveStatic(root, req, res, headers) {
     res.end('Not found\n');
     return;
   }
-  res.writeHead(200, { 'Content-Type': typeOf(file), 'Cache-Control': 'no-cache', ...headers });
+  // no-cache: the browser asks every time, and a file unchanged since (same ETag) is answered 304 and
+  // not sent again; Chromium then also reuses the compiled code it cached for the bundle, so a
+  // later start does not parse and compile its 2.5 MB again.
+  const stat = fs.statSync(file);
+  const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
+  const common = { 'Content-Type': typeOf(file), 'Cache-Control': 'no-cache', ETag: etag, ...headers };
+  if (req.headers['if-none-match'] === etag) {
+    res.writeHead(304, common);
+    res.end();
+    return;
+  }
+  res.writeHead(200, common);
   // A file removed between the check and the read ends this response, not the server.
   fs.createReadStream(file).on('error', () => res.destroy()).pipe(res);
 }

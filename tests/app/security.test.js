@@ -76,6 +76,35 @@ describe('static files and symlinks', () => {
   });
 });
 
+describe('static files and the browser cache', () => {
+  test('a file unchanged since the browser fetched it is answered 304 to its ETag; a rebuilt one is sent again', async () => {
+    const root = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-root-'));
+    const bundle = path.join(root, 'app.js');
+    fs.writeFileSync(bundle, 'one();');
+    const server = http.createServer((req, res) => serveStatic(root, req, res, {}));
+    await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+    const get = (headers = {}) => new Promise((resolve, reject) => {
+      http.get({ host: '127.0.0.1', port: server.address().port, path: '/app.js', headers }, (res) => {
+        let body = '';
+        res.on('data', (d) => { body += d; });
+        res.on('end', () => resolve({ status: res.statusCode, etag: res.headers.etag, cache: res.headers['cache-control'], body }));
+      }).on('error', reject);
+    });
+    try {
+      const first = await get();
+      expect(first).toMatchObject({ status: 200, body: 'one();', cache: 'no-cache', etag: expect.any(String) });
+      expect(await get({ 'If-None-Match': first.etag })).toMatchObject({ status: 304, body: '', etag: first.etag });
+      fs.writeFileSync(bundle, 'two(); two();');
+      const rebuilt = await get({ 'If-None-Match': first.etag });
+      expect(rebuilt).toMatchObject({ status: 200, body: 'two(); two();' });
+      expect(rebuilt.etag).not.toBe(first.etag);
+    } finally {
+      await new Promise((resolve) => server.close(resolve));
+      fs.rmSync(root, { recursive: true, force: true });
+    }
+  });
+});
+
 describe('project names', () => {
   const write = (name) => () => checkParams('projects.write', { name: 'projectName' }, { name });
   test.each([['CON.evobot'], ['nul.evobot'], ['Com1.evobot'], ['lpt9.backup.evobot'], ['evil\u202Egod.evobot'], ['tab\there.evobot'], ['bell\u0007.evobot'], ['zero\u200Bwidth.evobot']])('%j is refused', (name) => {

@@ -9,12 +9,8 @@ const { createEvolveService } = require('./evolve-service');
  *   handlers: {onProgress(event), onBest(message), onDone(message), onError(message)}
  */
 function createEvolveClient({ createWorker }) {
-  let worker = null;
-  try {
-    worker = createWorker();
-  } catch {
-    worker = null;
-  }
+  let worker; // started with the first job, not with the page (as sim-channel.js)
+  let local = null;
   let handlers = null;
   const receive = (message) => {
     if (!handlers) return;
@@ -26,12 +22,27 @@ function createEvolveClient({ createWorker }) {
       (message.type === 'done' ? current.onDone : current.onError)(message);
     }
   };
-  const local = worker ? null : createEvolveService({ post: receive });
-  if (worker) worker.onmessage = (event) => receive(event.data);
-  const send = (message) => (worker ? worker.postMessage(message) : local(message));
+  function start() {
+    if (worker !== undefined) return;
+    try {
+      worker = createWorker();
+    } catch {
+      worker = null;
+    }
+    if (worker) worker.onmessage = (event) => receive(event.data);
+    else local = createEvolveService({ post: receive });
+  }
+  const send = (message) => {
+    start();
+    if (worker) worker.postMessage(message);
+    else local(message);
+  };
 
   return {
-    get usesWorker() { return worker !== null; },
+    get usesWorker() {
+      start();
+      return worker !== null;
+    },
     get running() { return handlers !== null; },
     start(job, nextHandlers) {
       if (handlers) throw new Error('an evolution is already running');

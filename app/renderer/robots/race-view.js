@@ -3,6 +3,7 @@
 // explored most, one row of counters per robot (so far while the replay runs, the run's own at the
 // end), and which robot's heatmap the arena shows, or all robots' together.
 const { standings, raceLeaders } = require('./race');
+const { setProperty } = require('../dom-writes');
 
 const COLUMNS = [
   ['raceSteps', (r) => r.steps], ['raceMoves', (r) => r.moves], ['raceTurns', (r) => r.turns],
@@ -78,8 +79,9 @@ function createRaceView({ elements, t, language, onHeatmap }) {
         ? t('raceExplorer', { names: names(lead.exploredMost), cells: lead.cells, count: lead.exploredMost.length }) : '';
       renderTable(rows, replay.finished);
     },
+    /** Called every display frame of a one-robot replay: writes only when it was shown. */
     hide() {
-      elements.region.hidden = true;
+      setProperty(elements.region, 'hidden', true);
     },
   };
 }

@@ -45,6 +45,17 @@ describe('simulator messages', () => {
     expect(worker.terminate).toHaveBeenCalled();
   });
 
+  test('the worker starts with the first run (or start()), not with the page', () => {
+    const created = [];
+    const channel = createSimChannel({ createWorker: () => { const w = { postMessage: jest.fn(), terminate() {} }; created.push(w); return w; } });
+    expect(created).toHaveLength(0);
+    channel.start();
+    channel.run(request);
+    channel.run(request);
+    expect(created).toHaveLength(1);
+    expect(created[0].postMessage).toHaveBeenCalledTimes(2);
+  });
+
   test('a worker reply resolves the matching run', async () => {
     let worker;
     const channel = createSimChannel({ createWorker: () => (worker = { postMessage: jest.fn(), terminate() {} }) });
