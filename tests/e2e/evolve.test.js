@@ -84,7 +84,8 @@ describeInBrowser('Evolve panel in a browser', () => {
     await expect(page.locator('#evolve-panel').isVisible()).resolves.toBe(true);
     await page.getByText('Do something interesting').click();
     expect(await page.locator('input[name="ev-arena"]:checked').evaluateAll((boxes) => boxes.map((b) => b.value))).toEqual(['colour']);
-    await setExpert({ generations: 300, population: 24, seed: 3 });
+    // As many generations as the settings allow: however fast the worker is, Stop comes first.
+    await setExpert({ generations: 100000, population: 24, seed: 3 });
     await page.locator('#ev-go').click();
 
     await page.waitForFunction(() => window.evobotStudio.evolvePanel.state.history.length >= 2);
@@ -102,7 +103,7 @@ describeInBrowser('Evolve panel in a browser', () => {
     await page.getByRole('button', { name: 'Stop and keep' }).click();
     await page.waitForFunction(() => !window.evobotStudio.evolvePanel.state.running);
     const stopped = await panelState();
-    expect(stopped.generations).toBeLessThan(301); // stopped early
+    expect(stopped.generations).toBeLessThan(100001); // stopped early
     expect(stopped.gallery).toBeGreaterThan(0);
     await expect(page.locator('#ev-progress-text').textContent()).resolves.toMatch(/^Stopped\./);
     expect(await page.evaluate(() => window.evobotStudio.evolvePanel.state.result.cancelled)).toBe(true);

@@ -232,10 +232,29 @@ function createEvolvePanel(deps) {
     return job.kind === 'explore' ? job.settings.samples : (job.settings.runs || 1) * ((job.settings.generations ?? 50) + 1);
   }
 
+  // A quick job's worker sends hundreds of generations a second: the bar, the line and the chart
+  // (which redraws the whole history) show the latest once per display frame, not once per message,
+  // which had kept the page's thread busy, its frames late and the Stop button slow to answer.
+  const raf = deps.raf || ((fn) => requestAnimationFrame(fn));
+  let unshown = null; // the latest progress not drawn yet
+  let frameOpen = false;
   function onProgress(event) {
+    if (event.type === 'generation') state.history.push({ run: event.run, generation: event.generation, best: event.best, mean: event.mean });
+    unshown = event;
+    if (frameOpen) return;
+    showProgress();
+    frameOpen = true;
+    raf(() => {
+      frameOpen = false;
+      if (unshown) showProgress();
+    });
+  }
+
+  function showProgress() {
+    const event = unshown;
+    unshown = null;
     const job = state.job;
     if (event.type === 'generation') {
-      state.history.push({ run: event.run, generation: event.generation, best: event.best, mean: event.mean });
       const done = state.history.length;
       const left = timeLeft(event, { runs: job.settings.runs || 1, generations: job.settings.generations ?? 50 });
       $('ev-progress').value = done / progressTotal(job);
@@ -314,6 +333,7 @@ function createEvolvePanel(deps) {
 
   function finish(message) {
     state.running = null;
+    unshown = null; // the end's words replace any progress still waiting for its frame
     $('ev-go').disabled = false;
     $('ev-stop').disabled = true;
     root.classList.remove('running');

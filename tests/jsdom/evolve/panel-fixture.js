@@ -14,9 +14,9 @@ function shippedGrammarsOnDisk() {
   return Object.fromEntries(names.map((f) => [f.replace(/\.bnf$/, ''), fs.readFileSync(path.join(GRAMMARS_DIR, f), 'utf8')]));
 }
 
-// A Canvas2D stand-in: every method does nothing and returns something callable.
+// A Canvas2D stand-in: every method does nothing and returns something callable; its canvas has a size.
 function recorder() {
-  const ctx = new Proxy(function () {}, {
+  const ctx = new Proxy(Object.assign(function () {}, { canvas: { width: 300, height: 150 } }), {
     get: (target, key) => (key in target ? target[key] : () => ctx),
     set: (target, key, value) => { target[key] = value; return true; },
     apply: () => ctx,
@@ -44,6 +44,7 @@ function mountTestPanel({ level: startLevel = 'beginner', sim = idleSim, languag
   const root = document.createElement('section');
   document.body.firstChild.append(root);
   const client = fakeClient();
+  const frames = []; // requestAnimationFrame callbacks waiting for frame()
   const words = createEvolveWords({ language });
   const openProgram = jest.fn();
   const panel = createEvolvePanel({
@@ -51,10 +52,12 @@ function mountTestPanel({ level: startLevel = 'beginner', sim = idleSim, languag
     shippedGrammars: shippedGrammarsOnDisk(),
     program: () => ({ type: 'Program', body: [], procedures: [] }),
     workspaceJson: () => ({ blocks: { blocks: [] } }), level: () => level,
-    openProgram, download: jest.fn(), raf: () => {},
+    openProgram, download: jest.fn(), raf: (fn) => frames.push(fn),
   });
   words.apply(root);
-  return { panel, root, client, openProgram, $: (id) => root.querySelector(`#${id}`), setLevel: (next) => { level = next; } };
+  /** The next display frame: runs what the panel asked to draw in it. */
+  const frame = () => frames.splice(0).forEach((fn) => fn());
+  return { panel, root, client, openProgram, frame, $: (id) => root.querySelector(`#${id}`), setLevel: (next) => { level = next; } };
 }
 
 /** Sets a form control as a person would, so the panel hears a change. */

@@ -9,9 +9,10 @@ let client;
 let panel;
 let root;
 let $;
+let frame;
 
 beforeEach(() => {
-  ({ panel, root, client, $ } = mountTestPanel());
+  ({ panel, root, client, $, frame } = mountTestPanel());
 });
 
 test('a goal picks its arena and grammar; Evolve sends the job and shows progress as generations arrive', () => {
@@ -34,9 +35,15 @@ test('a goal picks its arena and grammar; Evolve sends the job and shows progres
 
   client.handlers.onProgress({ type: 'generation', run: 0, generation: 0, best: 5, mean: 2, elapsed: 1 });
   client.handlers.onProgress({ type: 'generation', run: 0, generation: 1, best: 6.25, mean: 3, elapsed: 2 });
+  // The first generation shows at once; the next ones of the same display frame are drawn together at the next.
+  expect($('ev-progress').value).toBeCloseTo(1 / 4);
+  expect(panel.state.history).toHaveLength(2);
+  frame();
   expect($('ev-progress').value).toBeCloseTo(2 / 4);
   expect($('ev-progress-text').textContent).toBe('Generation 1 of run 1 · about 2 s left'); // a beginner sees no bare score
-  expect(panel.state.history).toHaveLength(2);
+  frame();
+  client.handlers.onProgress({ type: 'generation', run: 0, generation: 2, best: 7, mean: 3, elapsed: 3 });
+  expect($('ev-progress').value).toBeCloseTo(3 / 4); // a frame without progress: the next one shows at once
 
   $('ev-stop').click();
   expect(client.stops).toBe(1);
