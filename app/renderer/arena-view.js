@@ -2,6 +2,7 @@
 // The arena canvas: sized to its stage, crisp on high-density screens, redrawn from the
 // replay's current frame through the shared drawScene (the same picture `evobot run --png` makes).
 const { drawScene, drawLegend } = require('../../sim/draw');
+const { createLayerCache } = require('../../sim/draw/layer-cache');
 const { visitsUpTo } = require('./replay-visits');
 const { drawTeam } = require('./robots/team-picture');
 
@@ -21,6 +22,8 @@ function extentOf(arena) {
  */
 function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () => Infinity, legend = null }) {
   const ctx = canvas.getContext('2d');
+  // The floor and the walls are painted once per arena and size, not at every replay frame.
+  const layers = createLayerCache((width, height) => Object.assign(canvas.ownerDocument.createElement('canvas'), { width, height }));
   let scene = null;
   let shownLegend = false;
 
@@ -81,7 +84,7 @@ function createArenaView({ canvas, stage, devicePixelRatio = 1, maxHeight = () =
       frame = replay.episode.frames[replay.index];
       result = replay.finished ? full : { ...full, visits: visitsUpTo(arena, full, frame.step) };
     }
-    const { maxCount } = drawScene(ctx, { arena, profile, result, frame, pixelRatio: devicePixelRatio, show: { ...show, robot: true } });
+    const { maxCount } = drawScene(ctx, { arena, profile, result, frame, pixelRatio: devicePixelRatio, show: { ...show, robot: true }, cache: layers });
     if (shownLegend) drawLegendStrip(maxCount);
   }
 

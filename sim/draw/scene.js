@@ -35,19 +35,24 @@ function clipToArena(ctx, arena, transform) {
  * while replaying, one `frame` of `result.frames` (robot pose and sensor readings).
  * `scale` is px per world unit (cm, or cells in a grid world); without it the scene fits ctx.canvas.
  * `pixelRatio` is the screen's devicePixelRatio when the canvas is sized in device pixels.
+ * `cache` (createLayerCache) keeps the floor and the structure between frames of one replay.
  * Returns the transform, so the caller can map clicks back into the arena, and the heatmap's top count.
  */
-function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show = {}, scale, offset, pixelRatio = 1, heatmapScale = 'log' }) {
+function drawScene(ctx, { arena, result, frame, profile = DEFAULT_PROFILE, show = {}, scale, offset, pixelRatio = 1, heatmapScale = 'log', cache = null }) {
   const layers = { ...DEFAULT_SHOW, ...show };
   const transform = sceneTransform(ctx, { arena, scale, offset, pixelRatio });
   const path = pathUpTo(result?.path, frame);
   const trail = frame ? [...path, [frame.x, frame.y, frame.heading]] : path;
+  const eatenCells = visitedCells(arena, trail);
+  // With a cache (layer-cache.js) the floor and the structure are painted once per arena and size.
+  const still = (name, key, paint) => (cache ? cache.draw(ctx, name, [arena, transform.scale, transform.offsetX, transform.offsetY, pixelRatio, ...key], paint) : paint(ctx));
   let maxCount = 0;
   ctx.save();
   clipToArena(ctx, arena, transform);
-  drawFloor(ctx, arena, transform);
+  still('floor', [], (layer) => drawFloor(layer, arena, transform));
   if (layers.heatmap && result?.visits) maxCount = drawHeatmap(ctx, arena, result.visits, transform, { scale: heatmapScale });
-  drawStructure(ctx, arena, transform, { grid: layers.grid, eatenCells: visitedCells(arena, trail) });
+  // Food eaten changes a grid world's structure: the cells walked over are part of its key.
+  still('structure', [layers.grid, [...eatenCells].join(' ')], (layer) => drawStructure(layer, arena, transform, { grid: layers.grid, eatenCells }));
   if (layers.trail) drawTrail(ctx, arena, trail, transform);
   const pose = currentPose(arena, path, frame);
   if (layers.robot && pose) drawRobot(ctx, arena, profile, pose, transform);
