@@ -28,4 +28,16 @@ function checkPrimitiveMap(map, backEnd) {
   return map;
 }
 
-module.exports = { contractGaps, checkPrimitiveMap };
+// A primitive map may carry, under this key, act(word, arg): every action by its word
+// (lang/primitives.js's index; IDLE_WORD is the robot's idle) as the map does it, in one
+// function, which the step loop then calls (one call per step that the JIT can inline, not any
+// of a dozen). It is not enumerable, so a map copied with its entries changed does not carry it.
+const ACT_BY_WORD = Symbol('act(word, arg)');
+
+/** Attaches act to a primitive map (see ACT_BY_WORD); returns the map. */
+function withActByWord(map, act) {
+  Object.defineProperty(map, ACT_BY_WORD, { value: act, enumerable: false });
+  return map;
+}
+
+module.exports = { contractGaps, checkPrimitiveMap, ACT_BY_WORD, withActByWord };

@@ -20,10 +20,12 @@
 //                           detector's state: its pose key written into out[0..2] or compared
 //                           with key[0..2] (each step compares; only a save writes)
 //   repeatTail(at, period, steps)    the tail was extrapolated: repeat recorded per-step data
-// Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator makes
+// A primitive map may also carry act(word, arg) (ACT_BY_WORD, lang/robot-contract.js): the loop
+// then calls it for every action. Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator makes
 // thousands of episodes on one robot.
 const { createMachine } = require('../lang/machine');
 const { PRIMITIVES, wordIndex } = require('../lang/primitives');
+const { ACT_BY_WORD } = require('../lang/robot-contract');
 const { createRng } = require('./rng');
 const { mazeFitness, codelengthOfFirst } = require('./metrics');
 
@@ -44,15 +46,17 @@ const ACTION_BITS = Uint8Array.from([...PRIMITIVES, {}], (p) => (p.counts ? COUN
 const scratchByRobot = new WeakMap();
 const actionsByRobot = new WeakMap();
 
-/** A robot's actions by word (reporters' slots unused), with its idle at IDLE_WORD. */
-function actionsByWord(robot) {
-  let list = actionsByRobot.get(robot);
-  if (!list) {
-    list = PRIMITIVES.map((p) => (p.action ? robot.primitives[p.name] : null));
+/** A robot's act(word, arg): its map's own (ACT_BY_WORD), or one over its map's actions and its idle at IDLE_WORD. */
+function actOf(robot) {
+  if (typeof robot.primitives[ACT_BY_WORD] === 'function') return robot.primitives[ACT_BY_WORD];
+  let act = actionsByRobot.get(robot);
+  if (!act) {
+    const list = PRIMITIVES.map((p) => (p.action ? robot.primitives[p.name] : null));
     list.push(robot.idle);
-    actionsByRobot.set(robot, list);
+    act = (word, arg) => list[word](arg);
+    actionsByRobot.set(robot, act);
   }
-  return list;
+  return act;
 }
 
 function scratchFor(robot, steps) {
@@ -141,7 +145,7 @@ function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, ob
   const run = {
     robot, steps, omega, observe, programRng,
     machine: null,
-    acts: actionsByWord(robot),
+    act: actOf(robot),
     atGoal: primitives['goal-reached?'],
     detectCycles: cycles && typeof robot.readPoseKey === 'function' && typeof robot.poseKeyIs === 'function',
     stateFields: 0,
@@ -194,7 +198,7 @@ function readRest(run, out) {
  * of times a second, and a generator's resumable frame made every step slower.
  */
 function runSteps(run, answer) {
-  const { robot, machine, acts, atGoal, detectCycles, stateFields, steps } = run;
+  const { robot, machine, act, atGoal, detectCycles, stateFields, steps } = run;
   const { afterStep, finished, interrupted, markVisit, readPoseKey, poseKeyIs } = robot;
   if (!run.begun) {
     run.begun = true;
@@ -220,7 +224,7 @@ function runSteps(run, answer) {
       step += 1;
       run.obstacleSeen = false;
       action = machine.next();
-      answer = acts[action.word](action.arg);
+      answer = act(action.word, action.arg);
       phase = RECORD;
       if (isPending(answer)) {
         pending = answer;

@@ -2,13 +2,20 @@
 // The simulated robot as the program loop sees it (sim/run-program.js): the language's primitives
 // on a world (continuous or grid), plus the loop's lifecycle calls. Made once per world and
 // prepared per run, so the evaluator's thousands of episodes make no new closures for it.
-const { checkPrimitiveMap } = require('../lang/robot-contract');
+const { checkPrimitiveMap, withActByWord } = require('../lang/robot-contract');
+const { wordIndex } = require('../lang/primitives');
 const { PRESSED } = require('./motion-codes');
 const { createDriveTrain } = require('./drive-train');
 const { headingSinceStart } = require('./odometer');
 const { OBSTACLE, BUMP } = require('./run-program');
 
 const robotByWorld = new WeakMap();
+const FORWARD = wordIndex('forward');
+const BACKWARD = wordIndex('backward');
+const LEFT = wordIndex('left');
+const RIGHT = wordIndex('right');
+const TURN_AROUND = wordIndex('turn-around');
+const FORWARD_UNTIL_BUMP = wordIndex('forward-until-bump');
 
 /** The one robot of `world` (made on first use). */
 function simRobotOf(world) {
@@ -83,14 +90,30 @@ function createSimRobot(world) {
     if (frames) frames.push(frameOf(world, action, step, event));
   }
 
-  const primitives = checkPrimitiveMap({
-    forward: () => move(profile.stepLengthCm, false),
-    backward: () => move(-profile.stepLengthCm, false),
-    left: (deg) => turn(deg, 1),
-    right: (deg) => turn(deg, -1),
-    'turn-around': () => turn(180, 1),
+  /**
+   * Every action by its word (the map's ACT_BY_WORD, lang/robot-contract.js): the loop's one
+   * call per step. The map's moves and turns below are this function's cases.
+   */
+  function act(word, arg) {
+    switch (word) {
+      case FORWARD: return move(profile.stepLengthCm, false);
+      case BACKWARD: return move(-profile.stepLengthCm, false);
+      case LEFT: return turn(arg, 1);
+      case RIGHT: return turn(arg, -1);
+      case TURN_AROUND: return turn(180, 1);
+      case FORWARD_UNTIL_BUMP: return move(profile.forwardUntilBumpMaxCm, true);
+      default: return still(); // stop, wait, beep, terminate and the machine's idle
+    }
+  }
+
+  const primitives = withActByWord(checkPrimitiveMap({
+    forward: () => act(FORWARD),
+    backward: () => act(BACKWARD),
+    left: (deg) => act(LEFT, deg),
+    right: (deg) => act(RIGHT, deg),
+    'turn-around': () => act(TURN_AROUND),
     stop: still,
-    'forward-until-bump': () => move(profile.forwardUntilBumpMaxCm, true),
+    'forward-until-bump': () => act(FORWARD_UNTIL_BUMP),
     wait: still,
     beep: still,
     terminate: still,
@@ -106,7 +129,7 @@ function createSimRobot(world) {
     'food-ahead?': foodAhead,
     'goal-reached?': goalReached,
     'colour-number': colourNumber,
-  }, 'the simulator');
+  }, 'the simulator'), act);
 
   return {
     world,

@@ -49,3 +49,23 @@ test('a robot that is interrupted stops the run, and a rejected action reaches t
   failing.primitives = { ...failing.primitives, forward: () => Promise.reject(new Error('link lost')) };
   await expect(runProgramAsync(PROGRAM, failing, { steps: 100, seed: 0 })).rejects.toThrow('link lost');
 });
+
+test("the simulator's act (ACT_BY_WORD) does what its map's entries do: the same run with it and with a copy of the map", () => {
+  const { ACT_BY_WORD } = require('../../lang/robot-contract');
+  const every = lang.compile(lang.parse(`
+    repeat 3 [ forward ] left 30 backward right turn-around forward-until-bump stop wait 100 beep
+    ifelse (random 3) = 0 [ right 45 ] [ forward ]`));
+  const withAct = simRobot();
+  const viaMap = simRobot();
+  viaMap.primitives = { ...viaMap.primitives }; // entries copied, act not (it is not enumerable)
+  expect(typeof withAct.primitives[ACT_BY_WORD]).toBe('function');
+  expect(viaMap.primitives[ACT_BY_WORD]).toBeUndefined();
+  withAct.prepare(every);
+  viaMap.prepare(every);
+  const budget = { steps: 250, seed: 3 };
+  const run = runProgram(every, withAct, budget);
+  expect(runProgram(every, viaMap, budget)).toEqual(run);
+  expect(withAct.world.pose).toEqual(viaMap.world.pose);
+  expect(run.moves).toBeGreaterThan(50);
+  expect(run.turns).toBeGreaterThan(50);
+});
