@@ -2,8 +2,10 @@
 // `npm run bench:ui`: the app in Debian's Chromium (playwright-core), against `npm run web` as a
 // person starts it. Three figures, each next to a baseline measured in the same run:
 //  (a) evolve throughput in the browser's evolution worker against the CLI on the same job
-//      (Table 5.2 row 1), both as behaviours simulated per second of the search's own clock,
-//      taking turns (target ≥ 80 % of the CLI);
+//      (Table 5.2 row 1, and row 5 as a longer job where a cold JIT weighs less), both as
+//      behaviours simulated per second of the search's own clock (evolve()'s seconds: the
+//      generations, not the worker's or the process's start-up), taking turns (target ≥ 80 % of
+//      the CLI); beside it each whole job's wall clock, start-up included;
 //  (b) the arena view's frame rate at 1× speed with trail and heatmap on, while an evolution
 //      runs in a worker (target ≥ 55 fps, no frame over 50 ms); baseline: the same replay with
 //      nothing else running;
@@ -15,7 +17,10 @@ const { execFileSync } = require('child_process');
 const { startWebHost, launchBrowser, tempProjectsDir, chromiumAvailable, CHROMIUM } = require('../tests/e2e/support/browser'); // the e2e tests' host and browser
 
 const ROOT = path.join(__dirname, '..');
-const JOB = { runs: 5, generations: 10, population: 100, seed: 1 };
+const JOBS = [
+  { name: 'Table 5.2 row 1', runs: 5, generations: 10, population: 100, seed: 1 },
+  { name: 'Table 5.2 row 5', runs: 15, generations: 25, population: 250, seed: 1 },
+];
 const GRAMMAR = 'colours-example1';
 const FITNESS = { kind: 'codelength', arenas: ['colour'], steps: 300 };
 const BACKGROUND_JOB = { runs: 15, generations: 25, population: 250, seed: 2 }; // long enough to outlast a replay
@@ -43,12 +48,36 @@ async function blankPageMs(browser) {
   return ms;
 }
 
+/**
+ * Gives the page window.__watchBest(worker, best): answers a worker's live best as the evolve panel
+ * does, `shown` once its replay would have played to the end at the panel's speed (20 episode
+ * frames a display frame, replay-view.js), so the worker sends as many bests as the app's would.
+ */
+function installWatchBest(page) {
+  return page.evaluate(() => {
+    window.__watchBest = (worker, best) => {
+      let left = Math.ceil((best.episode.frames || []).length / 20) + 1;
+      const tick = () => (--left > 0 ? requestAnimationFrame(tick) : worker.postMessage({ type: 'shown' }));
+      requestAnimationFrame(tick);
+    };
+  });
+}
+
 /** Runs one evolve job in a fresh evolution worker of the app (dist/evolve-worker.js) and returns its figures. */
 function evolveInWorker(page, settings) {
   return page.evaluate((job) => new Promise((resolve, reject) => {
+    const started = performance.now();
     const worker = new Worker('dist/evolve-worker.js');
+    let bests = 0;
     worker.onmessage = ({ data }) => {
-      if (data.type === 'done') { worker.terminate(); resolve({ evaluations: data.result.evaluations, seconds: data.result.seconds }); }
+      if (data.type === 'best') {
+        bests += 1;
+        window.__watchBest(worker, data);
+      }
+      if (data.type === 'done') {
+        worker.terminate();
+        resolve({ evaluations: data.result.evaluations, seconds: data.result.seconds, wallSeconds: (performance.now() - started) / 1000, bests });
+      }
       if (data.type === 'error') { worker.terminate(); reject(new Error(data.message)); }
     };
     worker.postMessage({ type: 'start', job });
@@ -60,17 +89,47 @@ function startBackgroundEvolution(page, settings) {
   return page.evaluate((job) => {
     const worker = new Worker('dist/evolve-worker.js');
     window.__background = { worker, generations: 0 };
-    worker.onmessage = ({ data }) => { if (data.type === 'progress' && data.event.type === 'generation') window.__background.generations += 1; };
+    worker.onmessage = ({ data }) => {
+      if (data.type === 'progress' && data.event.type === 'generation') window.__background.generations += 1;
+      if (data.type === 'best') window.__watchBest(worker, data);
+    };
     worker.postMessage({ type: 'start', job });
   }, { kind: 'evolve', settings, replay: { arenas: settings.fitness.arenas, steps: settings.fitness.steps, seed: 0, fitness: settings.fitness.kind } });
 }
 
-/** The CLI on the same job, a process of its own: its search's evaluations and seconds (--json). */
-function evolveInCli() {
+/** The CLI on the same job, a process of its own: its search's evaluations and seconds (--json), and the process's wall clock. */
+function evolveInCli(job) {
   const args = ['evolve', '--grammar', GRAMMAR, '--arena', FITNESS.arenas[0], '--fitness', FITNESS.kind, '--steps', String(FITNESS.steps),
-    '--runs', String(JOB.runs), '--generations', String(JOB.generations), '--population', String(JOB.population), '--seed', String(JOB.seed), '--json'];
+    '--runs', String(job.runs), '--generations', String(job.generations), '--population', String(job.population), '--seed', String(job.seed), '--json'];
+  const started = process.hrtime.bigint();
   const out = JSON.parse(execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), ...args], { encoding: 'utf8' }));
-  return { evaluations: out.evaluations, seconds: out.seconds };
+  return { evaluations: out.evaluations, seconds: out.seconds, wallSeconds: Number(process.hrtime.bigint() - started) / 1e9 };
+}
+
+/** One job in the app's worker and through the CLI, taking turns `rounds` times: the medians. */
+async function compareEvolve(page, job, grammar, rounds) {
+  const { name, ...ga } = job;
+  const browser = { rates: [], walls: [], bests: [] };
+  const cli = { rates: [], walls: [] };
+  let evaluations = 0;
+  for (let k = 0; k < rounds; k += 1) {
+    const b = await evolveInWorker(page, { ...ga, grammar, fitness: FITNESS, workers: 0 });
+    const c = evolveInCli(ga);
+    if (b.evaluations !== c.evaluations) throw new Error(`${name}: the browser simulated ${b.evaluations} behaviours, the CLI ${c.evaluations}: not the same job`);
+    evaluations = b.evaluations;
+    browser.rates.push(b.evaluations / b.seconds);
+    browser.walls.push(b.wallSeconds);
+    browser.bests.push(b.bests);
+    cli.rates.push(c.evaluations / c.seconds);
+    cli.walls.push(c.wallSeconds);
+  }
+  const share = median(browser.rates) / median(cli.rates);
+  return {
+    job: name, settings: { ...ga, grammar: GRAMMAR, fitness: FITNESS }, evaluations,
+    browserPerSecond: Math.round(median(browser.rates)), browserWallSeconds: Number(median(browser.walls).toFixed(2)), liveBestReplays: median(browser.bests),
+    baseline: { name: 'evobot evolve (CLI, same job)', perSecond: Math.round(median(cli.rates)), wallSeconds: Number(median(cli.walls).toFixed(2)) },
+    ratioToBaseline: Number(share.toFixed(2)), target: 0.8,
+  };
 }
 
 /** Loads an example, plays it at 1× with trail and heatmap on, and records every frame's interval. */
@@ -125,24 +184,14 @@ async function main() {
     log(`(c) page load to a usable workspace: ${report.pageLoad.ms} ms (median of ${rounds}); a blank page ${report.pageLoad.baseline.ms} ms, so ${report.pageLoad.ratioToBaseline}× (target ≤ 1000 ms)`);
 
     // (a) evolve throughput, browser worker vs CLI, taking turns
+    await installWatchBest(page);
     const grammar = fs.readFileSync(path.join(ROOT, 'grammars', `${GRAMMAR}.bnf`), 'utf8');
-    const browserRates = [];
-    const cliRates = [];
-    let evaluations = 0;
-    for (let k = 0; k < rounds; k += 1) {
-      const b = await evolveInWorker(page, { ...JOB, grammar, fitness: FITNESS, workers: 0 });
-      const c = evolveInCli();
-      if (b.evaluations !== c.evaluations) throw new Error(`the browser simulated ${b.evaluations} behaviours, the CLI ${c.evaluations}: not the same job`);
-      evaluations = b.evaluations;
-      browserRates.push(b.evaluations / b.seconds);
-      cliRates.push(c.evaluations / c.seconds);
+    report.evolveThroughput = [];
+    for (const job of JOBS) {
+      const row = await compareEvolve(page, job, grammar, rounds);
+      report.evolveThroughput.push(row);
+      log(`(a) evolve in the app's worker, ${row.job} (${row.evaluations} behaviours simulated): ${row.browserPerSecond}/s of the search's clock; the CLI on the same job ${row.baseline.perSecond}/s; browser = ${Math.round(row.ratioToBaseline * 100)} % of the CLI (target ≥ 80 %). Whole job: ${row.browserWallSeconds} s from the worker's start to its gallery (${row.liveBestReplays} live best replays), the CLI's process ${row.baseline.wallSeconds} s`);
     }
-    const share = median(browserRates) / median(cliRates);
-    report.evolveThroughput = {
-      job: { ...JOB, grammar: GRAMMAR, fitness: FITNESS }, evaluations, browserPerSecond: Math.round(median(browserRates)),
-      baseline: { name: 'evobot evolve (CLI, same job)', perSecond: Math.round(median(cliRates)) }, ratioToBaseline: Number(share.toFixed(2)), target: 0.8,
-    };
-    log(`(a) evolve in the app's worker, Table 5.2 row 1 (${evaluations} behaviours simulated): ${report.evolveThroughput.browserPerSecond}/s of the search's clock; the CLI on the same job ${report.evolveThroughput.baseline.perSecond}/s; browser = ${Math.round(share * 100)} % of the CLI (target ≥ 80 %)`);
 
     // (b) frame rate at 1× with trail and heatmap, alone and while an evolution runs in a worker
     const alone = await replayFrames(page);

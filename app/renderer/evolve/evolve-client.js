@@ -5,7 +5,7 @@ const { createEvolveService } = require('./evolve-service');
 
 /**
  * @param {{createWorker: () => Worker|null}} options
- * @returns {{start(job, handlers): {stop()}, usesWorker: boolean}}
+ * @returns {{start(job, handlers): {stop(), shown()}, usesWorker: boolean}}
  *   handlers: {onProgress(event), onBest(message), onDone(message), onError(message)}
  */
 function createEvolveClient({ createWorker }) {
@@ -48,7 +48,11 @@ function createEvolveClient({ createWorker }) {
       if (handlers) throw new Error('an evolution is already running');
       handlers = nextHandlers;
       send({ type: 'start', job });
-      return { stop: () => send({ type: 'stop' }) };
+      return {
+        stop: () => send({ type: 'stop' }),
+        /** The last best's replay has been shown: the worker may send the next (evolve-service.js). */
+        shown: () => send({ type: 'shown' }),
+      };
     },
   };
 }

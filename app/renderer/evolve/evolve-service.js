@@ -69,7 +69,7 @@ function galleryEntries(entries, replay, foundAt) {
  * @param {{post: function(Object), signal: {aborted: boolean}, spawn?: function}} io
  *   spawn: makes an evaluation worker channel (when settings.workers > 0)
  */
-async function runJob(job, { post, signal, spawn }) {
+async function runJob(job, { post, signal, spawn, live = createLiveBest() }) {
   const foundAt = new Map(); // phenotype → {run, generation} it was first evaluated in
   let at = { run: 0, generation: 0 };
   let bestShown = null;
@@ -87,15 +87,19 @@ async function runJob(job, { post, signal, spawn }) {
       },
     };
   };
-  const showBest = (phenotype, fitness) => {
-    if (!phenotype || phenotype === bestShown) return;
-    bestShown = phenotype;
+  const postBest = ({ phenotype, fitness }) => {
     if (isTeam(job.replay)) {
       post({ type: 'best', phenotype, fitness, episode: teamEpisode(replayTeam(phenotype, job.replay.arenas[0], job.replay, true)) });
       return;
     }
     const { frames, ...result } = replayEpisode(phenotype, job.replay.arenas[0], job.replay, true);
     post({ type: 'best', phenotype, fitness, episode: { frames, result } });
+  };
+  live.begin(postBest);
+  const showBest = (phenotype, fitness) => {
+    if (!phenotype || phenotype === bestShown) return;
+    bestShown = phenotype;
+    live.offer({ phenotype, fitness });
   };
   const onProgress = (event) => {
     if (event.type === 'generation') at = { run: event.run, generation: event.generation + 1 };
@@ -104,21 +108,65 @@ async function runJob(job, { post, signal, spawn }) {
     if (event.bestPhenotype) showBest(event.bestPhenotype, event.best);
   };
   const search = job.kind === 'explore' ? explore : evolve;
-  const result = await search(job.settings, { onProgress, signal, makePool });
+  const result = await search(job.settings, { onProgress, signal, makePool }).finally(() => live.end());
   const gallery = { top: galleryEntries(result.top, job.replay, foundAt), bottom: galleryEntries(result.bottom, job.replay, foundAt) };
   const summary = { ...result, top: undefined, bottom: undefined, scores: job.kind === 'explore' ? scores : undefined };
   post({ type: 'done', result: JSON.parse(JSON.stringify(summary)), gallery });
 }
 
 /**
+ * The live replay of the best so far. Each one is a traced episode the page replays in about a
+ * quarter of a second, while a quick job finds a new best every few milliseconds: the next is
+ * replayed (and sent) only once the page says it has shown the last ({type:'shown'}), the newest
+ * waiting best then, so the page sees whole replays and the search is not slowed by replays
+ * nobody sees (they had cost a small job's search 40 %).
+ */
+function createLiveBest() {
+  let send = null;
+  let showing = false;
+  let waiting = null;
+  return {
+    begin(sendBest) {
+      send = sendBest;
+      showing = false;
+      waiting = null;
+    },
+    offer(best) {
+      if (!send) return;
+      if (showing) {
+        waiting = best;
+        return;
+      }
+      showing = true;
+      send(best);
+    },
+    shown() {
+      showing = false;
+      const next = waiting;
+      waiting = null;
+      if (next) this.offer(next);
+    },
+    end() {
+      send = null;
+      waiting = null;
+    },
+  };
+}
+
+/**
  * The worker's message handler: one job at a time; `stop` aborts it after the current
- * generation and the job still posts what it found.
+ * generation and the job still posts what it found; `shown` asks for the next best's replay.
  */
 function createEvolveService({ post, spawn }) {
   let signal = null;
+  const live = createLiveBest();
   return async function handle(message) {
     if (message.type === 'stop') {
       if (signal) signal.aborted = true;
+      return;
+    }
+    if (message.type === 'shown') {
+      live.shown();
       return;
     }
     if (message.type !== 'start') {
@@ -131,7 +179,7 @@ function createEvolveService({ post, spawn }) {
     }
     signal = { aborted: false };
     try {
-      await runJob(message.job, { post, signal, spawn });
+      await runJob(message.job, { post, signal, spawn, live });
     } catch (err) {
       const text = err && err.userFacing ? err.message : `The evolution stopped with an internal error: ${err && err.message}`;
       post({ type: 'error', message: text, field: err && err.parameter });

@@ -32,7 +32,11 @@ function createEvolvePanel(deps) {
   root.innerHTML = PANEL_HTML;
   const $ = (id) => root.querySelector(`#${id}`);
   const form = $('ev-form');
-  const replayView = createReplayView({ canvas: $('ev-arena'), stage: root.querySelector('.ev-stage'), devicePixelRatio: deps.devicePixelRatio || 1, raf: deps.raf });
+  const replayView = createReplayView({
+    canvas: $('ev-arena'), stage: root.querySelector('.ev-stage'), devicePixelRatio: deps.devicePixelRatio || 1, raf: deps.raf,
+    // The running search's best has been watched to its end: the worker may send the next one.
+    onFinished: () => state.running && state.running.shown(),
+  });
   const state = { mode: 'evolve', running: null, job: null, history: [], gallery: null, result: null, compare: [], grammarName: 'toolbox', grammarEdited: false, evolution: null };
   const evolutionListeners = [];
 

@@ -8,12 +8,14 @@ const { makeProfile } = require('../../../sim/profile');
 
 const REPLAY_SPEED = 5; // 'faster': a 300-step episode plays in a few seconds
 
-function createReplayView({ canvas, stage, devicePixelRatio = 1, raf = requestAnimationFrame }) {
+/** @param {{canvas, stage, devicePixelRatio?, raf?, onFinished?: () => void}} options  onFinished: a replay has played to its end */
+function createReplayView({ canvas, stage, devicePixelRatio = 1, raf = requestAnimationFrame, onFinished = () => {} }) {
   const view = createArenaView({ canvas, stage, devicePixelRatio, maxHeight: () => 260 });
   const profile = makeProfile({});
   const show = { trail: true, heatmap: true, sensors: false, legend: false };
   let arena = null;
   let scheduled = false;
+  let told = 0; // the player's endings already reported to onFinished
   const player = createPlayer({ onChange: () => schedule() });
   player.setSpeed(REPLAY_SPEED);
 
@@ -29,6 +31,10 @@ function createReplayView({ canvas, stage, devicePixelRatio = 1, raf = requestAn
     const team = player.episode && player.episode.team ? { robots: [], heatmapOf: 'all' } : null;
     if (arena) view.show({ arena, profile, show, replay: player, team });
     if (player.state === 'playing') schedule();
+    else if (player.state === 'finished' && player.endings !== told) {
+      told = player.endings;
+      onFinished();
+    }
   }
 
   return {

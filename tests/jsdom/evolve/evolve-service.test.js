@@ -51,6 +51,30 @@ test('posts a progress message per generation, the best so far as an episode, th
   expect(scores).toEqual([...scores].sort((a, b) => b - a));
 });
 
+test('the next best is replayed only once the page has shown the last one, and then the newest', async () => {
+  const job = colourJob({ generations: 12, population: 16, seed: 5 });
+  const unanswered = (await run(job)).filter((m) => m.type === 'best');
+  expect(unanswered).toHaveLength(1); // the page never said it had shown it
+  const answered = await run(job, (m, handle) => { if (m.type === 'best') handle({ type: 'shown' }); });
+  const bests = answered.filter((m) => m.type === 'best');
+  expect(bests.length).toBeGreaterThan(1);
+  expect(bests[0].phenotype).toBe(unanswered[0].phenotype);
+  // Each one is the newest best of the generations it waited for: fitness never goes down.
+  bests.slice(1).forEach((b, i) => expect(b.fitness).toBeGreaterThanOrEqual(bests[i].fitness));
+  // A late answer sends only the newest of the bests found meanwhile.
+  let first = null;
+  const late = await run(job, (m, handle) => {
+    if (m.type === 'best' && !first) first = m;
+    if (m.type === 'progress' && m.event.type === 'generation' && m.event.generation === 8) handle({ type: 'shown' });
+  });
+  const lateBests = late.filter((m) => m.type === 'best');
+  expect(lateBests.length).toBeLessThanOrEqual(2);
+  if (lateBests.length === 2) {
+    const at8 = late.findIndex((m) => m.type === 'progress' && m.event.generation === 8);
+    expect(late.indexOf(lateBests[1])).toBeGreaterThan(at8);
+  }
+});
+
 test('a card\'s score is what running its program in the arena gives (same arena, steps, seed)', async () => {
   const messages = await run(colourJob({ seed: 4 }));
   const { gallery } = messages[messages.length - 1];

@@ -25,11 +25,11 @@ function recorder() {
 }
 
 function fakeClient() {
-  const client = { started: [], stops: 0, handlers: null, usesWorker: true };
+  const client = { started: [], stops: 0, shown: 0, handlers: null, usesWorker: true };
   client.start = (job, handlers) => {
     client.started.push(job);
     client.handlers = handlers;
-    return { stop: () => { client.stops += 1; } };
+    return { stop: () => { client.stops += 1; }, shown: () => { client.shown += 1; } };
   };
   return client;
 }

@@ -50,6 +50,21 @@ test('a goal picks its arena and grammar; Evolve sends the job and shows progres
   expect($('ev-progress-text').textContent).toBe('Stopping after this generation…');
 });
 
+test('the best so far is watched to its end before the worker is asked for the next', () => {
+  $('ev-go').click();
+  const steps = 45;
+  const frames = Array.from({ length: steps }, (_, i) => ({ step: i + 1, x: 50, y: 50, heading: 0, action: 'forward' }));
+  const result = { steps, maxSteps: steps, path: [[50, 50, 0], ...frames.map((f) => [f.x, f.y, f.heading])], visits: { width: 1, height: 1, counts: [steps] }, fitness: { codelength: 1, maze: 0 } };
+  client.handlers.onBest({ type: 'best', phenotype: 'forward', fitness: 1, episode: { frames, result } });
+  frame();
+  expect(client.shown).toBe(0); // 20 of its 45 frames shown
+  frame();
+  frame();
+  expect(client.shown).toBe(1);
+  frame();
+  expect(client.shown).toBe(1);
+});
+
 test('a bad setting is said next to the form and its field marked; nothing is sent', () => {
   root.querySelector('#ev-expert').open = false;
   $('ev-generationGap').value = '1.5';
