@@ -89,6 +89,8 @@ function createProgramReader(terminals) {
  *   custom fitness module (Node: require); terminals: the grammar's terminal table, for jobs
  *   that carry their derivation's terminals
  * @returns {function(string, {seed?, terminals?}): {fitness, key, visits} | {invalid: string}}
+ *   visits: the first episode's grid; with a built-in score it is the evaluator's own counts
+ *   (read or copy them before the next call), a custom score's results keep copies
  */
 function createFitness(input, { loadModule, terminals } = {}) {
   const spec = resolveFitnessSpec(input);
@@ -104,7 +106,7 @@ function createFitness(input, { loadModule, terminals } = {}) {
       for (let k = 0; k < spec.seeds; k++) {
         const seed = spec.episodeSeed + first + i + k * arena.start.length;
         const run = spec.team === 1
-          ? createEvaluator({ arena: given, profile, steps: spec.steps, seed, omega: spec.omega })
+          ? createEvaluator({ arena: given, profile, steps: spec.steps, seed, omega: spec.omega, ownVisits: !custom })
           : createTeamEvaluator(arena, profile, spec, seed);
         list.push({ arena: given, seed, run });
       }

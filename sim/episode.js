@@ -29,7 +29,7 @@ function resolveArena(arena) {
  *   cycles: detect a periodic tail and extrapolate it (results are identical either way);
  *   observe: if given, receives {cycle: {at, period}} when a tail was extrapolated (tests, benchmarks)
  */
-function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles, observe, antPath = true }) {
+function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, cycles, observe, antPath = true, ownVisits = false }) {
   const robot = simRobotOf(world);
   robot.prepare(compiled, { trace, path: wantPath });
   // An untraced grid ant in the Santa Fe vocabulary takes the one-loop fast path (grid-ant.js).
@@ -37,11 +37,14 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   const run = moves
     ? runAnt(world, robot, compiled, moves, { steps, omega, cycles: cycles && robot.cyclesSafe, observe })
     : runProgram(compiled, robot, { steps, seed, omega, cycles: cycles && robot.cyclesSafe, observe });
-  return episodeResult(world, robot, run, { steps, omega, path: wantPath });
+  return episodeResult(world, robot, run, { steps, omega, path: wantPath, ownVisits });
 }
 
-/** The result `evobot run` prints, from a robot's world and its run of the program loop. */
-function episodeResult(world, robot, run, { steps, omega, path }) {
+/**
+ * The result `evobot run` prints, from a robot's world and its run of the program loop.
+ * ownVisits: the visit counts are the world's own array (no copy), valid until its next run.
+ */
+function episodeResult(world, robot, run, { steps, omega, path, ownVisits = false }) {
   const counts = world.visits.counts;
   const result = {
     goalReached: run.goalReached,
@@ -53,7 +56,7 @@ function episodeResult(world, robot, run, { steps, omega, path }) {
     bumps: run.bumps,
     foodEaten: world.foodEaten(),
     fitness: { maze: run.maze, codelength: run.codelength, omega },
-    visits: { width: world.visits.width, height: world.visits.height, counts: path ? Array.from(counts) : counts.slice() },
+    visits: { width: world.visits.width, height: world.visits.height, counts: path ? Array.from(counts) : ownVisits ? counts : counts.slice() },
   };
   if (robot.poses && path) result.path = robot.poses;
   if (robot.frames) result.frames = robot.frames;
@@ -82,16 +85,18 @@ function runEpisode({ program, arena, profile = makeProfile(), trace = false, cy
 
 /**
  * The evolver's fast path: one world built once, reset per evaluation; results carry no path.
- * antPath: false keeps a grid ant's program on the general loop (tests compare the two).
+ * antPath: false keeps a grid ant's program on the general loop (tests compare the two);
+ * ownVisits: each result's visits.counts is the world's own array, overwritten by the next
+ * run (no 4 KB copy per episode; for callers that read it at once, as the evolver's fitness).
  * @returns {(program) => object}
  */
-function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, observe, antPath = true, ...rest }) {
+function createEvaluator({ arena, profile = makeProfile(), cycleDetection = true, observe, antPath = true, ownVisits = false, ...rest }) {
   const { steps, seed, omega } = normaliseOptions(rest);
   const world = createWorld(resolveArena(arena), profile, { seed });
   return function evaluate(program) {
     world.reset({ seed });
     if (observe) delete observe.cycle;
-    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection, observe, antPath });
+    return simulate(world, compiledOf(program), { steps, seed, omega, trace: false, path: false, cycles: cycleDetection, observe, antPath, ownVisits });
   };
 }
 
