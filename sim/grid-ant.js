@@ -14,7 +14,8 @@ const { startScratch, extrapolate, runResult, MOVE, TURN, BUMP } = require('./ru
 const FORWARD = wordIndex('forward');
 const LEFT = wordIndex('left');
 const RIGHT = wordIndex('right');
-const OPS = new Set([OP.ACT, OP.IDLE_IF_NONE, OP.MARK, OP.JUMP, OP.SENSE_JUMP_FALSE]);
+const ANT_OP = new Uint8Array(64); // 1 for the instructions this path runs
+for (const op of [OP.ACT, OP.IDLE_IF_NONE, OP.MARK, OP.JUMP, OP.SENSE_JUMP_FALSE]) ANT_OP[op] = 1;
 const TURNS = { [LEFT]: 1, [RIGHT]: 3 }; // quarter turns anticlockwise (left is a true left)
 const IDLE = -1; // an action slot's turn for the machine's idle (nothing moves)
 
@@ -26,7 +27,7 @@ function antActions(compiled) {
   const { code, strings, actions } = compiled;
   if (compiled.procedures.length > 0 || compiled.hasState || compiled.usesRandom || compiled.dynamicActions.length > 0) return null;
   for (let i = 0; i < code.length; i += 4) {
-    if (!OPS.has(code[i])) return null;
+    if (ANT_OP[code[i]] !== 1) return null; // undefined past the table
     if (code[i] === OP.SENSE_JUMP_FALSE && strings[code[i + 1]] !== 'food-ahead?') return null;
   }
   const moves = new Int8Array(actions.length);
