@@ -32,43 +32,14 @@ function createTopCollector(size) {
   return { offer, list };
 }
 
-const FNV_PRIME = 0x01000193;
-// FNV_PRIME^k mod 2^32: a run of k zero counts only multiplies the hash by the prime k times
-// (xor with 0 changes nothing), which is one multiplication by its power.
-let primePowers = Int32Array.of(1);
-
-function primePower(k) {
-  if (k >= primePowers.length) {
-    const powers = new Int32Array(Math.max(k + 1, primePowers.length * 2));
-    powers.set(primePowers);
-    for (let j = primePowers.length; j < powers.length; j++) powers[j] = Math.imul(powers[j - 1], FNV_PRIME);
-    primePowers = powers;
-  }
-  return primePowers[k];
-}
-
-/**
- * A stable short key for a visit grid (FNV-1a over the counts). A robot visits few of a grid's
- * cells, so each run of unvisited cells is folded in with one multiplication: the same hash.
- */
+/** A stable short key for a visit grid (FNV-1a over the counts). */
 function visitsKey(visits) {
   let h = 0x811c9dc5;
   const counts = visits.counts;
-  let zeros = 0;
   for (let i = 0; i < counts.length; i++) {
-    const c = counts[i];
-    if (c === 0) {
-      zeros++;
-      continue;
-    }
-    if (zeros > 0) {
-      h = Math.imul(h, primePower(zeros));
-      zeros = 0;
-    }
-    h ^= c;
-    h = Math.imul(h, FNV_PRIME);
+    h ^= counts[i];
+    h = Math.imul(h, 0x01000193);
   }
-  if (zeros > 0) h = Math.imul(h, primePower(zeros));
   return `${visits.width}x${visits.height}:${(h >>> 0).toString(36)}`;
 }
 
