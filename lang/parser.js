@@ -44,8 +44,6 @@ class Parser {
     this.procedures = this.collectProcedures();
     this.lastStatement = null;
     this.nesting = 0;
-    this.pending = []; // statements of the blocks being parsed: pending[0 .. pendingTop) (blockBody)
-    this.pendingTop = 0;
     // Each level's operand parser, made once per parse rather than at every expression.
     this.andLevel = () => this.parseAnd();
     this.notLevel = () => this.parseNot();
@@ -178,11 +176,9 @@ class Parser {
     return body;
   }
 
-  // A block's statements gather on one stack shared by the nested blocks, and the block gets an
-  // exact-size copy: most blocks hold one or two statements, and a growing array starts at 17 slots.
   blockBody(open) {
     this.advance();
-    const from = this.pendingTop;
+    const body = [];
     this.lastStatement = null;
     for (;;) {
       const token = this.peek();
@@ -190,13 +186,10 @@ class Parser {
       if (token.type === 'eof' || this.isWord(token, 'end') || this.isWord(token, 'to')) {
         throw this.expected(token, said('whatBlockClose', { line: open.line, col: open.col }));
       }
-      const statement = this.parseStatement();
-      this.pending[this.pendingTop++] = statement;
+      body.push(this.parseStatement());
     }
     this.advance();
     this.lastStatement = null;
-    const body = this.pending.slice(from, this.pendingTop);
-    this.pendingTop = from; // not pending.length = from: that could give the array's room back
     return body;
   }
 
