@@ -78,9 +78,6 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   const visitCols = Math.ceil(arena.width / arena.cellSize);
   const visitRows = Math.ceil(arena.height / arena.cellSize);
   const visits = { width: visitCols, height: visitRows, counts: new Uint32Array(visitCols * visitRows) };
-  const visitUnit = FIXED * cellSize; // exact (a power of two times cellSize)
-  // Whole, and small enough that a quotient's rounding never reaches the next whole number.
-  const wholeVisitUnit = Number.isInteger(visitUnit) && visitUnit < 2 ** 30;
 
   let rng;
   let xi;
@@ -104,14 +101,9 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   let freeAtXi = NaN; // nothing within a step's reach of (freeAtXi, freeAtYi): freeHere
   let freeAtYi = NaN;
   let freeHere = false;
-  // The visit cell under the body: kept while xi and yi stay in [cellLoX, cellHiX) and
-  // [cellLoY, cellHiY). A cell spans visitUnit fixed-point units; when that is a whole number,
-  // floor(xi / FIXED / cellSize) (xi / FIXED is exact) is floor(xi / visitUnit) and changes only
-  // at its multiples; otherwise the cell is kept for the very same position only.
-  let cellLoX = Infinity;
-  let cellHiX = -Infinity;
-  let cellLoY = Infinity;
-  let cellHiY = -Infinity;
+  let cellAtXi = NaN; // the visit cell under (cellAtXi, cellAtYi): cell (a default step of 5 cm
+  // crosses into the next 5 cm cell nearly every time, so bounds per cell would not pay)
+  let cellAtYi = NaN;
   let cell = 0;
   // A move that left the body where it was (pushing at a wall) gives the same answer when asked
   // again from the same place, facing the same way, for the same distance: remember it.
@@ -456,21 +448,12 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
 
   /** Adds one visit to the cell under the body centre and returns that cell's index. */
   function markVisit() {
-    if (xi < cellLoX || xi >= cellHiX || yi < cellLoY || yi >= cellHiY) {
+    if (xi !== cellAtXi || yi !== cellAtYi) {
       const c = Math.min(visitCols - 1, Math.max(0, Math.floor(xi * CM_PER_UNIT / cellSize)));
       const r = Math.min(visitRows - 1, Math.max(0, Math.floor(yi * CM_PER_UNIT / cellSize)));
       cell = r * visitCols + c;
-      if (wholeVisitUnit) {
-        cellLoX = Math.floor(xi / visitUnit) * visitUnit;
-        cellLoY = Math.floor(yi / visitUnit) * visitUnit;
-        cellHiX = cellLoX + visitUnit;
-        cellHiY = cellLoY + visitUnit;
-      } else {
-        cellLoX = xi;
-        cellLoY = yi;
-        cellHiX = xi + 1; // poses are whole fixed-point units
-        cellHiY = yi + 1;
-      }
+      cellAtXi = xi;
+      cellAtYi = yi;
     }
     visits.counts[cell] += 1;
     return cell;
