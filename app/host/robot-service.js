@@ -8,10 +8,8 @@ const { connect, listBricks } = require('../../nxt-bridge/connect-node');
 const { createLink } = require('../../nxt-bridge/link');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
 const { listRegistered } = require('../../nxt-bridge/emulator/registry-node');
-const { createEmulatedTransport } = require('../../nxt-bridge/transports/emulated');
-const { createTwin } = require('../../nxt-bridge/emulator/twin');
+const { createEmulatedArenas } = require('./emulated-arena');
 const { describeJsonError } = require('../../lang/json-problem');
-const { createWorld } = require('../../sim/world');
 const { makeProfile } = require('../../sim/profile');
 const { profileProblem } = require('../../sim/profile-check');
 const { visible } = require('../../lang/visible-text');
@@ -86,9 +84,6 @@ function defaultGoal(kind, path) {
   return 'colour';
 }
 
-/**
- * @param {{connectBrick?: typeof connect, listPorts?: typeof listBricks}} [deps] for tests
- */
 /** A workspace program compiled by nbc for the brick; nbc's problems become HostErrors. */
 function executable(method, text, { steps, profile, goal, goalColour }) {
   let program;
@@ -105,7 +100,12 @@ function executable(method, text, { steps, profile, goal, goalColour }) {
   }
 }
 
-function createRobotService({ connectBrick = connect, listPorts = listBricks } = {}) {
+/**
+ * @param {{connectBrick?: typeof connect, listPorts?: typeof listBricks, emulatedArenas?: object, emulatedName?: string}} [deps]
+ *   connectBrick, listPorts: for tests; emulatedArenas: the host's one arena of emulated bricks
+ *   (emulated-arena.js, shared by the links), emulatedName: this link's emulated brick's name
+ */
+function createRobotService({ connectBrick = connect, listPorts = listBricks, emulatedArenas = createEmulatedArenas(), emulatedName = EMULATED_NAME } = {}) {
   const clients = new Set();
   let session = null; // {robot, link, path, name, kind, profile, emulator}
   let playing = null; // the outcome promise of a running program
@@ -127,13 +127,16 @@ function createRobotService({ connectBrick = connect, listPorts = listBricks } =
     return s;
   }
 
+  // A brick in the host's emulated arena (emulated-arena.js), shared with the other link's.
   function emulatedLink(arena, profile, { speed, seed, start }) {
-    const world = createWorld(arena, profile, { seed });
-    if (start) world.pose = start;
-    const twin = createTwin({ world, profile, seed });
-    // The ideal twin (no Bluetooth delays, exact motors): a program played here ends as in the simulator.
-    const { transport } = createEmulatedTransport({ speed, firmwareOptions: { name: EMULATED_NAME, twin, devices: twin.devices, idealMotors: true } });
-    return { link: createLink(transport, { sendSpacingMs: 0 }) };
+    let brick;
+    try {
+      brick = emulatedArenas.join({ arena, profile, seed, speed, name: emulatedName, start: start || startPoseOf(arena, seed) });
+    } catch (err) {
+      if (!err.userFacing) throw err;
+      throw new HostError(`robot.connect: the emulated robot cannot join the arena: ${err.message}`, 'bad-start');
+    }
+    return { link: createLink(brick.transport, { sendSpacingMs: 0 }) };
   }
 
   async function openLink(p, profile, arena, start) {

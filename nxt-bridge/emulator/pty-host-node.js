@@ -123,35 +123,36 @@ async function startPtyEmulator(options = {}) {
  * @returns {Promise<{bricks: Array<{name, colour, start, path, host}>, stop: function(): Promise}>}
  */
 async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, stallAtWalls, firmwareOptions = {}, ...hostOptions }) {
-  const shared = createSharedArena({ arena, profile, bricks, seed, noise, stallAtWalls });
+  const shared = createSharedArena({ arena, profile, seed, noise, stallAtWalls });
+  const members = bricks.map((b) => shared.join(b)); // all placed before any pty is made
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-nxt-'));
   const made = [];
   try {
-    for (const [i, b] of shared.bricks.entries()) {
+    for (const [i, member] of members.entries()) {
       const brickDir = path.join(dir, String(i + 1));
       fs.mkdirSync(brickDir);
       const pair = await openPtyPair(brickDir);
-      const host = hostOnPty(pair, { ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: b.name, twin: b.twin, devices: b.twin.devices } });
-      made.push({ brick: b, pair, host });
+      const host = hostOnPty(pair, { ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: member.name, twin: member.twin, devices: member.twin.devices } });
+      member.attach(host);
+      made.push({ member, pair, host });
     }
   } catch (err) {
     await Promise.all(made.map(({ pair }) => pair.close()));
     fs.rmSync(dir, { recursive: true, force: true });
     throw err;
   }
-  const lockstep = shared.drive(made.map((m) => m.host));
-  lockstep.start({ speed: hostOptions.speed });
+  shared.start({ speed: hostOptions.speed });
 
   let stopped = false;
   async function stop() {
     if (stopped) return;
     stopped = true;
-    lockstep.stop();
+    shared.stop();
     await Promise.all(made.map(({ pair }) => pair.close()));
     fs.rmSync(dir, { recursive: true, force: true });
   }
   return {
-    bricks: made.map(({ brick, pair, host }) => ({ name: brick.name, colour: brick.colour, start: brick.start, world: brick.world, path: pair.path, host })),
+    bricks: made.map(({ member, pair, host }) => ({ name: member.name, colour: member.colour, start: member.start, world: member.world, path: pair.path, host })),
     stop,
   };
 }

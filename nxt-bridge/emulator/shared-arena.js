@@ -5,9 +5,10 @@
 // enter them. The bricks run in lockstep, one brick ms at a time: every brick ticks (its motors
 // turn, its sensors read the bodies as the last ms left them), then the arena settles the ms at
 // once: a body that moved is swept against the others where they stood, and two that moved at
-// once and would still meet are both put back, their wheels slipping (bumpers pressed when driving
-// forwards). Nothing depends on the order the bricks are listed in: every brick sees the same
-// snapshot, and each one's noise is seeded by its name.
+// once and would still meet go only as far together as they can, bumper to bumper, their wheels
+// slipping (or stalling) the rest (bumpers pressed when driving forwards). Nothing depends on the order the bricks are listed in: every brick sees the same
+// snapshot, and each one's noise is seeded by its name. Bricks may join and leave while it runs
+// (the app's two links connect one after the other).
 const { makeProfile } = require('../../sim/profile');
 const { placeRobots, robotSeed, worldOf, createOthersPlacer, meetingMoves } = require('../../sim/arena-bodies');
 const { createTwin } = require('./twin');
@@ -17,22 +18,48 @@ const OVERLAP_CM = 1e-6; // bodies closer than their radii by more than this ove
 const CLOSE_IN_HALVINGS = 10; // bodies that meet end within a thousandth of a ms's move of touching
 
 /**
- * @param {{arena: object, profile?: object, bricks: Array<{name: string, start?: object, colour?: string}>,
- *   seed?: number, noise?: {distanceCm?: number, colourRgb?: number}, stallAtWalls?: boolean}} options
- *   bricks: 1 to 8 (names distinct; starts default to the arena's start poses in turn)
- * @returns {{bricks: Array<{name, colour, start, world, twin}>, drive: function(object[]): object}}
- *   give each brick's firmware its `twin` (createFirmware({twin, devices: twin.devices})), then
- *   drive(hosts): the hosts of the bricks' firmwares, in the same order, run in lockstep
+ * @param {{arena: object, profile?: object, seed?: number, noise?: {distanceCm?: number, colourRgb?: number},
+ *   stallAtWalls?: boolean}} options
+ * @returns {{join: function({name, start?, colour?}): object, size: number, device, runOn, start, stop}}
+ *   join: a brick enters the arena (1 to 8 at once; names distinct; its start defaults to the arena's
+ *   next start pose, and must be clear of the bodies there); give its firmware the `twin`
+ *   (createFirmware({twin, devices: twin.devices})), then attach(host) its host (host.js); leave()
+ *   takes it out again. The arena's clock (runOn a virtual clock, or start on the wall clock) ticks
+ *   every attached host in lockstep.
  */
-function createSharedArena({ arena, profile = makeProfile(), bricks, seed = 0, noise = {}, stallAtWalls = false }) {
-  const members = placeRobots(arena, profile, bricks).map((b) => {
-    const world = worldOf(arena, profile, b, seed);
-    const twin = createTwin({ world, profile, noise, seed: robotSeed(seed, b.name), stallAtWalls });
-    return { name: b.name, colour: b.colour, start: b.start, world, twin, saved: world.saveMotion(), at: world.pose };
-  });
-  const placeOthers = createOthersPlacer(members.map((m) => m.world), profile.bodyRadiusCm);
-  placeOthers();
+function createSharedArena({ arena, profile = makeProfile(), seed = 0, noise = {}, stallAtWalls = false }) {
+  const members = [];
+  let placeOthers = () => {};
+  let driver = null;
   const reach = 2 * profile.bodyRadiusCm - OVERLAP_CM;
+
+  function regroup() {
+    placeOthers = createOthersPlacer(members.map((m) => m.world), profile.bodyRadiusCm);
+    placeOthers();
+  }
+
+  function join(brick) {
+    const here = members.map((m) => ({ name: m.name, colour: m.colour, start: m.world.pose }));
+    const placed = placeRobots(arena, profile, [...here, brick])[here.length];
+    const world = worldOf(arena, profile, placed, seed);
+    const twin = createTwin({ world, profile, noise, seed: robotSeed(seed, placed.name), stallAtWalls });
+    const m = { name: placed.name, colour: placed.colour, start: placed.start, world, twin, host: null, saved: world.saveMotion(), at: world.pose };
+    members.push(m);
+    regroup();
+    return {
+      name: m.name, colour: m.colour, start: m.start, world, twin,
+      attach(host) {
+        m.host = host;
+        if (driver) host.drivenBy(driver);
+      },
+      leave() {
+        const i = members.indexOf(m);
+        if (i < 0) return;
+        members.splice(i, 1);
+        regroup();
+      },
+    };
+  }
 
   // The end of one brick ms, once every brick ticked.
   function settle() {
@@ -84,38 +111,36 @@ function createSharedArena({ arena, profile = makeProfile(), bricks, seed = 0, n
     });
   }
 
-  /** The bricks' hosts (host.js), in the bricks' order, as one device a clock drives. */
-  function drive(hosts) {
-    if (hosts.length !== members.length) throw new Error(`the arena has ${members.length} bricks, got ${hosts.length} hosts`);
-    const device = {
-      tick() {
-        let sent = false;
-        for (const h of hosts) sent = h.device.tick() || sent;
-        settle();
-        return sent;
-      },
-      quietFor: () => Math.min(...hosts.map((h) => h.device.quietFor())),
-      skip: (ms) => hosts.forEach((h) => h.device.skip(ms)),
-      flush: () => hosts.forEach((h) => h.device.flush()),
-    };
-    let driver = null;
-    return {
-      device,
-      /** On a virtual clock (clock.js); returns detach. */
-      runOn: (clock) => clock.attach(device),
-      /** On the wall clock, `speed` brick ms per wall ms. */
-      start({ speed = 1, intervalMs = 2 } = {}) {
-        driver = driveOnWallClock(device, { speed, intervalMs });
-        hosts.forEach((h) => h.drivenBy(driver));
-      },
-      stop() {
-        if (driver) driver.stop();
-        driver = null;
-      },
-    };
-  }
+  // Every attached brick, one ms at a time, then the arena settles the ms.
+  const hosts = () => members.filter((m) => m.host).map((m) => m.host);
+  const device = {
+    tick() {
+      let sent = false;
+      for (const m of members) if (m.host) sent = m.host.device.tick() || sent;
+      settle();
+      return sent;
+    },
+    quietFor: () => Math.min(Infinity, ...hosts().map((h) => h.device.quietFor())),
+    skip: (ms) => hosts().forEach((h) => h.device.skip(ms)),
+    flush: () => hosts().forEach((h) => h.device.flush()),
+  };
 
-  return { bricks: members.map(({ name, colour, start, world, twin }) => ({ name, colour, start, world, twin })), drive };
+  return {
+    join,
+    get size() { return members.length; },
+    device,
+    /** Runs the arena on a virtual clock (clock.js); returns detach. */
+    runOn: (clock) => clock.attach(device),
+    /** Runs the arena on the wall clock, `speed` brick ms per wall ms (input to any brick wakes it). */
+    start({ speed = 1, intervalMs = 2 } = {}) {
+      driver = driveOnWallClock(device, { speed, intervalMs });
+      hosts().forEach((h) => h.drivenBy(driver));
+    },
+    stop() {
+      if (driver) driver.stop();
+      driver = null;
+    },
+  };
 }
 
 module.exports = { createSharedArena };

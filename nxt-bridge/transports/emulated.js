@@ -60,30 +60,58 @@ function createEmulatedTransport({ clock, ...hostOptions } = {}) {
 }
 
 /**
- * Several emulated bricks in one arena, each behind its own transport (one link each).
- * @param {{arena, profile?, bricks: Array<{name, start?}>, seed?, noise?, clock?, firmwareOptions?}} options
- *   and createEmulatorHost options for every brick (latencyMs, jitterMs, turnaroundMs, speed);
- *   each brick's firmware answers to its name
- * @returns {{bricks: Array<{name, colour, start, world, transport, host}>, close: function()}}
- *   close: stops the arena's clock (the transports stay usable until their own close)
+ * One arena that emulated bricks join and leave while it runs, each behind its own transport (one
+ * link each): the app's "try without a robot" bricks of both links, the tests' several bricks.
+ * @param {{arena, profile?, seed?, noise?, stallAtWalls?, clock?, firmwareOptions?}} options and
+ *   createEmulatorHost options for every brick (latencyMs, jitterMs, turnaroundMs, speed); the arena
+ *   runs on `clock` when it is virtual, else on the wall clock at `speed`
+ * @returns {{join: function({name, start?}): {name, colour, start, world, transport, host}, size: number, close: function()}}
+ *   join: each brick's firmware answers to its name; its transport's close takes it out of the arena
  */
-function createEmulatedBricks({ arena, profile, bricks, seed = 0, noise, stallAtWalls, clock, firmwareOptions = {}, ...hostOptions }) {
-  const shared = createSharedArena({ arena, profile, bricks, seed, noise, stallAtWalls });
-  const made = shared.bricks.map((b) => ({
-    ...b,
-    ...hostWithTransport({ ...hostOptions, firmwareOptions: { ...firmwareOptions, name: b.name, twin: b.twin, devices: b.twin.devices } }),
-  }));
-  const lockstep = shared.drive(made.map((b) => b.host));
-  let close;
-  if (clock && clock.virtual) {
-    close = lockstep.runOn(clock);
-    made.forEach((b) => b.drivenBy(clock.poke, () => {}));
-  } else {
-    lockstep.start({ speed: hostOptions.speed, intervalMs: 1 });
-    made.forEach((b) => b.drivenBy(() => {}, () => {}));
-    close = lockstep.stop;
+function createEmulatedArena({ arena, profile, seed = 0, noise, stallAtWalls, clock, firmwareOptions = {}, ...hostOptions }) {
+  const shared = createSharedArena({ arena, profile, seed, noise, stallAtWalls });
+  const virtual = Boolean(clock && clock.virtual);
+  let detach = null; // the arena's clock runs while a brick is in it
+  const run = () => {
+    if (virtual) detach = shared.runOn(clock);
+    else shared.start({ speed: hostOptions.speed, intervalMs: 1 });
+  };
+  function close() {
+    if (detach) detach();
+    detach = null;
+    shared.stop();
   }
-  return { bricks: made.map(({ name, colour, start, world, transport, host }) => ({ name, colour, start, world, transport, host })), close };
+  return {
+    join(brick) {
+      const member = shared.join(brick);
+      const made = hostWithTransport({ ...hostOptions, firmwareOptions: { ...firmwareOptions, name: member.name, twin: member.twin, devices: member.twin.devices } });
+      member.attach(made.host);
+      if (shared.size === 1) run();
+      made.drivenBy(virtual ? clock.poke : () => {}, () => {
+        member.leave();
+        if (shared.size === 0) close();
+      });
+      return { name: member.name, colour: member.colour, start: member.start, world: member.world, transport: made.transport, host: made.host };
+    },
+    get size() { return shared.size; },
+    /** Stops the arena's clock (its bricks answer no more). */
+    close,
+  };
 }
 
-module.exports = { createEmulatedTransport, createEmulatedBricks };
+/**
+ * Several emulated bricks in one arena from the start, each behind its own transport.
+ * @param {object} options createEmulatedArena's, and `bricks`: Array<{name, start?}>
+ * @returns {{bricks: Array<{name, colour, start, world, transport, host}>, close: function()}}
+ */
+function createEmulatedBricks({ bricks, ...options }) {
+  const shared = createEmulatedArena(options);
+  try {
+    return { bricks: bricks.map((b) => shared.join(b)), close: shared.close };
+  } catch (err) {
+    shared.close();
+    throw err;
+  }
+}
+
+module.exports = { createEmulatedTransport, createEmulatedArena, createEmulatedBricks };

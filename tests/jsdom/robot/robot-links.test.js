@@ -3,7 +3,8 @@
  */
 'use strict';
 // Two NXTs at once on the host side: calls name their link, the second link's events say so, each
-// link is its own brick with its own twin, and a robot of several starts where its tab says.
+// link is its own brick with its own twin (emulated in the host, both in one arena), and a robot of
+// several starts where its tab says.
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -53,6 +54,30 @@ test('two emulated bricks at once: each link its own robot and twin, the second 
   expect(await call('robot.status', { link: 2 })).toEqual({ connected: false });
   expect(await call('robot.status')).toMatchObject({ connected: true, kind: 'emulated' });
   await call('robot.disconnect');
+  detach();
+});
+
+test('both links\' emulated bricks drive in ONE arena in the host: each sees, feels and blocks the other', async () => {
+  const links = createRobotLinks();
+  const handlers = createHandlers({ store: createProjectStore(dir), examplesDir: path.join(ROOT, 'examples'), shell: 'web', version: '0', robot: links.first, secondRobot: links.second });
+  const call = (m, p) => dispatch(handlers, m, p);
+  const detach = links.attach(() => {});
+  // Facing each other, 50 cm apart: each sensor (8 cm ahead) sees the other body 34 cm away.
+  await call('robot.connect', { emulate: true, arena, speed: 50, pollMs: 2, start: JSON.stringify({ x: 120, y: 90, heading: 0 }) });
+  await call('robot.connect', { link: 2, emulate: true, arena, speed: 50, pollMs: 2, start: JSON.stringify({ x: 170, y: 90, heading: 180 }) });
+  expect((await call('robot.sensors')).distanceCm).toBe(34);
+  expect((await call('robot.sensors', { link: 2 })).distanceCm).toBe(34);
+  // Robot 1 drives until its bumper meets robot 2's front (its odometry can only over-count: the
+  // wheels slip until the bumper is seen): both feel it, and each still sees the other right ahead.
+  const { pose } = await call('robot.drive', { command: 'forward-until-bump' });
+  expect(pose.x).toBeGreaterThan(152);
+  const [one, two] = [await call('robot.sensors'), await call('robot.sensors', { link: 2 })];
+  expect([one.bumped, one.distanceCm, two.bumped, two.distanceCm]).toEqual([true, 0, true, 0]);
+  // A brick cannot be connected where the other one stands.
+  await call('robot.disconnect');
+  await expect(call('robot.connect', { emulate: true, arena, start: JSON.stringify({ x: 165, y: 90, heading: 0 }) }))
+    .rejects.toThrow(/robot\.connect: the emulated robot cannot join the arena: robots 'Emulated NXT 2' and 'Emulated NXT' would start inside each other/);
+  await call('robot.disconnect', { link: 2 });
   detach();
 });
 
