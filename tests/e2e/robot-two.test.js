@@ -3,7 +3,7 @@
 // in ONE arena, each on its own pty; the panel links one as NXT 1 and the other as NXT 2, each under
 // its own tab with its own monitors, drive pad and calibration. The bricks see each other, and Play
 // on robot starts each robot's own tab's program at once; each outcome is the simulator's for the
-// team in that arena.
+// team in that arena, and both robots' ghosts are drawn over the one arena.
 const lang = require('../../lang');
 const { runRobots } = require('../../sim/arena-robots');
 const { describeInBrowser, useAppHost, openApp, stopChild } = require('./support/browser');
@@ -96,6 +96,20 @@ describeInBrowser('two robots in the robot panel', () => {
       for (const [key, value] of Object.entries(expected)) expect([key, rows[key]]).toEqual([key, [value, value]]);
     }
     expect(Number(team1.turns)).toBeGreaterThan(0);
+    // Both robots over the one arena: each link's ghost is drawn on its own layer, in its own colour.
+    const inked = await page.evaluate(() => [...document.querySelectorAll('canvas.rb-ghost')].map((canvas) => {
+      const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+      const seen = { orange: 0, violet: 0 };
+      for (let i = 0; i < data.length; i += 4) {
+        if (data[i + 3] < 200) continue; // the solid odometry path and ring, not the dashed simulated one
+        if (data[i] > 200 && data[i + 1] > 90 && data[i + 1] < 160 && data[i + 2] < 60) seen.orange += 1;
+        if (data[i] > 120 && data[i] < 200 && data[i + 1] < 80 && data[i + 2] > 170) seen.violet += 1;
+      }
+      return seen;
+    }));
+    expect(inked).toHaveLength(2);
+    expect(inked[0].orange).toBeGreaterThan(50);
+    expect(inked[1].violet).toBeGreaterThan(50);
 
     // NXT 2's own drive pad moves NXT 2 (its log says so), not NXT 1.
     const firstLog = await page.locator('#rb-log li').count();

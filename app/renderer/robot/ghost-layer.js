@@ -4,7 +4,8 @@
 // robot's odometry reports (solid), with the robot's current pose as a ring and a heading tick.
 const { fitTransform } = require('../../../sim/draw/transform');
 
-const GHOST_COLOUR = '#ff7a00';
+// The first robot's ghost is orange; another linked robot's has its own colour, to tell them apart.
+const GHOST_COLOURS = [{ line: '#ff7a00', fill: 'rgba(255, 122, 0, 0.25)' }, { line: '#a020d0', fill: 'rgba(160, 32, 208, 0.25)' }];
 const SIM_COLOUR = 'rgba(40, 90, 220, 0.85)';
 
 function strokePath(ctx, transform, points, { colour, width, dash = [] }) {
@@ -24,13 +25,13 @@ function strokePath(ctx, transform, points, { colour, width, dash = [] }) {
   ctx.restore();
 }
 
-function drawGhostRobot(ctx, transform, pose, radiusCm) {
+function drawGhostRobot(ctx, transform, pose, radiusCm, colour) {
   const c = transform.worldToCanvas(pose.x, pose.y);
   const r = Math.max(transform.px(5), transform.toCanvasLength(radiusCm));
   const radians = (pose.heading * Math.PI) / 180;
   ctx.save();
-  ctx.strokeStyle = GHOST_COLOUR;
-  ctx.fillStyle = 'rgba(255, 122, 0, 0.25)';
+  ctx.strokeStyle = colour.line;
+  ctx.fillStyle = colour.fill;
   ctx.lineWidth = transform.px(3);
   ctx.beginPath();
   ctx.arc(c.x, c.y, r, 0, 2 * Math.PI);
@@ -44,10 +45,12 @@ function drawGhostRobot(ctx, transform, pose, radiusCm) {
 }
 
 /**
- * @param {{overlay: HTMLCanvasElement, arenaCanvas: HTMLCanvasElement, pixelRatio?: number}} options
+ * @param {{overlay: HTMLCanvasElement, arenaCanvas: HTMLCanvasElement, pixelRatio?: number, link?: number}} options
+ *   link: which linked robot's ghost (1, 2: its colour)
  */
-function createGhostLayer({ overlay, arenaCanvas, pixelRatio = 1 }) {
+function createGhostLayer({ overlay, arenaCanvas, pixelRatio = 1, link = 1 }) {
   const ctx = overlay.getContext('2d');
+  const colour = GHOST_COLOURS[(link - 1) % GHOST_COLOURS.length];
 
   /** Follows the arena canvas's size and place (the arena view refits it on resize). */
   function align() {
@@ -71,8 +74,8 @@ function createGhostLayer({ overlay, arenaCanvas, pixelRatio = 1 }) {
       if (!arena || arena.kind === 'grid' || overlay.width === 0 || overlay.height === 0) return;
       const transform = fitTransform(arena, overlay.width, overlay.height, { pixelRatio });
       strokePath(ctx, transform, simPath, { colour: SIM_COLOUR, width: 2, dash: [6, 4] });
-      strokePath(ctx, transform, robotPath, { colour: GHOST_COLOUR, width: 3 });
-      if (robotPath.length > 0) drawGhostRobot(ctx, transform, robotPath[robotPath.length - 1], radiusCm);
+      strokePath(ctx, transform, robotPath, { colour: colour.line, width: 3 });
+      if (robotPath.length > 0) drawGhostRobot(ctx, transform, robotPath[robotPath.length - 1], radiusCm, colour);
     },
     clear() {
       ctx.setTransform(1, 0, 0, 1, 0, 0);

@@ -120,7 +120,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     // After the ghosts of the robots before, so the first robot's stays the first over the arena.
     const ghosts = arenaCanvas.parentElement.querySelectorAll('.rb-ghost');
     (ghosts.length ? ghosts[ghosts.length - 1] : arenaCanvas).insertAdjacentElement('afterend', overlay);
-    const ghost = createGhostLayer({ overlay, arenaCanvas, pixelRatio: doc.defaultView.devicePixelRatio || 1 });
+    const ghost = createGhostLayer({ overlay, arenaCanvas, pixelRatio: doc.defaultView.devicePixelRatio || 1, link });
     const own = linkHost(host, link);
     const robot = { connected: false };
     robot.calibration = createCalibration({
