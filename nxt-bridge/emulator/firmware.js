@@ -472,4 +472,9 @@ function createFirmware(options = {}) {
   };
 }
 
-module.exports = { createFirmware, nearestColourNumber };
+/** The Bluetooth address of the `n`th brick (0, 1, …) of one emulator: each its own, as two real bricks. */
+function brickAddress(n) {
+  return [...DEFAULT_ADDRESS.slice(0, 5), (DEFAULT_ADDRESS[5] + n) & 0xff];
+}
+
+module.exports = { createFirmware, nearestColourNumber, brickAddress };

@@ -9,7 +9,7 @@ const os = require('os');
 const path = require('path');
 const { SerialPort } = require('serialport');
 const { createEmulatorHost } = require('./host');
-const { createFirmware } = require('./firmware');
+const { createFirmware, brickAddress } = require('./firmware');
 const { createSharedArena } = require('./shared-arena');
 const { NxtLinkError } = require('../errors');
 
@@ -132,7 +132,9 @@ async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, stallAt
       const brickDir = path.join(dir, String(i + 1));
       fs.mkdirSync(brickDir);
       const pair = await openPtyPair(brickDir);
-      const host = hostOnPty(pair, { ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: member.name, twin: member.twin, devices: member.twin.devices } });
+      const host = hostOnPty(pair, {
+        ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: member.name, address: brickAddress(i), twin: member.twin, devices: member.twin.devices },
+      });
       member.attach(host);
       made.push({ member, pair, host });
     }

@@ -4,7 +4,7 @@
 // or on a virtual clock (clock.js) that the client's link shares, so tests never wait. Several
 // bricks in one arena (emulator/shared-arena.js) run in lockstep, each behind its own transport.
 const { createEmulatorHost } = require('../emulator/host');
-const { createFirmware } = require('../emulator/firmware');
+const { createFirmware, brickAddress } = require('../emulator/firmware');
 const { createSharedArena } = require('../emulator/shared-arena');
 
 /** A host for one brick and the transport a link reads and writes it through. */
@@ -72,6 +72,7 @@ function createEmulatedArena({ arena, profile, seed = 0, noise, stallAtWalls, cl
   const shared = createSharedArena({ arena, profile, seed, noise, stallAtWalls });
   const virtual = Boolean(clock && clock.virtual);
   let detach = null; // the arena's clock runs while a brick is in it
+  let joined = 0; // each brick gets its own Bluetooth address
   const run = () => {
     if (virtual) detach = shared.runOn(clock);
     else shared.start({ speed: hostOptions.speed, intervalMs: 1 });
@@ -84,7 +85,9 @@ function createEmulatedArena({ arena, profile, seed = 0, noise, stallAtWalls, cl
   return {
     join(brick) {
       const member = shared.join(brick);
-      const made = hostWithTransport({ ...hostOptions, firmwareOptions: { ...firmwareOptions, name: member.name, twin: member.twin, devices: member.twin.devices } });
+      const made = hostWithTransport({
+        ...hostOptions, firmwareOptions: { ...firmwareOptions, name: member.name, address: brickAddress(joined++), twin: member.twin, devices: member.twin.devices },
+      });
       member.attach(made.host);
       if (shared.size === 1) run();
       made.drivenBy(virtual ? clock.poke : () => {}, () => {

@@ -3,7 +3,7 @@
 // driven by two independent clients at once: nxt-python (PyPI, pinned in .ci/run) on one brick,
 // our bridge on the other. Each sees the other with its ultrasonic sensor, feels it with its
 // bumper, and cannot drive through it.
-const { spawn } = require('child_process');
+const { spawn, execFileSync } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -54,6 +54,8 @@ function pythonClient(devicePath) {
 
 maybe('two bricks in one corridor, one driven by nxt-python and one by the bridge, see, feel and block each other', async () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-shared-'));
+  // A registry of its own: `nxt list` below asks only these bricks, not other tests' emulators.
+  process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
   const corridor = path.join(dir, 'corridor.json');
   fs.writeFileSync(corridor, JSON.stringify({
     format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
@@ -66,6 +68,10 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
   let west = null;
   try {
     expect(info.bricks.map((b) => b.name)).toEqual(['WEST', 'EAST']);
+    // Two bricks, as two real ones: each its own name and Bluetooth address (GET DEVICE INFO).
+    const listed = JSON.parse(execFileSync(process.execPath, [path.join(ROOT, 'bin/evobot.js'), 'nxt', 'list', '--json'], { cwd: ROOT, env: process.env, encoding: 'utf8' }));
+    const ours = listed.filter((p) => info.bricks.some((b) => b.path === p.path)).map((p) => [p.info.name, p.info.address]);
+    expect(ours.sort()).toEqual([['EAST', '00:16:53:0A:0B:0D'], ['WEST', '00:16:53:0A:0B:0C']]);
     west = pythonClient(info.bricks[0].path);
     const { link } = await connect({ port: info.bricks[1].path }, { replyTimeoutMs: 5000 });
     robot = createNxtRobot(link, { profile: makeProfile(), startPose: info.bricks[1].start, goal: 'none' });
