@@ -166,8 +166,8 @@ describe('counter rows', () => {
     renderCounters(dl, rows.map((r) => ({ ...r })));
     renderCounters(dl, [rows[0], { ...rows[1], value: 'no', good: false }]);
     return Promise.resolve().then(() => {
-      // Only the second row's class and value changed: one attribute and one text replaced.
-      expect(changes.map((c) => c.type).sort()).toEqual(['attributes', 'childList']);
+      // Only the second row's class and value changed: one attribute, and its text node rewritten in place.
+      expect(changes.map((c) => c.type).sort()).toEqual(['attributes', 'characterData']);
       expect(dl.children[1].className).toBe('');
       expect(dl.children[1].querySelector('dd').textContent).toBe('no');
     });
