@@ -3,6 +3,9 @@
 // view never shows a made-up program while the page starts, the title follows an evolved
 // program opened from the gallery (an example's name no longer labels evolution's program), and
 // the evolve panel's replay shows the whole arena.
+// The first test loads the page twice (what a start shows is its point); the others walk on one
+// page, each from where the last left it, as a child's session goes on: a page load is most of
+// what a test here costs, and one evolved gallery serves every card they open.
 const { describeInBrowser, useAppHost, openApp } = require('./support/browser');
 
 jest.setTimeout(150000);
@@ -50,15 +53,30 @@ describeInBrowser('classroom polish', () => {
     expect(errors).toEqual([]);
   });
 
-  /** Evolves a tiny "do something interesting" gallery and opens its best card as blocks. */
+  let shared = null;
+  /** The page tests 2 to 5 share, opened by the first of them that runs. */
+  async function sharedApp() {
+    if (!shared) {
+      shared = await openApp(app.browser, app.host.url);
+      shared.page.setDefaultTimeout(60000);
+    }
+    return shared;
+  }
+
+  /**
+   * Opens the evolve panel's best card as blocks, first evolving a tiny "do something
+   * interesting" gallery when the panel has none yet (opening a card is what the titles follow).
+   */
   async function openEvolvedCard(page, beforeOpening = async () => {}) {
     await page.locator('#btn-evolve').click();
-    await page.locator('input[name="ev-goal"][value="interesting"]').check();
-    const details = page.locator('#ev-expert');
-    if (!(await details.evaluate((d) => d.open))) await details.locator('summary').click();
-    for (const [field, value] of [['generations', 1], ['population', 8], ['seed', 3]]) await page.locator(`#ev-${field}`).fill(String(value));
-    await page.locator('#ev-go').click();
-    await page.waitForFunction(() => { const { state } = window.evobotStudio.evolvePanel; return state.gallery && !state.running; });
+    if (!(await page.evaluate(() => Boolean(window.evobotStudio.evolvePanel.state.gallery)))) {
+      await page.locator('input[name="ev-goal"][value="interesting"]').check();
+      const details = page.locator('#ev-expert');
+      if (!(await details.evaluate((d) => d.open))) await details.locator('summary').click();
+      for (const [field, value] of [['generations', 1], ['population', 8], ['seed', 3]]) await page.locator(`#ev-${field}`).fill(String(value));
+      await page.locator('#ev-go').click();
+      await page.waitForFunction(() => { const { state } = window.evobotStudio.evolvePanel; return state.gallery && !state.running; });
+    }
     await beforeOpening();
     await page.locator('#ev-top .ev-card').first().locator('.ev-open').click();
   }
@@ -71,8 +89,7 @@ describeInBrowser('classroom polish', () => {
   const titles = (page) => page.evaluate(() => ({ page: document.title, header: document.getElementById('project-name').textContent, dirty: !document.getElementById('dirty-mark').hidden }));
 
   test('an evolved program opened over an example is titled as evolution\'s, marked unsaved; a saved file keeps its name', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    page.setDefaultTimeout(60000);
+    const { page, errors } = await sharedApp();
     const dirty = await page.evaluate(() => window.evobotStudio.session.state.dirty); // the work an earlier test left
     await page.locator('#btn-examples').click();
     if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
@@ -103,10 +120,10 @@ describeInBrowser('classroom polish', () => {
   });
 
   test('a name the app gave (an example\'s, a lesson\'s, evolution\'s) follows a language switch; a name the user chose stays', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    page.setDefaultTimeout(60000);
+    const { page, errors } = await sharedApp();
     const header = () => page.locator('#project-name').textContent();
     const language = (code) => page.locator('#language-select').selectOption(code);
+    await language('en'); // the last test left the page in German
     const dirty = await page.evaluate(() => window.evobotStudio.session.state.dirty);
     await page.locator('#btn-examples').click();
     if (dirty) await page.getByRole('button', { name: 'Continue without saving' }).click();
@@ -135,8 +152,8 @@ describeInBrowser('classroom polish', () => {
   });
 
   test('a thesis example opened at the beginner level says its colours by name, and runs as at the expert level, numbers and all', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    page.setDefaultTimeout(60000);
+    const { page, errors } = await sharedApp();
+    await page.locator('#language-select').selectOption('en');
     /** Opens listing 5.7 (colour-ahead? 5 … 55) at a level, runs it; what its colour slots hold and how the run ended. */
     async function openListing(level) {
       await page.locator('#level-select').selectOption(level);
@@ -164,8 +181,8 @@ describeInBrowser('classroom polish', () => {
   });
 
   test('the robot panel\'s calibration shows no colour numbers at the beginner level, and shows them at the expert level', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    page.setDefaultTimeout(60000);
+    const { page, errors } = await sharedApp();
+    await page.locator('#language-select').selectOption('en');
     await page.locator('#level-select').selectOption('beginner');
     await page.locator('#btn-connect').click();
     await page.locator('input[name="rb-how"][value="emulated"]').check();
