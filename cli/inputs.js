@@ -44,4 +44,22 @@ function startArg(text) {
   return { x: numbers[0], y: numbers[1], heading: numbers[2] || 0 };
 }
 
-module.exports = { arenaArg, grammarArg, programArg, startArg };
+/**
+ * Every `--start` of a command that places several robots in a continuous arena, parsed and
+ * checked as the app checks a start typed in (sim/free-start.js): the body must stand inside
+ * the arena, touching no wall or obstacle (else a run or an emulated brick began inside one).
+ */
+function startsArg(texts, arena, profile, noun = 'robot') {
+  const starts = texts.map(startArg);
+  if (starts.length === 0 || arena.kind !== 'continuous') return starts; // a grid arena is refused where robots are placed
+  const { clearOfWalls } = require('../sim/free-start'); // matter-js: only when a start is given
+  starts.forEach((start, i) => {
+    if (clearOfWalls(arena, profile, start)) return;
+    const r = profile.bodyRadiusCm;
+    const inside = start.x >= r && start.y >= r && start.x <= arena.width - r && start.y <= arena.height - r;
+    throw new UsageError(`--start '${texts[i]}' (${noun} ${i + 1}): a body of ${r} cm radius there ${inside ? 'touches a wall or an obstacle' : `is not inside ${arena.title} (${arena.width} × ${arena.height} cm)`}; give a pose where it stands free`);
+  });
+  return starts;
+}
+
+module.exports = { arenaArg, grammarArg, programArg, startsArg };

@@ -1,7 +1,7 @@
 'use strict';
 // `evobot nxt <list|info|run|upload|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
 const { parseArgs, formatUsage, UsageError } = require('../args');
-const { arenaArg, programArg, startArg } = require('../inputs');
+const { arenaArg, programArg, startsArg } = require('../inputs');
 const { MAX_ROBOTS } = require('../../sim/arena-bodies');
 const { MAX_STEPS } = require('../../sim/limits');
 const { REALISTIC, realismOptions } = require('../../nxt-bridge/emulator/realism');
@@ -293,12 +293,12 @@ async function emulate(argv, io) {
     throw new UsageError(`--bricks ${options.bricks} takes no --name (NXT-1 … NXT-${options.bricks}) or ${options.bricks} of them, got ${names.length}`);
   }
   if (options['stalling-wheels'] && options.ideal) throw new UsageError('--stalling-wheels needs the realistic motors: ideal ones stop exactly on their goal and never stall (leave out --ideal)');
-  const starts = (options.start || []).map(startArg);
-  if (starts.length > options.bricks) throw new UsageError(`--bricks ${options.bricks} takes at most ${options.bricks} --start poses, got ${starts.length}`);
   const { makeProfile } = require('../../sim/profile');
   const { register } = require('../../nxt-bridge/emulator/registry-node');
   const arena = arenaArg(options.arena);
   const profile = makeProfile();
+  const starts = startsArg(options.start || [], arena, profile, 'brick');
+  if (starts.length > options.bricks) throw new UsageError(`--bricks ${options.bricks} takes at most ${options.bricks} --start poses, got ${starts.length}`);
   const noise = { distanceCm: options['distance-noise'], colourRgb: options['colour-noise'] };
   const realism = realismOptions(options.ideal, { latencyMs: options.latency, jitterMs: options.jitter, turnaroundMs: options.turnaround });
   const firmwareOptions = { batteryMv: options.battery, ...realism.firmware };

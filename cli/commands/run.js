@@ -8,7 +8,7 @@
 // scores it: each run's counters and the mean fitness (--json: {starts: [...], fitness}).
 const fs = require('fs');
 const { parseArgs, UsageError } = require('../args');
-const { arenaArg, programArg, startArg } = require('../inputs');
+const { arenaArg, programArg, startsArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
 const { runRobots, MAX_ROBOTS } = require('../../sim/arena-robots');
@@ -113,7 +113,7 @@ async function runSeveral(options, arena, io) {
   if (options.program.length !== 1 && options.program.length !== n) {
     throw new UsageError(`--robots ${n} takes one --program for all robots or ${n} of them, got ${options.program.length}`);
   }
-  const starts = (options.start || []).map(startArg);
+  const starts = startsArg(options.start || [], arena, makeProfile());
   if (starts.length > n) throw new UsageError(`--robots ${n} takes at most ${n} --start poses, got ${starts.length}`);
   if (options.png) throw new UsageError('--png draws one robot; leave it out with --robots');
   const programs = [];

@@ -49,4 +49,11 @@ test('wrong robot options are usage errors naming the problem', async () => {
   const overlapping = await evobot(['run', '--arena', 'colour', '--robots', '2', '--program', ROAMER, '--start', '40,40', '--start', '45,40']);
   expect(overlapping.code).toBe(1);
   expect(overlapping.err).toMatch(/would start inside each other/);
+  // A start the body cannot stand on is refused before anything runs, naming the pose and why.
+  const outside = await evobot(['run', '--arena', 'maze1', '--robots', '2', '--program', ROAMER, '--start', '30,15', '--start', '5000,40']);
+  expect(outside.code).toBe(2);
+  expect(outside.err).toMatch(/--start '5000,40' \(robot 2\): a body of 8 cm radius there is not inside Maze I \(200 × 200 cm\)/);
+  const inWall = await evobot(['run', '--arena', 'maze1', '--robots', '2', '--program', ROAMER, '--start', '20,100']);
+  expect(inWall.code).toBe(2);
+  expect(inWall.err).toMatch(/--start '20,100' \(robot 1\): a body of 8 cm radius there touches a wall or an obstacle/);
 });

@@ -286,6 +286,8 @@ withPty('the evobot nxt CLI', () => {
     expect(emulateHelp.stdout).not.toMatch(/evobot nxt (list|info|run|drive)/);
     expect(await evobot(['nxt', 'emulate', '--ideal', '--stalling-wheels']))
       .toMatchObject({ code: 2, stderr: expect.stringMatching(/--stalling-wheels needs the realistic motors/) });
+    expect(await evobot(['nxt', 'emulate', '--bricks', '2', '--start', '30,15', '--start', '20,100']))
+      .toMatchObject({ code: 2, stderr: expect.stringMatching(/--start '20,100' \(brick 2\): a body of 8 cm radius there touches a wall or an obstacle/) });
     expect(await evobot(['nxt', 'run', '--port', '/dev/null', '--program', 'missing.txt']))
       .toMatchObject({ code: 1, stderr: expect.stringMatching(/cannot read program file 'missing.txt': no such file/) });
     expect(await evobot(['nxt', 'info'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/exactly one of --port P, --name N or --address A/) });
