@@ -37,7 +37,7 @@ describe('the thesis programs in every maze', () => {
 });
 
 describe('visits', () => {
-  // markVisit keeps the cell while the body stays inside it: whole and fractional cell sizes.
+  // markVisit recomputes the cell only when the position changed (not on a turn in place): whole and fractional cell sizes.
   test.each([5, 2.5, 3.3, 7.77])('each step visits the cell under the body after it (cell size %p cm)', (cellSize) => {
     const { getArena } = require('../../sim/arenas');
     const arena = validateArena({ ...getArena('colour'), name: 'cells', cellSize });
