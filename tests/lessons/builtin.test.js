@@ -41,12 +41,14 @@ test('a lesson names each button it tells a child to press as the app labels it 
   const plain = (text) => text.replace(/[’']/g, "'");
   const named = (text, label) => new RegExp(`(^|[^\\p{L}])${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}($|[^\\p{L}])`, 'u').test(plain(text));
   const wrong = [];
+  const checked = new Set(); // the buttons some English step names
   for (const lesson of lessons) {
     for (const [i, step] of lesson.steps.entries()) {
       for (const field of ['text', 'hint']) {
         for (const key of [...BUTTONS, ...QUOTED]) {
           const english = plain(CATALOGUES.en[key]);
           if (QUOTED.includes(key) ? !step[field].en.includes(`“${english}”`) : !named(step[field].en, english)) continue;
+          checked.add(key);
           for (const language of ['de', 'fr']) {
             if (!named(step[field][language], plain(CATALOGUES[language][key]))) wrong.push(`${lesson.id} steps[${i}].${field} (${language}): no “${CATALOGUES[language][key]}”`);
           }
@@ -55,6 +57,9 @@ test('a lesson names each button it tells a child to press as the app labels it 
     }
   }
   expect(wrong).toEqual([]);
+  // Not a check of nothing: every listed button is one some lesson names, and so are quoted choices.
+  expect(BUTTONS.filter((key) => !checked.has(key))).toEqual([]);
+  expect(QUOTED.filter((key) => checked.has(key)).length).toBeGreaterThanOrEqual(3);
 });
 
 test('every text exists in English, German and French, and is translated', () => {
