@@ -20,9 +20,10 @@
 //                           detector's state: its pose key written into out[0..2] or compared
 //                           with key[0..2] (each step compares; only a save writes)
 //   repeatTail(at, period, steps)    the tail was extrapolated: repeat recorded per-step data
-// A primitive map may also carry act(word, arg) (ACT_BY_WORD, lang/robot-contract.js): the loop
-// then calls it for every action. Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator makes
-// thousands of episodes on one robot.
+// The loop performs every action with one call, act(word, arg): the map's own when it carries one
+// (ACT_BY_WORD, lang/robot-contract.js: the simulator's), else one made over its entries and idle.
+// Per step nothing is allocated: the buffers come per robot from a WeakMap, as the evaluator
+// makes thousands of episodes on one robot.
 const { createMachine } = require('../lang/machine');
 const { PRIMITIVES, wordIndex } = require('../lang/primitives');
 const { ACT_BY_WORD } = require('../lang/robot-contract');
