@@ -12,6 +12,7 @@ const { startEmulatorCli } = require('./support/emulator-cli');
 const { connect } = require('../../nxt-bridge/connect-node');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
 const { makeProfile } = require('../../sim/profile');
+const { CORRIDOR } = require('../support/corridor');
 
 const ROOT = path.join(__dirname, '../..');
 const PYTHON = process.env.NXT_PYTHON || path.join(ROOT, '.venv-nxt/bin/python');
@@ -57,10 +58,7 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
   // A registry of its own: `nxt list` below asks only these bricks, not other tests' emulators.
   process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
   const corridor = path.join(dir, 'corridor.json');
-  fs.writeFileSync(corridor, JSON.stringify({
-    format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
-    boundary: { colour: 'red' }, start: [{ x: 30, y: 15, heading: 0 }],
-  }));
+  fs.writeFileSync(corridor, JSON.stringify(CORRIDOR));
   const { child, info } = await startEmulatorCli(['--ideal', '--speed', '10', '--arena', corridor, '--bricks', '2',
     '--name', 'WEST', '--name', 'EAST', '--start', '30,15,0', '--start', '170,15,180']);
   const exited = new Promise((resolve) => child.on('exit', resolve));

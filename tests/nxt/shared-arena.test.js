@@ -14,13 +14,11 @@ const { realismOptions } = require('../../nxt-bridge/emulator/realism');
 
 jest.setTimeout(120000);
 
-const RADIUS = 8; // the default profile's body radius
-const corridor = validateArena({
-  format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
-  boundary: { colour: 'red' }, start: [{ x: 30, y: 15, heading: 0 }, { x: 170, y: 15, heading: 180 }],
-}, 'corridor.json');
-const WEST = { name: 'WEST', start: { x: 30, y: 15, heading: 0 } };
-const EAST = { name: 'EAST', start: { x: 170, y: 15, heading: 180 } };
+const { CORRIDOR, WEST_START, EAST_START, BODY_RADIUS: RADIUS } = require('../support/corridor');
+
+const corridor = validateArena(CORRIDOR, 'corridor.json');
+const WEST = { name: 'WEST', start: WEST_START };
+const EAST = { name: 'EAST', start: EAST_START };
 
 /** The bricks in one arena, a link and a robot each; plays `programs[name]` on every brick at once. */
 async function playTogether(listed, programs, { steps, seed = 0, realistic = false, stallAtWalls = false } = {}) {
@@ -60,7 +58,7 @@ test('each brick\'s ultrasonic sensor sees the other brick, and stops before tou
   expect(run.EAST.outcome.obstaclesDetected).toBe(run.WEST.outcome.obstaclesDetected);
   expect(run.WEST.outcome.bumps + run.EAST.outcome.bumps).toBe(0);
   const gap = run.EAST.pose.x - run.WEST.pose.x;
-  expect(gap).toBeLessThan(2 * 8 + 10 + 5); // within the threshold (10 cm from the sensor, 8 cm ahead) and a step
+  expect(gap).toBeLessThan(2 * RADIUS + 10 + 5); // within the threshold (10 cm from the sensor, 8 cm ahead) and a step
   // Alone in the corridor, the same brick drives on to the far wall instead.
   const alone = await playTogether([WEST], { WEST: careful }, { steps: 30 });
   expect(alone.WEST.pose.x).toBeGreaterThan(run.WEST.pose.x + 40);

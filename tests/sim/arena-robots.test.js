@@ -6,13 +6,11 @@ const { validateArena } = require('../../sim/arenas');
 const { runRobots } = require('../../sim/arena-robots');
 const { runEpisode } = require('../../sim/episode');
 
-const RADIUS = 8; // the default profile's body radius
-const corridor = validateArena({
-  format: 'evobot-arena', version: 1, name: 'corridor', kind: 'continuous', width: 200, height: 30, cellSize: 10,
-  boundary: { colour: 'red' }, start: [{ x: 30, y: 15, heading: 0 }, { x: 170, y: 15, heading: 180 }],
-}, 'corridor.json');
-const west = { name: 'west', start: { x: 30, y: 15, heading: 0 } };
-const east = { name: 'east', start: { x: 170, y: 15, heading: 180 } };
+const { CORRIDOR, WEST_START, EAST_START, BODY_RADIUS: RADIUS } = require('../support/corridor');
+
+const corridor = validateArena(CORRIDOR, 'corridor.json');
+const west = { name: 'west', start: WEST_START };
+const east = { name: 'east', start: EAST_START };
 const program = (text) => lang.parse(text);
 
 function byName(run) {
