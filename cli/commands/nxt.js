@@ -296,6 +296,11 @@ async function emulate(argv, io) {
   const { makeProfile } = require('../../sim/profile');
   const { register } = require('../../nxt-bridge/emulator/registry-node');
   const arena = arenaArg(options.arena);
+  if (arena.kind !== 'continuous') {
+    const { listArenas } = require('../../sim/arenas');
+    const usable = listArenas().filter((a) => a.kind === 'continuous').map((a) => a.name);
+    throw new UsageError(`--arena: an emulated NXT drives in continuous arenas only; '${arena.name}' is a ${arena.kind} arena (built-in continuous ones: ${usable.join(', ')})`);
+  }
   const profile = makeProfile();
   const starts = startsArg(options.start || [], arena, profile, 'brick');
   if (starts.length > options.bricks) throw new UsageError(`--bricks ${options.bricks} takes at most ${options.bricks} --start poses, got ${starts.length}`);

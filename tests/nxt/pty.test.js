@@ -286,6 +286,11 @@ withPty('the evobot nxt CLI', () => {
     expect(emulateHelp.stdout).not.toMatch(/evobot nxt (list|info|run|drive)/);
     expect(await evobot(['nxt', 'emulate', '--ideal', '--stalling-wheels']))
       .toMatchObject({ code: 2, stderr: expect.stringMatching(/--stalling-wheels needs the realistic motors/) });
+    // One brick or several, a grid arena is the same usage error, naming the arenas that work.
+    for (const bricks of ['1', '3']) {
+      expect(await evobot(['nxt', 'emulate', '--arena', 'santa-fe', '--bricks', bricks]))
+        .toMatchObject({ code: 2, stderr: expect.stringMatching(/--arena: an emulated NXT drives in continuous arenas only; 'santa-fe' is a grid arena \(built-in continuous ones: maze1, /) });
+    }
     expect(await evobot(['nxt', 'emulate', '--bricks', '2', '--start', '30,15', '--start', '20,100']))
       .toMatchObject({ code: 2, stderr: expect.stringMatching(/--start '20,100' \(brick 2\): a body of 8 cm radius there touches a wall or an obstacle/) });
     expect(await evobot(['nxt', 'run', '--port', '/dev/null', '--program', 'missing.txt']))
