@@ -149,7 +149,7 @@ describeInBrowser('lessons in the browser', () => {
     await robot.locator('input[name="rb-how"][value="emulated"]').check();
     await robot.locator('#rb-speed').selectOption('20');
     await robot.getByRole('button', { name: 'Connect', exact: true }).click();
-    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to Try without a robot.');
+    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to the robot in the computer (NXT 1).');
     await robot.getByRole('button', { name: 'Play on robot' }).click();
     await page.waitForFunction(() => window.evobotStudio.lessons.panel.view.passed, null, { timeout: 60000 });
     expect(await page.locator('#lesson-panel li.ls-pass').count()).toBe(2);

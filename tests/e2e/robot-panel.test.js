@@ -157,12 +157,21 @@ describeInBrowser('the robot panel', () => {
     await panel().locator('input[name="rb-how"][value="emulated"]').check();
     await panel().locator('#rb-speed').selectOption('20');
     await panel().getByRole('button', { name: 'Connect', exact: true }).click();
-    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to Try without a robot.');
+    await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Connected to the robot in the computer (NXT 1).');
     const start = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath[0]);
     await panel().getByRole('button', { name: 'Forward', exact: true }).click();
-    await page.waitForFunction(() => /^forward →/.test(document.getElementById('rb-log').lastElementChild.textContent));
+    await page.waitForFunction(() => /^Forward →/.test(document.getElementById('rb-log').lastElementChild.textContent));
     const moved = await page.evaluate(() => window.evobotStudio.robotPanel.state.robotPath.at(-1));
     expect(Math.hypot(moved.x - start.x, moved.y - start.y)).toBeCloseTo(5, 0);
+    // In German at the beginner level the status names the emulated brick, and the colour monitor
+    // says the colour's German name beside its swatch, with no RGB numbers.
+    await page.locator('#language-select').selectOption('de');
+    await expect(page.locator('#rb-status').textContent()).resolves.toBe('Verbunden mit dem Roboter im Computer (NXT 1).'); // the region is "Roboter" now
+    const colour = page.locator('#rb-monitor-list [data-monitor="colour"] dd');
+    await page.waitForFunction(() => document.querySelector('#rb-monitor-list [data-monitor="colour"] .rb-swatch'));
+    const germanColours = Object.entries(require('../../blocks/msg/de.json')).filter(([key]) => /^EVOBOT_COLOUR_[A-Z]+$/.test(key)).map(([, name]) => name);
+    expect(germanColours).toContain((await colour.textContent()).trim());
+    await page.locator('#language-select').selectOption('en');
     await panel().getByRole('button', { name: 'Disconnect', exact: true }).click();
     await page.waitForFunction(() => document.getElementById('rb-status').textContent === 'Not connected.');
     expect(pageErrors).toEqual([]);

@@ -114,7 +114,7 @@ describeInBrowser('two robots in the robot panel', () => {
     // NXT 2's own drive pad moves NXT 2 (its log says so), not NXT 1.
     const firstLog = await page.locator('#rb-log li').count();
     await panel.getByRole('button', { name: 'Forward' }).click();
-    await page.waitForFunction(() => /^forward → /.test(document.querySelector('#rb2-log li:last-child')?.textContent || ''));
+    await page.waitForFunction(() => /^Forward → /.test(document.querySelector('#rb2-log li:last-child')?.textContent || ''));
     expect(await page.locator('#rb-log li').count()).toBe(firstLog);
     await panel.getByRole('tab', { name: 'NXT 1' }).click();
     await expect(page.locator('#rb-part-2').isHidden()).resolves.toBe(true);

@@ -133,7 +133,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
       },
     });
     robot.panel = createRobotPanel({
-      root: part, host: own, t: words.t, ghost, print, setting, prefix, sim, playAll,
+      root: part, host: own, t: words.t, language: words.language, ghost, print, setting, prefix, link, sim, playAll,
       onPlayed: link === 1 ? onPlayed : undefined,
       // With a team, this robot's tab's program from its start pose; the first robot alone plays the workspace's.
       program: () => {
@@ -204,7 +204,8 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     robots.forEach((r) => r.panel.relabel());
   };
   relabel();
-  return { panel, relabel, showProfile: () => robots.forEach((r) => r.calibration.showProfile()) };
+  // The monitors say colours by name only at the beginner level: they follow a level change too.
+  return { panel, relabel, showProfile: () => robots.forEach((r) => { r.calibration.showProfile(); r.panel.relabel(); }) };
 }
 
 module.exports = { mountRobotPanel };

@@ -5,18 +5,23 @@
 // the arena next to the simulator's path, and both outcomes side by side.
 const { compareOutcomes } = require('./outcome');
 const { createSeries, drawSeries } = require('./graph');
+const { DRIVE_BUTTONS } = require('./markup');
+const { colourName } = require('../../../blocks/messages');
 
+const EMULATED = Symbol('the brick emulated in the host');
 const KEY_COMMANDS = { ArrowUp: 'forward', ArrowDown: 'backward', ArrowLeft: 'left', ArrowRight: 'right', ' ': 'stop' };
 const MOVE_ACTIONS = new Set(['forward', 'backward', 'forward-until-bump']);
 const TURN_ACTIONS = new Set(['left', 'right', 'turn-around']);
 
 const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
+const DRIVE_WORDS = Object.fromEntries(DRIVE_BUTTONS.map(([command, word]) => [command, word]));
 
 /**
  * @param {object} deps
  * @param {HTMLElement} deps.root the panel's element, filled with markup.js's PANEL_HTML
  * @param {{call: Function, on: Function}} deps.host
  * @param {Function} deps.t the panel's words
+ * @param {() => string} deps.language the UI language (colour names and numbers are said in it)
  * @param {{run: Function}} deps.sim the simulator channel (the outcome to compare with)
  * @param {{draw: Function, clear: Function}} deps.ghost
  * @param {() => object|null} deps.program the workspace's AST, or null while a block is unfinished
@@ -25,14 +30,15 @@ const wholeDegrees = (heading) => ((Math.round(heading) % 360) + 360) % 360;
  * @param {(s: {busy: boolean, connected: boolean}) => void} [deps.onButtons] after the buttons were enabled or disabled (the calibration's follow)
  * @param {(outcome: object, program: object) => void} [deps.onPlayed] after each play that ended with an outcome (and the program played)
  * @param {string} [deps.prefix] the ids' prefix of this robot's part of the panel ('rb', another linked robot's 'rb2': markup.js)
+ * @param {number} [deps.link] this robot's link (1 or 2): the name of its brick emulated in the host
  * @param {() => object|undefined} [deps.start] the start pose the robot connects with (or {problem}); undefined: the arena's, by seed
  * @param {(ast: object) => Promise<object>|null} [deps.simulate] the simulator's result to compare with (default: sim.run alone, by seed)
  * @param {() => void} [deps.playAll] what Play on robot does (several linked robots: each plays its own program at once)
  *   deps.program may answer {problem} too: why this robot has nothing to play
  */
 function createRobotPanel({
-  root, host, t, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {},
-  prefix = 'rb', start = () => undefined, simulate = null, playAll = null,
+  root, host, t, language, sim, ghost, program, print, setting, onButtons = () => {}, onPlayed = () => {},
+  prefix = 'rb', link = 1, start = () => undefined, simulate = null, playAll = null,
 }) {
   // Ids are written as the first robot's (rb-…); another robot's part of the panel has its own prefix.
   const $ = (id) => root.querySelector(`#${prefix}${id.slice(2)}`);
@@ -49,38 +55,56 @@ function createRobotPanel({
     counts: { turns: 0, bumps: 0 },
   };
 
-  function setStatus(text, kind = '') {
+  // The status line and each monitor keep how they were worded, so a language or level switch
+  // (relabel) says them again in the new words.
+  let statusWords = () => t('rbNotConnected');
+  const monitorWords = new Map();
+
+  function setStatus(words, kind = '') {
+    statusWords = typeof words === 'function' ? words : () => words;
     const status = $('rb-status');
-    status.textContent = text;
+    status.textContent = statusWords();
     status.className = `rb-status ${kind}`;
   }
 
-  function monitor(key, value) {
+  /** Shows a monitor's value: `words` answers its text or element, now and after a relabel. */
+  function monitor(key, words) {
+    const render = typeof words === 'function' ? words : () => words;
+    monitorWords.set(key, render);
+    const value = render();
     const dd = root.querySelector(`[data-monitor="${key}"] dd`);
     if (typeof value === 'string') dd.textContent = value;
     else dd.replaceChildren(value);
   }
 
   const yesNo = (v) => (v ? t('rbYes') : t('rbNo'));
+  const yesNoWords = (v) => () => yesNo(v);
+  const decimal = (value, digits) => new Intl.NumberFormat(language(), { minimumFractionDigits: digits, maximumFractionDigits: digits }).format(value);
+
+  /** A reading's colour in the UI language; the beginner level says no RGB numbers (the expert's keeps them). */
+  function colourWords(colour) {
+    const name = colour.name === 'unknown' ? t('rbCalNoColour') : colourName(colour.name, language());
+    return setting().level === 'beginner' ? name : `${name} (${colour.r}, ${colour.g}, ${colour.b})`;
+  }
 
   function colourValue(colour) {
     const swatch = doc.createElement('span');
     swatch.className = 'rb-swatch';
     swatch.style.background = `rgb(${colour.r}, ${colour.g}, ${colour.b})`;
     const wrap = doc.createElement('span');
-    wrap.append(swatch, ` ${colour.name} (${colour.r}, ${colour.g}, ${colour.b})`);
+    wrap.append(swatch, ` ${colourWords(colour)}`);
     return wrap;
   }
 
   function showSensors(s) {
-    if (s.bumped !== undefined) monitor('bumped', yesNo(s.bumped));
+    if (s.bumped !== undefined) monitor('bumped', yesNoWords(s.bumped));
     if (s.distanceCm !== undefined) {
       monitor('distance', `${s.distanceCm} cm`);
       series.push(s.distanceCm);
       redrawGraph();
     }
-    if (s.colour) monitor('colour', colourValue(s.colour));
-    if (s.goalReached !== undefined) monitor('goal', yesNo(s.goalReached));
+    if (s.colour) monitor('colour', () => colourValue(s.colour));
+    if (s.goalReached !== undefined) monitor('goal', yesNoWords(s.goalReached));
     if (s.tacho) monitor('tacho', `${s.tacho.left}° / ${s.tacho.right}°`);
     if (s.pose) showPose(s.pose);
   }
@@ -152,7 +176,7 @@ function createRobotPanel({
     const from = start();
     if (from && from.problem) return { problem: from.problem };
     const common = { arena: JSON.stringify(arena), profile: JSON.stringify(profile || {}), seed, ...(from ? { start: JSON.stringify(from) } : {}) };
-    if (how() === 'emulated') return { request: { ...common, emulate: true, speed: Number($('rb-speed').value) }, target: t('rbEmulated') };
+    if (how() === 'emulated') return { request: { ...common, emulate: true, speed: Number($('rb-speed').value) }, target: EMULATED };
     if (how() === 'name') {
       const name = $('rb-name').value.trim();
       return name ? { request: { ...common, name }, target: name } : { problem: t('rbNameEmpty') };
@@ -167,7 +191,8 @@ function createRobotPanel({
       showDiagnostics(t('rbGridArena'));
       return;
     }
-    setStatus(t('rbConnecting', { target }));
+    // The brick emulated in the host is named by its link, never by the words of the button that chose it.
+    setStatus(() => (target === EMULATED ? t('rbConnectingEmulated', { n: link }) : t('rbConnecting', { target })));
     $('rb-connect').disabled = true;
     try {
       const status = await host.call('robot.connect', request);
@@ -177,15 +202,16 @@ function createRobotPanel({
       state.simPath = [];
       state.counts = { turns: 0, bumps: 0 };
       series.clear();
-      setStatus(t('rbConnected', { target: status.kind === 'emulated' ? t('rbEmulated') : status.path }), 'ok');
+      const connectedWords = () => (status.kind === 'emulated' ? t('rbConnectedEmulated', { n: link }) : t('rbConnected', { target: status.path }));
+      setStatus(connectedWords, 'ok');
       showBattery(status.battery);
       showPose(status.pose);
-      log(t('rbConnected', { target: status.path }));
+      log(connectedWords());
       // Only an emulated arena in this host starts afresh; a brick on a table is where a hand left it.
       $('rb-play-message').textContent = status.kind === 'emulated' ? '' : t('rbPlaceAtStart');
     } catch (err) {
       state.connected = null;
-      setStatus(t('rbFailed', { message: err.message }), 'error');
+      setStatus(() => t('rbFailed', { message: err.message }), 'error');
       showDiagnostics(err.message);
       addError(err.message);
     } finally {
@@ -194,7 +220,7 @@ function createRobotPanel({
   }
 
   function showBattery(b) {
-    monitor('battery', `${(b.millivolts / 1000).toFixed(2)} V${b.low ? ` ${t('rbLow')}` : ''}`);
+    monitor('battery', () => `${decimal(b.millivolts / 1000, 2)} V${b.low ? ` ${t('rbLow')}` : ''}`);
   }
 
   async function disconnect() {
@@ -204,20 +230,21 @@ function createRobotPanel({
       addError(err.message);
     }
     state.connected = null;
-    setStatus(t('rbNotConnected'));
+    setStatus(() => t('rbNotConnected'));
     refreshButtons();
   }
 
   async function findPorts() {
-    setStatus(t('rbSearching'));
+    setStatus(() => t('rbSearching'));
     try {
       const ports = await host.call('robot.ports');
       $('rb-port-list').replaceChildren(...ports.map((p) => Object.assign(doc.createElement('option'), {
-        value: p.path, label: p.name ? `${p.name} (${p.kind})` : `${p.kind}${p.error ? ': no NXT answered' : ''}`,
+        value: p.path, label: p.name ? `${p.name} (${p.kind})` : `${p.kind}${p.error ? `: ${t('rbNoAnswer')}` : ''}`,
       })));
       const answering = ports.find((p) => p.name);
       if (answering && !$('rb-port').value) $('rb-port').value = answering.path;
-      setStatus(ports.length ? ports.map((p) => `${p.path}${p.name ? ` (${p.name})` : ''}`).join(', ') : t('rbNoPorts'));
+      const found = ports.map((p) => `${p.path}${p.name ? ` (${p.name})` : ''}`).join(', ');
+      setStatus(() => found || t('rbNoPorts'));
     } catch (err) {
       setStatus(err.message, 'error');
       addError(err.message);
@@ -233,17 +260,17 @@ function createRobotPanel({
     }
     if (state.driving || state.playing) return;
     state.driving = true;
-    monitor('moving', yesNo(true));
+    monitor('moving', yesNoWords(true));
     refreshButtons();
     try {
       const { pose } = await host.call('robot.drive', { command });
       showPose(pose);
-      log(`${command} → x ${pose.x.toFixed(1)} y ${pose.y.toFixed(1)} ${wholeDegrees(pose.heading)}°`);
+      log(t('rbDroveLog', { command: t(DRIVE_WORDS[command]), x: decimal(pose.x, 1), y: decimal(pose.y, 1), heading: wholeDegrees(pose.heading) }));
     } catch (err) {
       addError(err.message);
     } finally {
       state.driving = false;
-      monitor('moving', yesNo(false));
+      monitor('moving', yesNoWords(false));
       refreshButtons();
     }
   }
@@ -252,7 +279,7 @@ function createRobotPanel({
     try {
       const s = await host.call('robot.sensors');
       showSensors(s);
-      log(`${t('rbBumped')} ${yesNo(s.bumped)} · ${t('rbDistance')} ${s.distanceCm} cm · ${t('rbColour')} ${s.colour.name} (${s.colour.r}, ${s.colour.g}, ${s.colour.b}) · ` +
+      log(`${t('rbBumped')} ${yesNo(s.bumped)} · ${t('rbDistance')} ${s.distanceCm} cm · ${t('rbColour')} ${colourWords(s.colour)} · ` +
         `${t('rbTacho')} ${s.tacho.left}° / ${s.tacho.right}° · ${t('rbAngle')} ${wholeDegrees(s.pose.heading)}° · ${t('rbGoal')} ${yesNo(s.goalReached)}`);
     } catch (err) {
       addError(err.message);
@@ -260,8 +287,7 @@ function createRobotPanel({
   }
 
   function onStep(step) {
-    if (MOVE_ACTIONS.has(step.action)) monitor('moving', yesNo(true));
-    else monitor('moving', yesNo(false));
+    monitor('moving', yesNoWords(MOVE_ACTIONS.has(step.action)));
     if (TURN_ACTIONS.has(step.action)) state.counts.turns += 1;
     if (step.bump) state.counts.bumps += 1;
     monitor('turns', String(state.counts.turns));
@@ -271,10 +297,12 @@ function createRobotPanel({
     $('rb-play-message').textContent = t('rbPlaying', { step: step.step });
   }
 
+  const cellWords = (value) => (typeof value === 'boolean' ? yesNo(value) : String(value ?? '–'));
+
   function showOutcome(outcome, simResult) {
     // The beginner level shows no fitness (score-words.js): the counts a child can check stay.
     const rows = compareOutcomes(outcome, simResult).filter((row) => row.key !== 'fitness' || setting().level !== 'beginner');
-    const cell = (value) => Object.assign(doc.createElement('td'), { textContent: typeof value === 'boolean' ? yesNo(value) : String(value ?? '–') });
+    const cell = (value) => Object.assign(doc.createElement('td'), { textContent: cellWords(value) });
     $('rb-outcome-rows').replaceChildren(...rows.map((row) => {
       const tr = doc.createElement('tr');
       tr.dataset.outcome = row.key;
@@ -286,7 +314,8 @@ function createRobotPanel({
     const differing = rows.filter((r) => r.same === false).map((r) => t(r.word));
     const summary = outcome.stopped ? t('rbStopped', { steps: outcome.steps })
       : differing.length ? t('rbDiffers', { fields: differing.join(', ') }) : t('rbSame');
-    $('rb-play-message').textContent = `${outcome.goalReached ? t('rbGoalReached') : t('rbGoalNot')}. ${summary}`;
+    $('rb-play-message').textContent = `${outcome.goalReached ? t('rbPlayedGoal') : t('rbPlayedNoGoal')} ${summary}`;
+    log(t('rbOutcomeLog', { fields: rows.map((row) => `${t(row.word)} ${cellWords(row.robot)}`).join(' · ') }));
   }
 
   /** The workspace program, or null (said in the panel) when there is none to run. */
@@ -354,7 +383,6 @@ function createRobotPanel({
       }
       showOutcome(outcome, await simulated);
       onPlayed(outcome, ast);
-      log(`${t('rbOutcome')}: ${JSON.stringify({ goalReached: outcome.goalReached, steps: outcome.steps, moves: outcome.moves, turns: outcome.turns, bumps: outcome.bumps })}`);
     } catch (err) {
       if (err.code === 'goal-at-start') {
         $('rb-play-message').textContent = t('rbGoalAtStart');
@@ -364,7 +392,7 @@ function createRobotPanel({
       }
     } finally {
       state.playing = false;
-      monitor('moving', yesNo(false));
+      monitor('moving', yesNoWords(false));
       refreshButtons();
     }
   }
@@ -374,11 +402,11 @@ function createRobotPanel({
     state.connected = null;
     if (!expected) {
       const message = t('rbLost', { reason });
-      setStatus(message, 'error');
+      setStatus(() => t('rbLost', { reason }), 'error');
       showDiagnostics(message);
       addError(message);
     } else {
-      setStatus(t('rbNotConnected'));
+      setStatus(() => t('rbNotConnected'));
     }
     refreshButtons();
   }
@@ -390,7 +418,7 @@ function createRobotPanel({
   host.on('robot.upload', ({ sent, total }) => { if (state.connected) $('rb-play-message').textContent = t('rbDownloading', { sent, total }); });
   host.on('robot.error', ({ message }) => addError(message));
   host.on('robot.disconnected', onDisconnected);
-  host.on('disconnected', () => onDisconnected({ reason: 'the Evobot Studio host went away', expected: false }));
+  host.on('disconnected', () => onDisconnected({ reason: t('rbHostGone'), expected: false }));
 
   for (const radio of root.querySelectorAll(`input[name="${howName}"]`)) radio.addEventListener('change', showTargetFields);
   $('rb-connect-form').addEventListener('submit', (event) => {
@@ -428,15 +456,17 @@ function createRobotPanel({
     drive(command);
   });
 
-  setStatus(t('rbNotConnected'));
+  setStatus(() => t('rbNotConnected'));
   refreshButtons();
   redrawGraph();
 
   return {
     get state() { return state; },
     play,
+    /** Says the status line and the monitors again in the UI's language and level. */
     relabel() {
-      if (!state.connected) setStatus(t('rbNotConnected'));
+      $('rb-status').textContent = statusWords();
+      for (const key of monitorWords.keys()) monitor(key, monitorWords.get(key));
     },
     redrawGhost,
     /** Hides the ghost when the panel closes or the arena changes. */

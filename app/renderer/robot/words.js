@@ -11,6 +11,7 @@ function createRobotWords(i18n) {
   const words = createPanelWords(i18n, 'rb');
   return {
     ...words,
+    language: () => i18n.language,
     /** Relabels the marked elements, and the colour options (data-rb-colour) with the blocks' colour names. */
     apply(root) {
       words.apply(root);

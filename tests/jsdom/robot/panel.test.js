@@ -16,7 +16,7 @@ HTMLCanvasElement.prototype.getContext = () => new Proxy({}, { get: () => () => 
 const OUTCOME = { goalReached: true, steps: 12, moves: 8, turns: 4, obstaclesDetected: 2, bumps: 0, stopped: false, fitness: { maze: 290 }, pose: { x: 1, y: 2, heading: 90 } };
 const flush = () => new Promise((r) => setTimeout(r, 0));
 
-function setup({ answers = {} } = {}) {
+function setup({ answers = {}, language = 'en', level, link } = {}) {
   document.body.innerHTML = '<section id="root"></section>';
   const root = document.getElementById('root');
   root.innerHTML = PANEL_HTML;
@@ -33,13 +33,14 @@ function setup({ answers = {} } = {}) {
   };
   const ghost = { draw: jest.fn(), clear: jest.fn() };
   const sim = { run: jest.fn(async () => ({ result: { ...OUTCOME, path: [[0, 0, 0], [5, 0, 0]] } })) };
-  const words = createRobotWords({ language: 'en' });
+  const i18n = { language };
+  const words = createRobotWords(i18n);
   words.apply(root);
-  const project = { arena: getArena('maze1'), profile: {}, steps: 12, seed: 0 };
+  const project = { arena: getArena('maze1'), profile: {}, steps: 12, seed: 0, level };
   const panel = createRobotPanel({
-    root, host, t: words.t, sim, ghost, program: () => lang.parse('forward left'), print: lang.print, setting: () => project,
+    root, host, t: words.t, language: words.language, sim, ghost, program: () => lang.parse('forward left'), print: lang.print, setting: () => project, link,
   });
-  return { root, hub, host, calls, ghost, sim, panel, project, words, $: (id) => root.querySelector(`#${id}`) };
+  return { root, hub, host, calls, ghost, sim, panel, project, words, i18n, $: (id) => root.querySelector(`#${id}`) };
 }
 
 const CONNECTED = { path: '/dev/rfcomm0', kind: 'serial', goal: 'colour', battery: { millivolts: 7200, low: false }, pose: { x: 10, y: 20, heading: 0 } };
@@ -82,7 +83,7 @@ describe('robot panel', () => {
     });
     expect(s.root.querySelector('[data-monitor="bumped"] dd').textContent).toBe('yes');
     expect(s.root.querySelector('[data-monitor="tacho"] dd').textContent).toBe('143° / -349°'); // live, not only on Print state
-    expect(s.root.querySelector('[data-monitor="colour"] dd').textContent).toBe(' black (1, 2, 3)');
+    expect(s.root.querySelector('[data-monitor="colour"] dd').textContent).toBe(' black (1, 2, 3)'); // the expert's numbers (no level)
     s.$('rb-play').click();
     expect(s.$('rb-play').disabled).toBe(true);
     for (let i = 0; i < 5; i++) await flush();
@@ -96,7 +97,7 @@ describe('robot panel', () => {
     expect(s.$('rb-outcome').hidden).toBe(false);
     expect(s.root.querySelector('[data-outcome="moves"]').textContent).toBe('moves88');
     expect(s.root.querySelector('[data-outcome="fitness"]').textContent).toBe('fitness290290'); // the expert's (no level: all rows)
-    expect(s.$('rb-play-message').textContent).toBe('goal reached. The robot did the same as the simulator.');
+    expect(s.$('rb-play-message').textContent).toBe('The robot reached the goal. The robot did the same as the simulator.');
     expect(s.$('rb-play').disabled).toBe(false);
     const lastGhost = s.ghost.draw.mock.calls[s.ghost.draw.mock.calls.length - 1][0];
     expect(lastGhost.robotPath.length).toBe(3);
@@ -126,7 +127,7 @@ describe('robot panel', () => {
     for (let i = 0; i < 5; i++) await flush();
     expect(s.calls.find((c) => c.method === 'robot.runOnBrick').params).toEqual({ program: 'forward\nleft\n', steps: 12 });
     expect(s.root.querySelector('[data-outcome="turns"]').textContent).toBe('turns44');
-    expect(s.$('rb-play-message').textContent).toBe('goal reached. The robot did the same as the simulator.');
+    expect(s.$('rb-play-message').textContent).toBe('The robot reached the goal. The robot did the same as the simulator.');
   });
 
   test('Download to robot says where the program is; without nbc it says how to install it', async () => {
@@ -178,6 +179,89 @@ describe('robot panel', () => {
     const rows = compareOutcomes(OUTCOME, { ...OUTCOME, moves: 9 });
     expect(rows.filter((r) => !r.same).map((r) => r.key)).toEqual(['moves']);
     expect(compareOutcomes(OUTCOME, null).every((r) => r.same === null)).toBe(true);
+  });
+});
+
+describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', () => {
+  const EMULATED = { path: 'emulated', kind: 'emulated', goal: 'marker', battery: { millivolts: 7800, low: false }, pose: { x: 10, y: 20, heading: 0 } };
+  const VIOLET = { r: 143, g: 0, b: 255, name: 'violet' };
+  const monitorText = (s, key) => s.root.querySelector(`[data-monitor="${key}"] dd`).textContent;
+  const logLines = (s) => [...s.root.querySelectorAll('#rb-log li')].map((li) => li.textContent);
+
+  async function tryWithoutRobot(s) {
+    s.root.querySelector('input[name="rb-how"][value="emulated"]').checked = true;
+    s.$('rb-connect-form').dispatchEvent(new Event('submit', { cancelable: true }));
+    await flush();
+  }
+
+  test('beginner: the colour monitor says the colour\'s name in the UI language beside a swatch, no numbers; the expert keeps the RGB', async () => {
+    const s = setup({ language: 'de', level: 'beginner', answers: { 'robot.connect': CONNECTED } });
+    await connectByPort(s);
+    s.hub.emit('robot.sensors', { colour: VIOLET, bumped: false, goalReached: true });
+    expect(monitorText(s, 'colour')).toBe(' violett');
+    expect(s.root.querySelector('[data-monitor="colour"] .rb-swatch').style.background).toBe('rgb(143, 0, 255)');
+    expect(monitorText(s, 'bumped')).toBe('nein');
+    expect(monitorText(s, 'battery')).toBe('7,20 V'); // a German decimal comma
+    s.hub.emit('robot.sensors', { colour: { r: 9, g: 9, b: 9, name: 'unknown' } });
+    expect(monitorText(s, 'colour')).toBe(` ${WORDS.de.rbCalNoColour}`);
+
+    // A language switch (the mount's relabel) says every monitor again, before the next reading.
+    s.hub.emit('robot.sensors', { colour: VIOLET });
+    s.i18n.language = 'fr';
+    s.panel.relabel();
+    expect(monitorText(s, 'colour')).toBe(' violet');
+    expect(monitorText(s, 'goal')).toBe('oui');
+    expect(monitorText(s, 'battery')).toBe('7,20 V');
+    expect(s.$('rb-status').textContent).toBe('Connecté à /dev/rfcomm0.');
+    // So does a level switch: the expert sees the numbers.
+    s.project.level = 'expert';
+    s.panel.relabel();
+    expect(monitorText(s, 'colour')).toBe(' violet (143, 0, 255)');
+  });
+
+  test('"Try without a robot" connects to a brick with a name of its own in the status and the log, in every language', async () => {
+    const expected = {
+      en: 'Connected to the robot in the computer (NXT 1).',
+      de: 'Verbunden mit dem Roboter im Computer (NXT 1).',
+      fr: 'Connecté au robot dans l’ordinateur (NXT 1).',
+    };
+    for (const language of ['en', 'de', 'fr']) {
+      const s = setup({ language, level: 'beginner', answers: { 'robot.connect': EMULATED } });
+      await tryWithoutRobot(s);
+      expect(s.calls[0].params).toMatchObject({ emulate: true });
+      expect(s.$('rb-status').textContent).toBe(expected[language]);
+      expect(s.$('rb-status').textContent).not.toContain(WORDS[language].rbEmulated); // not the button's words
+      expect(logLines(s)).toEqual([expected[language]]); // not "Connected to emulated."
+    }
+    const second = setup({ language: 'de', link: 2, answers: { 'robot.connect': EMULATED } }); // NXT 2's part names its own brick
+    await tryWithoutRobot(second);
+    expect(second.$('rb-status').textContent).toBe('Verbunden mit dem Roboter im Computer (NXT 2).');
+  });
+
+  test('the log says drives, printed states and outcomes in the UI language, with no JSON and, at beginner, no RGB', async () => {
+    const s = setup({ language: 'de', level: 'beginner', answers: {
+      'robot.connect': EMULATED,
+      'robot.drive': { interrupted: false, pose: { x: 12.5, y: 20, heading: 90 } },
+      'robot.sensors': { bumped: false, distanceCm: 12, colour: VIOLET, goalReached: false, tacho: { left: 10, right: 10 }, pose: { x: 12.5, y: 20, heading: 90 } },
+      'robot.play': OUTCOME,
+    } });
+    await tryWithoutRobot(s);
+    s.root.querySelector('[data-drive="forward"]').click();
+    await flush();
+    s.$('rb-print').click();
+    await flush();
+    s.$('rb-play').click();
+    for (let i = 0; i < 5; i++) await flush();
+    const [, drove, printed, outcome] = logLines(s);
+    expect(drove).toBe('Vorwärts → x 12,5 y 20,0 90°');
+    expect(printed).toContain('Farbe violett ·');
+    expect(printed).not.toMatch(/143|violet /);
+    expect(outcome).toBe('Ergebnis: Ziel erreicht ja · Schritte 12 · Fahrten 8 · Drehungen 4 · Hindernisse 2 · Stöße 0');
+    expect(s.$('rb-play-message').textContent).toBe(`Der Roboter hat das Ziel erreicht. ${WORDS.de.rbSame}`);
+    // Nothing the panel wrote in German is an English word of its own.
+    const shown = [s.$('rb-status').textContent, s.$('rb-play-message').textContent, ...logLines(s),
+      ...[...s.root.querySelectorAll('[data-monitor] dd')].map((dd) => dd.textContent)].join(' | ');
+    expect(shown).not.toMatch(/\b(emulated|forward|yes|no|goal|steps|moves|bumps|violet|low)\b|[{}"]/);
   });
 });
 
