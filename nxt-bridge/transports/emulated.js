@@ -1,8 +1,10 @@
 'use strict';
-// An emulated NXT in the same process, as a transport: the robot panel's "no hardware" mode and
-// the tests' fast path. Pure (browser and Node): the brick runs on the wall clock via host.start(),
-// or on a virtual clock (clock.js) that the client's link shares, so tests never wait. Several
-// bricks in one arena (emulator/shared-arena.js) run in lockstep, each behind its own transport.
+// Emulated NXTs in the same process, as transports. Pure (browser and Node): a brick runs on the
+// wall clock via host.start(), or on a virtual clock (clock.js) that the client's link shares, so
+// tests never wait. createEmulatedTransport: one brick in a world of its own (the tests' fast
+// path, tests/nxt/support/twin-rig.js); createEmulatedArena: bricks in one arena
+// (emulator/shared-arena.js), in lockstep, each behind its own transport (the robot panel's
+// "try without a robot" bricks of both links, app/host/emulated-arena.js).
 const { createEmulatorHost } = require('../emulator/host');
 const { createFirmware, brickAddress } = require('../emulator/firmware');
 const { createSharedArena } = require('../emulator/shared-arena');
