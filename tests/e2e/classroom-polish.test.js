@@ -1,8 +1,9 @@
 'use strict';
 // What the classroom re-walk after issue 12 found, in Chromium against `npm run web`: the text
 // view never shows a made-up program while the page starts, the title follows an evolved
-// program opened from the gallery (an example's name no longer labels evolution's program), and
-// the evolve panel's replay shows the whole arena.
+// program opened from the gallery (an example's name no longer labels evolution's program), the
+// evolve panel's replay shows the whole arena, a title the app gave follows the UI language, a
+// thesis example says its colours by name to beginners, and so does the robot panel's calibration.
 // The first test loads the page twice (what a start shows is its point); the others walk on one
 // page, each from where the last left it, as a child's session goes on: a page load is most of
 // what a test here costs, and one evolved gallery serves every card they open.
