@@ -326,7 +326,7 @@ async function emulate(argv, io) {
     stop = emulators.stop;
     const listed = emulators.bricks.map((b) => ({ name: b.name, path: b.path, start: { x: b.start.x, y: b.start.y, heading: b.start.heading || 0 } }));
     io.stdout(options.json ? JSON.stringify({ arena: arena.name, bricks: listed }) + '\n'
-      : `${listed.length} NXTs emulated in one arena, ${arena.title}, seeing and blocking each other (Ctrl-C stops):\n` +
+      : `${listed.length === 1 ? `1 NXT emulated in ${arena.title}` : `${listed.length} NXTs emulated in one arena, ${arena.title}, seeing and blocking each other`} (Ctrl-C stops):\n` +
         listed.map((b) => `  NXT '${b.name}' on ${b.path}, from ${b.start.x},${b.start.y},${b.start.heading}\n`).join(''));
   } else {
     const { createWorld } = require('../../sim/world');

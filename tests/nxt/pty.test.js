@@ -114,6 +114,22 @@ withPty('over a pty', () => {
     expect(lines[0]).toMatch(message);
   });
 
+  test('the readable answer says one brick placed with --start as one NXT, with its pty and pose', async () => {
+    const child = spawn(process.execPath, [EVOBOT, 'nxt', 'emulate', '--start', '30,15'], { cwd: ROOT, env: process.env });
+    const exited = new Promise((resolve) => child.on('exit', resolve));
+    const said = await new Promise((resolve, reject) => {
+      let out = '';
+      child.stdout.on('data', (d) => {
+        out += d;
+        if (out.split('\n').length > 2) resolve(out);
+      });
+      child.on('exit', () => reject(new Error(`nxt emulate exited: ${out}`)));
+    });
+    child.kill('SIGINT');
+    expect(await exited).toBe(0);
+    expect(said).toMatch(/^1 NXT emulated in Maze I \(Ctrl-C stops\):\n {2}NXT 'NXT-1' on \/\S+, from 30,15,0\n$/);
+  });
+
   test('issue 15 point 7: socat never outlives the emulator, even one killed with SIGKILL', async () => {
     const { child, info } = await startEmulatorCli(['--arena', 'maze1', '--name', 'KILLED']);
     const holding = () => fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d)).filter((pid) => {
