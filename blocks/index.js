@@ -37,7 +37,9 @@ function injectOptions({ locale = 'en', level = 'beginner', highContrast = false
     renderer: 'zelos',
     media,
     sounds: false,
-    trashcan: true,
+    // No trash can: at 1024 px it sat on a long program's blocks. A block dragged to the toolbox is
+    // deleted, and the IDE's Undo button over the workspace brings it back (app/renderer/undo-buttons.js).
+    trashcan: false,
     // No zoom controls inside the workspace: the IDE has its zoom buttons over it (app/renderer/zoom-buttons.js).
     zoom: { controls: false, wheel: true, startScale: 0.9, maxScale: 2.5, minScale: 0.4 },
     move: { scrollbars: true, drag: true, wheel: false },

@@ -19,6 +19,8 @@ const { createEditor } = require('./editor');
 const { renameWorkspaceChrome } = require('./blockly-chrome');
 const { installKeyboardDrop } = require('./keyboard-drop');
 const { installZoomButtons } = require('./zoom-buttons');
+const { installUndoButtons } = require('./undo-buttons');
+const { createProjectUndo } = require('./project-undo');
 const { createCodeView, parseErrorText } = require('./code-view');
 const { createNxcView } = require('./nxc-view');
 const { downloadBlob } = require('./download');
@@ -292,6 +294,7 @@ function startApp() {
   function loadProject(project) {
     doc.project = project;
     showProgram(project.program, project.title);
+    editor.workspace.clearUndo(); // another document: Undo must not reach back into the one before (asked about first)
     robots.load(project);
     $('steps-input').value = String(project.run.steps);
     $('seed-input').value = String(project.run.seed);
@@ -449,6 +452,7 @@ function startApp() {
   editor.start({ language: preferences.language, level: preferences.level, highContrast: preferences.highContrast });
   installKeyboardDrop(Blockly, editor.workspace, { t, status: $('blocks-status') });
   installZoomButtons({ Blockly, workspace: editor.workspace, buttons: { zoomIn: $('btn-zoom-in'), zoomOut: $('btn-zoom-out'), reset: $('btn-zoom-reset') } });
+  installUndoButtons({ workspace: editor.workspace, buttons: { undo: $('btn-undo'), redo: $('btn-redo') } });
   // Blockly's CSS comes as blob: style sheets (styles-as-links.js) that load after it measured its
   // toolbox, which it then took for the whole column: measure again as each one arrives.
   for (const link of document.querySelectorAll('link[rel="stylesheet"][href^="blob:"]')) link.addEventListener('load', () => editor.resize(), { once: true });
@@ -465,26 +469,46 @@ function startApp() {
 
   // The evolve panel (app/renderer/evolve/): a program it opens as blocks runs with its arena and
   // settings, and the project remembers the evolved program (the lessons' `evolved` check reads it).
-  const evolve = mountEvolvePanel({
-    Blockly, editor, i18n, button: $('btn-evolve'), container: document.querySelector('.workbench'),
-    program: () => completeProgram({ quiet: true }),
-    useRunSettings: ({ arena, steps, seed, team = 1, evolvedFrom }) => {
-      doc.project = { ...doc.project, arena: { name: arena, custom: null }, run: { ...doc.project.run, steps, seed }, evolvedFrom };
-      // A document with no file of its own (an example, a blank one) is now evolution's program, and
-      // says so; a saved file (and an open lesson) keeps its name, marked as changed.
-      if (!session.state.fileName && !(lessons && lessons.panel.view)) {
-        appTitle = () => t('evolvedTitle', { arena: builtInArenaTitle(getArena(arena), i18n.language) });
-        doc.project = { ...doc.project, title: appTitle() };
-      }
-      $('steps-input').value = String(steps);
-      $('seed-input').value = String(seed);
+  // What "Open as blocks" changes besides the blocks, in the same undo step as them (project-undo.js).
+  const openedFields = () => ({
+    project: { title: doc.project.title, arena: doc.project.arena, run: doc.project.run, evolvedFrom: doc.project.evolvedFrom },
+    appTitle, robots: snapshot().robots,
+  });
+  const projectUndo = createProjectUndo(Blockly, editor.workspace, {
+    read: openedFields,
+    apply: (fields) => {
+      doc.project = { ...doc.project, ...fields.project };
+      appTitle = fields.appTitle;
+      robots.load({ robots: fields.robots });
+      $('steps-input').value = String(doc.project.run.steps);
+      $('seed-input').value = String(doc.project.run.seed);
       arenaActions.showCurrent();
-      // An evolved team opens as that many copies, where its fitness ran them.
-      if (team > 1) robots.useCopies(teamStarts(getArena(arena), team, seed));
-      else robots.arenaChanged();
+      showDocumentState(session.state);
       programChanged();
     },
   });
+  const evolve = mountEvolvePanel({
+    Blockly, editor, i18n, button: $('btn-evolve'), container: document.querySelector('.workbench'),
+    program: () => completeProgram({ quiet: true }),
+    useRunSettings: (settings) => projectUndo.change(() => useRunSettings(settings)),
+  });
+  /** The setting an evolved program opens in (evolve/mount.js useRunSettings). */
+  function useRunSettings({ arena, steps, seed, team = 1, evolvedFrom }) {
+    doc.project = { ...doc.project, arena: { name: arena, custom: null }, run: { ...doc.project.run, steps, seed }, evolvedFrom };
+    // A document with no file of its own (an example, a blank one) is now evolution's program, and
+    // says so; a saved file (and an open lesson) keeps its name, marked as changed.
+    if (!session.state.fileName && !(lessons && lessons.panel.view)) {
+      appTitle = () => t('evolvedTitle', { arena: builtInArenaTitle(getArena(arena), i18n.language) });
+      doc.project = { ...doc.project, title: appTitle() };
+    }
+    $('steps-input').value = String(steps);
+    $('seed-input').value = String(seed);
+    arenaActions.showCurrent();
+    // An evolved team opens as that many copies, where its fitness ran them.
+    if (team > 1) robots.useCopies(teamStarts(getArena(arena), team, seed));
+    else robots.arenaChanged();
+    programChanged();
+  }
   evolve.relabel();
   $('language-select').addEventListener('change', () => evolve.relabel());
   $('level-select').addEventListener('change', () => evolve.relabel()); // the cards' words follow the level

@@ -117,19 +117,39 @@ describeInBrowser('Evolve panel in a browser', () => {
     await expect(card.locator('meter.ev-score-bar').count()).resolves.toBe(1); // beginner: "how surprising" as a bar
     const phenotype = await card.locator('canvas').getAttribute('aria-label');
     const before = await page.locator('#code-text').inputValue();
+    // The project's own setting before Open (another arena, steps, the title): one Undo brings all of it back.
+    await page.locator('#ev-close').click();
+    await page.locator('#btn-arena-pick').click();
+    await page.getByRole('dialog').getByRole('button', { name: 'Maze I', exact: true }).click();
+    await page.locator('#steps-input').fill('777');
+    await page.locator('#steps-input').dispatchEvent('change');
+    const setting = () => page.evaluate(() => ({
+      title: document.getElementById('project-name').textContent, arena: window.evobotStudio.doc.project.arena.name,
+      steps: document.getElementById('steps-input').value, projectSteps: window.evobotStudio.doc.project.run.steps,
+      arenaTitle: document.getElementById('arena-title').textContent,
+    }));
+    const mine = await setting();
+    expect(mine).toMatchObject({ title: 'Untitled', arena: 'maze1', steps: '777', projectSteps: 777 });
+    await page.getByRole('button', { name: 'Evolve', exact: true }).click();
     await card.getByRole('button', { name: 'Open as blocks' }).click();
     await expect(page.locator('#evolve-panel').isVisible()).resolves.toBe(false);
     const codeText = await page.locator('#code-text').inputValue();
     expect(codeText.trim()).toBe(lang.print(lang.parse(phenotype, { source: 'card' })).trim());
     const comment = await page.evaluate(() => window.evobotStudio.editor.workspace.getTopBlocks(true)[0].getCommentText());
     const [, shownScore] = comment.match(/^Found by evolution: Do something interesting, grammar "colours-example2", run 1, generation \d+, how surprising (\d+(?:\.\d)?)\.$/);
-    expect(await page.evaluate(() => window.evobotStudio.doc.project.arena.name)).toBe('colour');
+    const evolved = await setting();
+    expect(evolved).toMatchObject({ arena: 'colour' });
+    expect(evolved.title).toMatch(/^Found by evolution/);
+    expect(evolved.steps).not.toBe('777');
 
-    // Edit → undo brings the child's old program back, redo the evolved one.
-    await page.evaluate(() => window.evobotStudio.editor.workspace.undo(false));
+    // One Undo (the button over the blocks) brings the child's old program back with its title,
+    // arena and steps; Redo the evolved one with evolution's.
+    await page.locator('#btn-undo').click();
     await page.waitForFunction((old) => document.getElementById('code-text').value === old, before);
-    await page.evaluate(() => window.evobotStudio.editor.workspace.undo(true));
+    expect(await setting()).toEqual(mine);
+    await page.locator('#btn-redo').click();
     await page.waitForFunction((text) => document.getElementById('code-text').value === text, codeText);
+    expect(await setting()).toEqual(evolved);
 
     await runToEnd();
     expect(await counter('cCodelength')).toBe(shownScore);

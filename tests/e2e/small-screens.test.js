@@ -70,17 +70,17 @@ describeInBrowser('small screens in every language', () => {
     await page.close();
   });
 
-  /** Each zoom control, Blockly's own or the IDE's, that lies over the blocks' drawing area. */
+  /** Each zoom, undo or trash control, Blockly's own or the IDE's, that lies over the blocks' drawing area. */
   function zoomControlsOverBlocks() {
     const area = document.getElementById('blocks').getBoundingClientRect();
-    return [...document.querySelectorAll('.blocklyZoom, .zoom-bar button')].filter((el) => {
+    return [...document.querySelectorAll('.blocklyZoom, .blocklyTrash, .zoom-bar button')].filter((el) => {
       const box = el.getBoundingClientRect();
       return box.width > 0 && box.left < area.right && area.left < box.right && box.top < area.bottom && area.top < box.bottom;
     }).map((el) => el.id || el.getAttribute('class'));
   }
-  const ZOOM = ['#btn-zoom-out', '#btn-zoom-in', '#btn-zoom-reset', '#btn-add-robot'];
+  const ZOOM = ['#btn-undo', '#btn-redo', '#btn-zoom-out', '#btn-zoom-in', '#btn-zoom-reset', '#btn-add-robot'];
 
-  test('at 1024×768 and 1280×800 the zoom buttons sit over the workspace, not on its blocks, overlap nothing and zoom', async () => {
+  test('at 1024×768 and 1280×800 the zoom and undo buttons sit over the workspace, not on its blocks (no trash can there), overlap nothing and zoom', async () => {
     const { page, errors } = await openApp(app.browser, app.host.url, { welcome: true });
     await page.setViewportSize({ width: 1024, height: 768 });
     await page.getByRole('button', { name: 'Start lesson 1' }).click(); // its program block fills the narrow workspace
@@ -113,6 +113,39 @@ describeInBrowser('small screens in every language', () => {
     await page.locator('#btn-zoom-reset').click();
     expect(await scale()).toBeCloseTo(start, 5);
     await page.locator('#language-select').selectOption('en');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test('a block dragged back to the toolbox is deleted, and Undo brings it back (Redo deletes it again)', async () => {
+    const { page, errors } = await openApp(app.browser, app.host.url);
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await page.locator('#btn-examples').click();
+    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    const blocks = () => page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(false).length);
+    const before = await blocks();
+    expect(await page.locator('#btn-undo').isDisabled()).toBe(true); // an opened document has nothing to undo
+    // The program's first block, grabbed by its left edge and dropped on the toolbox.
+    const grab = await page.evaluate(() => {
+      const { editor } = window.evobotStudio;
+      const hat = editor.workspace.getTopBlocks(false).find((b) => b.type === 'evobot_program');
+      const first = hat.getChildren(true)[0];
+      const box = first.getSvgRoot().getBoundingClientRect();
+      return { x: box.left + 6, y: box.top + 8, id: first.id };
+    });
+    const toolbox = await page.locator('.blocklyToolbox').boundingBox();
+    await page.mouse.move(grab.x, grab.y);
+    await page.mouse.down();
+    await page.mouse.move(grab.x + 20, grab.y + 10, { steps: 4 });
+    await page.mouse.move(toolbox.x + toolbox.width / 2, toolbox.y + toolbox.height / 2, { steps: 12 });
+    await page.mouse.up();
+    await page.waitForFunction((id) => !window.evobotStudio.editor.workspace.getBlockById(id), grab.id);
+    expect(await blocks()).toBeLessThan(before);
+    await page.locator('#btn-undo').click();
+    await page.waitForFunction((id) => window.evobotStudio.editor.workspace.getBlockById(id), grab.id);
+    expect(await blocks()).toBe(before);
+    await page.locator('#btn-redo').click();
+    await page.waitForFunction((id) => !window.evobotStudio.editor.workspace.getBlockById(id), grab.id);
     expect(errors).toEqual([]);
     await page.close();
   });

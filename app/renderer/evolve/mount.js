@@ -18,19 +18,14 @@ function loadUndoably(Blockly, workspace, ast, comment) {
   const json = astToWorkspace(ast);
   const top = json.blocks.blocks[0];
   top.icons = { ...(top.icons || {}), comment: { text: comment, pinned: true, height: 90, width: 300 } };
-  Blockly.Events.setGroup(true);
-  try {
-    Blockly.serialization.workspaces.load(json, workspace, { recordUndo: true });
-  } finally {
-    Blockly.Events.setGroup(false);
-  }
+  Blockly.serialization.workspaces.load(json, workspace, { recordUndo: true });
 }
 
 /**
  * @param {{Blockly, editor, i18n, button: HTMLElement, container: HTMLElement,
  *   program: () => Object|null, useRunSettings: ({arena, steps, seed, team, evolvedFrom}) => void}} deps
  *   useRunSettings: the setting a behaviour opened as blocks runs in (team: its copies sharing the arena;
- *   evolvedFrom: the evolved program, which the project remembers)
+ *   evolvedFrom: the evolved program, which the project remembers), recorded in the blocks' undo group
  * @returns {{panel, relabel()}} relabel after the app's language changed
  */
 function mountEvolvePanel({ Blockly, editor, i18n, button, container, program, useRunSettings }) {
@@ -54,9 +49,15 @@ function mountEvolvePanel({ Blockly, editor, i18n, button, container, program, u
     level: () => editor.settings.level,
     devicePixelRatio: window.devicePixelRatio || 1,
     download: (blob, name) => downloadBlob(container.ownerDocument, blob, name),
+    // One undo group: the project's setting (useRunSettings records it, main.js) and the blocks go back together.
     openProgram: (ast, { arena, steps, seed, team, comment, evolvedFrom }) => {
-      useRunSettings({ arena, steps, seed, team, evolvedFrom });
-      loadUndoably(Blockly, editor.workspace, ast, comment);
+      Blockly.Events.setGroup(true);
+      try {
+        useRunSettings({ arena, steps, seed, team, evolvedFrom });
+        loadUndoably(Blockly, editor.workspace, ast, comment);
+      } finally {
+        Blockly.Events.setGroup(false);
+      }
       panel.close();
     },
   });
