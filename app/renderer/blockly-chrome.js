@@ -1,19 +1,12 @@
 'use strict';
-// Blockly names its workspace and trash can once, when it makes them, in the
-// language of that moment: after a language switch they are renamed here in Blockly's
-// (switched) messages, so a screen reader hears the UI language there too.
+// Blockly names its workspace once, when it makes it, in the language of that moment: after a
+// language switch it is renamed here in Blockly's (switched) messages, so a screen reader hears
+// the UI language there too. Blockly draws no other controls in it: the zoom and undo buttons are
+// the IDE's, over the workspace (zoom-buttons.js, undo-buttons.js).
 
-// Each control, by the class Blockly gives it, with the message it is named by.
-const CONTROLS = [
-  ['.blocklyTrash', (el) => (el.classList.contains('blocklyTrashFull') ? 'OPEN_TRASH' : 'ARIA_LABEL_TRASH_EMPTY')],
-];
-
-/** Renames the workspace (and its count of stacks) and its controls in Blockly.Msg's words. */
+/** Renames the workspace (and its count of stacks) in Blockly.Msg's words. */
 function renameWorkspaceChrome(Blockly, workspace) {
   workspace.setInitialAriaContext();
-  for (const [selector, messageKey] of CONTROLS) {
-    for (const el of workspace.getParentSvg().querySelectorAll(selector)) el.setAttribute('aria-label', Blockly.Msg[messageKey(el)]);
-  }
 }
 
 module.exports = { renameWorkspaceChrome };

@@ -39,7 +39,7 @@ function installKeyboardDrop(Blockly, workspace, { t, status }) {
     if (event.type !== Blockly.Events.BLOCK_DRAG || event.isStart || !byKeyboard) return;
     for (const id of MOVE_HINTS) Blockly.Toast.hide(workspace, id);
     const block = workspace.getBlockById(event.blockId);
-    if (!block) return; // dropped on the trash: Blockly says so itself
+    if (!block) return; // dropped on the toolbox: deleted (Undo brings it back)
     const { word, vars } = whereItWent(Blockly, block);
     status.textContent = t(word, vars);
   });
