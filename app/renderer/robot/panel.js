@@ -266,6 +266,8 @@ function createRobotPanel({
       const { pose } = await host.call('robot.drive', { command });
       showPose(pose);
       log(t('rbDroveLog', { command: t(DRIVE_WORDS[command]), x: decimal(pose.x, 1), y: decimal(pose.y, 1), heading: wholeDegrees(pose.heading) }));
+      // Play starts from where the robot stands, the simulator from the arena's start: say how to line them up again.
+      if (state.connected) $('rb-play-message').textContent = state.connected.kind === 'emulated' ? t('rbDrivenEmulated', { reset: t('rbReset') }) : t('rbPlaceAtStart');
     } catch (err) {
       addError(err.message);
     } finally {

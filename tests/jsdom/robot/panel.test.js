@@ -248,6 +248,8 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
     await tryWithoutRobot(s);
     s.root.querySelector('[data-drive="forward"]').click();
     await flush();
+    // Driven away from the start, the robot would play from elsewhere than the simulator: the panel says how to start over.
+    expect(s.$('rb-play-message').textContent).toBe('Du bist mit dem Roboter vom Start weggefahren: Drücke „Roboter neu starten“, bevor du abspielst, damit er dort startet, wo der Simulator startet.');
     s.$('rb-print').click();
     await flush();
     s.$('rb-play').click();
@@ -258,6 +260,10 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
     expect(printed).not.toMatch(/143|violet /);
     expect(outcome).toBe('Ergebnis: Ziel erreicht ja · Schritte 12 · Fahrten 8 · Drehungen 4 · Hindernisse 2 · Stöße 0');
     expect(s.$('rb-play-message').textContent).toBe(`Der Roboter hat das Ziel erreicht. ${WORDS.de.rbSame}`);
+    s.$('rb-reset').click(); // Start the robot over: it connects again, on the start
+    for (let i = 0; i < 3; i++) await flush();
+    expect(s.calls.filter((c) => c.method === 'robot.connect')).toHaveLength(2);
+    expect(s.$('rb-play-message').textContent).toBe('');
     // Nothing the panel wrote in German is an English word of its own.
     const shown = [s.$('rb-status').textContent, s.$('rb-play-message').textContent, ...logLines(s),
       ...[...s.root.querySelectorAll('[data-monitor] dd')].map((dd) => dd.textContent)].join(' | ');
