@@ -255,7 +255,7 @@ function createRobotPanel({
     if (!state.connected) return;
     if (command === 'stop') {
       await host.call('robot.stop').catch((err) => addError(err.message));
-      log(t('rbStop'));
+      log(t('rbStopLog')); // what happened, not the button's words
       return;
     }
     if (state.driving || state.playing) return;

@@ -244,6 +244,7 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
       'robot.drive': { interrupted: false, pose: { x: 12.5, y: 20, heading: 90 } },
       'robot.sensors': { bumped: false, distanceCm: 12, colour: VIOLET, goalReached: false, tacho: { left: 10, right: 10 }, pose: { x: 12.5, y: 20, heading: 90 } },
       'robot.play': OUTCOME,
+      'robot.stop': { stopped: true },
     } });
     await tryWithoutRobot(s);
     s.root.querySelector('[data-drive="forward"]').click();
@@ -260,6 +261,9 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
     expect(printed).not.toMatch(/143|violet /);
     expect(outcome).toBe('Ergebnis: Ziel erreicht ja · Schritte 12 · Fahrten 8 · Drehungen 4 · Hindernisse 2 · Stöße 0');
     expect(s.$('rb-play-message').textContent).toBe(`Der Roboter hat das Ziel erreicht. ${WORDS.de.rbSame}`);
+    s.$('rb-stop').click();
+    await flush();
+    expect(logLines(s).at(-1)).toBe('Der Roboter hat angehalten (die Motoren laufen aus).'); // what happened, not the button's "Roboter anhalten"
     s.$('rb-reset').click(); // Start the robot over: it connects again, on the start
     for (let i = 0; i < 3; i++) await flush();
     expect(s.calls.filter((c) => c.method === 'robot.connect')).toHaveLength(2);
