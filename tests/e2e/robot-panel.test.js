@@ -127,7 +127,7 @@ describeInBrowser('the robot panel', () => {
     await page.keyboard.press('ArrowLeft');
     await page.waitForFunction((n) => window.evobotStudio.robotPanel.state.robotPath.length > n && !window.evobotStudio.robotPanel.state.driving, before);
     await panel().getByRole('button', { name: 'Print state' }).click();
-    await page.waitForFunction(() => /tacho/.test(document.getElementById('rb-log').lastElementChild.textContent));
+    await page.waitForFunction(() => /wheels turned/.test(document.getElementById('rb-log').lastElementChild.textContent)); // the beginner's word for tacho
     await expect(page.locator('#rb-monitor-list [data-monitor="colour"] .rb-swatch').count()).resolves.toBe(1);
   });
 

@@ -87,6 +87,9 @@ function createRobotPanel({
     return setting().level === 'beginner' ? name : `${name} (${colour.r}, ${colour.g}, ${colour.b})`;
   }
 
+  // "Tacho" is the NXT's word for its wheel counters: a beginner reads what they count.
+  const tachoWord = () => t(setting().level === 'beginner' ? 'rbTachoBeginner' : 'rbTacho');
+
   function colourValue(colour) {
     const swatch = doc.createElement('span');
     swatch.className = 'rb-swatch';
@@ -282,7 +285,7 @@ function createRobotPanel({
       const s = await host.call('robot.sensors');
       showSensors(s);
       log(`${t('rbBumped')} ${yesNo(s.bumped)} · ${t('rbDistance')} ${s.distanceCm} cm · ${t('rbColour')} ${colourWords(s.colour)} · ` +
-        `${t('rbTacho')} ${s.tacho.left}° / ${s.tacho.right}° · ${t('rbAngle')} ${wholeDegrees(s.pose.heading)}° · ${t('rbGoal')} ${yesNo(s.goalReached)}`);
+        `${tachoWord()} ${s.tacho.left}° / ${s.tacho.right}° · ${t('rbAngle')} ${wholeDegrees(s.pose.heading)}° · ${t('rbGoal')} ${yesNo(s.goalReached)}`);
     } catch (err) {
       addError(err.message);
     }
@@ -458,18 +461,22 @@ function createRobotPanel({
     drive(command);
   });
 
+  /** Says the status line and the monitors again in the UI's language and level. */
+  function relabel() {
+    $('rb-status').textContent = statusWords();
+    root.querySelector('[data-monitor="tacho"] dt').textContent = tachoWord();
+    for (const key of monitorWords.keys()) monitor(key, monitorWords.get(key));
+  }
+
   setStatus(() => t('rbNotConnected'));
+  relabel();
   refreshButtons();
   redrawGraph();
 
   return {
     get state() { return state; },
     play,
-    /** Says the status line and the monitors again in the UI's language and level. */
-    relabel() {
-      $('rb-status').textContent = statusWords();
-      for (const key of monitorWords.keys()) monitor(key, monitorWords.get(key));
-    },
+    relabel,
     redrawGhost,
     /** Hides the ghost when the panel closes or the arena changes. */
     clearGhost() {

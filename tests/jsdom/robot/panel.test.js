@@ -202,6 +202,8 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
     expect(s.root.querySelector('[data-monitor="colour"] .rb-swatch').style.background).toBe('rgb(143, 0, 255)');
     expect(monitorText(s, 'bumped')).toBe('nein');
     expect(monitorText(s, 'battery')).toBe('7,20 V'); // a German decimal comma
+    const tachoLabel = () => s.root.querySelector('[data-monitor="tacho"] dt').textContent;
+    expect(tachoLabel()).toBe('Räder gedreht (links / rechts)'); // not the NXT's word, Tacho
     s.hub.emit('robot.sensors', { colour: { r: 9, g: 9, b: 9, name: 'unknown' } });
     expect(monitorText(s, 'colour')).toBe(` ${WORDS.de.rbCalNoColour}`);
 
@@ -217,6 +219,7 @@ describe('the panel\'s words in the UI language (issue 12\'s classroom walk)', (
     s.project.level = 'expert';
     s.panel.relabel();
     expect(monitorText(s, 'colour')).toBe(' violet (143, 0, 255)');
+    expect(tachoLabel()).toBe(WORDS.fr.rbTacho);
   });
 
   test('"Try without a robot" connects to a brick with a name of its own in the status and the log, in every language', async () => {
