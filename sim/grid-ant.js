@@ -9,7 +9,7 @@
 // results on thousands of evolved and random programs. Untraced runs only (no path, no frames).
 const { OP } = require('../lang/opcodes');
 const { wordIndex } = require('../lang/primitives');
-const { startScratch, extrapolate, runResult, MOVE, TURN, BUMP } = require('./run-program');
+const { startScratch, savesStateAfter, extrapolate, runResult, MOVE, TURN, BUMP } = require('./run-program');
 
 const FORWARD = wordIndex('forward');
 const LEFT = wordIndex('left');
@@ -62,10 +62,9 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
   let step = 0;
   let used = 0;
   let visitedCount = 0;
-  // Brent's cycle detection over the loop's state: pose, machine key (its pc: no variables),
-  // the bumper's `moving` and the food eaten (no random draws on this path).
-  let power = 1;
-  let lambda = 0;
+  // Brent's cycle detection (run-program.js's savesStateAfter) over the loop's state: pose, machine
+  // key (its pc: no variables), the bumper's `moving` and the food eaten (no random draws here).
+  let savedAt = 0;
   let saved = false;
   let savedCell = 0;
   let savedDir = 0;
@@ -133,21 +132,19 @@ function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }
     if (!cycles) continue;
     const poseRepeats = saved && cell === savedCell && dir === savedDir;
     if (poseRepeats && pc === savedPc && moving === savedMoving && eaten === savedEaten) {
-      if (observe) observe.cycle = { at: step, period: lambda + 1 };
-      extrapolate(scratch, counts, step, lambda + 1, steps);
+      if (observe) observe.cycle = { at: step, period: step - savedAt };
+      extrapolate(scratch, counts, step, step - savedAt, steps);
       used = steps;
       break;
     }
-    lambda += 1;
-    if (!saved || lambda === power) {
+    if (savesStateAfter(step)) {
       saved = true;
+      savedAt = step;
       savedCell = cell;
       savedDir = dir;
       savedPc = pc;
       savedMoving = moving;
       savedEaten = eaten;
-      power *= 2;
-      lambda = 0;
     }
   }
   world.setAntState(cell, dir, eaten);

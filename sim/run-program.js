@@ -119,6 +119,17 @@ function extrapolate({ cells, events, totals }, counts, at, period, steps) {
   }
 }
 
+/**
+ * Brent's cycle detection, as both step loops run it (runSteps and sim/grid-ant.js): after each
+ * step the state is compared with the one saved last, and saved anew after steps 1, 3, 7, 15, …
+ * (2^k − 1: the saved state's age doubles each time), so a periodic tail is found within a few
+ * periods of its start, whatever its period; when the state repeats, the period is the steps since
+ * that save.
+ */
+function savesStateAfter(step) {
+  return (step & (step + 1)) === 0;
+}
+
 /** An answer still to come: a promise (the NXT), or a move the arena performs with others' (arena-robots.js). */
 function isPending(value) {
   return value !== null && typeof value === 'object';
@@ -162,9 +173,8 @@ function createRun(compiled, robot, { steps, seed, omega = 1, cycles = false, ob
     step: 0, // the step running
     used: 0, // steps the run took
     action: null,
-    // Brent's cycle detection: compare each state with a saved one, re-saving at powers of two.
-    power: 1,
-    lambda: 0,
+    // Brent's cycle detection (savesStateAfter): the state saved last, after step savedAt.
+    savedAt: 0,
     current: null,
     saved: null,
   };
@@ -213,7 +223,7 @@ function runSteps(run, answer) {
   }
   const { scratch, counts } = run;
   const { cells, events, eventCounts, visitedBits } = scratch;
-  let { phase, step, action, visitedCount, goalReached, power, lambda, current, saved } = run;
+  let { phase, step, action, visitedCount, goalReached, savedAt, current, saved } = run;
   let pending;
   for (;;) {
     if (phase === ACT) {
@@ -267,15 +277,15 @@ function runSteps(run, answer) {
       readPoseKey(current);
       readRest(run, current);
       if (sameRest(current, saved, stateFields)) {
-        if (run.observe) run.observe.cycle = { at: step, period: lambda + 1 };
-        extrapolate(scratch, counts, step, lambda + 1, steps);
-        if (robot.repeatTail) robot.repeatTail(step, lambda + 1, steps);
+        const period = step - savedAt;
+        if (run.observe) run.observe.cycle = { at: step, period };
+        extrapolate(scratch, counts, step, period, steps);
+        if (robot.repeatTail) robot.repeatTail(step, period, steps);
         run.used = steps;
         break;
       }
     }
-    lambda += 1;
-    if (saved === null || lambda === power) {
+    if (savesStateAfter(step)) {
       if (!poseRepeats) {
         readPoseKey(current);
         readRest(run, current);
@@ -283,8 +293,7 @@ function runSteps(run, answer) {
       const spare = saved || new Array(stateFields);
       saved = current;
       current = spare;
-      power *= 2;
-      lambda = 0;
+      savedAt = step;
     }
   }
   // Parked until the next call (as the machine parks its registers).
@@ -293,8 +302,7 @@ function runSteps(run, answer) {
   run.action = action;
   run.visitedCount = visitedCount;
   run.goalReached = goalReached;
-  run.power = power;
-  run.lambda = lambda;
+  run.savedAt = savedAt;
   run.current = current;
   run.saved = saved;
   if (pending !== undefined) return pending;
@@ -353,4 +361,4 @@ async function runProgramAsync(compiled, robot, budget) {
   return runResult(run);
 }
 
-module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, startScratch, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
+module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, startScratch, savesStateAfter, extrapolate, MOVE, TURN, OBSTACLE, BUMP };

@@ -119,6 +119,19 @@ describe('cycle detection changes nothing but the speed', () => {
     expect(fast).toEqual(runEpisode({ program: parse('forward backward'), arena: 'colour', steps: 300, cycleDetection: false }));
   });
 
+  test("Brent's schedule, the same in the general loop and the grid ant's: the state saved after steps 1, 3, 7, 15, …", () => {
+    const { savesStateAfter } = require('../../sim/run-program');
+    expect(Array.from({ length: 64 }, (_, i) => i + 1).filter(savesStateAfter)).toEqual([1, 3, 7, 15, 31, 63]);
+    // A spin of period 8 repeats the state saved after step 7 at step 15; a grid ant's spin of
+    // period 4 (the fast path) the one saved after step 3 at step 7.
+    const spin = {};
+    runEpisode({ program: parse('left 45'), arena: 'colour', steps: 300, observe: spin });
+    expect(spin.cycle).toEqual({ at: 15, period: 8 });
+    const ant = {};
+    createEvaluator({ arena: 'santa-fe', steps: 300, observe: ant })(parse('right'));
+    expect(ant.cycle).toEqual({ at: 7, period: 4 });
+  });
+
   test('random draws keep the detector off: a random walk is simulated step by step', () => {
     const observe = {};
     const program = parse('ifelse random 2 = 0 [ left ] [ right ]');
