@@ -141,12 +141,12 @@ describeInBrowser('the robot panel', () => {
     await panel().getByRole('button', { name: 'Play on robot' }).click();
     await page.waitForFunction(() => Number(document.querySelector('#rb-monitor-list [data-monitor="step"] dd').textContent) >= 3, null, { timeout: 30000 });
     await stopChild(slow.child); // SIGTERM: the emulator removes its pty, as a brick switched off
-    await page.waitForFunction(() => /run on the robot stopped: the connection to the NXT is closed/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 })
+    await page.waitForFunction(() => /run on the robot stopped: the connection to the robot was lost/.test(document.getElementById('rb-play-message').textContent), null, { timeout: 20000 })
       .catch(async (err) => { throw new Error(`${err.message}\nthe panel said: ${await page.locator('#rb-play-message').textContent()}`); });
     await expect(panel().locator('#rb-status').textContent()).resolves.toMatch(/connection was lost|not connected/i);
     await expect(panel().getByRole('button', { name: 'Play on robot' }).isDisabled()).resolves.toBe(true);
     await expect(panel().getByRole('button', { name: 'Connect', exact: true }).isEnabled()).resolves.toBe(true);
-    await expect(panel().locator('#rb-errors li').count()).resolves.toBeGreaterThan(0);
+    await expect(panel().locator('#rb-errors').textContent()).resolves.toMatch(/the connection to the NXT is closed/); // the host's words
     // Reconnect: the brick that is still there answers as before.
     await connectByPort(mazerPath);
     await expect(panel().getByRole('button', { name: 'Play on robot' }).isEnabled()).resolves.toBe(true);

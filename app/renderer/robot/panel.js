@@ -337,8 +337,11 @@ function createRobotPanel({
     return ast;
   }
 
+  // The host's own words (English, with the port and what the OS said) go to the errors list; the
+  // problems a child meets most are said in the UI language.
+  const BRICK_PROBLEM_WORDS = { 'nbc-missing': 'rbNeedNbc', disconnected: 'rbRunLost' };
   function onBrickProblem(err, word) {
-    const message = err.code === 'nbc-missing' ? t('rbNeedNbc') : t(word, { message: err.message });
+    const message = BRICK_PROBLEM_WORDS[err.code] ? t(BRICK_PROBLEM_WORDS[err.code]) : t(word, { message: err.message });
     $('rb-play-message').textContent = message;
     addError(err.message);
   }

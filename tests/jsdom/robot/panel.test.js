@@ -156,6 +156,16 @@ describe('robot panel', () => {
     expect(s.$('rb-play').disabled).toBe(true);
   });
 
+  test('a run whose link is lost says so in the UI language; the host\'s own words go to the errors list', async () => {
+    const closed = Object.assign(new Error('the connection to the NXT is closed: /dev/rfcomm0 went away'), { code: 'disconnected' });
+    const s = setup({ language: 'de', answers: { 'robot.connect': CONNECTED, 'robot.play': closed } });
+    await connectByPort(s);
+    s.$('rb-play').click();
+    for (let i = 0; i < 5; i++) await flush();
+    expect(s.$('rb-play-message').textContent).toBe(WORDS.de.rbRunLost);
+    expect(s.$('rb-errors').textContent).toContain('the connection to the NXT is closed');
+  });
+
   test('arrow keys drive while the panel has the focus, not while typing in a field', async () => {
     const s = setup({ answers: { 'robot.connect': CONNECTED, 'robot.drive': { interrupted: false, pose: { x: 10, y: 20, heading: 90 } } } });
     await connectByPort(s);
