@@ -20,17 +20,19 @@ function deriveSeed(...parts) {
 
 /** sfc32, a small fast generator with a 128-bit state, seeded from one integer. */
 function createRandom(seed) {
-  let a = deriveSeed(seed, 1);
-  let b = deriveSeed(seed, 2);
-  let c = deriveSeed(seed, 3);
-  let d = 1;
+  // The state lives in an Int32Array: in Chromium (V8 with pointer compression, 31-bit small
+  // integers) a 32-bit value kept in a closure's variable is a new heap number at every store.
+  const s = new Int32Array([deriveSeed(seed, 1), deriveSeed(seed, 2), deriveSeed(seed, 3), 1]);
   const uint32 = () => {
+    const a = s[0];
+    const b = s[1];
+    const c = s[2];
+    const d = s[3];
     const t = (((a + b) | 0) + d) | 0;
-    d = (d + 1) | 0;
-    a = b ^ (b >>> 9);
-    b = (c + (c << 3)) | 0;
-    c = (c << 21) | (c >>> 11);
-    c = (c + t) | 0;
+    s[3] = (d + 1) | 0;
+    s[0] = b ^ (b >>> 9);
+    s[1] = (c + (c << 3)) | 0;
+    s[2] = (((c << 21) | (c >>> 11)) + t) | 0;
     return t >>> 0;
   };
   for (let i = 0; i < 12; i++) uint32();
