@@ -409,10 +409,10 @@ function createRobotPanel({
     if (!state.connected) return;
     state.connected = null;
     if (!expected) {
-      const message = t('rbLost', { reason });
-      setStatus(() => t('rbLost', { reason }), 'error');
-      showDiagnostics(message);
-      addError(message);
+      // In the UI language; the host's reason (its own words: the port, what the OS said) in the errors list.
+      setStatus(() => t('rbLost'), 'error');
+      showDiagnostics(t('rbLost'));
+      addError(`${t('rbLost')} ${reason}`);
     } else {
       setStatus(() => t('rbNotConnected'));
     }

@@ -150,10 +150,16 @@ describe('robot panel', () => {
     await connectByPort(s);
     expect(s.root.querySelector('[data-drive="forward"]').disabled).toBe(false);
     s.hub.emit('robot.disconnected', { reason: '/dev/rfcomm0 went away', expected: false });
-    expect(s.$('rb-status').textContent).toBe('The robot connection was lost: /dev/rfcomm0 went away');
+    expect(s.$('rb-status').textContent).toBe('The robot connection was lost.');
     expect(s.$('rb-errors').textContent).toMatch(/went away/);
     expect(s.root.querySelector('[data-drive="forward"]').disabled).toBe(true);
     expect(s.$('rb-play').disabled).toBe(true);
+    // In German the status is German throughout; the host's reason is in the errors list.
+    const de = setup({ language: 'de', answers: { 'robot.connect': CONNECTED } });
+    await connectByPort(de);
+    de.hub.emit('robot.disconnected', { reason: '/dev/rfcomm0 went away', expected: false });
+    expect(de.$('rb-status').textContent).toBe('Die Verbindung zum Roboter ist weg.');
+    expect(de.$('rb-errors').textContent).toBe('Die Verbindung zum Roboter ist weg. /dev/rfcomm0 went away');
   });
 
   test('a run whose link is lost says so in the UI language; the host\'s own words go to the errors list', async () => {
