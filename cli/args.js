@@ -55,6 +55,13 @@ function parseArgs(argv, spec) {
   return { options, positional };
 }
 
+/** The options of a command that takes no other arguments: a stray word (`--stalling-wheels yes`) is a usage error, not ignored. */
+function parseOptions(argv, spec) {
+  const { options, positional } = parseArgs(argv, spec);
+  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  return options;
+}
+
 function convert(name, def, raw) {
   if (def.type === 'string') {
     if (def.choices && !def.choices.includes(raw)) {
@@ -94,4 +101,4 @@ function formatUsage(synopsis, summary, spec) {
   return `usage: ${synopsis}\n${summary}\n${lines.length ? `\noptions:\n${lines.join('\n')}\n` : ''}`;
 }
 
-module.exports = { parseArgs, formatUsage, UsageError };
+module.exports = { parseArgs, parseOptions, formatUsage, UsageError };

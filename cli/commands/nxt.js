@@ -1,6 +1,6 @@
 'use strict';
 // `evobot nxt <list|info|run|upload|drive|emulate>`: the LEGO NXT over Bluetooth serial, or its emulator.
-const { parseArgs, formatUsage, UsageError } = require('../args');
+const { parseOptions, formatUsage, UsageError } = require('../args');
 const { arenaArg, programArg, startsArg } = require('../inputs');
 const { MAX_ROBOTS } = require('../../sim/arena-bodies');
 const { MAX_STEPS } = require('../../sim/limits');
@@ -94,7 +94,7 @@ async function openRobot(options, robotOptions = {}) {
 }
 
 async function list(argv, io) {
-  const { options } = parseArgs(argv, LIST_OPTIONS);
+  const options = parseOptions(argv, LIST_OPTIONS);
   const { listBricks } = require('../../nxt-bridge/connect-node');
   const bricks = await listBricks();
   const nearby = options.bluetooth ? await bluetoothNearby(io) : [];
@@ -123,7 +123,7 @@ async function bluetoothNearby(io) {
 }
 
 async function info(argv, io) {
-  const { options } = parseArgs(argv, INFO_OPTIONS);
+  const options = parseOptions(argv, INFO_OPTIONS);
   const { connect } = require('../../nxt-bridge/connect-node');
   const { brickInfo } = require('../../nxt-bridge/info');
   const { link, path } = await connect(targetOf(options), { replyTimeoutMs: options.timeout });
@@ -169,7 +169,7 @@ async function withLink(options, fn) {
 }
 
 async function upload(argv, io) {
-  const { options } = parseArgs(argv, UPLOAD_OPTIONS);
+  const options = parseOptions(argv, UPLOAD_OPTIONS);
   const programs = require('../nxt-programs');
   const done = await withLink(options, (link) => programs.upload(link, options, io, readProgram));
   io.stdout(options.json ? `${JSON.stringify(done)}\n` : `${done.fileName}: ${done.bytes} bytes written and verified; ${done.freeFlash} bytes of flash free\n`);
@@ -177,7 +177,7 @@ async function upload(argv, io) {
 }
 
 async function runProgram(argv, io) {
-  const { options } = parseArgs(argv, RUN_OPTIONS);
+  const options = parseOptions(argv, RUN_OPTIONS);
   if (options['on-brick']) {
     const programs = require('../nxt-programs');
     return withLink(options, (link) => programs.runUploaded(link, options, io, readProgram, () => openTarget(options)));
@@ -229,7 +229,7 @@ async function execute(robot, line) {
 }
 
 async function drive(argv, io) {
-  const { options } = parseArgs(argv, DRIVE_OPTIONS);
+  const options = parseOptions(argv, DRIVE_OPTIONS);
   const { robot } = await openRobot(options, { goal: 'none' });
   const show = (r) => io.stdout((options.json ? JSON.stringify(r) : `${r.command}${r.result === undefined ? '' : ` → ${JSON.stringify(r.result)}`}`) + '\n');
   if (!process.stdin.isTTY) {
@@ -282,7 +282,7 @@ async function drive(argv, io) {
 }
 
 async function emulate(argv, io) {
-  const { options } = parseArgs(argv, EMULATE_OPTIONS);
+  const options = parseOptions(argv, EMULATE_OPTIONS);
   const names = options.name || [];
   for (const name of names) {
     if (name.length > 15) throw new UsageError(`--name: a brick name has at most 15 characters, got ${name.length} ('${name}')`);
@@ -309,6 +309,7 @@ async function emulate(argv, io) {
   const firmwareOptions = { batteryMv: options.battery, ...realism.firmware };
   let stop;
   let unregister;
+  let banner; // printed once Ctrl-C is handled: whoever reads it may stop the emulator at once
   if (several) {
     const { startPtyBricks } = require('../../nxt-bridge/emulator/pty-host-node');
     const bricks = Array.from({ length: options.bricks }, (_, i) => ({ name: names[i] || `NXT-${i + 1}`, start: starts[i] }));
@@ -325,9 +326,9 @@ async function emulate(argv, io) {
     unregister = () => unregisters.forEach((fn) => fn());
     stop = emulators.stop;
     const listed = emulators.bricks.map((b) => ({ name: b.name, path: b.path, start: { x: b.start.x, y: b.start.y, heading: b.start.heading || 0 } }));
-    io.stdout(options.json ? JSON.stringify({ arena: arena.name, bricks: listed }) + '\n'
+    banner = options.json ? JSON.stringify({ arena: arena.name, bricks: listed }) + '\n'
       : `${listed.length === 1 ? `1 NXT emulated in ${arena.title}` : `${listed.length} NXTs emulated in one arena, ${arena.title}, seeing and blocking each other`} (Ctrl-C stops):\n` +
-        listed.map((b) => `  NXT '${b.name}' on ${b.path}, from ${b.start.x},${b.start.y},${b.start.heading}\n`).join(''));
+        listed.map((b) => `  NXT '${b.name}' on ${b.path}, from ${b.start.x},${b.start.y},${b.start.heading}\n`).join('');
   } else {
     const { createWorld } = require('../../sim/world');
     const { createTwin } = require('../../nxt-bridge/emulator/twin');
@@ -341,10 +342,10 @@ async function emulate(argv, io) {
     });
     unregister = register({ path: emulator.path, name, arena: arena.name });
     stop = emulator.stop;
-    io.stdout(options.json ? JSON.stringify({ path: emulator.path, name, arena: arena.name }) + '\n'
-      : `NXT '${name}' emulated in ${arena.title} on ${emulator.path} (Ctrl-C stops)\n`);
+    banner = options.json ? JSON.stringify({ path: emulator.path, name, arena: arena.name }) + '\n'
+      : `NXT '${name}' emulated in ${arena.title} on ${emulator.path} (Ctrl-C stops)\n`;
   }
-  return new Promise((resolve) => {
+  const stopped = new Promise((resolve) => {
     const finish = async () => {
       unregister();
       await stop();
@@ -353,6 +354,8 @@ async function emulate(argv, io) {
     process.once('SIGINT', finish);
     process.once('SIGTERM', finish);
   });
+  io.stdout(banner);
+  return stopped;
 }
 
 // Each subcommand's usage comes from its option table, so the help cannot drift from what is parsed.

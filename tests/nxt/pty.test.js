@@ -302,6 +302,10 @@ withPty('the evobot nxt CLI', () => {
     expect(emulateHelp.stdout).not.toMatch(/evobot nxt (list|info|run|drive)/);
     expect(await evobot(['nxt', 'emulate', '--ideal', '--stalling-wheels']))
       .toMatchObject({ code: 2, stderr: expect.stringMatching(/--stalling-wheels needs the realistic motors/) });
+    // A stray word is refused, not ignored: a switch takes no value.
+    expect(await evobot(['nxt', 'emulate', '--stalling-wheels', 'yes']))
+      .toMatchObject({ code: 2, stderr: expect.stringMatching(/^evobot nxt: unexpected argument 'yes'\n$/) });
+    expect(await evobot(['nxt', 'info', '--port', '/nonexistent/tty', 'now'])).toMatchObject({ code: 2, stderr: expect.stringMatching(/unexpected argument 'now'/) });
     // One brick or several, a grid arena is the same usage error, naming the arenas that work.
     for (const bricks of ['1', '3']) {
       expect(await evobot(['nxt', 'emulate', '--arena', 'santa-fe', '--bricks', bricks]))
