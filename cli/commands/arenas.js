@@ -1,6 +1,6 @@
 'use strict';
 // `evobot arenas [--json]`: the built-in arenas, [{name, title, width, height, kind}].
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions } = require('../args');
 const { listArenas } = require('../../sim/arenas');
 
 const summary = 'list the built-in arenas';
@@ -8,8 +8,7 @@ const synopsis = 'evobot arenas [--json]';
 const OPTIONS = { json: { type: 'boolean', default: false, help: 'print one JSON document on stdout' } };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   const arenas = listArenas();
   if (options.json) {
     io.stdout(JSON.stringify(arenas) + '\n');

@@ -1,6 +1,6 @@
 'use strict';
 // `evobot bench [--json] [--only part,part]`: runs every benchmark part in bench/parts/ on this thread.
-const { parseArgs } = require('../args');
+const { parseOptions } = require('../args');
 const { runBenchmarks } = require('../../bench');
 
 const summary = 'speed benchmarks (episodes/s, evaluations/s, thesis ratios)';
@@ -13,7 +13,7 @@ const OPTIONS = {
 };
 
 async function run(argv, io) {
-  const { options } = parseArgs(argv, OPTIONS);
+  const options = parseOptions(argv, OPTIONS);
   const only = options.only ? options.only.split(',') : null;
   const report = await runBenchmarks({
     only,

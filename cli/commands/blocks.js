@@ -2,7 +2,7 @@
 // `evobot blocks --program <file|-> [--json] [--nxc [--steps N]]`: the Blockly workspace JSON
 // a behaviour program becomes (what the editor loads), or with --nxc the program as NXC
 // for the NXT brick.
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { parse } = require('../../lang');
 const { astToWorkspace } = require('../../blocks/convert');
 const { generateNxc } = require('../../nxc/generate');
@@ -21,8 +21,7 @@ const OPTIONS = {
 };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.program) throw new UsageError('--program <file|-> is required');
   if (options.steps !== undefined && !options.nxc) throw new UsageError('--steps only applies with --nxc');
   if (options.nxc && options.json) throw new UsageError('--nxc prints NXC source; it cannot be combined with --json');

@@ -2,7 +2,7 @@
 // `evobot compile --program <file|-> --out F.rxe [--steps N] [--goal …] [--nxc F.nxc] [--json]`: the program
 // as an executable for the stock NXT firmware, compiled by the real nbc (nxc/compile-node.js).
 const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { compileNxc } = require('../../nxc/compile-node');
 const nxcCommand = require('./nxc');
 
@@ -16,8 +16,7 @@ const OPTIONS = {
 };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.out) throw new UsageError('--out F.rxe is required');
   const { nxc } = await nxcCommand.nxcFromOptions(options, io);
   if (options.nxc) fs.writeFileSync(options.nxc, nxc);

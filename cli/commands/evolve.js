@@ -4,7 +4,7 @@
 // Without --json: a live progress line on stderr, then the best program in readable form.
 // Ctrl-C stops after the current generation and still reports what was found.
 const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { evolve } = require('../../evolver/evolve');
 const { createNodePool } = require('../../evolver/pool-node');
@@ -67,8 +67,7 @@ function nothingValid(grammar, grammarName, evaluations) {
 }
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (Boolean(options.grammar) === Boolean(options.toolbox)) throw new UsageError(`give one of --grammar <file|name> or --toolbox ${LEVELS.join('|')}`);
   const fitness = fitnessFrom(options, (name) => arenaArg(name), {});
   // The app's "use the blocks in my toolbox" grammar, so a run exported from the app can be redone here;

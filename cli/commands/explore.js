@@ -3,7 +3,7 @@
 //  [--vary-start] [--starts N] [--arena colour] [--fitness codelength] [--json] [--out dir]`: random
 // search ranked by fitness (codelength by default), the thesis's Interesting-Behaviours model.
 const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { arenaArg, grammarArg, programArg } = require('../inputs');
 const { explore } = require('../../evolver/explore');
 const { createNodePool } = require('../../evolver/pool-node');
@@ -35,8 +35,7 @@ function angleRange(text) {
 const withoutVisits = ({ phenotype, fitness, start }) => ({ phenotype, fitness, ...(start === undefined ? {} : { start }) });
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (Boolean(options.grammar) === Boolean(options.program)) throw new UsageError('give one of --grammar <file|name> or --program <file|->');
   const fitness = fitnessFrom(options, (name) => arenaArg(name), { kind: 'codelength', arena: 'colour' });
   const settings = { ...settingsFrom(options), samples: options.samples, fitness, angleRange: angleRange(options['angle-range']), varyStart: options['vary-start'] };

@@ -4,7 +4,7 @@
 // success). A file that cannot be read or run is reported in its row; the others are still graded.
 const fs = require('fs');
 const path = require('path');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { readInput, userError } = require('../../blocks/read-input-node');
 const { parseDocument, validateChallenge, textIn } = require('../../lessons/format');
 const { gradeProgram } = require('../../lessons/run');
@@ -78,8 +78,7 @@ function folderFiles(dir) {
 }
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.challenge) throw new UsageError('--challenge <file> is required');
   if (Boolean(options.program) === Boolean(options.folder)) throw new UsageError('give either --program <file|-> or --folder <dir>');
   const source = await readInput(options.challenge, io, 'challenge');

@@ -1,7 +1,7 @@
 'use strict';
 // `evobot map --grammar <file|name> [--max-wraps N] [--consume-unit]`: genomes (a JSON array of
 // integer arrays on stdin) → a JSON array of phenotypes, null where the mapping is invalid.
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { loadGrammar } = require('../../evolver/files-node');
 const { mapGenome } = require('../../evolver/mapper');
 const { describeJsonError } = require('../../lang/json-problem');
@@ -34,8 +34,7 @@ function parseGenomes(text) {
 }
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.grammar) throw new UsageError('--grammar <file|name> is required');
   const grammar = loadGrammar(options.grammar);
   const genomes = parseGenomes(await io.readStdin());

@@ -2,7 +2,7 @@
 // `evobot nxc --program <file|-> [--out F.nxc] [--steps N] [--goal colour|marker|none]`: the program as
 // NXC source for the NXT (nxc/generate.js), on stdout or into a file.
 const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { programArg } = require('../inputs');
 const lang = require('../../lang');
 const { generateNxc, GOALS } = require('../../nxc/generate');
@@ -26,8 +26,7 @@ async function nxcFromOptions(options, io) {
 }
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   const { nxc } = await nxcFromOptions(options, io);
   if (options.out) fs.writeFileSync(options.out, nxc);
   else io.stdout(nxc);

@@ -7,7 +7,7 @@
 // program runs once from each of the arena's start poses seed … seed+N−1, as `evolve --starts`
 // scores it: each run's counters and the mean fitness (--json: {starts: [...], fitness}).
 const fs = require('fs');
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { arenaArg, programArg, startsArg } = require('../inputs');
 const lang = require('../../lang');
 const { runEpisode } = require('../../sim/episode');
@@ -55,8 +55,7 @@ const OPTIONS = {
 };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.arena) throw new UsageError('--arena <name|file> is required (see `evobot arenas`)');
   if (!options.program) throw new UsageError('--program <file|-> is required');
   if (!(options.omega > 0)) throw new UsageError(`--omega must be greater than 0, got ${options.omega}`);

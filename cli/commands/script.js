@@ -1,7 +1,7 @@
 'use strict';
 // `evobot script --workspace <file|-> [--json]`: the behaviour text of a Blockly workspace
 // JSON (as the editor saves it). Problems name the block (its id and type).
-const { parseArgs, UsageError } = require('../args');
+const { parseOptions, UsageError } = require('../args');
 const { print } = require('../../lang');
 const { workspaceToAst } = require('../../blocks/convert');
 const { readInput, parseJsonInput } = require('../../blocks/read-input-node');
@@ -15,8 +15,7 @@ const OPTIONS = {
 };
 
 async function run(argv, io) {
-  const { options, positional } = parseArgs(argv, OPTIONS);
-  if (positional.length > 0) throw new UsageError(`unexpected argument '${positional[0]}'`);
+  const options = parseOptions(argv, OPTIONS);
   if (!options.workspace) throw new UsageError('--workspace <file|-> is required');
 
   const { text, name } = await readInput(options.workspace, io, 'workspace');

@@ -1,5 +1,5 @@
 'use strict';
-const { parseArgs, UsageError } = require('../../cli/args');
+const { parseArgs, parseOptions, UsageError } = require('../../cli/args');
 const { main } = require('../../cli/main');
 
 const spec = {
@@ -8,6 +8,20 @@ const spec = {
   json: { type: 'boolean', default: false },
   fitness: { type: 'string', choices: ['maze', 'codelength'] },
 };
+
+describe('parseOptions: a command that takes options only', () => {
+  test('gives the options, and refuses a stray word (a switch takes no value)', () => {
+    expect(parseOptions(['--json', '--steps', '40'], spec)).toEqual({ steps: 40, omega: 1, json: true });
+    expect(() => parseOptions(['--json', 'yes'], spec)).toThrow(new UsageError("unexpected argument 'yes'"));
+  });
+
+  test.each(['arenas', 'bench', 'run', 'evolve', 'explore', 'nxt emulate'])('evobot %s with a stray word is a usage error before it does anything', async (command) => {
+    let err = '';
+    const code = await main([...command.split(' '), '--json', 'stray'], { stdout: () => {}, stderr: (s) => { err += s; }, readStdin: async () => '' });
+    expect(code).toBe(2);
+    expect(err).toMatch(/unexpected argument 'stray'/);
+  });
+});
 
 describe('parseArgs', () => {
   test('applies defaults and converts values', () => {
