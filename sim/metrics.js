@@ -82,4 +82,4 @@ function bitsTable(total, omega) {
   return tabled;
 }
 
-module.exports = { mazeFitness, codelength, codelengthOfNonZero, codelengthOfFirst, GOAL_BONUS, CODELENGTH_BONUS };
+module.exports = { mazeFitness, codelength, codelengthOfFirst, GOAL_BONUS, CODELENGTH_BONUS };

@@ -477,4 +477,4 @@ function brickAddress(n) {
   return [...DEFAULT_ADDRESS.slice(0, 5), (DEFAULT_ADDRESS[5] + n) & 0xff];
 }
 
-module.exports = { createFirmware, nearestColourNumber, brickAddress };
+module.exports = { createFirmware, brickAddress };

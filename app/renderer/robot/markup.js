@@ -113,4 +113,4 @@ function robotMarkup(prefix = 'rb') {
     .replace(/name="rb-how"/g, `name="${prefix}-how"`);
 }
 
-module.exports = { PANEL_HTML, robotMarkup, MONITORS, DRIVE_BUTTONS };
+module.exports = { PANEL_HTML, robotMarkup, DRIVE_BUTTONS };
