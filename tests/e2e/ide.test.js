@@ -337,7 +337,7 @@ describeInBrowser('Evobot Studio in a browser', () => {
     };
     const editorWalls = () => page.evaluate(() => window.evobotStudio.doc.project.arena.custom?.walls.length ?? 0);
     await dragOnCanvas(at(0.6, 0.3), at(0.65, 0.7));
-    await page.getByRole('button', { name: 'Undo' }).click();
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
     await dragOnCanvas(at(0.6, 0.3), at(0.65, 0.7));
     await page.getByRole('button', { name: 'Goal', exact: true }).click();
     await dragOnCanvas(at(0.85, 0.8), at(0.95, 0.95));
