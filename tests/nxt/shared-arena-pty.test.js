@@ -7,7 +7,7 @@ const { spawn, execFileSync } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { haveSocat } = require('./support/socat');
+const { PYTHON, pythonTest } = require('./support/nxt-python');
 const { startEmulatorCli } = require('./support/emulator-cli');
 const { connect } = require('../../nxt-bridge/connect-node');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
@@ -15,18 +15,8 @@ const { makeProfile } = require('../../sim/profile');
 const { CORRIDOR } = require('../support/corridor');
 
 const ROOT = path.join(__dirname, '../..');
-const PYTHON = process.env.NXT_PYTHON || path.join(ROOT, '.venv-nxt/bin/python');
 const SCRIPT = path.join(__dirname, 'conformance/shared_arena.py');
-const ready = fs.existsSync(PYTHON) && haveSocat();
-
-if (!ready && process.env.CI === 'true') {
-  test('nxt-python is installed (CI must run the shared-arena pty test)', () => {
-    throw new Error(`no nxt-python at ${PYTHON}: .ci/run creates .venv-nxt and installs it`);
-  });
-} else if (!ready) {
-  console.warn(`\n*** tests/nxt/shared-arena-pty.test.js SKIPPED: no nxt-python venv at ${PYTHON} (or no socat).\n`);
-}
-const maybe = ready ? test : test.skip;
+const maybe = pythonTest('tests/nxt/shared-arena-pty.test.js');
 
 /** The nxt-python client on one brick: ask(command) resolves with its JSON answer. */
 function pythonClient(devicePath) {
