@@ -9,6 +9,7 @@
 const { errorAt } = require('./errors');
 const { said, sayPhrase } = require('./error-words');
 const { NETLOGO_NUMBERS, colourNameOfNumber } = require('./colours');
+const { OP } = require('./opcodes');
 
 const MAX_CALL_DEPTH = 64;
 // A procedure-call tree can do a great deal of work without an action (recursion two ways,
@@ -29,8 +30,8 @@ function colourValue(reported) {
 }
 
 // The opcodes whose first operand names a reporter (SENSE_JUMP_FALSE .. SENSE_COLOUR).
-const FIRST_SENSE_OP = 8;
-const LAST_SENSE_OP = 13;
+const FIRST_SENSE_OP = OP.SENSE_JUMP_FALSE;
+const LAST_SENSE_OP = OP.SENSE_COLOUR;
 
 /** Each reporter the program reads, by its name's index in compiled.strings (other slots unused). */
 function readersOf({ code, strings }, readerOf) {
