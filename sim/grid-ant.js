@@ -46,7 +46,8 @@ function antActions(compiled) {
  * @param {object} robot its sim robot (the scratch buffers are per robot)
  */
 function runAnt(world, robot, compiled, moves, { steps, omega, cycles, observe }) {
-  const { ahead, cells, food, counts, wall, goal } = world.antTables;
+  const { ahead, cells, food, wall, goal } = world.antTables;
+  const counts = world.visits.counts;
   const finishes = world.foodTotal > 0; // all food eaten ends the run
   const code = compiled.code;
   const marks = new Float64Array(compiled.globalMarks);

@@ -191,7 +191,7 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     markVisit,
     randomDraws: () => rng.draws(),
     // For the evolver's fast path (grid-ant.js), which moves the ant on these tables itself.
-    antTables: { ahead, cells, food, counts, wall: WALL, goal: GOAL },
+    antTables: { ahead, cells, food, wall: WALL, goal: GOAL },
     antState: () => [cell, dir, eaten],
     setAntState(atCell, heading, eatenSoFar) {
       cell = atCell;
