@@ -13,7 +13,7 @@
 // Without Chromium it says so and exits 1. Flags: --quick (one round), --json.
 const fs = require('fs');
 const path = require('path');
-const { execFileSync } = require('child_process');
+const { timeProcess } = require('./measure');
 const { startWebHost, launchBrowser, tempProjectsDir, chromiumAvailable, CHROMIUM } = require('../tests/e2e/support/browser'); // the e2e tests' host and browser
 
 const ROOT = path.join(__dirname, '..');
@@ -101,9 +101,9 @@ function startBackgroundEvolution(page, settings) {
 function evolveInCli(job) {
   const args = ['evolve', '--grammar', GRAMMAR, '--arena', FITNESS.arenas[0], '--fitness', FITNESS.kind, '--steps', String(FITNESS.steps),
     '--runs', String(job.runs), '--generations', String(job.generations), '--population', String(job.population), '--seed', String(job.seed), '--json'];
-  const started = process.hrtime.bigint();
-  const out = JSON.parse(execFileSync(process.execPath, [path.join(ROOT, 'bin', 'evobot.js'), ...args], { encoding: 'utf8' }));
-  return { evaluations: out.evaluations, seconds: out.seconds, wallSeconds: Number(process.hrtime.bigint() - started) / 1e9 };
+  const done = timeProcess([process.execPath, path.join(ROOT, 'bin', 'evobot.js'), ...args]);
+  const out = JSON.parse(done.stdout);
+  return { evaluations: out.evaluations, seconds: out.seconds, wallSeconds: done.wall };
 }
 
 /** One job in the app's worker and through the CLI, taking turns `rounds` times: the medians. */

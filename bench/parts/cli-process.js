@@ -11,9 +11,8 @@
 // runs once untimed first, as a user's first start after installing or editing builds its bundle
 // and code cache (cli/command-bundles.js); the timed runs are the starts that follow.
 const path = require('path');
-const fs = require('fs');
 const os = require('os');
-const { execFileSync } = require('child_process');
+const { timeProcess } = require('../measure');
 
 const ROOT = path.join(__dirname, '..', '..');
 const EVOBOT = path.join(ROOT, 'bin', 'evobot.js');
@@ -27,22 +26,6 @@ const ROWS = [
 ];
 const BARE = [process.execPath, '-e', '0'];
 const WITHOUT_CA_CERTS = (() => { const env = { ...process.env }; delete env.NODE_EXTRA_CA_CERTS; return env; })();
-
-/** One process: its CPU seconds (the shell's children times) and wall seconds, and its stdout. */
-function timeProcess(argv, env = process.env) {
-  const out = path.join(os.tmpdir(), `evobot-bench-${process.pid}.out`);
-  const started = process.hrtime.bigint();
-  const times = execFileSync('bash', ['-c', '"$@" > "$OUT" 2>/dev/null; times', 'bash', ...argv], { env: { ...env, OUT: out }, encoding: 'utf8' });
-  const wall = Number(process.hrtime.bigint() - started) / 1e9;
-  const [, children] = times.trim().split('\n');
-  const [user, system] = children.trim().split(/\s+/).map((t) => {
-    const [, m, s] = /^(\d+)m([\d.]+)s$/.exec(t);
-    return Number(m) * 60 + Number(s);
-  });
-  const stdout = fs.readFileSync(out, 'utf8');
-  fs.unlinkSync(out);
-  return { cpu: user + system, wall, stdout };
-}
 
 const median = (list) => { const s = [...list].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 const seconds = (x) => Number(x.toFixed(3));
