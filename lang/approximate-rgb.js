@@ -66,9 +66,14 @@ function approximateRgbTenths(r, g, b) {
   return found;
 }
 
+/** `approximate-rgb r g b`: the NetLogo colour number of a reading (the `colour-number` reporter). */
+function approximateRgb(r, g, b) {
+  return approximateRgbTenths(r, g, b) / 10;
+}
+
 /** A colour number wrapped into NetLogo's range [0, 140). */
 function wrapColourNumber(n) {
   return n >= 0 && n < 140 ? n : ((n % 140) + 140) % 140;
 }
 
-module.exports = { PALETTE, TENTHS, approximateRgbTenths, netlogoDistance, wrapColourNumber, shadeOf };
+module.exports = { PALETTE, TENTHS, approximateRgb, approximateRgbTenths, netlogoDistance, wrapColourNumber, shadeOf };

@@ -6,7 +6,7 @@
 const lang = require('../lang');
 const { makeProfile } = require('../sim/profile');
 const { createColourClassifier } = require('../sim/colour-sensor');
-const { approximateRgbTenths } = require('../lang/approximate-rgb');
+const { approximateRgb } = require('../lang/approximate-rgb');
 const { runProgramAsync, BUMP } = require('../sim/run-program');
 const { checkPrimitiveMap } = require('../lang/robot-contract');
 const { createDriveTrain, MILLI } = require('../sim/drive-train');
@@ -264,7 +264,7 @@ function createNxtRobot(link, options = {}) {
     'error?': () => errorsReported > errorsBefore,
     'food-ahead?': () => false,
     'goal-reached?': reads('goal', () => snap.goalReached),
-    'colour-number': reads('colour', () => approximateRgbTenths(snap.colour.r, snap.colour.g, snap.colour.b) / 10),
+    'colour-number': reads('colour', () => approximateRgb(snap.colour.r, snap.colour.g, snap.colour.b)),
   }, 'the NXT');
 
   // The robot the program loop (sim/run-program.js) drives.

@@ -11,7 +11,7 @@ const { createMatterArena, segmentsOf, placeRobot } = require('./matter-bodies')
 const { createSegmentGrid } = require('./segment-grid');
 const { createFloorMap } = require('./floor-map');
 const { readingOf, createColourClassifier } = require('./colour-sensor');
-const { approximateRgbTenths } = require('../lang/approximate-rgb');
+const { approximateRgb } = require('../lang/approximate-rgb');
 const { insideShape } = require('./shapes');
 const { createRng } = require('./rng');
 const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
@@ -439,7 +439,7 @@ function createContinuousWorld(arena, profile, { seed = 0 } = {}) {
   /** `colour-number`: NetLogo's approximate-rgb of the reading under the sensor (listing 5.8). */
   function colourNumber() {
     const rgb = noisyReading(paletteUnder());
-    return approximateRgbTenths(rgb[0], rgb[1], rgb[2]) / 10;
+    return approximateRgb(rgb[0], rgb[1], rgb[2]);
   }
 
   function goalReached() {

@@ -5,7 +5,7 @@
 // the printed map: from east to north, row − 1), moving onto food eats it, `food-ahead?` looks
 // one cell ahead. Pure integer state: the evolver's fast path.
 const { readingOf, createColourClassifier } = require('./colour-sensor');
-const { approximateRgbTenths } = require('../lang/approximate-rgb');
+const { approximateRgb } = require('../lang/approximate-rgb');
 const { createRng } = require('./rng');
 const { MOVED, BUMPED, PRESSED } = require('./motion-codes');
 
@@ -181,7 +181,7 @@ function createGridWorld(arena, profile, { seed = 0 } = {}) {
     colourName: () => classifier.classify(reading(cell)),
     colourNumber: () => {
       const rgb = reading(cell);
-      return approximateRgbTenths(rgb[0], rgb[1], rgb[2]) / 10;
+      return approximateRgb(rgb[0], rgb[1], rgb[2]);
     },
     goalReached: () => cells[cell] === GOAL,
     foodAhead,
