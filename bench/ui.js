@@ -14,6 +14,7 @@
 const fs = require('fs');
 const path = require('path');
 const { timeProcess } = require('./measure');
+const { parseOptions, UsageError } = require('../cli/args');
 const { startWebHost, launchBrowser, tempProjectsDir, chromiumAvailable, CHROMIUM } = require('../tests/e2e/support/browser'); // the e2e tests' host and browser
 
 const ROOT = path.join(__dirname, '..');
@@ -156,9 +157,22 @@ async function replayFrames(page) {
   return { frames: intervals.length, fps: intervals.length / seconds, worstMs: Math.max(...intervals), over50: intervals.filter((d) => d > 50).length };
 }
 
+// Read by the CLI's own parser, so a mistyped or unknown flag (say --only) is refused, not ignored.
+const OPTIONS = {
+  quick: { type: 'boolean', default: false },
+  json: { type: 'boolean', default: false },
+};
+
 async function main() {
-  const quick = process.argv.includes('--quick');
-  const json = process.argv.includes('--json');
+  let options;
+  try {
+    options = parseOptions(process.argv.slice(2), OPTIONS);
+  } catch (err) {
+    if (!(err instanceof UsageError)) throw err;
+    process.stderr.write(`bench:ui: ${err.message} (flags: --quick, --json)\n`);
+    return 2;
+  }
+  const { quick, json } = options;
   const log = json ? () => {} : (line) => process.stdout.write(line + '\n');
   if (!chromiumAvailable()) {
     process.stderr.write(`bench:ui: Chromium not found at ${CHROMIUM} (install the chromium package)\n`);
