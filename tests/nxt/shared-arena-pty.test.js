@@ -12,6 +12,7 @@ const { startEmulatorCli } = require('./support/emulator-cli');
 const { connect } = require('../../nxt-bridge/connect-node');
 const { createNxtRobot } = require('../../nxt-bridge/robot');
 const { makeProfile } = require('../../sim/profile');
+const { createDriveTrain } = require('../../sim/drive-train');
 const { CORRIDOR } = require('../support/corridor');
 
 const ROOT = path.join(__dirname, '../..');
@@ -60,7 +61,12 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
     const listed = JSON.parse(execFileSync(process.execPath, [path.join(ROOT, 'bin/evobot.js'), 'nxt', 'list', '--json'], { cwd: ROOT, env: process.env, encoding: 'utf8' }));
     const ours = listed.filter((p) => info.bricks.some((b) => b.path === p.path)).map((p) => [p.info.name, p.info.address]);
     expect(ours.sort()).toEqual([['EAST', '00:16:53:0A:0B:0D'], ['WEST', '00:16:53:0A:0B:0C']]);
+    // The same as nxt-python reads it, on each brick (EAST's client leaves before the bridge connects).
+    const east = pythonClient(info.bricks[1].path);
+    expect(await east.ask('info')).toEqual({ name: 'EAST', address: '00:16:53:0A:0B:0D' });
+    expect((await east.end()).code).toBe(0);
     west = pythonClient(info.bricks[0].path);
+    expect(await west.ask('info')).toEqual({ name: 'WEST', address: '00:16:53:0A:0B:0C' });
     const { link } = await connect({ port: info.bricks[1].path }, { replyTimeoutMs: 5000 });
     robot = createNxtRobot(link, { profile: makeProfile(), startPose: info.bricks[1].start, goal: 'none' });
     await robot.start();
@@ -85,6 +91,36 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
   } finally {
     if (robot) await robot.terminate().catch(() => {});
     if (west) expect((await west.end()).code).toBe(0);
+    child.kill('SIGTERM');
+    await exited;
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}, 120000);
+
+// `--stalling-wheels` as an independent client sees it: a brick driving into the corridor's end
+// 22 cm ahead stops there, and GETOUTPUTSTATE's tacho counts stop with it while the motors still
+// run at their power (slipping wheels would count on).
+maybe('with --stalling-wheels, nxt-python driving a brick into a wall reads its tacho counts stop at the wall', async () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-stall-'));
+  process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
+  const corridor = path.join(dir, 'corridor.json');
+  fs.writeFileSync(corridor, JSON.stringify(CORRIDOR));
+  const { child, info } = await startEmulatorCli(['--stalling-wheels', '--speed', '10', '--arena', corridor, '--start', '30,15,180']);
+  const exited = new Promise((resolve) => child.on('exit', resolve));
+  let client = null;
+  try {
+    client = pythonClient(info.bricks[0].path);
+    const { tacho, running, still } = await client.ask('stall');
+    expect({ running, still }).toEqual({ running: true, still: true });
+    // The two motors start one telegram apart (unsynchronised): the body turns a little, so their
+    // mean, the body's travel along its line, is the 22 cm to the wall (and a few degrees).
+    const train = createDriveTrain(makeProfile());
+    const travel = (tacho[0] + tacho[1]) / 2;
+    expect(travel).toBeGreaterThanOrEqual(train.straightWheelDeg(22));
+    expect(travel).toBeLessThan(train.straightWheelDeg(23));
+    expect(await client.ask('read')).toMatchObject({ touch: true });
+  } finally {
+    if (client) expect((await client.end()).code).toBe(0);
     child.kill('SIGTERM');
     await exited;
     fs.rmSync(dir, { recursive: true, force: true });

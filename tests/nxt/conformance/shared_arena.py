@@ -3,7 +3,10 @@
 Run by tests/nxt/shared-arena-pty.test.js with the path of one brick's pty from
 `evobot nxt emulate --bricks 2`. Reads commands on stdin, one a line, and answers each with one
 JSON line: `read` -> {"distance": cm, "touch": bool}; `push S` -> both wheels (B, C) forward for
-S seconds, then braked: {"tacho": [B, C]}. Ends at the end of stdin.
+S seconds, then braked: {"tacho": [B, C]}; `info` -> GET DEVICE INFO's {"name", "address"};
+`stall` -> both wheels forward until GETOUTPUTSTATE's tacho counts stop changing while the motors
+still run (at most 10 s), then braked: {"tacho": [B, C], "running": bool, "still": bool}.
+Ends at the end of stdin.
 """
 import json
 import sys
@@ -24,6 +27,27 @@ def answer(value):
     print(json.dumps(value), flush=True)
 
 
+def stall():
+    for wheel in wheels:
+        wheel.reset_position(False)
+        wheel.run(75)
+    read = lambda: [brick.get_output_state(port) for port in (nxt.motor.Port.B, nxt.motor.Port.C)]
+    before = read()
+    still = False
+    for _ in range(100):
+        time.sleep(0.1)
+        now = read()
+        # tacho_count is field 7 of the state; moved at all, then unchanged for 0.1 s
+        still = all(b[7] == n[7] != 0 for b, n in zip(before, now))
+        before = now
+        if still:
+            break
+    running = all(state[5] == nxt.motor.RunState.RUNNING and state[1] == 75 for state in before)
+    for wheel in wheels:
+        wheel.brake()
+    return {"tacho": [state[7] for state in before], "running": running, "still": still}
+
+
 for line in sys.stdin:
     command = line.split()
     if command == ["read"]:
@@ -36,5 +60,10 @@ for line in sys.stdin:
         for wheel in wheels:
             wheel.brake()
         answer({"tacho": [wheel.get_tacho().rotation_count for wheel in wheels]})
+    elif command == ["info"]:
+        name, address, _signals, _free = brick.get_device_info()
+        answer({"name": name, "address": address})
+    elif command == ["stall"]:
+        answer(stall())
     else:
         answer({"error": "unknown command " + line.strip()})
