@@ -34,9 +34,8 @@ function simulate(world, compiled, { steps, seed, omega, trace, path: wantPath, 
   robot.prepare(compiled, { trace, path: wantPath });
   // An untraced grid ant in the Santa Fe vocabulary takes the one-loop fast path (grid-ant.js).
   const moves = antPath && world.kind === 'grid' && !trace && !wantPath ? antActions(compiled) : null;
-  const run = moves
-    ? runAnt(world, robot, compiled, moves, { steps, omega, cycles: cycles && robot.cyclesSafe, observe })
-    : runProgram(compiled, robot, { steps, seed, omega, cycles: cycles && robot.cyclesSafe, observe });
+  const budget = { steps, seed, omega, cycles: cycles && robot.cyclesSafe, observe };
+  const run = moves ? runAnt(world, robot, compiled, moves, budget) : runProgram(compiled, robot, budget);
   return episodeResult(world, robot, run, { steps, omega, path: wantPath, ownVisits });
 }
 
