@@ -23,6 +23,15 @@ describe('parseOptions: a command that takes options only', () => {
   });
 });
 
+test("evobot bench --only with a key no part has is a usage error naming the parts' keys, not a run of nothing", async () => {
+  let err = '';
+  let out = '';
+  const code = await main(['bench', '--only', 'colourArena,colorArena'], { stdout: (s) => { out += s; }, stderr: (s) => { err += s; }, readStdin: async () => '' });
+  expect(code).toBe(2);
+  expect(out).toBe('');
+  expect(err).toMatch(/--only: no bench part 'colorArena' \(parts: .*\bcolourArena\b.*\)/);
+});
+
 describe('parseArgs', () => {
   test('applies defaults and converts values', () => {
     const { options, positional } = parseArgs(['check', '--steps', '40', '--omega=0.5', '--json'], spec);
