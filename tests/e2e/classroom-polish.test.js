@@ -200,12 +200,13 @@ describeInBrowser('classroom polish', () => {
       }));
     };
     const beginner = await wizard();
-    expect(beginner.fields).not.toMatch(/NetLogo/);
+    expect(beginner.fields).not.toMatch(/NetLogo|RGB/); // neither the rule, nor its threshold or tolerance
     expect(beginner.says).toMatch(/^The sensor sees [a-z ]+\.$/);
     expect(beginner.swatch).toBe(true);
     await page.locator('#level-select').selectOption('expert');
     const expert = await wizard();
     expect(expert.fields).toMatch(/NetLogo/);
+    expect(expert.fields).toMatch(/Tolerance \(RGB\)/);
     expect(expert.says).toMatch(/^The sensor sees [a-z ]+ \(\d+, \d+, \d+\)\.$/);
     expect(errors).toEqual([]);
   });

@@ -81,9 +81,10 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     $('rb-cal-tolerance').value = String(profile.colourToleranceRgb);
     $('rb-cal-threshold').value = String(profile.colourNumberThreshold);
     $('rb-cal-matching').value = profile.colourMatching;
-    // Only the setting of the chosen rule is shown; beginners keep the project's rule and see no NetLogo numbers.
+    // Only the setting of the chosen rule is shown; beginners keep the project's rule and see no
+    // NetLogo or RGB numbers (neither its threshold nor its tolerance).
     $('rb-cal-matching-field').hidden = beginner();
-    $('rb-cal-tolerance-field').hidden = profile.colourMatching !== 'rgb';
+    $('rb-cal-tolerance-field').hidden = profile.colourMatching !== 'rgb' || beginner();
     $('rb-cal-threshold-field').hidden = profile.colourMatching !== 'netlogo' || beginner();
   }
 

@@ -401,6 +401,14 @@ describe('calibration wizards', () => {
     field('rb-cal-check').click();
     await flush();
     expect(field('rb-cal-message').textContent).toBe('Der Sensor sieht grün (100, 190, 80), NetLogo-Farbe 55.5.');
+    // Under the RGB rule the beginner sees no tolerance number either; the expert does.
+    overrides = { colourMatching: 'rgb' };
+    cal.showProfile();
+    expect(field('rb-cal-tolerance-field').hidden).toBe(false);
+    level = 'beginner';
+    cal.showProfile();
+    expect(field('rb-cal-tolerance-field').hidden).toBe(true);
+    expect(shown()).not.toMatch(/RGB/);
     document.documentElement.lang = 'en';
   });
 
