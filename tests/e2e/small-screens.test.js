@@ -11,11 +11,18 @@ const SCREENSHOTS = path.join(ROOT, 'test-artifacts');
 jest.setTimeout(90000);
 
 const SIZES = [[1024, 768], [1280, 720], [1366, 768]];
+const SCHOOL_LAPTOP = { width: 1024, height: 768 };
 const LANGUAGES = ['en', 'de', 'fr'];
 // The top bar's and the arena's main actions, the project's name and its save state.
 const MAIN = ['#project-name', '#btn-new', '#btn-open', '#btn-save', '#btn-save-as', '#btn-examples', '#btn-lessons',
   '#btn-contrast', '#level-select', '#language-select', '#btn-arena-pick', '#btn-run', '#btn-step', '#btn-stop', '#btn-reset',
   '#btn-evolve', '#btn-connect'];
+
+/** The examples' Maze III solution, opened (a long program of many blocks). */
+async function openMazeSolution(page) {
+  await page.locator('#btn-examples').click();
+  await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+}
 
 /** Every problem of the layout as a sentence (an empty list when it is right). */
 function layoutProblems(selectors) {
@@ -81,8 +88,7 @@ describeInBrowser('small screens in every language', () => {
   const ZOOM = ['#btn-undo', '#btn-redo', '#btn-zoom-out', '#btn-zoom-in', '#btn-zoom-reset', '#btn-add-robot'];
 
   test('at 1024×768 and 1280×800 the zoom and undo buttons sit over the workspace, not on its blocks (no trash can there), overlap nothing and zoom', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url, { welcome: true });
-    await page.setViewportSize({ width: 1024, height: 768 });
+    const { page, errors } = await openApp(app.browser, app.host.url, { welcome: true, viewport: SCHOOL_LAPTOP });
     await page.getByRole('button', { name: 'Start lesson 1' }).click(); // its program block fills the narrow workspace
     await page.locator('#lesson-panel').waitFor();
     const found = [];
@@ -92,8 +98,7 @@ describeInBrowser('small screens in every language', () => {
       for (const control of await page.evaluate(zoomControlsOverBlocks)) found.push(`${where}: ${control} lies over the blocks`);
     };
     await look('lesson 1 at 1024×768');
-    await page.locator('#btn-examples').click();
-    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    await openMazeSolution(page);
     for (const [width, height] of [[1024, 768], [1280, 800]]) {
       await page.setViewportSize({ width, height });
       for (const language of ['en', 'de']) {
@@ -118,10 +123,8 @@ describeInBrowser('small screens in every language', () => {
   });
 
   test('a block dragged back to the toolbox is deleted, and Undo brings it back (Redo deletes it again)', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    await page.setViewportSize({ width: 1024, height: 768 });
-    await page.locator('#btn-examples').click();
-    await page.locator('#dialog').getByText('Maze III solution', { exact: true }).click();
+    const { page, errors } = await openApp(app.browser, app.host.url, { viewport: SCHOOL_LAPTOP });
+    await openMazeSolution(page);
     const blocks = () => page.evaluate(() => window.evobotStudio.editor.workspace.getAllBlocks(false).length);
     const before = await blocks();
     expect(await page.locator('#btn-undo').isDisabled()).toBe(true); // an opened document has nothing to undo
@@ -151,8 +154,7 @@ describeInBrowser('small screens in every language', () => {
   });
 
   test('the arena editor fits the dialog at 1024×768, and a straight-line wall drag draws a thin wall', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url);
-    await page.setViewportSize({ width: 1024, height: 768 });
+    const { page, errors } = await openApp(app.browser, app.host.url, { viewport: SCHOOL_LAPTOP });
     await page.locator('#btn-arena-pick').click();
     await page.getByRole('dialog').getByRole('button', { name: 'Colour arena' }).click();
     await page.getByRole('button', { name: 'Edit arena' }).click();
@@ -182,7 +184,7 @@ describeInBrowser('small screens in every language', () => {
   });
 
   test('the Evolve and Robot panels fit their place at 1024×768 in every language: no sideways scroll, Close in view', async () => {
-    const { page, errors } = await openApp(app.browser, app.host.url, { viewport: { width: 1024, height: 768 } });
+    const { page, errors } = await openApp(app.browser, app.host.url, { viewport: SCHOOL_LAPTOP });
     const found = [];
     for (const language of LANGUAGES) {
       await page.locator('#language-select').selectOption(language);
