@@ -52,9 +52,14 @@ class Parser {
     this.unaryLevel = () => this.parseUnary();
   }
 
-  // Runs parse() one nesting level deeper (blocks, parentheses, prefix operators).
-  nested(token, parse) {
+  // One nesting level deeper at `token` (blocks, parentheses, prefix operators, operator chains).
+  deeper(token) {
     if (++this.nesting > MAX_NESTING) throw this.tooDeep(token);
+  }
+
+  // Runs parse() one nesting level deeper.
+  nested(token, parse) {
+    this.deeper(token);
     const result = parse();
     this.nesting--;
     return result;
@@ -170,7 +175,7 @@ class Parser {
   parseBlock(owner) {
     const open = this.peek();
     if (open.type !== '[') throw this.expected(open, said('whatBlockStart', { owner }));
-    if (++this.nesting > MAX_NESTING) throw this.tooDeep(open);
+    this.deeper(open); // not nested(): no closure per block
     const body = this.blockBody(open);
     this.nesting--;
     return body;
@@ -370,7 +375,7 @@ class Parser {
     let chain = 0;
     while (matches(this.peek())) {
       const op = this.advance();
-      if (++this.nesting > MAX_NESTING) throw this.tooDeep(op);
+      this.deeper(op);
       chain++;
       const right = parseOperand();
       left = { type: 'Binary', op: op.type === 'word' ? op.word : op.text, left, right, loc: left.loc };
