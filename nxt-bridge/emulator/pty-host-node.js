@@ -9,7 +9,7 @@ const os = require('os');
 const path = require('path');
 const { SerialPort } = require('serialport');
 const { createEmulatorHost } = require('./host');
-const { createFirmware, brickAddress } = require('./firmware');
+const { createFirmware } = require('./firmware');
 const { createSharedArena } = require('./shared-arena');
 const { NxtLinkError } = require('../errors');
 
@@ -133,7 +133,7 @@ async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, stallAt
       fs.mkdirSync(brickDir);
       const pair = await openPtyPair(brickDir);
       const host = hostOnPty(pair, {
-        ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, name: member.name, address: brickAddress(i), twin: member.twin, devices: member.twin.devices },
+        ...hostOptions, seed, firmwareOptions: { ...firmwareOptions, ...member.firmware },
       });
       member.attach(host);
       made.push({ member, pair, host });

@@ -12,6 +12,7 @@
 const { makeProfile } = require('../../sim/profile');
 const { placeRobots, robotSeed, worldOf, createOthersPlacer, meetingMoves } = require('../../sim/arena-bodies');
 const { createTwin } = require('./twin');
+const { brickAddress } = require('./firmware');
 const { driveOnWallClock } = require('./wall-clock');
 
 const OVERLAP_CM = 1e-6; // bodies closer than their radii by more than this overlap (as the simulator's)
@@ -22,8 +23,8 @@ const CLOSE_IN_HALVINGS = 10; // bodies that meet end within a thousandth of a m
  *   stallAtWalls?: boolean}} options
  * @returns {{join: function({name, start?, colour?}): object, size: number, device, runOn, start, stop}}
  *   join: a brick enters the arena (1 to 8 at once; names distinct; its start defaults to the arena's
- *   next start pose, and must be clear of the bodies there); give its firmware the `twin`
- *   (createFirmware({twin, devices: twin.devices})), then attach(host) its host (host.js); leave()
+ *   next start pose, and must be clear of the bodies there); give its firmware the `firmware` options
+ *   (its name, its own Bluetooth address, the twin and its devices), then attach(host) its host (host.js); leave()
  *   takes it out again. The arena's clock (runOn a virtual clock, or start on the wall clock) ticks
  *   every attached host in lockstep.
  */
@@ -31,6 +32,7 @@ function createSharedArena({ arena, profile = makeProfile(), seed = 0, noise = {
   const members = [];
   let placeOthers = () => {};
   let driver = null;
+  let joined = 0; // each brick gets its own Bluetooth address, as two real bricks
   const reach = 2 * profile.bodyRadiusCm - OVERLAP_CM;
 
   function regroup() {
@@ -48,6 +50,7 @@ function createSharedArena({ arena, profile = makeProfile(), seed = 0, noise = {
     regroup();
     return {
       name: m.name, colour: m.colour, start: m.start, world, twin,
+      firmware: { name: m.name, address: brickAddress(joined++), twin, devices: twin.devices },
       attach(host) {
         m.host = host;
         if (driver) host.drivenBy(driver);

@@ -6,7 +6,7 @@
 // (emulator/shared-arena.js), in lockstep, each behind its own transport (the robot panel's
 // "try without a robot" bricks of both links, app/host/emulated-arena.js).
 const { createEmulatorHost } = require('../emulator/host');
-const { createFirmware, brickAddress } = require('../emulator/firmware');
+const { createFirmware } = require('../emulator/firmware');
 const { createSharedArena } = require('../emulator/shared-arena');
 
 /** A host for one brick and the transport a link reads and writes it through. */
@@ -74,7 +74,6 @@ function createEmulatedArena({ arena, profile, seed = 0, noise, stallAtWalls, cl
   const shared = createSharedArena({ arena, profile, seed, noise, stallAtWalls });
   const virtual = Boolean(clock && clock.virtual);
   let detach = null; // the arena's clock runs while a brick is in it
-  let joined = 0; // each brick gets its own Bluetooth address
   const run = () => {
     if (virtual) detach = shared.runOn(clock);
     else shared.start({ speed: hostOptions.speed, intervalMs: 1 });
@@ -88,7 +87,7 @@ function createEmulatedArena({ arena, profile, seed = 0, noise, stallAtWalls, cl
     join(brick) {
       const member = shared.join(brick);
       const made = hostWithTransport({
-        ...hostOptions, firmwareOptions: { ...firmwareOptions, name: member.name, address: brickAddress(joined++), twin: member.twin, devices: member.twin.devices },
+        ...hostOptions, firmwareOptions: { ...firmwareOptions, ...member.firmware },
       });
       member.attach(made.host);
       if (shared.size === 1) run();
