@@ -30,10 +30,11 @@ function resolveWorkers(workers) {
  * program, so the first arena's episode under any score gives them: from the first start pose,
  * or from the entry's own `start` when explore varied it).
  * @param {Object<string, Object[]>} galleries e.g. {top, bottom}
+ * @param {boolean} wanted false (the hooks' visits: false) leaves the galleries as they are
  */
-function withVisits(galleries, spec) {
+function withVisits(galleries, spec, wanted = true) {
   const entries = Object.values(galleries).flat();
-  if (entries.length === 0) return galleries;
+  if (!wanted || entries.length === 0) return galleries;
   const replay = createFitness({ ...spec, kind: 'maze', module: null, score: undefined, starts: 1, seeds: 1 });
   const grids = new Map();
   const id = (e) => `${e.start || 0} ${e.phenotype}`;
@@ -76,7 +77,7 @@ async function evolve(settings, { onProgress, signal, makePool = createPool, vis
   } finally {
     await pool.close();
   }
-  return visits ? { ...result, ...withVisits({ top: result.top, bottom: result.bottom }, spec) } : result;
+  return { ...result, ...withVisits({ top: result.top, bottom: result.bottom }, spec, visits) };
 }
 
 module.exports = { evolve, resolveGrammar, resolveWorkers, withVisits };

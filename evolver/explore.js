@@ -119,10 +119,9 @@ async function explore(settings, { onProgress = () => {}, signal, makePool = cre
     await pool.close();
   }
   const list = (c, sign) => c.list().map(({ phenotype, fitness, start }) => ({ phenotype, fitness: sign * fitness, ...(start === undefined ? {} : { start }) }));
-  const galleries = { top: list(top, 1), bottom: list(bottom, -1) };
   return {
     samples: done, evaluations, invalid, cancelled, seconds: (clock() - started) / 1000,
-    ...(visits ? withVisits(galleries, spec) : galleries),
+    ...withVisits({ top: list(top, 1), bottom: list(bottom, -1) }, spec, visits),
   };
 }
 
