@@ -11,7 +11,7 @@ const { PRIMITIVES, IDLE_WORD, wordIndex } = require('../lang/primitives');
 const { checkPrimitiveMap } = require('../lang/robot-contract');
 const { makeProfile } = require('./profile');
 const { createSimRobot } = require('./sim-robot');
-const { createRun, runSteps, runResult } = require('./run-program');
+const { createRun, runSteps, runResult, actOf } = require('./run-program');
 const { episodeResult, normaliseOptions, compiledOf, resolveArena } = require('./episode');
 const { MAX_ROBOTS, ROBOT_COLOURS, robotError, placeRobots, worldOf, createOthersPlacer, meetingMoves } = require('./arena-bodies');
 
@@ -107,8 +107,7 @@ function runRobots({ arena: arenaIn, profile = makeProfile(), robots, trace = fa
 function performTogether(pending, radius) {
   const answers = pending.map((m) => {
     const { word, arg } = m.intent;
-    if (MOVE_WORDS.has(word)) return null;
-    return word === IDLE_WORD ? m.sim.idle() : m.sim.primitives[PRIMITIVES[word].name](arg);
+    return MOVE_WORDS.has(word) ? null : actOf(m.sim)(word, arg);
   });
   const movers = [];
   pending.forEach((m, k) => {
@@ -116,7 +115,7 @@ function performTogether(pending, radius) {
     const { word, arg } = m.intent;
     const before = m.world.pose;
     const saved = m.world.saveMotion();
-    answers[k] = m.sim.primitives[PRIMITIVES[word].name](arg);
+    answers[k] = actOf(m.sim)(word, arg);
     movers.push({ m, k, word, saved, before, after: m.world.pose });
   });
   const undone = meetingMoves(movers, 2 * radius - OVERLAP_CM);

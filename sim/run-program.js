@@ -361,4 +361,4 @@ async function runProgramAsync(compiled, robot, budget) {
   return runResult(run);
 }
 
-module.exports = { runProgram, runProgramAsync, createRun, runSteps, runResult, startScratch, savesStateAfter, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
+module.exports = { runProgram, runProgramAsync, actOf, createRun, runSteps, runResult, startScratch, savesStateAfter, extrapolate, MOVE, TURN, OBSTACLE, BUMP };
