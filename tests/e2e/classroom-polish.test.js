@@ -189,6 +189,18 @@ describeInBrowser('classroom polish', () => {
     await page.locator('input[name="rb-how"][value="emulated"]').check();
     await page.locator('#rb-connect').click();
     await page.waitForFunction(() => !document.getElementById('rb-cal-check').disabled);
+    // On a school laptop in German each monitor's value is on one line ("0° / 0°" beside the wheels' longer label).
+    await page.locator('#language-select').selectOption('de');
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await page.waitForFunction(() => document.querySelector('#rb-monitor-list [data-monitor="tacho"] dd').textContent.includes('°'));
+    const wrapped = await page.locator('#rb-monitor-list dd').evaluateAll((dds) => dds.filter((dd) => {
+      const range = document.createRange();
+      range.selectNodeContents(dd);
+      return new Set([...range.getClientRects()].map((r) => Math.round(r.top))).size > 1;
+    }).map((dd) => dd.textContent));
+    expect(wrapped).toEqual([]);
+    await page.setViewportSize({ width: 1400, height: 900 });
+    await page.locator('#language-select').selectOption('en');
     const wizard = async () => {
       await page.locator('#rb-cal-words').evaluate((words) => { words.textContent = ''; });
       await page.locator('#rb-cal-check').click();
