@@ -39,4 +39,4 @@ function createProjectUndo(Blockly, workspace, { read, apply }) {
   };
 }
 
-module.exports = { createProjectUndo, EVENT_TYPE };
+module.exports = { createProjectUndo };
