@@ -58,6 +58,13 @@ test("the simulator's act (ACT_BY_WORD) does what its map's entries do: the same
   const withAct = simRobot();
   const viaMap = simRobot();
   viaMap.primitives = { ...viaMap.primitives }; // entries copied, act not (it is not enumerable)
+  // The copy's entries are what the generic act calls: each action's own entry, by its word.
+  const called = [];
+  const ACTIONS = ['forward', 'backward', 'left', 'right', 'turn-around', 'forward-until-bump', 'stop', 'wait', 'beep'];
+  for (const name of ACTIONS) {
+    const entry = viaMap.primitives[name];
+    viaMap.primitives[name] = (arg) => { if (!called.includes(name)) called.push(name); return entry(arg); };
+  }
   expect(typeof withAct.primitives[ACT_BY_WORD]).toBe('function');
   expect(viaMap.primitives[ACT_BY_WORD]).toBeUndefined();
   withAct.prepare(every);
@@ -65,6 +72,7 @@ test("the simulator's act (ACT_BY_WORD) does what its map's entries do: the same
   const budget = { steps: 250, seed: 3 };
   const run = runProgram(every, withAct, budget);
   expect(runProgram(every, viaMap, budget)).toEqual(run);
+  expect([...called].sort()).toEqual([...ACTIONS].sort());
   expect(withAct.world.pose).toEqual(viaMap.world.pose);
   expect(run.moves).toBeGreaterThan(50);
   expect(run.turns).toBeGreaterThan(50);
