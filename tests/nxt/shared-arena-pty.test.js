@@ -99,28 +99,34 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
 
 // `--stalling-wheels` as an independent client sees it: a brick driving into the corridor's end
 // 22 cm ahead stops there, and GETOUTPUTSTATE's tacho counts stop with it while the motors still
-// run at their power (slipping wheels would count on).
-maybe('with --stalling-wheels, nxt-python driving a brick into a wall reads its tacho counts stop at the wall', async () => {
+// run at their power (slipping wheels would count on); a second brick driving after it stops the
+// same way at the first one's back, 56 cm ahead: another robot is a wall to the wheels too.
+maybe('with --stalling-wheels, nxt-python driving bricks into a wall and into another brick reads their tacho counts stop there', async () => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-stall-'));
   process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
   const corridor = path.join(dir, 'corridor.json');
   fs.writeFileSync(corridor, JSON.stringify(CORRIDOR));
-  const { child, info } = await startEmulatorCli(['--stalling-wheels', '--speed', '10', '--arena', corridor, '--start', '30,15,180']);
+  const { child, info } = await startEmulatorCli(['--stalling-wheels', '--speed', '10', '--arena', corridor, '--bricks', '2',
+    '--start', '30,15,180', '--start', '80,15,180']);
   const exited = new Promise((resolve) => child.on('exit', resolve));
-  let client = null;
-  try {
-    client = pythonClient(info.bricks[0].path);
+  const clients = [];
+  // Synchronised, the two wheels turn alike; their mean is the body's travel along its line.
+  const train = createDriveTrain(makeProfile());
+  const expectStalledAfter = async (client, cm) => {
     const { tacho, running, still } = await client.ask('stall');
     expect({ running, still }).toEqual({ running: true, still: true });
-    // The two motors start one telegram apart (unsynchronised): the body turns a little, so their
-    // mean, the body's travel along its line, is the 22 cm to the wall (and a few degrees).
-    const train = createDriveTrain(makeProfile());
     const travel = (tacho[0] + tacho[1]) / 2;
-    expect(travel).toBeGreaterThanOrEqual(train.straightWheelDeg(22));
-    expect(travel).toBeLessThan(train.straightWheelDeg(23));
+    expect(travel).toBeGreaterThanOrEqual(train.straightWheelDeg(cm));
+    expect(travel).toBeLessThan(train.straightWheelDeg(cm + 1));
     expect(await client.ask('read')).toMatchObject({ touch: true });
+  };
+  try {
+    clients.push(pythonClient(info.bricks[0].path));
+    await expectStalledAfter(clients[0], 22); // 30 cm from the wall, less the body's 8 cm radius
+    clients.push(pythonClient(info.bricks[1].path));
+    await expectStalledAfter(clients[1], 56); // from x 80 to the first body's back at 8 + 16
   } finally {
-    if (client) expect((await client.end()).code).toBe(0);
+    for (const client of clients) expect((await client.end()).code).toBe(0);
     child.kill('SIGTERM');
     await exited;
     fs.rmSync(dir, { recursive: true, force: true });

@@ -4,7 +4,7 @@ Run by tests/nxt/shared-arena-pty.test.js with the path of one brick's pty from
 `evobot nxt emulate --bricks 2`. Reads commands on stdin, one a line, and answers each with one
 JSON line: `read` -> {"distance": cm, "touch": bool}; `push S` -> both wheels (B, C) forward for
 S seconds, then braked: {"tacho": [B, C]}; `info` -> GET DEVICE INFO's {"name", "address"};
-`stall` -> both wheels forward until GETOUTPUTSTATE's tacho counts stop changing while the motors
+`stall` -> both wheels forward in sync until GETOUTPUTSTATE's tacho counts stop changing while the motors
 still run (at most 10 s), then braked: {"tacho": [B, C], "running": bool, "still": bool}.
 Ends at the end of stdin.
 """
@@ -30,7 +30,9 @@ def answer(value):
 def stall():
     for wheel in wheels:
         wheel.reset_position(False)
-        wheel.run(75)
+    # In sync (the firmware's regulation keeps the pair straight): two separate runs start one
+    # telegram apart, which turns the body enough to meet the corridor's side wall first.
+    nxt.motor.SynchronizedMotors(wheels[0], wheels[1], 0).run(75)
     read = lambda: [brick.get_output_state(port) for port in (nxt.motor.Port.B, nxt.motor.Port.C)]
     before = read()
     still = False
