@@ -49,9 +49,10 @@ function liveFitness(tally, result) {
  * @param {{episode: {frames, result}|null, index: number, finished: boolean}} replay
  * @param {(key: string, vars?: object) => string} t
  * @param {'beginner'|'expert'} [level]
+ * @param {string} [language] the scores' decimal mark
  * @returns {{key: string, label: string, value: string, good?: boolean}[]}
  */
-function counterRows(arena, { episode, index, finished }, t, level = 'expert') {
+function counterRows(arena, { episode, index, finished }, t, level = 'expert', language = 'en') {
   const rows = [];
   const expert = level === 'expert';
   const food = foodInArena(arena);
@@ -71,9 +72,9 @@ function counterRows(arena, { episode, index, finished }, t, level = 'expert') {
   add('cBumps', String(counts.bumps));
   add('cGoal', counts.goalReached ? t('yes') : t('no'), counts.goalReached);
   if (food) add('cFood', expert ? String(counts.foodEaten) : t('cFoodOf', { n: counts.foodEaten, total: food }));
-  if (expert) add('cFitness', formatScore(finished ? result.fitness.maze : liveFitness(counts, result)));
+  if (expert) add('cFitness', formatScore(finished ? result.fitness.maze : liveFitness(counts, result), language));
   // The codelength scores the whole episode's visits: a property of the program, shown from the start.
-  add('cCodelength', formatScore(result.fitness.codelength));
+  add('cCodelength', formatScore(result.fitness.codelength, language));
   return rows;
 }
 

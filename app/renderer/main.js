@@ -115,7 +115,7 @@ function startApp() {
       renderTeamRun(player);
       return;
     }
-    renderCounters($('counters'), counterRows(arena, player, t, editor.settings.level));
+    renderCounters($('counters'), counterRows(arena, player, t, editor.settings.level, i18n.language));
     const frame = player.frame;
     highlightRunning(player, frame && player.state !== 'finished' ? frame.nodeId : null);
     const message = $('arena-message');

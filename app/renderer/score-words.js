@@ -8,8 +8,11 @@ const { getArena } = require('../../sim/arenas');
 const EXPERT_NAME = { maze: 'evScoreMaze', codelength: 'evScoreCodelength', food: 'evScoreFood' };
 const BEGINNER_NAME = { maze: 'scoreHowWell', codelength: 'scoreSurprising', food: 'scoreFoodEaten' };
 
-/** A score as the counters print it (whole numbers as they are, else one decimal). */
-const formatScore = (n) => (Number.isInteger(n) ? String(n) : n.toFixed(1));
+/** A score as the counters print it (whole numbers as they are, else one decimal), the decimal
+ *  mark the language's ("21644,4" in German); no thousands marks, as the thesis prints them. */
+const formatScore = (n, language) => new Intl.NumberFormat(language || 'en', {
+  useGrouping: false, minimumFractionDigits: Number.isInteger(n) ? 0 : 1, maximumFractionDigits: Number.isInteger(n) ? 0 : 1,
+}).format(n);
 
 /** The food cells of an arena (a name or an arena object): 0 for arenas without food. */
 function foodInArena(arena) {
@@ -27,13 +30,13 @@ function scoreName(fitness, level, t) {
  * One behaviour's score in words. `result` is the episode the child would see (the first
  * arena's: steps, goalReached, foodEaten); `score` is what evolution ranked by.
  * @param {{fitness: 'maze'|'codelength'|'food', score: number, result: object, arena: string|object}} behaviour
- * @param {'beginner'|'expert'} level  @param {(key, vars?) => string} t
+ * @param {'beginner'|'expert'} level  @param {(key, vars?) => string} t  @param {string} [language] the number's
  */
-function scoreSentence({ fitness, score, result, arena }, level, t) {
-  if (level === 'expert') return `${scoreName(fitness, level, t)} ${formatScore(score)}`;
+function scoreSentence({ fitness, score, result, arena }, level, t, language = 'en') {
+  if (level === 'expert') return `${scoreName(fitness, level, t)} ${formatScore(score, language)}`;
   if (fitness === 'maze') return result.goalReached ? t('scoreGoalIn', { steps: result.steps }) : t('scoreNoGoal');
   if (fitness === 'food') return t('scoreAte', { n: result.foodEaten ?? 0, total: foodInArena(arena) });
-  return `${scoreName(fitness, level, t)} ${formatScore(score)}`;
+  return `${scoreName(fitness, level, t)} ${formatScore(score, language)}`;
 }
 
 /**

@@ -229,6 +229,8 @@ describeInBrowser('small screens in every language', () => {
         return box.height > 0 && box.top >= 0 && box.bottom <= innerHeight && box.right <= innerWidth;
       }));
       expect({ width, inView }).toEqual({ width, inView: true });
+      // Its score in the language's numbers: a decimal comma in German.
+      await expect(page.locator('#counters [data-counter="cCodelength"] dd').textContent()).resolves.toMatch(language === 'de' ? /^\d+,\d$/ : /^\d+\.\d$/);
       await page.screenshot({ path: path.join(SCREENSHOTS, file) });
     }
     expect(errors).toEqual([]);

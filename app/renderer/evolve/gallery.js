@@ -44,14 +44,14 @@ function scoreLine(doc, entry, i, { t, level, fitness, scores }) {
   if (level === 'expert') {
     add('span', 'small', scoreName(fitness, level, t));
     line.append(' ');
-    add('strong', 'ev-score-value', formatScore(entry.score));
+    add('strong', 'ev-score-value', formatScore(entry.score, doc.documentElement.lang));
   } else if (fitness === 'codelength') {
     add('span', 'ev-score-text', scoreName(fitness, level, t));
     const bar = add('meter', 'ev-score-bar', '');
     Object.assign(bar, { min: 0, max: 1, value: shareOfRange(entry.score, scores) });
     bar.setAttribute('aria-label', scoreName(fitness, level, t));
   } else {
-    add('span', 'ev-score-text', scoreSentence({ fitness, score: entry.score, result: entry.episodes[0], arena: entry.episodes[0].arena }, level, t));
+    add('span', 'ev-score-text', scoreSentence({ fitness, score: entry.score, result: entry.episodes[0], arena: entry.episodes[0].arena }, level, t, doc.documentElement.lang));
   }
   if (entry.episodes.some((e) => e.goalReached)) add('span', 'ev-goal', '★');
   return line;

@@ -49,9 +49,10 @@ function createEvolvePanel(deps) {
     $('ev-arena-list').append(label);
     return { arena, text: label.lastChild };
   });
-  // Titled in the page's language (the app's i18n sets <html lang> before the panel relabels).
+  // Titled, and numbers written, in the page's language (the app's i18n sets <html lang> before the panel relabels).
+  const lang = () => root.ownerDocument.documentElement.lang;
   const labelArenas = () => {
-    for (const { arena, text } of arenaLabels) text.textContent = builtInArenaTitle(arena, root.ownerDocument.documentElement.lang);
+    for (const { arena, text } of arenaLabels) text.textContent = builtInArenaTitle(arena, lang());
   };
   labelArenas();
   const grammarSelect = $('ev-grammar');
@@ -228,7 +229,7 @@ function createEvolvePanel(deps) {
   };
   const programText = (entry) => print(programOf(entry.phenotype));
   // A gallery entry's score as the level says it (score-words.js): its first arena's episode.
-  const entryScore = (entry) => scoreSentence({ fitness: fitnessKind(), score: entry.score, result: entry.episodes[0], arena: entry.episodes[0].arena }, deps.level(), t);
+  const entryScore = (entry) => scoreSentence({ fitness: fitnessKind(), score: entry.score, result: entry.episodes[0], arena: entry.episodes[0].arena }, deps.level(), t, lang());
   // The beginner's progress line leaves out the bare best score: the replay's caption says it in words.
   const progressWord = (key) => (deps.level() === 'expert' ? key : `${key}Beginner`);
 
@@ -262,12 +263,12 @@ function createEvolvePanel(deps) {
       const done = state.history.length;
       const left = timeLeft(event, { runs: job.settings.runs || 1, generations: job.settings.generations ?? 50 });
       $('ev-progress').value = done / progressTotal(job);
-      $('ev-progress-text').textContent = t(progressWord('evProgress'), { generation: event.generation, run: event.run + 1, best: formatScore(event.best ?? 0), left: Math.ceil(left ?? 0) });
+      $('ev-progress-text').textContent = t(progressWord('evProgress'), { generation: event.generation, run: event.run + 1, best: formatScore(event.best ?? 0, lang()), left: Math.ceil(left ?? 0) });
       drawChart();
     } else if (event.type === 'explore') {
       $('ev-progress').value = event.done / event.samples;
       const left = event.done ? (event.elapsed / event.done) * (event.samples - event.done) : 0;
-      $('ev-progress-text').textContent = t(progressWord('evExploreProgress'), { done: event.done, samples: event.samples, best: formatScore(event.best ?? 0), left: Math.ceil(left) });
+      $('ev-progress-text').textContent = t(progressWord('evExploreProgress'), { done: event.done, samples: event.samples, best: formatScore(event.best ?? 0, lang()), left: Math.ceil(left) });
     }
   }
 
@@ -390,7 +391,7 @@ function createEvolvePanel(deps) {
     };
     state.running = client.start(job, {
       onProgress: (event) => current() && onProgress(event),
-      onBest: (m) => current() && watch(m.episode, m.phenotype, t('evBestSoFar', { score: scoreSentence({ fitness: fitnessKind(), score: m.fitness, result: m.episode.result, arena: state.job.replay.arenas[0] }, deps.level(), t) })),
+      onBest: (m) => current() && watch(m.episode, m.phenotype, t('evBestSoFar', { score: scoreSentence({ fitness: fitnessKind(), score: m.fitness, result: m.episode.result, arena: state.job.replay.arenas[0] }, deps.level(), t, lang()) })),
       onDone: ended,
       onError: ended,
     });

@@ -120,9 +120,11 @@ describe('counters at the beginner level', () => {
       const words = createI18n(language).t;
       const arena = getArena('santa-fe');
       const episode = episodeOf(example('santa-fe-ant'), 'santa-fe', 600);
-      const rows = counterRows(arena, { episode, index: episode.frames.length - 1, finished: true }, words, 'beginner');
+      const rows = counterRows(arena, { episode, index: episode.frames.length - 1, finished: true }, words, 'beginner', language);
       expect(rows.map((r) => r.key)).not.toContain('cFitness');
-      expect(rows.find((r) => r.key === 'cCodelength')).toMatchObject({ label: surprising, value: expect.stringMatching(/^\d+(\.\d)?$/) });
+      // The score's decimal mark is the language's: 21644.4 in English, 21644,4 in German and French.
+      const mark = language === 'en' ? '\\.' : ',';
+      expect(rows.find((r) => r.key === 'cCodelength')).toMatchObject({ label: surprising, value: expect.stringMatching(new RegExp(`^\\d+${mark}\\d$`)) });
       expect(value(rows, 'cFood')).toBe(food);
       for (const row of rows) expect(row.label).not.toMatch(/fitness|codel|longueur de code/i);
       const expert = counterRows(arena, { episode, index: episode.frames.length - 1, finished: true }, words, 'expert');
