@@ -114,8 +114,6 @@ function createEmulatorHost({ createFirmware, firmwareOptions = {}, write, laten
       if (driver && ownDriver) driver.stop();
       driver = null;
     },
-    /** Forget a half-received frame (the client closed the port). */
-    resetInput: () => deframer.reset(),
   };
 }
 

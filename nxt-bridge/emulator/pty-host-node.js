@@ -154,7 +154,7 @@ async function startPtyBricks({ arena, profile, bricks, seed = 0, noise, stallAt
     fs.rmSync(dir, { recursive: true, force: true });
   }
   return {
-    bricks: made.map(({ member, pair, host }) => ({ name: member.name, colour: member.colour, start: member.start, world: member.world, path: pair.path, host })),
+    bricks: made.map(({ member, pair, host }) => ({ name: member.name, colour: member.colour, start: member.start, path: pair.path, host })),
     stop,
   };
 }
