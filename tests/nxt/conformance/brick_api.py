@@ -196,6 +196,27 @@ def _():
     brick.file_delete("run.rxe")
 
 
+@check("a program's arithmetic, arrays and strings: fixtures/arith.rxe writes what it computed")
+def _():
+    arith = open(os.path.join(os.path.dirname(__file__), "..", "fixtures", "arith.rxe"), "rb").read()
+    with brick.open_file("arith.rxe", "wb", len(arith)) as f:
+        f.write(arith)
+    brick.start_program("arith.rxe")
+    for _ in range(100):  # it ends by itself within a few brick ms; the emulator runs in its own process
+        try:
+            brick.get_current_program_name()
+            time.sleep(0.05)
+        except nxt.error.NoActiveProgramError:
+            break
+    with brick.open_file("vmtest.txt", "rb") as f:
+        text = f.read().decode()
+    # The values tests/nxt/vm.test.js explains, as the firmware's C computes them.
+    assert text.split(" ") == ["-3", "-1", "7", "-5", "0", "1", "7", "-2", "7.5", "4", "0.31",
+                               "193", "293", "ell", "-17", "2"], text
+    brick.file_delete("vmtest.txt")
+    brick.file_delete("arith.rxe")
+
+
 @check("raw telegrams the emulator used to die on (15.7)")
 def _():
     reply = raw(b"\x01\x85" + bytes([0xC4, 0xE9, 0xFF]) + bytes(17))
