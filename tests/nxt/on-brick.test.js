@@ -94,6 +94,7 @@ maybe('a program on the brick ends as `evobot run` ends', () => {
     expect(seen.some((r) => r.goal === 1)).toBe(true);
     expect(seen.some((r) => r.bumps > 0)).toBe(true);
     expect(seen.some((r) => r.obstacles > 0)).toBe(true);
+    expect(seen.some((r) => r.bumps === 0)).toBe(true); // the odometry's end pose was compared at least once
   }, 240000);
 
   test('polls the brick answers late are asked again (the program needs no link); a silent link ends the run', async () => {

@@ -2,7 +2,8 @@
 // `evobot nxt emulate --bricks 2`: two emulated bricks in ONE arena, each on its own real pty,
 // driven by two independent clients at once: nxt-python (PyPI, pinned in .ci/run) on one brick,
 // our bridge on the other. Each sees the other with its ultrasonic sensor, feels it with its
-// bumper, and cannot drive through it.
+// bumper, and cannot drive through it; nxt-python reads each brick's own name and address. With
+// --stalling-wheels, nxt-python sees its wheels stop at a wall and at another brick.
 const { spawn, execFileSync } = require('child_process');
 const fs = require('fs');
 const os = require('os');
