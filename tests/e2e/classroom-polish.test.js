@@ -115,6 +115,24 @@ describeInBrowser('classroom polish', () => {
     await page.locator('#btn-new').click();
     await page.getByRole('button', { name: 'Continue without saving' }).click();
     await page.locator('#language-select').selectOption('de');
+    // The progress chart, drawn again as the panel opens, writes its numbers as German does (21,6k,
+    // not 21.6k): a codelength search's history of two generations, put in for the drawing.
+    const ticks = await page.evaluate(() => {
+      const { history } = window.evobotStudio.evolvePanel.state;
+      const kept = history.splice(0, history.length, { best: 20400, mean: 20400 }, { best: 21644.4, mean: 20800 });
+      const texts = [];
+      const fill = CanvasRenderingContext2D.prototype.fillText;
+      CanvasRenderingContext2D.prototype.fillText = function keep(text, ...at) {
+        if (this.canvas.id === 'ev-chart' && /\d/.test(text)) texts.push(text);
+        return fill.call(this, text, ...at);
+      };
+      document.getElementById('btn-evolve').click();
+      CanvasRenderingContext2D.prototype.fillText = fill;
+      history.splice(0, history.length, ...kept);
+      return texts;
+    });
+    expect(ticks).toEqual(['21,6k', '20,4k']);
+    await page.locator('#ev-close').click();
     await openEvolvedCard(page);
     expect(await titles(page)).toEqual({ page: '● Von der Evolution gefunden (Farbenarena) – Evobot Studio', header: 'Von der Evolution gefunden (Farbenarena)', dirty: true });
     expect(errors).toEqual([]);

@@ -1,6 +1,8 @@
 'use strict';
 // The live chart: best and mean fitness per generation (runs one after another), and the
 // explore panel's histogram of scores. Plain Canvas2D, redrawn whole on each update.
+const { formatScore } = require('../score-words');
+
 const COLOURS = { best: '#5b4fe0', mean: '#ffb020', axis: '#9aa3c0', text: '#5b6684', bar: '#1faa59' };
 
 function frame(ctx, width, height) {
@@ -9,7 +11,7 @@ function frame(ctx, width, height) {
   return { left: 40, top: 10, right: width - 10, bottom: height - 22 };
 }
 
-function axes(ctx, box, lo, hi, label) {
+function axes(ctx, box, lo, hi, label, language) {
   ctx.strokeStyle = COLOURS.axis;
   ctx.lineWidth = 1;
   ctx.beginPath();
@@ -20,13 +22,14 @@ function axes(ctx, box, lo, hi, label) {
   ctx.fillStyle = COLOURS.text;
   ctx.font = '11px sans-serif';
   ctx.textAlign = 'right';
-  ctx.fillText(formatTick(hi), box.left - 4, box.top + 8);
-  ctx.fillText(formatTick(lo), box.left - 4, box.bottom);
+  ctx.fillText(formatTick(hi, language), box.left - 4, box.top + 8);
+  ctx.fillText(formatTick(lo, language), box.left - 4, box.bottom);
   ctx.textAlign = 'center';
   ctx.fillText(label, (box.left + box.right) / 2, box.bottom + 16);
 }
 
-const formatTick = (v) => (Math.abs(v) >= 1000 ? `${Math.round(v / 100) / 10}k` : String(Math.round(v * 10) / 10));
+/** An axis' number, short (21.6k), with the language's decimal mark (21,6k in German). */
+const formatTick = (v, language) => (Math.abs(v) >= 1000 ? `${formatScore(Math.round(v / 100) / 10, language)}k` : formatScore(Math.round(v * 10) / 10, language));
 
 /** The y range of the values, widened when they are all equal so the lines stay visible. */
 function rangeOf(values) {
@@ -40,12 +43,12 @@ function rangeOf(values) {
 /**
  * @param {CanvasRenderingContext2D} ctx
  * @param {{best: number|null, mean: number|null}[]} history one entry per generation
- * @param {{width, height, label}} size
+ * @param {{width, height, label, language?: string}} size  language: the numbers' decimal mark
  */
-function drawFitnessChart(ctx, history, { width, height, label }) {
+function drawFitnessChart(ctx, history, { width, height, label, language }) {
   const box = frame(ctx, width, height);
   const [lo, hi] = rangeOf(history.flatMap((h) => [h.best, h.mean]));
-  axes(ctx, box, lo, hi, label);
+  axes(ctx, box, lo, hi, label, language);
   const x = (i) => box.left + (history.length <= 1 ? 0 : (i / (history.length - 1)) * (box.right - box.left));
   const y = (v) => box.bottom - ((v - lo) / (hi - lo)) * (box.bottom - box.top);
   for (const key of ['mean', 'best']) {
@@ -73,11 +76,11 @@ function histogram(scores, bins = 20) {
   return { lo, hi, counts };
 }
 
-function drawHistogram(ctx, scores, { width, height, label, bins = 20 }) {
+function drawHistogram(ctx, scores, { width, height, label, bins = 20, language }) {
   const box = frame(ctx, width, height);
   const { lo, hi, counts } = histogram(scores, bins);
   const most = Math.max(1, ...counts);
-  axes(ctx, box, 0, most, label);
+  axes(ctx, box, 0, most, label, language);
   ctx.fillStyle = COLOURS.bar;
   const w = (box.right - box.left) / bins;
   counts.forEach((c, i) => {
@@ -86,9 +89,9 @@ function drawHistogram(ctx, scores, { width, height, label, bins = 20 }) {
   });
   ctx.fillStyle = COLOURS.text;
   ctx.textAlign = 'left';
-  ctx.fillText(formatTick(lo), box.left, box.bottom + 16);
+  ctx.fillText(formatTick(lo, language), box.left, box.bottom + 16);
   ctx.textAlign = 'right';
-  ctx.fillText(formatTick(hi), box.right, box.bottom + 16);
+  ctx.fillText(formatTick(hi, language), box.right, box.bottom + 16);
 }
 
 module.exports = { drawFitnessChart, drawHistogram, histogram, rangeOf };

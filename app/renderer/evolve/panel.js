@@ -274,7 +274,7 @@ function createEvolvePanel(deps) {
 
   function drawChart() {
     const canvas = $('ev-chart');
-    drawFitnessChart(canvas.getContext('2d'), state.history, { width: canvas.width, height: canvas.height, label: t('evGenerations') });
+    drawFitnessChart(canvas.getContext('2d'), state.history, { width: canvas.width, height: canvas.height, label: t('evGenerations'), language: lang() });
   }
 
   function watch(episode, phenotype, caption) {
@@ -332,7 +332,7 @@ function createEvolvePanel(deps) {
     const histogram = $('ev-histogram');
     histogram.hidden = !state.job || state.job.kind !== 'explore';
     if (!histogram.hidden) {
-      drawHistogram(histogram.getContext('2d'), (state.result && state.result.scores) || scores, { width: histogram.width, height: histogram.height, label: scoreName(fitnessKind(), deps.level(), t) });
+      drawHistogram(histogram.getContext('2d'), (state.result && state.result.scores) || scores, { width: histogram.width, height: histogram.height, label: scoreName(fitnessKind(), deps.level(), t), language: lang() });
     }
   }
 
