@@ -45,15 +45,28 @@ function pythonClient(devicePath) {
   return { ask, end };
 }
 
-maybe('two bricks in one corridor, one driven by nxt-python and one by the bridge, see, feel and block each other', async () => {
+/**
+ * `evobot nxt emulate` in the corridor with `args`, with a registry of its own (`nxt list` then asks
+ * only these bricks, not other tests' emulators); stop() ends it and removes its files.
+ */
+async function emulateInCorridor(args) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-shared-'));
-  // A registry of its own: `nxt list` below asks only these bricks, not other tests' emulators.
   process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
   const corridor = path.join(dir, 'corridor.json');
   fs.writeFileSync(corridor, JSON.stringify(CORRIDOR));
-  const { child, info } = await startEmulatorCli(['--ideal', '--speed', '10', '--arena', corridor, '--bricks', '2',
-    '--name', 'WEST', '--name', 'EAST', '--start', '30,15,0', '--start', '170,15,180']);
+  const { child, info } = await startEmulatorCli(['--arena', corridor, '--bricks', '2', ...args]);
   const exited = new Promise((resolve) => child.on('exit', resolve));
+  const stop = async () => {
+    child.kill('SIGTERM');
+    await exited;
+    fs.rmSync(dir, { recursive: true, force: true });
+  };
+  return { info, stop };
+}
+
+maybe('two bricks in one corridor, one driven by nxt-python and one by the bridge, see, feel and block each other', async () => {
+  const { info, stop } = await emulateInCorridor(['--ideal', '--speed', '10',
+    '--name', 'WEST', '--name', 'EAST', '--start', '30,15,0', '--start', '170,15,180']);
   let robot = null;
   let west = null;
   try {
@@ -92,9 +105,7 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
   } finally {
     if (robot) await robot.terminate().catch(() => {});
     if (west) expect((await west.end()).code).toBe(0);
-    child.kill('SIGTERM');
-    await exited;
-    fs.rmSync(dir, { recursive: true, force: true });
+    await stop();
   }
 }, 120000);
 
@@ -103,13 +114,7 @@ maybe('two bricks in one corridor, one driven by nxt-python and one by the bridg
 // run at their power (slipping wheels would count on); a second brick driving after it stops the
 // same way at the first one's back, 56 cm ahead: another robot is a wall to the wheels too.
 maybe('with --stalling-wheels, nxt-python driving bricks into a wall and into another brick reads their tacho counts stop there', async () => {
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'evobot-stall-'));
-  process.env.EVOBOT_NXT_REGISTRY = path.join(dir, 'registry');
-  const corridor = path.join(dir, 'corridor.json');
-  fs.writeFileSync(corridor, JSON.stringify(CORRIDOR));
-  const { child, info } = await startEmulatorCli(['--stalling-wheels', '--speed', '10', '--arena', corridor, '--bricks', '2',
-    '--start', '30,15,180', '--start', '80,15,180']);
-  const exited = new Promise((resolve) => child.on('exit', resolve));
+  const { info, stop } = await emulateInCorridor(['--stalling-wheels', '--speed', '10', '--start', '30,15,180', '--start', '80,15,180']);
   const clients = [];
   // Synchronised, the two wheels turn alike; their mean is the body's travel along its line.
   const train = createDriveTrain(makeProfile());
@@ -128,8 +133,6 @@ maybe('with --stalling-wheels, nxt-python driving bricks into a wall and into an
     await expectStalledAfter(clients[1], 56); // from x 80 to the first body's back at 8 + 16
   } finally {
     for (const client of clients) expect((await client.end()).code).toBe(0);
-    child.kill('SIGTERM');
-    await exited;
-    fs.rmSync(dir, { recursive: true, force: true });
+    await stop();
   }
 }, 120000);
