@@ -238,6 +238,10 @@ describeInBrowser('classroom polish', () => {
     expect(expert.fields).toMatch(/NetLogo/);
     expect(expert.fields).toMatch(/Tolerance \(RGB\)/);
     expect(expert.says).toMatch(/^The sensor sees [a-z ]+ \(\d+, \d+, \d+\)\.$/);
+    // What it said is said again in the language switched to, not left in the one before.
+    await page.locator('#language-select').selectOption('de');
+    await expect(page.locator('#rb-cal-words').textContent()).resolves.toMatch(/^Der Sensor sieht [a-zäöüß ]+ \(\d+, \d+, \d+\)\.$/);
+    await page.locator('#language-select').selectOption('en');
     expect(errors).toEqual([]);
   });
 });

@@ -60,8 +60,12 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
   const beginner = () => level() === 'beginner';
   const language = () => root.ownerDocument.documentElement.lang; // the app sets <html lang>
   /** Says a message; `reading` shows its colour as a swatch before the words. */
-  const say = (text, reading = null) => {
-    $('rb-cal-words').textContent = text;
+  // What the wizard said last: words (a function of the UI language's t) are said again after a
+  // language switch; a host's error message stays as it came.
+  let said = () => '';
+  const say = (words, reading = null) => {
+    said = typeof words === 'function' ? words : () => words;
+    $('rb-cal-words').textContent = said();
     const swatch = $('rb-cal-swatch');
     swatch.hidden = !reading;
     if (reading) swatch.style.backgroundColor = readingColour(reading);
@@ -97,8 +101,8 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     try {
       const c = await reading();
       saveOverrides(withColour(overrides(), name, c));
-      const said = colourName(name, language());
-      say(beginner() ? t('rbCalRecordedBeginner', { name: said }) : t('rbCalRecorded', { name: said, r: c.r, g: c.g, b: c.b }), c);
+      const named = () => colourName(name, language());
+      say(() => (beginner() ? t('rbCalRecordedBeginner', { name: named() }) : t('rbCalRecorded', { name: named(), r: c.r, g: c.g, b: c.b })), c);
     } catch (err) {
       say(err.message);
     }
@@ -109,10 +113,10 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
       const c = await reading();
       const profile = makeProfile(overrides());
       const seen = createColourClassifier(profile).classify([c.r, c.g, c.b]);
-      const name = seen === 'unknown' ? t('rbCalNoColour') : colourName(seen, language());
-      if (beginner()) say(t('rbCalSeesBeginner', { name }), c);
-      else if (profile.colourMatching === 'netlogo') say(t('rbCalSeesNumber', { name, r: c.r, g: c.g, b: c.b, number: approximateRgbTenths(c.r, c.g, c.b) / 10 }), c);
-      else say(t('rbCalSees', { name, r: c.r, g: c.g, b: c.b }), c);
+      const name = () => (seen === 'unknown' ? t('rbCalNoColour') : colourName(seen, language()));
+      if (beginner()) say(() => t('rbCalSeesBeginner', { name: name() }), c);
+      else if (profile.colourMatching === 'netlogo') say(() => t('rbCalSeesNumber', { name: name(), r: c.r, g: c.g, b: c.b, number: approximateRgbTenths(c.r, c.g, c.b) / 10 }), c);
+      else say(() => t('rbCalSees', { name: name(), r: c.r, g: c.g, b: c.b }), c);
     } catch (err) {
       say(err.message);
     }
@@ -123,7 +127,7 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     const ok = Number.isInteger(value) && value >= 1 && value <= 128;
     $('rb-cal-tolerance').setAttribute('aria-invalid', String(!ok));
     if (!ok) {
-      say(t('rbCalBadTolerance'));
+      say(() => t('rbCalBadTolerance'));
       return;
     }
     saveOverrides({ ...overrides(), colourToleranceRgb: value });
@@ -139,7 +143,7 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     const ok = value > 0 && value <= 140;
     $('rb-cal-threshold').setAttribute('aria-invalid', String(!ok));
     if (!ok) {
-      say(t('rbCalBadThreshold'));
+      say(() => t('rbCalBadThreshold'));
       return;
     }
     saveOverrides({ ...overrides(), colourNumberThreshold: value });
@@ -149,7 +153,7 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     try {
       await host.call('robot.drive', kind === 'turn' ? { command: 'left', amount } : { command: 'forward', amount });
       lastTrial = { kind, amount };
-      say(t(kind === 'turn' ? 'rbCalMeasureTurn' : 'rbCalMeasureDrive', { amount }));
+      say(() => t(kind === 'turn' ? 'rbCalMeasureTurn' : 'rbCalMeasureDrive', { amount }));
     } catch (err) {
       say(err.message);
     }
@@ -159,7 +163,7 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     const measured = Number($('rb-cal-measured').value);
     if (!lastTrial || !(measured > 0)) {
       $('rb-cal-measured').setAttribute('aria-invalid', 'true');
-      say(t('rbCalBadMeasured'));
+      say(() => t('rbCalBadMeasured'));
       return;
     }
     $('rb-cal-measured').setAttribute('aria-invalid', 'false');
@@ -167,11 +171,11 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
     if (lastTrial.kind === 'turn') {
       const trackWidthMm = correctedTrackWidth(profile.trackWidthMm, lastTrial.amount, measured);
       saveOverrides({ ...overrides(), trackWidthMm });
-      say(t('rbCalTrack', { value: trackWidthMm }));
+      say(() => t('rbCalTrack', { value: trackWidthMm }));
     } else {
       const wheelDiameterMm = correctedWheelDiameter(profile.wheelDiameterMm, lastTrial.amount, measured);
       saveOverrides({ ...overrides(), wheelDiameterMm });
-      say(t('rbCalWheel', { value: wheelDiameterMm }));
+      say(() => t('rbCalWheel', { value: wheelDiameterMm }));
     }
   }
 
@@ -187,6 +191,10 @@ function createCalibration({ root, host, t, overrides, saveOverrides, connected,
 
   return {
     showProfile,
+    /** The UI language changed: the last words again, in it. */
+    relabel() {
+      $('rb-cal-words').textContent = said();
+    },
     /** Enables the buttons that need the robot. */
     refresh(busy) {
       for (const id of ['rb-cal-record', 'rb-cal-check', 'rb-cal-turn90', 'rb-cal-turn360', 'rb-cal-drive50']) $(id).disabled = !connected() || busy;

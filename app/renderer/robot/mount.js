@@ -201,7 +201,7 @@ function mountRobotPanel({ host, i18n, button, container, arenaCanvas, program, 
     words.apply(root);
     tabs.forEach((tab, i) => { tab.textContent = words.t('rbLinkTab', { n: i + 1 }); });
     root.setAttribute('aria-label', words.t('rbTitle'));
-    robots.forEach((r) => r.panel.relabel());
+    robots.forEach((r) => { r.panel.relabel(); r.calibration.relabel(); });
   };
   relabel();
   // The monitors say colours by name only at the beginner level: they follow a level change too.
