@@ -121,9 +121,10 @@ maybe('with --stalling-wheels, nxt-python driving bricks into a wall and into an
   const expectStalledAfter = async (client, cm) => {
     const { tacho, running, still } = await client.ask('stall');
     expect({ running, still }).toEqual({ running: true, still: true });
-    const travel = (tacho[0] + tacho[1]) / 2;
-    expect(travel).toBeGreaterThanOrEqual(train.straightWheelDeg(cm));
-    expect(travel).toBeLessThan(train.straightWheelDeg(cm + 1));
+    // (in cm; the wheels stop within a degree or so either side of the contact)
+    const travel = train.cmOfWheelDeg((tacho[0] + tacho[1]) / 2);
+    expect(travel).toBeGreaterThan(cm - 0.2);
+    expect(travel).toBeLessThan(cm + 1);
     expect(await client.ask('read')).toMatchObject({ touch: true });
   };
   try {
